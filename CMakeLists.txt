@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.16)
+project(AnimSeg VERSION 0.1.0 DESCRIPTION "Multi-resolution segmentation of mesh animations"
+  LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# VTK modules are wrapped for Python, which needs shared libraries.
+set(BUILD_SHARED_LIBS ON)
+
+include(GNUInstallDirs)
+include(CTest)
+
+option(ANIMSEG_BUILD_VTK "Build the VTK modules, the command line and the Python package (OFF: only the kernel library and its tests)" ON)
+option(ANIMSEG_WRAP_PYTHON "Build the Python package 'animseg'" ON)
+set(ANIMSEG_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the real animations used by tests and benchmarks (tests skip where it is absent)")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(NOT ANIMSEG_BUILD_VTK)
+  add_subdirectory(Filters/Kernels)
+  if(BUILD_TESTING)
+    find_package(GTest 1.10 REQUIRED)
+    include(GoogleTest)
+    add_subdirectory(Testing/Kernels)
+  endif()
+  return()
+endif()
+
+set(animseg_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
+  FiltersCore FiltersGeneral FiltersSources
+  IOCore IOGeometry IOLegacy IOPLY IOXML
+  InteractionStyle InteractionWidgets RenderingAnnotation RenderingCore RenderingFreeType
+  RenderingOpenGL2 RenderingUI)
+if(ANIMSEG_WRAP_PYTHON)
+  list(APPEND animseg_vtk_components Python WrappingPythonCore)
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${animseg_vtk_components})
+
+if(ANIMSEG_WRAP_PYTHON)
+  find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# Installed libraries find each other (and the Python modules find them) relative to themselves.
+if(NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
+add_subdirectory(Filters/Kernels)
+
+# The VTK modules: Filters/Core (pose-series data model), Filters/Segmentation (the stages),
+# IO/Series (readers and writers).
+vtk_module_find_modules(animseg_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_scan(
+  MODULE_FILES ${animseg_module_files}
+  REQUEST_MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO
+  PROVIDES_MODULES animseg_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${animseg_modules}
+  INSTALL_EXPORT AnimSegTargets
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/animseg"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AnimSeg"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/AnimSeg"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/AnimSeg"
+  LIBRARY_NAME_SUFFIX "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "${PROJECT_VERSION_MAJOR}")
+
+if(ANIMSEG_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif()
+
+add_subdirectory(Applications/animseg)
+add_subdirectory(Examples/Cxx)
+add_subdirectory(Testing/Benchmarks)
+
+if(BUILD_TESTING)
+  find_package(GTest 1.10 REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(Testing)
+endif()
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/AnimSegConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/AnimSegConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AnimSeg")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/AnimSegConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/AnimSegConfig.cmake" "${CMAKE_BINARY_DIR}/AnimSegConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AnimSeg")

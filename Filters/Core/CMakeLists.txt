@@ -1,0 +1,7 @@
+set(classes
+  vtkAnimSegPoseSeries
+  vtkAnimSegPoseSeriesAlgorithm)
+vtk_module_add_module(AnimSeg::Core
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkAnimSegEigen.h)
+vtk_module_link(AnimSeg::Core PUBLIC AnimSeg::Kernels)

@@ -1,0 +1,106 @@
+/**
+ * @file   vtkAnimSegEigen.h
+ * @brief  Conversions between VTK arrays and the kernels' Eigen types (C++ only, not wrapped).
+ *
+ * The filters convert each block once, call kernels, and write the results back with these.
+ */
+#ifndef vtkAnimSegEigen_h
+#define vtkAnimSegEigen_h
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include "animseg/Types.h"
+
+namespace vtkAnimSegEigen
+{
+/// #V by 3 double coordinates of a vtkPoints (float and double storage read directly).
+inline animseg::Points ToPoints(vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  animseg::Points result(n, 3);
+  vtkDataArray* data = points->GetData();
+  if (auto* f = vtkFloatArray::SafeDownCast(data))
+  {
+    const float* p = f->GetPointer(0);
+    for (vtkIdType i = 0; i < 3 * n; ++i)
+    {
+      result.data()[i] = static_cast<double>(p[i]);
+    }
+  }
+  else if (auto* d = vtkDoubleArray::SafeDownCast(data))
+  {
+    std::copy(d->GetPointer(0), d->GetPointer(0) + 3 * n, result.data());
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->GetPoint(i, result.data() + 3 * i);
+    }
+  }
+  return result;
+}
+
+/// #F by 3 triangle indices of a polydata whose cells are all triangles (validated before).
+inline animseg::Triangles ToTriangles(vtkPolyData* mesh)
+{
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkIdType n = polys->GetNumberOfCells();
+  animseg::Triangles result(n, 3);
+  vtkDataArray* conn = polys->GetConnectivityArray();
+  for (vtkIdType i = 0; i < 3 * n; ++i)
+  {
+    result.data()[i] = static_cast<int>(conn->GetComponent(i, 0));
+  }
+  return result;
+}
+
+/// A new vtkIntArray named `name` holding the labels.
+inline vtkSmartPointer<vtkIntArray> ToIntArray(const animseg::Labels& labels, const char* name)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(labels.size());
+  std::copy(labels.data(), labels.data() + labels.size(), array->GetPointer(0));
+  return array;
+}
+
+/// A new single- or multi-component vtkDoubleArray named `name` from a #V by C matrix.
+template <class Matrix>
+vtkSmartPointer<vtkDoubleArray> ToDoubleArray(const Matrix& values, const char* name)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(static_cast<int>(values.cols()));
+  array->SetNumberOfTuples(values.rows());
+  for (Eigen::Index r = 0; r < values.rows(); ++r)
+  {
+    for (Eigen::Index c = 0; c < values.cols(); ++c)
+    {
+      array->SetTypedComponent(r, static_cast<int>(c), values(r, c));
+    }
+  }
+  return array;
+}
+
+/// The first component of an integer-valued array as labels.
+inline animseg::Labels ToLabels(vtkDataArray* array)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  animseg::Labels labels(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    labels[i] = static_cast<int>(array->GetComponent(i, 0));
+  }
+  return labels;
+}
+} // namespace vtkAnimSegEigen
+
+#endif

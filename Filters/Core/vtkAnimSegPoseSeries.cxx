@@ -1,0 +1,418 @@
+#include "vtkAnimSegPoseSeries.h"
+
+#include "vtkCellArray.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkAnimSegPoseSeries);
+
+namespace
+{
+/// Leaves of the tree in depth-first order, with their block names.
+struct Leaf
+{
+  vtkDataObject* Data;
+  std::string Name;
+};
+
+std::vector<Leaf> CollectLeaves(vtkDataObject* series)
+{
+  std::vector<Leaf> leaves;
+  auto* tree = vtkDataObjectTree::SafeDownCast(series);
+  if (!tree)
+  {
+    return leaves;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->VisitOnlyLeavesOn();
+  it->SkipEmptyNodesOn();
+  it->TraverseSubTreeOn();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    Leaf leaf{ it->GetCurrentDataObject(), std::string() };
+    if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+    {
+      leaf.Name = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
+    }
+    leaves.push_back(leaf);
+  }
+  return leaves;
+}
+
+/// True when every cell of `pose` is a triangle; `badCell` is the first offender.
+bool AllTriangles(vtkPolyData* pose, vtkIdType& badCell)
+{
+  const vtkIdType nonPolys =
+    pose->GetNumberOfVerts() + pose->GetNumberOfLines() + pose->GetNumberOfStrips();
+  if (nonPolys > 0)
+  {
+    badCell = 0;
+    return false;
+  }
+  vtkCellArray* polys = pose->GetPolys();
+  const vtkIdType cells = polys->GetNumberOfCells();
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    if (polys->GetCellSize(c) != 3)
+    {
+      badCell = c;
+      return false;
+    }
+  }
+  return true;
+}
+
+/// True when the triangles of `a` and `b` are identical (same ids, same order).
+bool SameTriangles(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkCellArray* ca = a->GetPolys();
+  vtkCellArray* cb = b->GetPolys();
+  if (ca == cb)
+  {
+    return true;
+  }
+  if (ca->GetNumberOfCells() != cb->GetNumberOfCells() ||
+    a->GetNumberOfCells() != b->GetNumberOfCells())
+  {
+    return false;
+  }
+  vtkDataArray* connA = ca->GetConnectivityArray();
+  vtkDataArray* connB = cb->GetConnectivityArray();
+  if (connA->GetNumberOfValues() != connB->GetNumberOfValues())
+  {
+    return false;
+  }
+  const vtkIdType n = connA->GetNumberOfValues();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (connA->GetComponent(i, 0) != connB->GetComponent(i, 0))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Geometry checks of one pose: finite coordinates and no zero-area triangle.
+/// Zero area means |cross| <= 1e-12 * (squared bounding-box diagonal): below double rounding
+/// of the coordinates' magnitude, so no real triangle is rejected.
+std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
+{
+  vtkPoints* points = pose->GetPoints();
+  const vtkIdType n = points->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream msg;
+      msg << name << ": vertex " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1]
+          << ", " << p[2] << ")";
+      return msg.str();
+    }
+  }
+  double bounds[6];
+  points->GetBounds(bounds);
+  const double diagonal2 = (bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]);
+  const double tolerance = 1e-12 * diagonal2;
+  vtkCellArray* polys = pose->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkIdType cell = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
+  {
+    double a[3], b[3], c[3], u[3], v[3], w[3];
+    points->GetPoint(ids[0], a);
+    points->GetPoint(ids[1], b);
+    points->GetPoint(ids[2], c);
+    vtkMath::Subtract(b, a, u);
+    vtkMath::Subtract(c, a, v);
+    vtkMath::Cross(u, v, w);
+    if (vtkMath::Norm(w) <= tolerance)
+    {
+      std::ostringstream msg;
+      msg << name << ": triangle " << cell << " (vertices " << ids[0] << ", " << ids[1] << ", "
+          << ids[2] << ") has zero area";
+      return msg.str();
+    }
+  }
+  return std::string();
+}
+
+/// The first vertex that no triangle uses, or -1.
+vtkIdType FirstUnusedVertex(vtkPolyData* pose)
+{
+  std::vector<char> used(static_cast<size_t>(pose->GetNumberOfPoints()), 0);
+  vtkDataArray* conn = pose->GetPolys()->GetConnectivityArray();
+  const vtkIdType n = conn->GetNumberOfValues();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto id = static_cast<vtkIdType>(conn->GetComponent(i, 0));
+    if (id >= 0 && id < static_cast<vtkIdType>(used.size()))
+    {
+      used[static_cast<size_t>(id)] = 1;
+    }
+  }
+  for (size_t v = 0; v < used.size(); ++v)
+  {
+    if (!used[v])
+    {
+      return static_cast<vtkIdType>(v);
+    }
+  }
+  return -1;
+}
+
+std::string CheckStructure(vtkPolyData* pose, vtkPolyData* reference, const std::string& name)
+{
+  const vtkIdType points = pose->GetNumberOfPoints();
+  if (points == 0 || !pose->GetPoints())
+  {
+    return name + " has no points";
+  }
+  if (reference && points != reference->GetNumberOfPoints())
+  {
+    std::ostringstream msg;
+    msg << name << " has " << points << " points, pose 0 has " << reference->GetNumberOfPoints();
+    return msg.str();
+  }
+  vtkIdType badCell = -1;
+  if (!AllTriangles(pose, badCell))
+  {
+    std::ostringstream msg;
+    msg << name << ": cell " << badCell
+        << " is not a triangle (AnimSeg needs a triangle mesh; triangulate it first, e.g. "
+           "with vtkTriangleFilter)";
+    return msg.str();
+  }
+  if (pose->GetNumberOfPolys() == 0)
+  {
+    return name + " has no triangles";
+  }
+  if (reference && !SameTriangles(pose, reference))
+  {
+    return name + ": connectivity differs from pose 0 (every pose must have the same triangles "
+                  "in the same order)";
+  }
+  return std::string();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkAnimSegPoseSeries::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkPolyData*> vtkAnimSegPoseSeries::CollectPoses(vtkDataObject* series)
+{
+  std::vector<vtkPolyData*> poses;
+  for (const Leaf& leaf : CollectLeaves(series))
+  {
+    poses.push_back(vtkPolyData::SafeDownCast(leaf.Data));
+  }
+  return poses;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegPoseSeries::GetNumberOfPoses(vtkDataObject* series)
+{
+  return static_cast<int>(CollectLeaves(series).size());
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkAnimSegPoseSeries::GetPose(vtkDataObject* series, int index)
+{
+  const std::vector<Leaf> leaves = CollectLeaves(series);
+  if (index < 0 || index >= static_cast<int>(leaves.size()))
+  {
+    return nullptr;
+  }
+  return vtkPolyData::SafeDownCast(leaves[static_cast<size_t>(index)].Data);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegPoseSeries::DescribePose(vtkPolyData* pose, int index)
+{
+  std::ostringstream name;
+  if (index < 0)
+  {
+    name << "rest pose";
+  }
+  else
+  {
+    name << "pose " << index;
+  }
+  const std::string file = pose ? GetPoseFileName(pose) : std::string();
+  if (!file.empty())
+  {
+    name << " ('" << file << "')";
+  }
+  return name.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegPoseSeries::Validate(
+  vtkDataObject* series, vtkPolyData* rest, int minimumPoses, bool checkGeometry)
+{
+  if (!series)
+  {
+    return "no pose series given";
+  }
+  if (!vtkDataObjectTree::SafeDownCast(series))
+  {
+    return std::string("a pose series must be a vtkMultiBlockDataSet or a "
+                       "vtkPartitionedDataSetCollection of vtkPolyData poses, got a ") +
+      series->GetClassName();
+  }
+  const std::vector<Leaf> leaves = CollectLeaves(series);
+  if (leaves.empty())
+  {
+    return "the pose series is empty (no poses)";
+  }
+  if (static_cast<int>(leaves.size()) < minimumPoses)
+  {
+    std::ostringstream msg;
+    msg << "the pose series has " << leaves.size() << " pose" << (leaves.size() == 1 ? "" : "s")
+        << ", this stage needs at least " << minimumPoses;
+    return msg.str();
+  }
+  std::vector<vtkPolyData*> poses;
+  for (size_t i = 0; i < leaves.size(); ++i)
+  {
+    auto* pose = vtkPolyData::SafeDownCast(leaves[i].Data);
+    if (!pose)
+    {
+      std::ostringstream msg;
+      msg << "pose " << i;
+      if (!leaves[i].Name.empty())
+      {
+        msg << " ('" << leaves[i].Name << "')";
+      }
+      msg << " is a " << leaves[i].Data->GetClassName() << ", not a vtkPolyData";
+      return msg.str();
+    }
+    poses.push_back(pose);
+  }
+  vtkPolyData* reference = poses[0];
+  for (size_t i = 0; i < poses.size(); ++i)
+  {
+    const std::string name = DescribePose(poses[i], static_cast<int>(i));
+    std::string fault = CheckStructure(poses[i], i == 0 ? nullptr : reference, name);
+    if (fault.empty() && checkGeometry)
+    {
+      fault = CheckGeometry(poses[i], name);
+    }
+    if (!fault.empty())
+    {
+      return fault;
+    }
+  }
+  const vtkIdType unused = FirstUnusedVertex(reference);
+  if (unused >= 0)
+  {
+    std::ostringstream msg;
+    msg << DescribePose(reference, 0) << ": vertex " << unused
+        << " is used by no triangle (remove unused vertices, e.g. with vtkCleanPolyData)";
+    return msg.str();
+  }
+  if (rest)
+  {
+    const std::string name = DescribePose(rest, -1);
+    std::string fault = CheckStructure(rest, reference, name);
+    if (fault.empty())
+    {
+      fault = CheckGeometry(rest, name);
+    }
+    if (!fault.empty())
+    {
+      return fault;
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+vtkMultiBlockDataSet* vtkAnimSegPoseSeries::CopySeries(vtkDataObject* series)
+{
+  auto* output = vtkMultiBlockDataSet::New();
+  const std::vector<Leaf> leaves = CollectLeaves(series);
+  output->SetNumberOfBlocks(static_cast<unsigned int>(leaves.size()));
+  for (size_t i = 0; i < leaves.size(); ++i)
+  {
+    vtkSmartPointer<vtkDataObject> copy;
+    copy.TakeReference(leaves[i].Data->NewInstance());
+    copy->ShallowCopy(leaves[i].Data);
+    const auto block = static_cast<unsigned int>(i);
+    output->SetBlock(block, copy);
+    if (!leaves[i].Name.empty())
+    {
+      output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), leaves[i].Name.c_str());
+    }
+  }
+  return output;
+}
+
+//------------------------------------------------------------------------------
+double vtkAnimSegPoseSeries::GetPoseTime(vtkPolyData* pose, double fallback)
+{
+  vtkFieldData* fd = pose ? pose->GetFieldData() : nullptr;
+  vtkDataArray* time = fd ? fd->GetArray(TimeArrayName()) : nullptr;
+  if (!time || time->GetNumberOfTuples() < 1)
+  {
+    return fallback;
+  }
+  return time->GetComponent(0, 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegPoseSeries::SetPoseTime(vtkPolyData* pose, double time)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(TimeArrayName());
+  array->InsertNextValue(time);
+  pose->GetFieldData()->AddArray(array);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegPoseSeries::GetPoseFileName(vtkPolyData* pose)
+{
+  vtkFieldData* fd = pose ? pose->GetFieldData() : nullptr;
+  auto* names = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(FileNameArrayName())) : nullptr;
+  if (!names || names->GetNumberOfValues() < 1)
+  {
+    return std::string();
+  }
+  return names->GetValue(0);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegPoseSeries::SetPoseFileName(vtkPolyData* pose, const std::string& fileName)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(FileNameArrayName());
+  array->InsertNextValue(fileName);
+  pose->GetFieldData()->AddArray(array);
+}

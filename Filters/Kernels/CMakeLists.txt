@@ -1,0 +1,22 @@
+# The algorithm layer: pure C++17 + Eigen + OpenMP, no VTK (Testing/Kernels checks it with a grep).
+# Sources are globbed so that one kernel is one header + one source, added by creating the files.
+file(GLOB animseg_kernel_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cxx")
+file(GLOB animseg_kernel_headers CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/include/animseg/*.h")
+
+add_library(AnimSegKernels STATIC ${animseg_kernel_sources} ${animseg_kernel_headers})
+add_library(AnimSeg::Kernels ALIAS AnimSegKernels)
+set_target_properties(AnimSegKernels PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME Kernels)
+target_compile_features(AnimSegKernels PUBLIC cxx_std_17)
+target_include_directories(AnimSegKernels PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels>")
+target_link_libraries(AnimSegKernels PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+install(TARGETS AnimSegKernels EXPORT AnimSegKernelsTargets
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY include/animseg DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels")
+install(EXPORT AnimSegKernelsTargets NAMESPACE AnimSeg::
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AnimSeg")

@@ -1,0 +1,5 @@
+add_subdirectory(Kernels)
+add_subdirectory(Filters)
+if(ANIMSEG_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif()

@@ -1,0 +1,94 @@
+/**
+ * Small helpers shared by the kernel tests: generated meshes with known answers and access to
+ * the real animations in ../shared/data (tests that need them skip with a message when absent).
+ */
+#ifndef animseg_KernelTestUtilities_h
+#define animseg_KernelTestUtilities_h
+
+#include "animseg/Types.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+
+namespace animseg_test
+{
+/// The folder of the shared animations (ANIMSEG_SHARED_DATA, set by ctest), or "" when absent.
+inline std::string SharedDataDirectory()
+{
+  const char* dir = std::getenv("ANIMSEG_SHARED_DATA");
+  struct stat info;
+  if (!dir || stat(dir, &info) != 0 || !S_ISDIR(info.st_mode))
+  {
+    return std::string();
+  }
+  return dir;
+}
+
+/// A regular nx by ny grid of vertices in the z = 0 plane, spacing 1, split into triangles.
+inline void MakeGrid(int nx, int ny, animseg::Points& points, animseg::Triangles& triangles)
+{
+  points.resize(nx * ny, 3);
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      points.row(j * nx + i) << i, j, 0.0;
+    }
+  }
+  triangles.resize(2 * (nx - 1) * (ny - 1), 3);
+  int f = 0;
+  for (int j = 0; j + 1 < ny; ++j)
+  {
+    for (int i = 0; i + 1 < nx; ++i)
+    {
+      const int a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
+      triangles.row(f++) << a, b, d;
+      triangles.row(f++) << a, d, c;
+    }
+  }
+}
+
+/// Reads the `v` and `f` lines of an OBJ file (triangles only), keeping the file's vertex order.
+inline bool ReadObj(const std::string& path, animseg::Points& points, animseg::Triangles& triangles)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    return false;
+  }
+  std::vector<double> coords;
+  std::vector<int> faces;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v")
+    {
+      double x, y, z;
+      ls >> x >> y >> z;
+      coords.insert(coords.end(), { x, y, z });
+    }
+    else if (tag == "f")
+    {
+      std::string token;
+      for (int c = 0; c < 3 && ls >> token; ++c)
+      {
+        faces.push_back(std::stoi(token.substr(0, token.find('/'))) - 1);
+      }
+    }
+  }
+  points = Eigen::Map<animseg::Points>(coords.data(), static_cast<Eigen::Index>(coords.size() / 3), 3);
+  triangles =
+    Eigen::Map<animseg::Triangles>(faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
+  return true;
+}
+} // namespace animseg_test
+
+#endif
