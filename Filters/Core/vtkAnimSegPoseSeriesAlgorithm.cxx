@@ -52,6 +52,18 @@ void vtkAnimSegPoseSeriesAlgorithm::SetRestPoseData(vtkPolyData* rest)
 }
 
 //------------------------------------------------------------------------------
+void vtkAnimSegPoseSeriesAlgorithm::SetGlobalNumberOfThreads(int numberOfThreads)
+{
+  animseg::SetNumberOfThreads(numberOfThreads);
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegPoseSeriesAlgorithm::GetGlobalNumberOfThreads()
+{
+  return animseg::GetNumberOfThreads();
+}
+
+//------------------------------------------------------------------------------
 int vtkAnimSegPoseSeriesAlgorithm::GetResolvedNumberOfThreads() const
 {
   return animseg::ResolveThreadCount(this->NumberOfThreads);

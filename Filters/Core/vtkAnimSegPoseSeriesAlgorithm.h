@@ -48,6 +48,15 @@ public:
   vtkGetMacro(RestPoseIndex, int);
   ///@}
 
+  ///@{
+  /**
+   * The library-wide default thread count (animseg::SetNumberOfThreads) used by every filter
+   * whose NumberOfThreads is 0; 0 (the initial value) means all cores.
+   */
+  static void SetGlobalNumberOfThreads(int numberOfThreads);
+  static int GetGlobalNumberOfThreads();
+  ///@}
+
   /// Connects a rest pose (a vtkPolyData producer) to port 1, for stages that use one.
   void SetRestPoseConnection(vtkAlgorithmOutput* output);
 

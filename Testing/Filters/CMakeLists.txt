@@ -3,7 +3,8 @@ file(GLOB animseg_filter_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Te
 foreach(test_source IN LISTS animseg_filter_tests)
   get_filename_component(test_name "${test_source}" NAME_WE)
   add_executable(Filter${test_name} "${test_source}" "${CMAKE_CURRENT_SOURCE_DIR}/FilterTestUtilities.h")
-  target_include_directories(Filter${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(Filter${test_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+    "${PROJECT_SOURCE_DIR}/Testing/Kernels")
   target_link_libraries(Filter${test_name} PRIVATE
     AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO GTest::gtest_main
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)

@@ -1,0 +1,10 @@
+# The animseg command-line tool: one executable, one file per subcommand (Command*.cxx).
+file(GLOB animseg_command_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Command*.cxx")
+file(GLOB animseg_cli_support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cli*.cxx")
+add_executable(animseg main.cxx ${animseg_command_sources} ${animseg_cli_support_sources})
+target_link_libraries(animseg PRIVATE
+  AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
+  VTK::FiltersCore)
+vtk_module_autoinit(TARGETS animseg MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO)
+install(TARGETS animseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,24 @@
+/**
+ * Opening an animation for a subcommand: the sequence reader on INPUT (a folder of frames or a
+ * .pvd), with the rest-pose choice of --rest / --first-frame-rest, run once.
+ */
+#ifndef animseg_CliInput_h
+#define animseg_CliInput_h
+
+#include "CommandLine.h"
+
+#include "vtkSmartPointer.h"
+
+class vtkAnimSegSequenceReader;
+
+namespace animseg_cli
+{
+/// Declares INPUT and the rest-pose options.
+void AddInputArguments(CommandLine& commandLine);
+
+/// Creates the reader for the parsed arguments and runs it ("reading" stage); throws UsageError
+/// naming the file when it fails.
+vtkSmartPointer<vtkAnimSegSequenceReader> OpenAnimation(const CommandLine& commandLine);
+} // namespace animseg_cli
+
+#endif

@@ -1,0 +1,75 @@
+// animseg: the command-line front end of the AnimSeg filters.
+#include "CliSupport.h"
+#include "CommandLine.h"
+#include "Commands.h"
+
+#include <functional>
+#include <iostream>
+#include <map>
+
+namespace
+{
+struct Subcommand
+{
+  std::function<int(const animseg_cli::Arguments&)> Run;
+  const char* Summary;
+};
+
+const std::map<std::string, Subcommand>& Subcommands()
+{
+  static const std::map<std::string, Subcommand> commands = {
+    { "demo", { animseg_cli::RunDemo, "segment the built-in synthetic animation end to end" } },
+    { "info", { animseg_cli::RunInfo, "describe and validate an animation" } },
+    { "segment", { animseg_cli::RunSegment, "segment an animation and write the series" } },
+  };
+  return commands;
+}
+
+void PrintUsage(std::ostream& out)
+{
+  out << "usage: animseg <command> [arguments] [options]\n\n"
+         "Segments mesh animations into near-rigid parts at any resolution.\n\ncommands:\n";
+  for (const auto& entry : Subcommands())
+  {
+    out << "  " << entry.first << std::string(10 - entry.first.size(), ' ') << entry.second.Summary
+        << "\n";
+  }
+  out << "\n'animseg <command> --help' describes a command's arguments and options.\n";
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    PrintUsage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help")
+  {
+    PrintUsage(std::cout);
+    return 0;
+  }
+  auto found = Subcommands().find(name);
+  if (found == Subcommands().end())
+  {
+    std::cerr << "animseg: unknown command '" << name << "' (see animseg --help)\n";
+    return 2;
+  }
+  const animseg_cli::Arguments arguments(argv + 2, argv + argc);
+  try
+  {
+    return found->second.Run(arguments);
+  }
+  catch (const animseg_cli::UsageError& error)
+  {
+    std::cerr << "animseg: " << error.what() << "\n";
+    return 2;
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "animseg: internal error: " << error.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,79 @@
+"""Reading, writing and inspecting pose series with plain VTK objects."""
+
+from animseg.AnimSegCore import vtkAnimSegPoseSeries, vtkAnimSegPoseSeriesAlgorithm
+from animseg.AnimSegIO import vtkAnimSegSequenceReader, vtkAnimSegSeriesWriter
+
+
+class AnimSegError(RuntimeError):
+    """A stage failed; the message is the stage's own error."""
+
+
+def _update(algorithm, what):
+    """Runs `algorithm`, raising AnimSegError with its error message when it fails."""
+    messages = []
+
+    def on_error(caller, event, calldata=None):
+        messages.append(str(calldata) if calldata is not None else "failed")
+
+    on_error.CallDataType = "string0"
+    tag = algorithm.AddObserver("ErrorEvent", on_error)
+    try:
+        algorithm.Update()
+    finally:
+        algorithm.RemoveObserver(tag)
+    if messages:
+        raise AnimSegError(f"{what}: {messages[0]}")
+
+
+def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
+    """Reads an animation: a folder of frames (.obj, .ply, .stl, .vtp, .vtk) or a .pvd file.
+
+    A file named ``rest.<ext>`` beside the frames is the rest pose (not a frame); ``rest`` gives
+    another rest-pose file. Returns the frames as a ``vtkMultiBlockDataSet``, or
+    ``(frames, rest_pose)`` when ``with_rest`` is true.
+    """
+    reader = vtkAnimSegSequenceReader()
+    reader.SetFileName(str(path))
+    if rest is not None:
+        reader.SetRestPoseFileName(str(rest))
+    reader.SetFirstFrame(first)
+    reader.SetLastFrame(last)
+    reader.SetStride(stride)
+    _update(reader, f"reading {path}")
+    frames = reader.GetOutputDataObject(0)
+    if with_rest:
+        return frames, reader.GetOutputDataObject(1)
+    return frames
+
+
+def write(series, directory, rest=None):
+    """Writes `series` atomically as ``directory/series.pvd`` plus one .vtp per pose."""
+    writer = vtkAnimSegSeriesWriter()
+    writer.SetInputDataObject(0, series)
+    if rest is not None:
+        writer.SetInputDataObject(1, rest)
+    writer.SetFileName(str(directory))
+    _update(writer, f"writing {directory}")
+
+
+def validate(series, rest=None, minimum_poses=1):
+    """Returns "" for a valid pose series, else the message naming the first fault."""
+    return vtkAnimSegPoseSeries.Validate(series, rest, minimum_poses, True)
+
+
+def number_of_poses(series):
+    return vtkAnimSegPoseSeries.GetNumberOfPoses(series)
+
+
+def poses(series):
+    """The poses of a series, in order, as a list of vtkPolyData."""
+    return [vtkAnimSegPoseSeries.GetPose(series, i) for i in range(number_of_poses(series))]
+
+
+def set_number_of_threads(count):
+    """Library-wide default thread count of every kernel (0: all cores)."""
+    vtkAnimSegPoseSeriesAlgorithm.SetGlobalNumberOfThreads(count)
+
+
+def get_number_of_threads():
+    return vtkAnimSegPoseSeriesAlgorithm.GetGlobalNumberOfThreads()
