@@ -51,8 +51,18 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 # Installed libraries find each other (and the Python modules find them) relative to themselves.
-if(NOT DEFINED CMAKE_INSTALL_RPATH)
-  set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# A wheel (pip install ., scikit-build-core sets SKBUILD) holds only the Python package: the VTK
+# module libraries go inside it, next to the wrapped modules.
+if(SKBUILD)
+  set(animseg_library_destination "animseg")
+  set(animseg_install_headers OFF)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN")
+else()
+  set(animseg_library_destination "${CMAKE_INSTALL_LIBDIR}")
+  set(animseg_install_headers ON)
+  if(NOT DEFINED CMAKE_INSTALL_RPATH)
+    set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  endif()
 endif()
 
 add_subdirectory(Filters/Kernels)
@@ -69,6 +79,9 @@ vtk_module_build(
   MODULES ${animseg_modules}
   INSTALL_EXPORT AnimSegTargets
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_DESTINATION "${animseg_library_destination}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  INSTALL_HEADERS ${animseg_install_headers}
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/animseg"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AnimSeg"
   LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/AnimSeg"
@@ -82,6 +95,9 @@ if(ANIMSEG_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Applications/animseg)
+if(SKBUILD)
+  return()
+endif()
 add_subdirectory(Examples/Cxx)
 add_subdirectory(Testing/Benchmarks)
 

@@ -7,4 +7,6 @@ target_link_libraries(animseg PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
   VTK::FiltersCore)
 vtk_module_autoinit(TARGETS animseg MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO)
-install(TARGETS animseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+if(NOT SKBUILD)
+  install(TARGETS animseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
