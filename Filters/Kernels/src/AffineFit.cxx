@@ -1,0 +1,402 @@
+#include "animseg/AffineFit.h"
+
+#include "animseg/Threads.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <string>
+
+namespace animseg
+{
+namespace
+{
+/// Rows of P = Λ^{-1/2} Uᵀ for the kept eigenpairs of a symmetric positive semi-definite 3x3
+/// matrix, so that Sxyᵀ Sxx⁺ Sxy = (P Sxy)ᵀ (P Sxy) and Sxx⁺ = Pᵀ P. Returns the rank.
+int PseudoInverseFactor(const Eigen::Matrix3d& sxx, Eigen::Matrix3d& factor)
+{
+  factor.setZero();
+  const double scale = sxx.diagonal().maxCoeff();
+  if (!(scale > 0.0))
+  {
+    return 0;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(sxx);
+  const Eigen::Vector3d& values = solver.eigenvalues(); // ascending
+  const double threshold = AffineFitStatistics::RelativeRankTolerance() * values[2];
+  int rank = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (values[i] > threshold && values[i] > 0.0)
+    {
+      factor.row(i) = solver.eigenvectors().col(i).transpose() / std::sqrt(values[i]);
+      ++rank;
+    }
+  }
+  return rank;
+}
+} // namespace
+
+/// Internal access for the bulk builder.
+struct AffineFitAccess
+{
+  static double& W(AffineFitStatistics& s) { return s.W; }
+  static Eigen::Vector3d& MeanX(AffineFitStatistics& s) { return s.MeanX; }
+  static Eigen::Matrix3d& Sxx(AffineFitStatistics& s) { return s.Sxx; }
+  static std::vector<double>& Data(AffineFitStatistics& s) { return s.Data; }
+};
+
+AffineFitStatistics::AffineFitStatistics(int numberOfFrames)
+  : Frames(std::max(0, numberOfFrames))
+  , Data(static_cast<size_t>(Stride) * static_cast<size_t>(std::max(0, numberOfFrames)), 0.0)
+{
+}
+
+void AffineFitStatistics::Clear()
+{
+  this->W = 0.0;
+  this->MeanX.setZero();
+  this->Sxx.setZero();
+  std::fill(this->Data.begin(), this->Data.end(), 0.0);
+}
+
+void AffineFitStatistics::AddVertex(
+  int vertex, const Points& rest, const PoseList& frames, double weight)
+{
+  if (!(weight > 0.0))
+  {
+    return;
+  }
+  const Eigen::Vector3d x = rest.row(vertex).transpose();
+  const double total = this->W + weight;
+  const double c = weight * this->W / total;
+  const Eigen::Vector3d dx = x - this->MeanX;
+  this->Sxx.noalias() += c * dx * dx.transpose();
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    double* d = this->Data.data() + Stride * f;
+    const Eigen::Vector3d y = frames[f].row(vertex).transpose();
+    const Eigen::Vector3d dy = y - Eigen::Map<const Eigen::Vector3d>(d);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    sxy.noalias() += c * dx * dy.transpose();
+    d[12] += c * dy.squaredNorm();
+    Eigen::Map<Eigen::Vector3d>(d) += (weight / total) * dy;
+  }
+  this->MeanX += (weight / total) * dx;
+  this->W = total;
+}
+
+void AffineFitStatistics::AddTrajectory(const Eigen::Vector3d& x,
+  const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>& positions,
+  double weight)
+{
+  if (!(weight > 0.0))
+  {
+    return;
+  }
+  const double total = this->W + weight;
+  const double c = weight * this->W / total;
+  const Eigen::Vector3d dx = x - this->MeanX;
+  this->Sxx.noalias() += c * dx * dx.transpose();
+  const int frames = std::min<int>(this->Frames, static_cast<int>(positions.rows()));
+  for (int f = 0; f < frames; ++f)
+  {
+    double* d = this->Data.data() + Stride * f;
+    const Eigen::Vector3d y = positions.row(f).transpose();
+    const Eigen::Vector3d dy = y - Eigen::Map<const Eigen::Vector3d>(d);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    sxy.noalias() += c * dx * dy.transpose();
+    d[12] += c * dy.squaredNorm();
+    Eigen::Map<Eigen::Vector3d>(d) += (weight / total) * dy;
+  }
+  this->MeanX += (weight / total) * dx;
+  this->W = total;
+}
+
+void AffineFitStatistics::Merge(const AffineFitStatistics& other)
+{
+  if (other.IsEmpty())
+  {
+    return;
+  }
+  if (this->IsEmpty())
+  {
+    *this = other;
+    return;
+  }
+  const double total = this->W + other.W;
+  const double c = this->W * other.W / total;
+  const double t = other.W / total;
+  const Eigen::Vector3d dx = other.MeanX - this->MeanX;
+  this->Sxx += other.Sxx;
+  this->Sxx.noalias() += c * dx * dx.transpose();
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    double* d = this->Data.data() + Stride * f;
+    const double* o = other.Data.data() + Stride * f;
+    const Eigen::Vector3d dy =
+      Eigen::Map<const Eigen::Vector3d>(o) - Eigen::Map<const Eigen::Vector3d>(d);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    sxy += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(o + 3);
+    sxy.noalias() += c * dx * dy.transpose();
+    d[12] += o[12] + c * dy.squaredNorm();
+    Eigen::Map<Eigen::Vector3d>(d) += t * dy;
+  }
+  this->MeanX += t * dx;
+  this->W = total;
+}
+
+Eigen::VectorXd AffineFitStatistics::FrameResiduals() const
+{
+  Eigen::VectorXd residuals = Eigen::VectorXd::Zero(this->Frames);
+  if (this->IsEmpty())
+  {
+    return residuals;
+  }
+  Eigen::Matrix3d factor;
+  PseudoInverseFactor(this->Sxx, factor);
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    const double* d = this->Data.data() + Stride * f;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    const double explained = (factor * sxy).squaredNorm();
+    residuals[f] = std::max(0.0, d[12] - explained);
+  }
+  return residuals;
+}
+
+double AffineFitStatistics::Residual() const
+{
+  if (this->IsEmpty())
+  {
+    return 0.0;
+  }
+  Eigen::Matrix3d factor;
+  PseudoInverseFactor(this->Sxx, factor);
+  double total = 0.0;
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    const double* d = this->Data.data() + Stride * f;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    total += std::max(0.0, d[12] - (factor * sxy).squaredNorm());
+  }
+  return total;
+}
+
+double AffineFitStatistics::MergedResidual(
+  const AffineFitStatistics& a, const AffineFitStatistics& b)
+{
+  if (a.IsEmpty())
+  {
+    return b.Residual();
+  }
+  if (b.IsEmpty())
+  {
+    return a.Residual();
+  }
+  const double total = a.W + b.W;
+  const double c = a.W * b.W / total;
+  const Eigen::Vector3d dx = b.MeanX - a.MeanX;
+  Eigen::Matrix3d sxx = a.Sxx + b.Sxx;
+  sxx.noalias() += c * dx * dx.transpose();
+  Eigen::Matrix3d factor;
+  PseudoInverseFactor(sxx, factor);
+  const Eigen::Vector3d pdx = factor * dx;
+  double residual = 0.0;
+  const int frames = std::min(a.Frames, b.Frames);
+  for (int f = 0; f < frames; ++f)
+  {
+    const double* da = a.Data.data() + Stride * f;
+    const double* db = b.Data.data() + Stride * f;
+    const Eigen::Vector3d dy =
+      Eigen::Map<const Eigen::Vector3d>(db) - Eigen::Map<const Eigen::Vector3d>(da);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sa(da + 3);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sb(db + 3);
+    // P (Sa + Sb + c dx dyᵀ) = P Sa + P Sb + c (P dx) dyᵀ
+    Eigen::Matrix3d projected = factor * sa;
+    projected.noalias() += factor * sb;
+    projected.noalias() += c * pdx * dy.transpose();
+    const double syy = da[12] + db[12] + c * dy.squaredNorm();
+    residual += std::max(0.0, syy - projected.squaredNorm());
+  }
+  return residual;
+}
+
+void AffineFitStatistics::Solve(AffineTransforms& transforms) const
+{
+  transforms.assign(static_cast<size_t>(this->Frames), Eigen::Matrix<double, 3, 4>::Zero());
+  if (this->IsEmpty())
+  {
+    for (auto& t : transforms)
+    {
+      t.leftCols<3>().setIdentity();
+    }
+    return;
+  }
+  Eigen::Matrix3d factor;
+  PseudoInverseFactor(this->Sxx, factor);
+  const Eigen::Matrix3d pinv = factor.transpose() * factor;
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    const double* d = this->Data.data() + Stride * f;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    const Eigen::Matrix3d a = sxy.transpose() * pinv; // A = Sxyᵀ Sxx⁺
+    transforms[f].leftCols<3>() = a;
+    transforms[f].col(3) = Eigen::Map<const Eigen::Vector3d>(d) - a * this->MeanX;
+  }
+}
+
+Eigen::Matrix4d AffineFitStatistics::HomogeneousMoment() const
+{
+  Eigen::Matrix4d m;
+  m.topLeftCorner<3, 3>() = this->Sxx + this->W * this->MeanX * this->MeanX.transpose();
+  m.topRightCorner<3, 1>() = this->W * this->MeanX;
+  m.bottomLeftCorner<1, 3>() = this->W * this->MeanX.transpose();
+  m(3, 3) = this->W;
+  return m;
+}
+
+Eigen::Matrix<double, 4, 3> AffineFitStatistics::CrossMoment(int frame) const
+{
+  const double* d = this->Data.data() + Stride * frame;
+  const Eigen::Map<const Eigen::Vector3d> mean(d);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+  Eigen::Matrix<double, 4, 3> m;
+  m.topRows<3>() = sxy + this->W * this->MeanX * mean.transpose();
+  m.row(3) = this->W * mean.transpose();
+  return m;
+}
+
+double AffineFitStatistics::SquaredNorm() const
+{
+  double total = 0.0;
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    const double* d = this->Data.data() + Stride * f;
+    total += d[12] + this->W * Eigen::Map<const Eigen::Vector3d>(d).squaredNorm();
+  }
+  return total;
+}
+
+Status CheckTrajectories(const Points& rest, const PoseList& frames)
+{
+  if (frames.empty())
+  {
+    return Status::Error("no frames: the affine fits need at least one frame");
+  }
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    if (frames[f].rows() != rest.rows())
+    {
+      return Status::Error("frame " + std::to_string(f) + " has " +
+        std::to_string(frames[f].rows()) + " vertices but the rest pose has " +
+        std::to_string(rest.rows()));
+    }
+  }
+  return Status::Ok();
+}
+
+Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& frames,
+  const Labels& labels, int numberOfSegments, std::vector<AffineFitStatistics>& statistics,
+  int numberOfThreads)
+{
+  Status status = CheckTrajectories(rest, frames);
+  if (!status)
+  {
+    return status;
+  }
+  const int n = static_cast<int>(rest.rows());
+  if (labels.size() != n)
+  {
+    return Status::Error("the labels have " + std::to_string(labels.size()) +
+      " entries but the mesh has " + std::to_string(n) + " vertices");
+  }
+  if (numberOfSegments < 0)
+  {
+    return Status::Error("negative number of segments");
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (labels[v] < 0 || labels[v] >= numberOfSegments)
+    {
+      return Status::Error("vertex " + std::to_string(v) + " has segment id " +
+        std::to_string(labels[v]) + " outside [0, " + std::to_string(numberOfSegments) + ")");
+    }
+  }
+  const int k = static_cast<int>(frames.size());
+  const int threads = ResolveThreadCount(numberOfThreads);
+  statistics.assign(static_cast<size_t>(numberOfSegments), AffineFitStatistics(k));
+
+  // Pass 1: weights and means (sums in vertex order, then divided).
+  std::vector<Eigen::Vector3d> sumX(static_cast<size_t>(numberOfSegments), Eigen::Vector3d::Zero());
+  for (int v = 0; v < n; ++v)
+  {
+    AffineFitAccess::W(statistics[labels[v]]) += 1.0;
+    sumX[labels[v]] += rest.row(v).transpose();
+  }
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const double w = statistics[s].W;
+    if (w > 0.0)
+    {
+      statistics[s].MeanX = sumX[s] / w;
+    }
+  }
+  // Sxx: centred products in vertex order.
+  for (int v = 0; v < n; ++v)
+  {
+    AffineFitStatistics& s = statistics[labels[v]];
+    const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
+    s.Sxx.noalias() += dx * dx.transpose();
+  }
+  // Per frame: mean, then centred cross products and squared norms (each frame independently).
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int f = 0; f < k; ++f)
+  {
+    const Points& y = frames[f];
+    for (int v = 0; v < n; ++v)
+    {
+      double* d = statistics[labels[v]].Data.data() + Stride * f;
+      d[0] += y(v, 0);
+      d[1] += y(v, 1);
+      d[2] += y(v, 2);
+    }
+    for (int s = 0; s < numberOfSegments; ++s)
+    {
+      if (statistics[s].W > 0.0)
+      {
+        double* d = statistics[s].Data.data() + Stride * f;
+        d[0] /= statistics[s].W;
+        d[1] /= statistics[s].W;
+        d[2] /= statistics[s].W;
+      }
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      AffineFitStatistics& s = statistics[labels[v]];
+      double* d = s.Data.data() + Stride * f;
+      const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
+      const Eigen::Vector3d dy = y.row(v).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+      sxy.noalias() += dx * dy.transpose();
+      d[12] += dy.squaredNorm();
+    }
+  }
+  return Status::Ok();
+}
+
+double VertexResidual(
+  int vertex, const Points& rest, const PoseList& frames, const AffineTransforms& transforms)
+{
+  const Eigen::Vector3d x = rest.row(vertex).transpose();
+  double total = 0.0;
+  const size_t k = std::min(frames.size(), transforms.size());
+  for (size_t f = 0; f < k; ++f)
+  {
+    const Eigen::Vector3d r = frames[f].row(vertex).transpose() -
+      transforms[f].leftCols<3>() * x - transforms[f].col(3);
+    total += r.squaredNorm();
+  }
+  return total;
+}
+} // namespace animseg
