@@ -1,0 +1,76 @@
+/**
+ * @file   BoundaryRefinement.h
+ * @brief  Moves boundary vertices between adjacent segments to lower the total affine-fit error,
+ *         without ever splitting or emptying a segment.
+ *
+ * Each round:
+ *  1. refits one affine transform per segment and frame (least squares over the segment's
+ *     vertices, AffineFit.h) and takes the total error E = Σ_segments R (= Σ_v of the residual of
+ *     vertex v under its segment's transforms);
+ *  2. for every movable boundary vertex v of segment s, finds the adjacent segment t (a label of
+ *     v's 1-ring) whose current transforms predict v's trajectory best; v is a candidate when
+ *     r(v, t) < r(v, s) strictly (ties go to the smaller segment id among the targets);
+ *  3. picks, in order of decreasing gain r(v, s) − r(v, t) (ties: smaller vertex index), an
+ *     independent set of candidates (no two adjacent) and moves them all.
+ * Under the fixed transforms the error drops by the sum of the gains; the refit of the next
+ * round is least squares, so it cannot raise it: E never increases from round to round. The
+ * rounds stop when no vertex moves (converged) or after MaximumIterations rounds.
+ *
+ * Movable vertices (so that no segment is split or emptied): v's 1-ring must be manifold — its
+ * link (the edges opposite v in its triangles) is one simple cycle (interior vertex) or one simple
+ * path (a vertex on the border of an open mesh; the fan is then handled like a cycle with a gap)
+ * — and the neighbours of v in its own segment must form one non-empty contiguous arc of that
+ * link. Vertices whose link is neither (non-manifold vertices, isolated vertices) never move.
+ * Removing such a v keeps its segment connected (the arc joins all of v's segment neighbours
+ * without v); since moved vertices are pairwise non-adjacent, the arc conditions checked before
+ * the moves still hold after them, and the arc's vertices stay, so a segment never loses its last
+ * vertex. (A segment that is disconnected in the input is not made worse: none of its components
+ * is split or emptied.)
+ *
+ * The kernel keeps the input's segment ids (any non-negative values; every id present stays
+ * present). Identical results for any thread count.
+ */
+#ifndef animseg_BoundaryRefinement_h
+#define animseg_BoundaryRefinement_h
+
+#include "animseg/Status.h"
+#include "animseg/Types.h"
+
+#include <vector>
+
+namespace animseg
+{
+/// What a refinement did.
+struct BoundaryRefinementResult
+{
+  int Iterations = 0;     ///< rounds that moved at least one vertex
+  bool Converged = false; ///< true when the last round found no move (before the cap)
+  int MovedVertices = 0;  ///< total number of moves
+  /// Errors[0] is the total error E of the input (refitted); Errors[i] that after round i
+  /// (refitted). Size Iterations + 1. Non-increasing.
+  std::vector<double> Errors;
+  /// FixedTransformErrors[i−1]: the error after the moves of round i, under the transforms of
+  /// round i's fit (before the refit): Errors[i] ≤ FixedTransformErrors[i−1] < Errors[i−1].
+  std::vector<double> FixedTransformErrors;
+  std::vector<int> MovesPerRound; ///< size Iterations
+  double InitialError() const { return this->Errors.empty() ? 0.0 : this->Errors.front(); }
+  double FinalError() const { return this->Errors.empty() ? 0.0 : this->Errors.back(); }
+};
+
+/// Which vertices have a manifold 1-ring (link = one simple cycle or one simple path): only
+/// those may move. #V flags.
+std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& triangles);
+
+/// @param[in] rest       #V by 3 rest coordinates
+/// @param[in] frames     #frames poses, each #V by 3
+/// @param[in] triangles  #F by 3
+/// @param[in] labels     #V non-negative segment ids
+/// @param[in] maximumIterations  cap on the rounds (≥ 0; 0 only evaluates the error); default 10
+/// @param[out] refined   #V refined segment ids (same id set as `labels`)
+/// @param[out] result    rounds, moves, errors
+Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& labels, int maximumIterations, Labels& refined, BoundaryRefinementResult& result,
+  int numberOfThreads = 0);
+} // namespace animseg
+
+#endif

@@ -1,0 +1,320 @@
+#include "animseg/BoundaryRefinement.h"
+
+#include "animseg/AffineFit.h"
+#include "animseg/MeshTopology.h"
+#include "animseg/Threads.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace animseg
+{
+namespace
+{
+int Root(std::vector<int>& parent, int x)
+{
+  while (parent[x] != x)
+  {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+/// The two vertices of triangle f other than v (false when the triangle is degenerate at v).
+bool Opposite(const Triangles& triangles, int f, int v, int& a, int& b)
+{
+  const int t0 = triangles(f, 0), t1 = triangles(f, 1), t2 = triangles(f, 2);
+  if (t0 == v)
+  {
+    a = t1;
+    b = t2;
+  }
+  else if (t1 == v)
+  {
+    a = t2;
+    b = t0;
+  }
+  else
+  {
+    a = t0;
+    b = t1;
+  }
+  return a != b && a != v && b != v;
+}
+
+bool IsManifoldRing(int v, const VertexAdjacency& adjacency, const VertexTriangles& incident,
+  const Triangles& triangles)
+{
+  const int L = adjacency.Degree(v);
+  const int T = incident.Offsets[v + 1] - incident.Offsets[v];
+  const bool cycle = (T == L && L >= 3);
+  const bool path = (T == L - 1 && L >= 2);
+  if (!cycle && !path)
+  {
+    return false;
+  }
+  std::vector<int> degree(static_cast<size_t>(L), 0);
+  std::vector<int> parent(static_cast<size_t>(L));
+  std::iota(parent.begin(), parent.end(), 0);
+  const int* ring = adjacency.Begin(v);
+  int components = L;
+  for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
+  {
+    int a, b;
+    if (!Opposite(triangles, incident.Triangles[i], v, a, b))
+    {
+      return false;
+    }
+    const int ia = static_cast<int>(std::lower_bound(ring, ring + L, a) - ring);
+    const int ib = static_cast<int>(std::lower_bound(ring, ring + L, b) - ring);
+    if (++degree[ia] > 2 || ++degree[ib] > 2)
+    {
+      return false;
+    }
+    const int ra = Root(parent, ia), rb = Root(parent, ib);
+    if (ra != rb)
+    {
+      parent[ra] = rb;
+      --components;
+    }
+  }
+  return components == 1;
+}
+
+Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& labels)
+{
+  Status status = CheckTrajectories(rest, frames);
+  if (!status)
+  {
+    return status;
+  }
+  const int n = static_cast<int>(rest.rows());
+  if (labels.size() != n)
+  {
+    return Status::Error("the segmentation has " + std::to_string(labels.size()) +
+      " labels but the mesh has " + std::to_string(n) + " vertices");
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (labels[v] < 0)
+    {
+      return Status::Error(
+        "vertex " + std::to_string(v) + " has a negative segment id " + std::to_string(labels[v]));
+    }
+  }
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (triangles(f, c) < 0 || triangles(f, c) >= n)
+      {
+        return Status::Error("triangle " + std::to_string(f) + " has vertex index " +
+          std::to_string(triangles(f, c)) + " outside [0, " + std::to_string(n) + ")");
+      }
+    }
+  }
+  return Status::Ok();
+}
+} // namespace
+
+std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& triangles)
+{
+  const VertexAdjacency adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
+  const VertexTriangles incident = BuildVertexTriangles(numberOfVertices, triangles);
+  std::vector<char> flags(static_cast<size_t>(numberOfVertices), 0);
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    flags[v] = IsManifoldRing(v, adjacency, incident, triangles) ? 1 : 0;
+  }
+  return flags;
+}
+
+Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& labels, int maximumIterations, Labels& refined, BoundaryRefinementResult& result,
+  int numberOfThreads)
+{
+  Status status = CheckInput(rest, frames, triangles, labels);
+  if (!status)
+  {
+    return status;
+  }
+  if (maximumIterations < 0)
+  {
+    return Status::Error("the maximum number of iterations must be non-negative, got " +
+      std::to_string(maximumIterations));
+  }
+  const int n = static_cast<int>(rest.rows());
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const int segments = n > 0 ? labels.maxCoeff() + 1 : 0;
+
+  const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
+  const VertexTriangles incident = BuildVertexTriangles(n, triangles);
+  std::vector<char> manifold(static_cast<size_t>(n), 0);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
+  for (int v = 0; v < n; ++v)
+  {
+    manifold[v] = IsManifoldRing(v, adjacency, incident, triangles) ? 1 : 0;
+  }
+
+  result = BoundaryRefinementResult();
+  Labels current = labels;
+  std::vector<AffineFitStatistics> stats;
+  std::vector<AffineTransforms> transforms(static_cast<size_t>(segments));
+  std::vector<double> residuals(static_cast<size_t>(segments), 0.0);
+  std::vector<double> gain(static_cast<size_t>(n), 0.0);
+  std::vector<int> target(static_cast<size_t>(n), -1);
+  std::vector<int> candidates;
+  std::vector<char> blocked(static_cast<size_t>(n), 0);
+
+  while (true)
+  {
+    // 1. Refit.
+    status =
+      AffineFitStatistics::ComputeSegments(rest, frames, current, segments, stats, threads);
+    if (!status)
+    {
+      return status;
+    }
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int s = 0; s < segments; ++s)
+    {
+      residuals[s] = stats[s].Residual();
+      if (!stats[s].IsEmpty())
+      {
+        stats[s].Solve(transforms[s]);
+      }
+    }
+    double error = 0.0;
+    for (int s = 0; s < segments; ++s)
+    {
+      error += residuals[s];
+    }
+    result.Errors.push_back(error);
+    if (result.Iterations >= maximumIterations)
+    {
+      break;
+    }
+
+    // 2. Candidate moves of the movable boundary vertices.
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 512)
+    for (int v = 0; v < n; ++v)
+    {
+      target[v] = -1;
+      if (!manifold[v])
+      {
+        continue;
+      }
+      const int s = current[v];
+      int same = 0;
+      int best = std::numeric_limits<int>::max();
+      bool boundary = false;
+      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+      {
+        if (current[*it] == s)
+        {
+          ++same;
+        }
+        else
+        {
+          boundary = true;
+        }
+      }
+      if (!boundary || same == 0)
+      {
+        continue;
+      }
+      int internal = 0;
+      for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
+      {
+        int a, b;
+        Opposite(triangles, incident.Triangles[i], v, a, b);
+        if (current[a] == s && current[b] == s)
+        {
+          ++internal;
+        }
+      }
+      if (internal != same - 1)
+      {
+        continue; // the same-segment neighbours are not one arc
+      }
+      const double own = VertexResidual(v, rest, frames, transforms[s]);
+      double bestResidual = own;
+      // Distinct other labels of the ring, ascending (ties go to the smaller id).
+      int lastTried = -1;
+      while (true)
+      {
+        int t = std::numeric_limits<int>::max();
+        for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+        {
+          const int l = current[*it];
+          if (l != s && l > lastTried && l < t)
+          {
+            t = l;
+          }
+        }
+        if (t == std::numeric_limits<int>::max())
+        {
+          break;
+        }
+        lastTried = t;
+        const double r = VertexResidual(v, rest, frames, transforms[t]);
+        if (r < bestResidual)
+        {
+          bestResidual = r;
+          best = t;
+        }
+      }
+      if (best != std::numeric_limits<int>::max())
+      {
+        target[v] = best;
+        gain[v] = own - bestResidual;
+      }
+    }
+
+    // 3. Independent set in order of decreasing gain.
+    candidates.clear();
+    for (int v = 0; v < n; ++v)
+    {
+      if (target[v] >= 0)
+      {
+        candidates.push_back(v);
+      }
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+      [&gain](int x, int y) { return gain[x] > gain[y]; });
+    std::fill(blocked.begin(), blocked.end(), 0);
+    int moves = 0;
+    double totalGain = 0.0;
+    for (const int v : candidates)
+    {
+      if (blocked[v])
+      {
+        continue;
+      }
+      blocked[v] = 1;
+      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+      {
+        blocked[*it] = 1;
+      }
+      current[v] = target[v];
+      totalGain += gain[v];
+      ++moves;
+    }
+    if (moves == 0)
+    {
+      result.Converged = true;
+      break;
+    }
+    result.FixedTransformErrors.push_back(error - totalGain);
+    result.MovesPerRound.push_back(moves);
+    result.MovedVertices += moves;
+    ++result.Iterations;
+  }
+  refined = current;
+  return Status::Ok();
+}
+} // namespace animseg

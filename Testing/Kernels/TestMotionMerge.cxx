@@ -1,0 +1,231 @@
+#include "animseg/MotionMerge.h"
+
+#include "animseg/AffineFit.h"
+#include "animseg/BoundaryRefinement.h"
+
+#include "KernelTestUtilities.h"
+#include "MotionMergeTestUtilities.h"
+
+#include <limits>
+#include <set>
+
+using namespace animseg;
+using animseg_test::ArticulatedTube;
+using animseg_test::MakeArticulatedTube;
+
+namespace
+{
+/// Patches of 2 rings x 4 positions: an over-segmentation whose boundaries include the parts'.
+Labels Patches(const ArticulatedTube& tube, int around)
+{
+  Labels labels(tube.Rest.rows());
+  for (Eigen::Index v = 0; v < labels.size(); ++v)
+  {
+    const int ring = static_cast<int>(v) / around, j = static_cast<int>(v) % around;
+    labels[v] = (ring / 2) * (around / 4) + j / 4;
+  }
+  return labels;
+}
+
+double SumOfResiduals(const ArticulatedTube& tube, const Labels& labels)
+{
+  std::vector<AffineFitStatistics> stats;
+  EXPECT_TRUE(AffineFitStatistics::ComputeSegments(
+    tube.Rest, tube.Frames, labels, labels.maxCoeff() + 1, stats, 1));
+  double total = 0.0;
+  for (const auto& s : stats)
+  {
+    total += s.Residual();
+  }
+  return total;
+}
+} // namespace
+
+TEST(MotionMerge, RecoversRigidPartsFromAnOverSegmentation)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(3, 6, 16, 12);
+  const Labels initial = Patches(tube, 16);
+  Labels labels;
+  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 3, labels));
+  EXPECT_TRUE(animseg_test::SamePartition(labels, tube.Parts));
+  EXPECT_LT(SumOfResiduals(tube, labels), 1e-12);
+}
+
+TEST(MotionMerge, FromSingleVerticesRecoversPartsAfterRefinement)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(3, 6, 12, 12);
+  const int n = static_cast<int>(tube.Rest.rows());
+  Labels merged;
+  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, SingleVertexLabels(n), 3, merged));
+  EXPECT_EQ(animseg_test::CountLabels(merged), 3);
+  EXPECT_EQ(animseg_test::CountDisconnected(merged, tube.Faces), 0);
+  const double agreement = animseg_test::MajorityAgreement(merged, tube.Parts);
+  EXPECT_GT(agreement, 0.9);
+  Labels refined;
+  BoundaryRefinementResult result;
+  ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, merged, 10, refined, result));
+  const double refinedAgreement = animseg_test::MajorityAgreement(refined, tube.Parts);
+  EXPECT_GE(refinedAgreement, agreement);
+  EXPECT_GT(refinedAgreement, 0.97);
+  std::cout << "single vertices -> 3: agreement " << agreement << ", after refinement "
+            << refinedAgreement << " (" << result.Iterations << " rounds)\n";
+}
+
+TEST(MotionMerge, EveryCountIsExactAndConnected)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(4, 4, 12, 8, 0.01);
+  const Labels initial = Patches(tube, 12);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, tree));
+  const int leaves = animseg_test::CountLabels(initial);
+  EXPECT_EQ(tree.MaximumNumberOfSegments(), leaves);
+  EXPECT_EQ(tree.MinimumNumberOfSegments(), 1);
+  double previous = -1.0;
+  for (int count = leaves; count >= 1; --count)
+  {
+    Labels labels;
+    ASSERT_TRUE(tree.Cut(count, labels)) << count;
+    EXPECT_EQ(labels.minCoeff(), 0);
+    EXPECT_EQ(labels.maxCoeff(), count - 1);
+    EXPECT_EQ(animseg_test::CountLabels(labels), count);
+    EXPECT_EQ(animseg_test::CountDisconnected(labels, tube.Faces), 0) << count;
+    // The tree's bookkeeping equals a fresh evaluation and grows as segments merge.
+    const double total = SumOfResiduals(tube, labels);
+    EXPECT_NEAR(tree.TotalResidual(count), total, 1e-9 * (1.0 + total)) << count;
+    EXPECT_GE(total, previous - 1e-12);
+    previous = total;
+  }
+  Labels labels;
+  EXPECT_FALSE(tree.Cut(leaves + 1, labels));
+  EXPECT_FALSE(tree.Cut(0, labels));
+}
+
+TEST(MotionMerge, CuttingTheTreeEqualsRerunning)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(4, 4, 12, 8, 0.02);
+  const Labels initial = Patches(tube, 12);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, tree));
+  for (int count : { 1, 2, 3, 4, 7, 12, 20 })
+  {
+    Labels cut, rerun;
+    ASSERT_TRUE(tree.Cut(count, cut));
+    ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, count, rerun));
+    EXPECT_EQ(cut, rerun) << count;
+  }
+}
+
+TEST(MotionMerge, EachStepMergesTheCheapestAdjacentPair)
+{
+  // Brute force on a small noisy grid animation: replay the tree and check at each step that no
+  // adjacent pair of live segments was cheaper (the queue's lazy invalidation is correct).
+  Points rest;
+  Triangles faces;
+  animseg_test::MakeGrid(6, 5, rest, faces);
+  const int n = 30;
+  PoseList frames(5, Points(n, 3));
+  unsigned state = 7u;
+  for (int f = 0; f < 5; ++f)
+  {
+    for (int v = 0; v < n; ++v)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        state = state * 1664525u + 1013904223u;
+        frames[f](v, c) = rest(v, c) * (1.0 + 0.1 * f) + 0.3 * ((state >> 8) / double(1u << 24));
+      }
+    }
+  }
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(rest, frames, faces, SingleVertexLabels(n), tree, 1));
+  ASSERT_EQ(tree.Steps.size(), static_cast<size_t>(n - 1));
+  const VertexAdjacency adjacency = BuildVertexAdjacency(n, faces);
+  for (int step = 0; step < n - 1; ++step)
+  {
+    Labels labels;
+    ASSERT_TRUE(tree.Cut(n - step, labels));
+    const int segments = n - step;
+    std::vector<AffineFitStatistics> stats;
+    ASSERT_TRUE(AffineFitStatistics::ComputeSegments(rest, frames, labels, segments, stats, 1));
+    double best = std::numeric_limits<double>::max();
+    for (int u = 0; u < n; ++u)
+    {
+      for (const int* it = adjacency.Begin(u); it != adjacency.End(u); ++it)
+      {
+        const int a = labels[u], b = labels[*it];
+        if (a != b)
+        {
+          best = std::min(best, AffineFitStatistics::MergedResidual(stats[a], stats[b]) -
+              stats[a].Residual() - stats[b].Residual());
+        }
+      }
+    }
+    EXPECT_LE(tree.Steps[step].Cost, best + 1e-9 * (1.0 + std::abs(best))) << "step " << step;
+  }
+}
+
+TEST(MotionMerge, IdenticalForOneAndTwoThreads)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(4, 4, 16, 10, 0.02);
+  MotionMergeTree one, two;
+  const Labels initial = SingleVertexLabels(static_cast<int>(tube.Rest.rows()));
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, one, 1));
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, two, 2));
+  ASSERT_EQ(one.Steps.size(), two.Steps.size());
+  for (size_t i = 0; i < one.Steps.size(); ++i)
+  {
+    ASSERT_EQ(one.Steps[i].First, two.Steps[i].First) << i;
+    ASSERT_EQ(one.Steps[i].Second, two.Steps[i].Second) << i;
+    ASSERT_EQ(one.Steps[i].Cost, two.Steps[i].Cost) << i;
+  }
+}
+
+TEST(MotionMerge, ComponentsAreNeverMerged)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(2, 4, 8, 6, 0.0, true);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, Patches(tube, 8), tree));
+  EXPECT_EQ(tree.MinimumNumberOfSegments(), 2);
+  Labels labels;
+  const Status s = tree.Cut(1, labels);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("components"), std::string::npos) << s.Message();
+  ASSERT_TRUE(tree.Cut(2, labels));
+  const int half = static_cast<int>(tube.Rest.rows()) / 2;
+  for (int v = 0; v < 2 * half; ++v)
+  {
+    EXPECT_EQ(labels[v], v < half ? 0 : 1);
+  }
+  ASSERT_TRUE(tree.Cut(4, labels));
+  EXPECT_TRUE(animseg_test::SamePartition(labels, tube.Parts));
+}
+
+TEST(MotionMerge, RejectsBadInput)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(2, 3, 8, 4);
+  const Labels initial = Patches(tube, 8);
+  const int segments = animseg_test::CountLabels(initial);
+  Labels labels;
+  Status s = MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, segments + 1, labels);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("initial segmentation of"), std::string::npos) << s.Message();
+  EXPECT_FALSE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 0, labels));
+  s = MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial.head(10), 2, labels);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("labels"), std::string::npos) << s.Message();
+  Labels negative = initial;
+  negative[5] = -2;
+  s = MotionMerge(tube.Rest, tube.Frames, tube.Faces, negative, 2, labels);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("negative"), std::string::npos) << s.Message();
+  Triangles bad = tube.Faces;
+  bad(3, 1) = static_cast<int>(tube.Rest.rows());
+  EXPECT_FALSE(MotionMerge(tube.Rest, tube.Frames, bad, initial, 2, labels));
+  EXPECT_FALSE(MotionMerge(tube.Rest, PoseList(), tube.Faces, initial, 2, labels));
+  // Arbitrary (non-compact) ids are accepted.
+  Labels sparse = initial * 10 + Labels::Constant(initial.size(), 3);
+  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, sparse, 2, labels));
+  Labels reference;
+  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 2, reference));
+  EXPECT_EQ(labels, reference);
+}
