@@ -1,0 +1,853 @@
+#include "animseg/PoseClustering.h"
+
+#include "animseg/Threads.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <sstream>
+
+namespace animseg
+{
+//------------------------------------------------------------------------------
+Status PoseClusteringTopology::Build(int numberOfVertices, const Triangles& triangles)
+{
+  if (numberOfVertices < 1)
+  {
+    return Status::Error("the mesh has no vertices");
+  }
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (triangles(f, c) < 0 || triangles(f, c) >= numberOfVertices)
+      {
+        std::ostringstream msg;
+        msg << "triangle " << f << " has vertex index " << triangles(f, c) << ", out of [0, "
+            << numberOfVertices << ")";
+        return Status::Error(msg.str());
+      }
+    }
+  }
+  this->Adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
+  this->ComponentCount = ConnectedComponents(this->Adjacency, this->Components);
+  return Status::Ok();
+}
+
+namespace
+{
+/// The per-pose inputs in flat form.
+struct Problem
+{
+  const VertexAdjacency* Adjacency = nullptr;
+  int N = 0;
+  int D = 0;
+  std::vector<double> F; ///< N*D, vertex-major
+  std::vector<double> W; ///< N
+
+  const double* Feature(int v) const { return this->F.data() + static_cast<size_t>(v) * this->D; }
+  double Distance2(int v, const double* reference) const
+  {
+    const double* f = this->Feature(v);
+    double sum = 0.0;
+    for (int k = 0; k < this->D; ++k)
+    {
+      const double t = f[k] - reference[k];
+      sum += t * t;
+    }
+    return sum;
+  }
+};
+
+/// Weighted total and sum of squared deviations from the weighted mean of a vertex set.
+void ClusterStatistics(const Problem& problem, const std::vector<int>& members, double& weight,
+  double& sse, std::vector<double>& mean)
+{
+  const int d = problem.D;
+  mean.assign(static_cast<size_t>(d), 0.0);
+  weight = 0.0;
+  for (const int v : members)
+  {
+    const double w = problem.W[v];
+    const double* f = problem.Feature(v);
+    weight += w;
+    for (int k = 0; k < d; ++k)
+    {
+      mean[k] += w * f[k];
+    }
+  }
+  for (int k = 0; k < d; ++k)
+  {
+    mean[k] /= weight;
+  }
+  sse = 0.0;
+  for (const int v : members)
+  {
+    sse += problem.W[v] * problem.Distance2(v, mean.data());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Top-down splitting
+class TopDownSplitter
+{
+public:
+  TopDownSplitter(const Problem& problem, int iterations)
+    : P(problem)
+    , Iterations(iterations)
+    , Local(static_cast<size_t>(problem.N), -1)
+  {
+  }
+
+  /// Splits a connected cluster of >= 2 vertices into two connected non-empty parts.
+  void Split(const std::vector<int>& members, std::vector<int>& first, std::vector<int>& second);
+
+private:
+  void Project(const std::vector<int>& members);
+  void GeometricProjection(const std::vector<int>& members);
+  int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
+  void TwoMeans(const std::vector<int>& members);
+  int Pieces(const std::vector<int>& members);
+  void MergePieces(const std::vector<int>& members, int pieceCount);
+
+  const Problem& P;
+  int Iterations;
+  std::vector<int> Local;   ///< vertex -> index in the cluster being split, else -1
+  std::vector<double> X;    ///< projection per local index
+  std::vector<char> Side;   ///< 0/1 per local index
+  std::vector<int> Piece;   ///< piece per local index
+  std::vector<int> Queue;
+};
+
+void TopDownSplitter::Project(const std::vector<int>& members)
+{
+  const int m = static_cast<int>(members.size());
+  const int d = this->P.D;
+  this->X.resize(static_cast<size_t>(m));
+  if (d == 1)
+  {
+    for (int i = 0; i < m; ++i)
+    {
+      this->X[i] = this->P.F[members[i]];
+    }
+    return;
+  }
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(d);
+  double weight = 0.0;
+  for (int i = 0; i < m; ++i)
+  {
+    const double w = this->P.W[members[i]];
+    weight += w;
+    mean += w * Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d);
+  }
+  mean /= weight;
+  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
+  for (int i = 0; i < m; ++i)
+  {
+    const Eigen::VectorXd t =
+      Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean;
+    covariance.noalias() += this->P.W[members[i]] * t * t.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
+  const Eigen::VectorXd axis = solver.eigenvectors().col(d - 1);
+  for (int i = 0; i < m; ++i)
+  {
+    this->X[i] =
+      (Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean).dot(axis);
+  }
+}
+
+int TopDownSplitter::Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance)
+{
+  distance.assign(members.size(), -1);
+  this->Queue.clear();
+  this->Queue.push_back(sourceLocal);
+  distance[sourceLocal] = 0;
+  int farthest = sourceLocal;
+  for (size_t head = 0; head < this->Queue.size(); ++head)
+  {
+    const int i = this->Queue[head];
+    const int u = members[i];
+    if (distance[i] > distance[farthest] || (distance[i] == distance[farthest] && i < farthest))
+    {
+      farthest = i;
+    }
+    for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
+    {
+      const int j = this->Local[*it];
+      if (j >= 0 && distance[j] < 0)
+      {
+        distance[j] = distance[i] + 1;
+        this->Queue.push_back(j);
+      }
+    }
+  }
+  return farthest;
+}
+
+void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
+{
+  std::vector<int> distance;
+  const int end = this->Bfs(members, 0, distance);
+  this->Bfs(members, end, distance);
+  for (size_t i = 0; i < members.size(); ++i)
+  {
+    this->X[i] = static_cast<double>(distance[i]);
+  }
+}
+
+void TopDownSplitter::TwoMeans(const std::vector<int>& members)
+{
+  const int m = static_cast<int>(members.size());
+  double weight = 0.0, sum = 0.0;
+  for (int i = 0; i < m; ++i)
+  {
+    weight += this->P.W[members[i]];
+    sum += this->P.W[members[i]] * this->X[i];
+  }
+  double threshold = sum / weight;
+  this->Side.resize(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i)
+  {
+    this->Side[i] = this->X[i] >= threshold ? 1 : 0;
+  }
+  for (int it = 0; it < this->Iterations; ++it)
+  {
+    double w[2] = { 0.0, 0.0 }, s[2] = { 0.0, 0.0 };
+    for (int i = 0; i < m; ++i)
+    {
+      const double wi = this->P.W[members[i]];
+      w[this->Side[i]] += wi;
+      s[this->Side[i]] += wi * this->X[i];
+    }
+    if (!(w[0] > 0.0) || !(w[1] > 0.0))
+    {
+      break;
+    }
+    const double next = 0.5 * (s[0] / w[0] + s[1] / w[1]);
+    bool changed = false;
+    int count[2] = { 0, 0 };
+    for (int i = 0; i < m; ++i)
+    {
+      const char side = this->X[i] >= next ? 1 : 0;
+      ++count[side];
+    }
+    if (count[0] == 0 || count[1] == 0)
+    {
+      break; // cannot happen in exact arithmetic; keep the previous threshold
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      const char side = this->X[i] >= next ? 1 : 0;
+      changed = changed || side != this->Side[i];
+      this->Side[i] = side;
+    }
+    threshold = next;
+    if (!changed)
+    {
+      break;
+    }
+  }
+}
+
+int TopDownSplitter::Pieces(const std::vector<int>& members)
+{
+  const int m = static_cast<int>(members.size());
+  this->Piece.assign(static_cast<size_t>(m), -1);
+  int count = 0;
+  for (int start = 0; start < m; ++start)
+  {
+    if (this->Piece[start] >= 0)
+    {
+      continue;
+    }
+    this->Piece[start] = count;
+    this->Queue.clear();
+    this->Queue.push_back(start);
+    for (size_t head = 0; head < this->Queue.size(); ++head)
+    {
+      const int i = this->Queue[head];
+      const int u = members[i];
+      for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
+      {
+        const int j = this->Local[*it];
+        if (j >= 0 && this->Piece[j] < 0 && this->Side[j] == this->Side[i])
+        {
+          this->Piece[j] = count;
+          this->Queue.push_back(j);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCount)
+{
+  const int m = static_cast<int>(members.size());
+  std::vector<double> area(static_cast<size_t>(pieceCount), 0.0);
+  std::vector<double> sum(static_cast<size_t>(pieceCount), 0.0);
+  std::vector<std::map<int, int>> neighbours(static_cast<size_t>(pieceCount));
+  for (int i = 0; i < m; ++i)
+  {
+    const int u = members[i];
+    const int p = this->Piece[i];
+    area[p] += this->P.W[u];
+    sum[p] += this->P.W[u] * this->X[i];
+    for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
+    {
+      const int j = this->Local[*it];
+      if (j >= 0 && this->Piece[j] != p)
+      {
+        ++neighbours[p][this->Piece[j]]; // each shared edge counted once per direction
+      }
+    }
+  }
+  std::vector<int> into(static_cast<size_t>(pieceCount));
+  for (int p = 0; p < pieceCount; ++p)
+  {
+    into[p] = p;
+  }
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> smallest;
+  for (int p = 0; p < pieceCount; ++p)
+  {
+    smallest.emplace(area[p], p);
+  }
+  int alive = pieceCount;
+  while (alive > 2 && !smallest.empty())
+  {
+    const Entry top = smallest.top();
+    smallest.pop();
+    const int p = top.second;
+    if (into[p] != p || top.first != area[p])
+    {
+      continue; // merged away, or a stale area
+    }
+    const double meanP = sum[p] / area[p];
+    int best = -1;
+    double bestGap = 0.0;
+    int bestShared = 0;
+    for (const auto& [q, shared] : neighbours[p])
+    {
+      const double gap = std::abs(sum[q] / area[q] - meanP);
+      if (best < 0 || gap < bestGap || (gap == bestGap && shared > bestShared))
+      {
+        best = q;
+        bestGap = gap;
+        bestShared = shared;
+      }
+    }
+    if (best < 0)
+    {
+      continue; // no neighbour: impossible for a connected cluster
+    }
+    const int q = best;
+    for (const auto& [r, shared] : neighbours[p])
+    {
+      neighbours[r].erase(p);
+      if (r != q)
+      {
+        neighbours[q][r] += shared;
+        neighbours[r][q] += shared;
+      }
+    }
+    neighbours[q].erase(p);
+    neighbours[p].clear();
+    area[q] += area[p];
+    sum[q] += sum[p];
+    into[p] = q;
+    --alive;
+    smallest.emplace(area[q], q);
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    int p = this->Piece[i];
+    while (into[p] != p)
+    {
+      p = into[p];
+    }
+    this->Piece[i] = p;
+  }
+}
+
+void TopDownSplitter::Split(
+  const std::vector<int>& members, std::vector<int>& first, std::vector<int>& second)
+{
+  const int m = static_cast<int>(members.size());
+  for (int i = 0; i < m; ++i)
+  {
+    this->Local[members[i]] = i;
+  }
+  this->Project(members);
+  const auto range = std::minmax_element(this->X.begin(), this->X.end());
+  if (!(*range.first < *range.second))
+  {
+    this->GeometricProjection(members);
+  }
+  this->TwoMeans(members);
+  const int pieceCount = this->Pieces(members);
+  if (pieceCount > 2)
+  {
+    this->MergePieces(members, pieceCount);
+  }
+  first.clear();
+  second.clear();
+  const int firstPiece = this->Piece[0];
+  for (int i = 0; i < m; ++i)
+  {
+    (this->Piece[i] == firstPiece ? first : second).push_back(members[i]);
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    this->Local[members[i]] = -1;
+  }
+}
+
+void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topology, int k,
+  int iterations, Labels& labels)
+{
+  std::vector<std::vector<int>> clusters(static_cast<size_t>(topology.NumberOfComponents()));
+  for (int v = 0; v < problem.N; ++v)
+  {
+    clusters[topology.GetComponents()[v]].push_back(v);
+  }
+  std::vector<double> weight(clusters.size()), sse(clusters.size());
+  std::vector<double> mean;
+  for (size_t c = 0; c < clusters.size(); ++c)
+  {
+    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean);
+  }
+  TopDownSplitter splitter(problem, iterations);
+  std::vector<int> first, second;
+  while (static_cast<int>(clusters.size()) < k)
+  {
+    int chosen = -1;
+    for (size_t c = 0; c < clusters.size(); ++c)
+    {
+      if (clusters[c].size() < 2)
+      {
+        continue;
+      }
+      if (chosen < 0 || sse[c] > sse[chosen] || (sse[c] == sse[chosen] && weight[c] > weight[chosen]))
+      {
+        chosen = static_cast<int>(c);
+      }
+    }
+    if (chosen < 0)
+    {
+      break; // every cluster is a single vertex (cannot happen for k <= #V)
+    }
+    splitter.Split(clusters[chosen], first, second);
+    clusters[chosen].swap(first);
+    clusters.push_back(second);
+    weight.push_back(0.0);
+    sse.push_back(0.0);
+    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean);
+    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean);
+  }
+  labels.resize(problem.N);
+  for (size_t c = 0; c < clusters.size(); ++c)
+  {
+    for (const int v : clusters[c])
+    {
+      labels[v] = static_cast<int>(c);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Region growing
+std::uint64_t SplitMix64(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+std::vector<int> UniformSeeds(
+  const Problem& problem, const PoseClusteringTopology& topology, int k, std::uint32_t seed)
+{
+  const int components = topology.NumberOfComponents();
+  const Labels& component = topology.GetComponents();
+  std::vector<std::vector<int>> vertices(static_cast<size_t>(components));
+  std::vector<double> area(static_cast<size_t>(components), 0.0);
+  for (int v = 0; v < problem.N; ++v)
+  {
+    vertices[component[v]].push_back(v);
+    area[component[v]] += problem.W[v];
+  }
+  // D'Hondt allocation of the seeds beyond one per component.
+  std::vector<int> quota(static_cast<size_t>(components), 1);
+  using Entry = std::pair<double, int>; // (area per seed after one more, -component)
+  std::priority_queue<Entry> next;
+  for (int c = 0; c < components; ++c)
+  {
+    if (vertices[c].size() > 1)
+    {
+      next.emplace(area[c] / 2.0, -c);
+    }
+  }
+  for (int extra = k - components; extra > 0 && !next.empty(); --extra)
+  {
+    const int c = -next.top().second;
+    next.pop();
+    ++quota[c];
+    if (quota[c] < static_cast<int>(vertices[c].size()))
+    {
+      next.emplace(area[c] / (quota[c] + 1.0), -c);
+    }
+  }
+  // Farthest-point sampling in hop distance inside each component.
+  std::vector<int> seeds;
+  std::vector<int> distance(static_cast<size_t>(problem.N), std::numeric_limits<int>::max());
+  std::vector<int> queue;
+  const VertexAdjacency& adjacency = *problem.Adjacency;
+  for (int c = 0; c < components; ++c)
+  {
+    const std::vector<int>& list = vertices[c];
+    int current = list[SplitMix64((static_cast<std::uint64_t>(seed) << 32) ^
+                    static_cast<std::uint64_t>(c)) %
+      list.size()];
+    for (int s = 0; s < quota[c]; ++s)
+    {
+      if (s > 0)
+      {
+        current = -1;
+        for (const int v : list)
+        {
+          if (current < 0 || distance[v] > distance[current])
+          {
+            current = v;
+          }
+        }
+      }
+      seeds.push_back(current);
+      distance[current] = 0;
+      queue.assign(1, current);
+      for (size_t head = 0; head < queue.size(); ++head)
+      {
+        const int u = queue[head];
+        for (const int* it = adjacency.Begin(u); it != adjacency.End(u); ++it)
+        {
+          if (distance[*it] > distance[u] + 1)
+          {
+            distance[*it] = distance[u] + 1;
+            queue.push_back(*it);
+          }
+        }
+      }
+    }
+  }
+  return seeds;
+}
+
+struct GrowEntry
+{
+  double Cost;
+  std::uint64_t Order;
+  int Vertex;
+  int Cluster;
+  bool operator>(const GrowEntry& other) const
+  {
+    return this->Cost > other.Cost || (this->Cost == other.Cost && this->Order > other.Order);
+  }
+};
+
+void Grow(const Problem& problem, const std::vector<int>& seeds,
+  const std::vector<double>& reference, Labels& labels, std::vector<double>& best,
+  std::vector<GrowEntry>& heapStorage)
+{
+  const int d = problem.D;
+  const VertexAdjacency& adjacency = *problem.Adjacency;
+  labels.setConstant(problem.N, -1);
+  best.assign(static_cast<size_t>(problem.N), std::numeric_limits<double>::infinity());
+  heapStorage.clear();
+  std::priority_queue<GrowEntry, std::vector<GrowEntry>, std::greater<GrowEntry>> heap(
+    std::greater<GrowEntry>(), std::move(heapStorage));
+  std::uint64_t order = 0;
+  for (size_t c = 0; c < seeds.size(); ++c)
+  {
+    best[seeds[c]] = 0.0;
+    heap.push(GrowEntry{ 0.0, order++, seeds[c], static_cast<int>(c) });
+  }
+  while (!heap.empty())
+  {
+    const GrowEntry top = heap.top();
+    heap.pop();
+    if (labels[top.Vertex] >= 0)
+    {
+      continue;
+    }
+    labels[top.Vertex] = top.Cluster;
+    const double* ref = reference.data() + static_cast<size_t>(top.Cluster) * d;
+    for (const int* it = adjacency.Begin(top.Vertex); it != adjacency.End(top.Vertex); ++it)
+    {
+      const int v = *it;
+      if (labels[v] >= 0)
+      {
+        continue;
+      }
+      const double cost = problem.Distance2(v, ref);
+      if (cost < best[v])
+      {
+        best[v] = cost;
+        heap.push(GrowEntry{ cost, order++, v, top.Cluster });
+      }
+    }
+  }
+}
+
+void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& topology, int k,
+  int iterations, std::uint32_t seed, Labels& labels)
+{
+  const int d = problem.D;
+  const VertexAdjacency& adjacency = *problem.Adjacency;
+  std::vector<int> seeds = UniformSeeds(problem, topology, k, seed);
+  const int m = static_cast<int>(seeds.size());
+  std::vector<double> reference(static_cast<size_t>(m) * d);
+  for (int c = 0; c < m; ++c)
+  {
+    std::copy(problem.Feature(seeds[c]), problem.Feature(seeds[c]) + d, reference.begin() + c * d);
+  }
+  std::vector<double> best;
+  std::vector<GrowEntry> heapStorage;
+  std::vector<int> depth(static_cast<size_t>(problem.N));
+  std::vector<int> queue;
+  std::vector<double> weight(static_cast<size_t>(m));
+  for (int pass = 0; pass < iterations; ++pass)
+  {
+    Grow(problem, seeds, reference, labels, best, heapStorage);
+    if (pass + 1 == iterations)
+    {
+      break;
+    }
+    // Weighted mean feature of each cluster: the reference of the next pass.
+    std::fill(reference.begin(), reference.end(), 0.0);
+    std::fill(weight.begin(), weight.end(), 0.0);
+    for (int v = 0; v < problem.N; ++v)
+    {
+      const int c = labels[v];
+      const double w = problem.W[v];
+      weight[c] += w;
+      const double* f = problem.Feature(v);
+      for (int j = 0; j < d; ++j)
+      {
+        reference[static_cast<size_t>(c) * d + j] += w * f[j];
+      }
+    }
+    for (int c = 0; c < m; ++c)
+    {
+      for (int j = 0; j < d; ++j)
+      {
+        reference[static_cast<size_t>(c) * d + j] /= weight[c];
+      }
+    }
+    // Hop distance from each cluster's boundary, inside the cluster.
+    queue.clear();
+    for (int v = 0; v < problem.N; ++v)
+    {
+      depth[v] = -1;
+      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+      {
+        if (labels[*it] != labels[v])
+        {
+          depth[v] = 0;
+          queue.push_back(v);
+          break;
+        }
+      }
+    }
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const int u = queue[head];
+      for (const int* it = adjacency.Begin(u); it != adjacency.End(u); ++it)
+      {
+        if (depth[*it] < 0 && labels[*it] == labels[u])
+        {
+          depth[*it] = depth[u] + 1;
+          queue.push_back(*it);
+        }
+      }
+    }
+    // Each seed moves to its cluster's most interior vertex (clusters without a boundary keep it).
+    std::vector<int> moved(static_cast<size_t>(m), -1);
+    std::vector<double> movedGap(static_cast<size_t>(m), 0.0);
+    for (int v = 0; v < problem.N; ++v)
+    {
+      if (depth[v] < 0)
+      {
+        continue;
+      }
+      const int c = labels[v];
+      const double gap = problem.Distance2(v, reference.data() + static_cast<size_t>(c) * d);
+      const int current = moved[c];
+      if (current < 0 || depth[v] > depth[current] ||
+        (depth[v] == depth[current] && gap < movedGap[c]))
+      {
+        moved[c] = v;
+        movedGap[c] = gap;
+      }
+    }
+    for (int c = 0; c < m; ++c)
+    {
+      if (moved[c] >= 0)
+      {
+        seeds[c] = moved[c];
+      }
+    }
+  }
+}
+
+Status CheckInputs(const PoseClusteringTopology& topology,
+  const Eigen::Ref<const Eigen::MatrixXd>& feature, const Eigen::VectorXd& weights,
+  const PoseClusteringParameters& parameters)
+{
+  const int n = topology.NumberOfVertices();
+  std::ostringstream msg;
+  if (n < 1)
+  {
+    return Status::Error("the clustering topology is empty (PoseClusteringTopology::Build not run)");
+  }
+  if (parameters.NumberOfClusters < 1)
+  {
+    msg << "the number of clusters must be at least 1, got " << parameters.NumberOfClusters;
+    return Status::Error(msg.str());
+  }
+  if (parameters.NumberOfClusters > n)
+  {
+    msg << "more clusters (" << parameters.NumberOfClusters << ") than vertices (" << n << ")";
+    return Status::Error(msg.str());
+  }
+  if (parameters.NumberOfIterations < 1)
+  {
+    msg << "the number of iterations must be at least 1, got " << parameters.NumberOfIterations;
+    return Status::Error(msg.str());
+  }
+  if (feature.rows() != n || feature.cols() < 1)
+  {
+    msg << "the feature is " << feature.rows() << " by " << feature.cols() << ", expected " << n
+        << " (vertices) by d >= 1";
+    return Status::Error(msg.str());
+  }
+  if (!feature.allFinite())
+  {
+    for (int v = 0; v < n; ++v)
+    {
+      if (!feature.row(v).allFinite())
+      {
+        msg << "the feature of vertex " << v << " is not finite";
+        return Status::Error(msg.str());
+      }
+    }
+  }
+  if (weights.size() != 0)
+  {
+    if (weights.size() != n)
+    {
+      msg << "there are " << weights.size() << " vertex weights for " << n << " vertices";
+      return Status::Error(msg.str());
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      if (!(weights[v] > 0.0) || !std::isfinite(weights[v]))
+      {
+        msg << "the weight (area) of vertex " << v << " is " << weights[v]
+            << ", it must be positive and finite";
+        return Status::Error(msg.str());
+      }
+    }
+  }
+  return Status::Ok();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+Status ClusterPose(const PoseClusteringTopology& topology,
+  const Eigen::Ref<const Eigen::MatrixXd>& feature, const Eigen::VectorXd& weights,
+  const PoseClusteringParameters& parameters, Labels& clusters, int& numberOfClusters)
+{
+  Status status = CheckInputs(topology, feature, weights, parameters);
+  if (!status)
+  {
+    return status;
+  }
+  Problem problem;
+  problem.Adjacency = &topology.GetAdjacency();
+  problem.N = topology.NumberOfVertices();
+  problem.D = static_cast<int>(feature.cols());
+  problem.F.resize(static_cast<size_t>(problem.N) * problem.D);
+  for (int v = 0; v < problem.N; ++v)
+  {
+    for (int k = 0; k < problem.D; ++k)
+    {
+      problem.F[static_cast<size_t>(v) * problem.D + k] = feature(v, k);
+    }
+  }
+  if (weights.size() == 0)
+  {
+    problem.W.assign(static_cast<size_t>(problem.N), 1.0);
+  }
+  else
+  {
+    problem.W.assign(weights.data(), weights.data() + weights.size());
+  }
+  if (parameters.Method == PoseClusteringMethod::TopDown)
+  {
+    ClusterTopDown(
+      problem, topology, parameters.NumberOfClusters, parameters.NumberOfIterations, clusters);
+  }
+  else
+  {
+    ClusterRegionGrowing(problem, topology, parameters.NumberOfClusters,
+      parameters.NumberOfIterations, parameters.Seed, clusters);
+  }
+  numberOfClusters = CompactLabels(clusters);
+  return Status::Ok();
+}
+
+//------------------------------------------------------------------------------
+Status ClusterPoses(const PoseClusteringTopology& topology,
+  const std::vector<Eigen::MatrixXd>& features, const std::vector<Eigen::VectorXd>& weights,
+  const PoseClusteringParameters& parameters, std::vector<Labels>& clusters,
+  std::vector<int>& numberOfClusters, int numberOfThreads)
+{
+  const int count = static_cast<int>(features.size());
+  if (!weights.empty() && weights.size() != 1 && weights.size() != features.size())
+  {
+    std::ostringstream msg;
+    msg << "there are " << weights.size() << " weight vectors for " << count
+        << " poses (expected 0, 1 or one per pose)";
+    return Status::Error(msg.str());
+  }
+  const int threads = ResolveThreadCount(numberOfThreads);
+  clusters.resize(features.size());
+  numberOfClusters.assign(features.size(), 0);
+  std::vector<Status> statuses(features.size(), Status::Ok());
+  const Eigen::VectorXd none;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
+  for (int p = 0; p < count; ++p)
+  {
+    const Eigen::VectorXd& w =
+      weights.empty() ? none : (weights.size() == 1 ? weights[0] : weights[p]);
+    statuses[p] =
+      ClusterPose(topology, features[p], w, parameters, clusters[p], numberOfClusters[p]);
+  }
+  for (int p = 0; p < count; ++p)
+  {
+    if (!statuses[p])
+    {
+      std::ostringstream msg;
+      msg << "pose " << p << ": " << statuses[p].Message();
+      return Status::Error(msg.str());
+    }
+  }
+  return Status::Ok();
+}
+} // namespace animseg
