@@ -1,0 +1,282 @@
+#include "animseg/SegmentGraph.h"
+
+#include "animseg/Threads.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+namespace animseg
+{
+size_t SegmentGraph::MemoryBytes() const
+{
+  return sizeof(int) *
+    (static_cast<size_t>(this->VertexSegment.size()) + this->MinVertex.size() + this->Cav.size() +
+      this->NumberOfClusters.size() + this->NeighborOffsets.size() + this->Neighbors.size() +
+      this->EdgeA.size() + this->EdgeB.size() + this->EdgeFirstDifference.size() +
+      this->PoseEdgeOffsets.size() + this->PoseEdges.size()) +
+    sizeof(std::int64_t) * (this->Area.size() + this->ClusterArea.size() + this->ParentArea.size());
+}
+
+Status BuildSegmentGraph(const VertexAdjacency& adjacency, const std::vector<Labels>& poseLabels,
+  const Labels& segments, const Eigen::VectorXd& vertexAreas, SegmentGraph& graph,
+  int numberOfThreads)
+{
+  const int n = adjacency.NumberOfVertices();
+  const int k = static_cast<int>(poseLabels.size());
+  if (k < 1)
+  {
+    return Status::Error("the segment graph needs the cluster labels of at least one pose");
+  }
+  if (segments.size() != n)
+  {
+    std::ostringstream msg;
+    msg << "the segmentation has " << segments.size() << " labels, the mesh has " << n << " vertices";
+    return Status::Error(msg.str());
+  }
+  if (vertexAreas.size() != n)
+  {
+    std::ostringstream msg;
+    msg << "there are " << vertexAreas.size() << " vertex areas, the mesh has " << n << " vertices";
+    return Status::Error(msg.str());
+  }
+  for (int p = 0; p < k; ++p)
+  {
+    if (poseLabels[static_cast<size_t>(p)].size() != n)
+    {
+      std::ostringstream msg;
+      msg << "pose " << p << " has " << poseLabels[static_cast<size_t>(p)].size()
+          << " cluster labels, the mesh has " << n << " vertices";
+      return Status::Error(msg.str());
+    }
+  }
+  double total = 0.0;
+  for (int v = 0; v < n; ++v)
+  {
+    if (!std::isfinite(vertexAreas[v]) || vertexAreas[v] < 0.0)
+    {
+      std::ostringstream msg;
+      msg << "vertex " << v << " has an invalid area (" << vertexAreas[v] << ")";
+      return Status::Error(msg.str());
+    }
+    if (segments[v] < 0)
+    {
+      std::ostringstream msg;
+      msg << "the segmentation has a negative label (" << segments[v] << ") at vertex " << v;
+      return Status::Error(msg.str());
+    }
+    total += vertexAreas[v];
+  }
+  if (!(total > 0.0) || !std::isfinite(total))
+  {
+    return Status::Error("the mesh area is not positive and finite");
+  }
+  (void)numberOfThreads;
+
+  SegmentGraph& g = graph;
+  g = SegmentGraph();
+  g.NumberOfVertices = n;
+  g.NumberOfPoses = k;
+  // Segments: connected pieces of the given labels, numbered by smallest vertex.
+  const int r = ConnectedComponents(
+    adjacency, [&](int u, int v) { return segments[u] == segments[v]; }, g.VertexSegment);
+  g.NumberOfSegments = r;
+
+  // Vertices by segment (CSR), areas, min vertex.
+  std::vector<int> vOff(static_cast<size_t>(r) + 1, 0), vList(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v)
+  {
+    ++vOff[static_cast<size_t>(g.VertexSegment[v]) + 1];
+  }
+  std::partial_sum(vOff.begin(), vOff.end(), vOff.begin());
+  {
+    std::vector<int> fill(vOff.begin(), vOff.end() - 1);
+    for (int v = 0; v < n; ++v)
+    {
+      vList[static_cast<size_t>(fill[static_cast<size_t>(g.VertexSegment[v])]++)] = v;
+    }
+  }
+  g.Area.assign(static_cast<size_t>(r), 0);
+  g.MinVertex.assign(static_cast<size_t>(r), -1);
+  const double scale = static_cast<double>(AreaUnitsTotal) / total;
+  for (int v = 0; v < n; ++v)
+  {
+    const std::int64_t units = std::max<std::int64_t>(1, std::llround(vertexAreas[v] * scale));
+    const int s = g.VertexSegment[v];
+    g.Area[static_cast<size_t>(s)] += units;
+    if (g.MinVertex[static_cast<size_t>(s)] < 0)
+    {
+      g.MinVertex[static_cast<size_t>(s)] = v;
+    }
+  }
+
+  // CAV: each segment must be uniform in each pose; labels compacted per pose.
+  g.Cav.assign(static_cast<size_t>(k) * static_cast<size_t>(r), 0);
+  g.NumberOfClusters.assign(static_cast<size_t>(k), 0);
+  for (int p = 0; p < k; ++p)
+  {
+    const Labels& L = poseLabels[static_cast<size_t>(p)];
+    std::unordered_map<int, int> compact;
+    compact.reserve(64);
+    int* cav = g.Cav.data() + static_cast<size_t>(p) * static_cast<size_t>(r);
+    for (int s = 0; s < r; ++s)
+    {
+      const int first = vList[static_cast<size_t>(vOff[static_cast<size_t>(s)])];
+      const int label = L[first];
+      if (label < 0)
+      {
+        std::ostringstream msg;
+        msg << "pose " << p << " has a negative cluster label (" << label << ") at vertex " << first;
+        return Status::Error(msg.str());
+      }
+      for (int i = vOff[static_cast<size_t>(s)] + 1; i < vOff[static_cast<size_t>(s) + 1]; ++i)
+      {
+        const int v = vList[static_cast<size_t>(i)];
+        if (L[v] != label)
+        {
+          std::ostringstream msg;
+          msg << "the segmentation is not a refinement of the clusters of pose " << p
+              << ": vertices " << first << " and " << v << " are in one segment but in clusters "
+              << label << " and " << L[v];
+          return Status::Error(msg.str());
+        }
+      }
+      auto it = compact.emplace(label, static_cast<int>(compact.size())).first;
+      cav[s] = it->second;
+    }
+    g.NumberOfClusters[static_cast<size_t>(p)] = static_cast<int>(compact.size());
+  }
+
+  // Segment adjacency (CSR, sorted, unique).
+  g.NeighborOffsets.assign(static_cast<size_t>(r) + 1, 0);
+  {
+    std::vector<int> mark(static_cast<size_t>(r), -1);
+    std::vector<int> local;
+    for (int s = 0; s < r; ++s)
+    {
+      local.clear();
+      for (int i = vOff[static_cast<size_t>(s)]; i < vOff[static_cast<size_t>(s) + 1]; ++i)
+      {
+        const int v = vList[static_cast<size_t>(i)];
+        for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+        {
+          const int t = g.VertexSegment[*it];
+          if (t != s && mark[static_cast<size_t>(t)] != s)
+          {
+            mark[static_cast<size_t>(t)] = s;
+            local.push_back(t);
+          }
+        }
+      }
+      std::sort(local.begin(), local.end());
+      g.Neighbors.insert(g.Neighbors.end(), local.begin(), local.end());
+      g.NeighborOffsets[static_cast<size_t>(s) + 1] = static_cast<int>(g.Neighbors.size());
+    }
+  }
+
+  // Edges (s < t) and their first differing pose.
+  for (int s = 0; s < r; ++s)
+  {
+    for (int i = g.NeighborOffsets[static_cast<size_t>(s)];
+         i < g.NeighborOffsets[static_cast<size_t>(s) + 1]; ++i)
+    {
+      const int t = g.Neighbors[static_cast<size_t>(i)];
+      if (s < t)
+      {
+        int p = 0;
+        while (p < k &&
+          g.Cav[static_cast<size_t>(p) * r + static_cast<size_t>(s)] ==
+            g.Cav[static_cast<size_t>(p) * r + static_cast<size_t>(t)])
+        {
+          ++p;
+        }
+        g.EdgeA.push_back(s);
+        g.EdgeB.push_back(t);
+        g.EdgeFirstDifference.push_back(p);
+      }
+    }
+  }
+  const int m = static_cast<int>(g.EdgeA.size());
+  g.PoseEdgeOffsets.assign(static_cast<size_t>(k) + 2, 0);
+  for (int e = 0; e < m; ++e)
+  {
+    ++g.PoseEdgeOffsets[static_cast<size_t>(g.EdgeFirstDifference[static_cast<size_t>(e)]) + 1];
+  }
+  std::partial_sum(g.PoseEdgeOffsets.begin(), g.PoseEdgeOffsets.end(), g.PoseEdgeOffsets.begin());
+  g.PoseEdges.assign(static_cast<size_t>(m), 0);
+  {
+    std::vector<int> fill(g.PoseEdgeOffsets.begin(), g.PoseEdgeOffsets.end() - 1);
+    for (int e = 0; e < m; ++e)
+    {
+      g.PoseEdges[static_cast<size_t>(
+        fill[static_cast<size_t>(g.EdgeFirstDifference[static_cast<size_t>(e)])]++)] = e;
+    }
+  }
+
+  // Cluster areas per pose.
+  g.ClusterArea.assign(static_cast<size_t>(k) * static_cast<size_t>(r), 0);
+  {
+    std::vector<std::int64_t> sum;
+    for (int p = 0; p < k; ++p)
+    {
+      const int* cav = g.Cav.data() + static_cast<size_t>(p) * r;
+      sum.assign(static_cast<size_t>(g.NumberOfClusters[static_cast<size_t>(p)]), 0);
+      for (int s = 0; s < r; ++s)
+      {
+        sum[static_cast<size_t>(cav[s])] += g.Area[static_cast<size_t>(s)];
+      }
+      std::int64_t* out = g.ClusterArea.data() + static_cast<size_t>(p) * r;
+      for (int s = 0; s < r; ++s)
+      {
+        out[s] = sum[static_cast<size_t>(cav[s])];
+      }
+    }
+  }
+
+  // Parent areas: components of the edges with first difference >= p, for p = k .. 0.
+  g.ParentArea.assign(static_cast<size_t>(k) * static_cast<size_t>(r), 0);
+  {
+    std::vector<int> parent(static_cast<size_t>(r));
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<std::int64_t> area(g.Area.begin(), g.Area.end());
+    auto find = [&](int x) {
+      while (parent[static_cast<size_t>(x)] != x)
+      {
+        parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+        x = parent[static_cast<size_t>(x)];
+      }
+      return x;
+    };
+    for (int p = k; p >= 0; --p)
+    {
+      for (int i = g.PoseEdgeOffsets[static_cast<size_t>(p)];
+           i < g.PoseEdgeOffsets[static_cast<size_t>(p) + 1]; ++i)
+      {
+        const int e = g.PoseEdges[static_cast<size_t>(i)];
+        int a = find(g.EdgeA[static_cast<size_t>(e)]);
+        int b = find(g.EdgeB[static_cast<size_t>(e)]);
+        if (a != b)
+        {
+          if (a > b)
+          {
+            std::swap(a, b);
+          }
+          parent[static_cast<size_t>(b)] = a;
+          area[static_cast<size_t>(a)] += area[static_cast<size_t>(b)];
+        }
+      }
+      if (p < k)
+      {
+        std::int64_t* out = g.ParentArea.data() + static_cast<size_t>(p) * r;
+        for (int s = 0; s < r; ++s)
+        {
+          out[s] = area[static_cast<size_t>(find(s))];
+        }
+      }
+    }
+  }
+  return Status::Ok();
+}
+} // namespace animseg
