@@ -2,6 +2,8 @@
 
 #include "animseg/Threads.h"
 
+#include <algorithm>
+#include <cstring>
 #include <sstream>
 
 namespace animseg
@@ -116,17 +118,71 @@ Status ComputeOverSegmentation(const VertexAdjacency& adjacency, const std::vect
     }
   }
   const int threads = ResolveThreadCount(numberOfThreads);
-  std::vector<int> eu, ev;
-  AllEdges(adjacency, eu, ev);
+  // Vertex-major packed label vectors (1, 2 or 4 bytes per label): an edge is kept when the two
+  // rows are equal, one memcmp of k labels instead of k scattered reads.
+  int maxLabel = 0;
   for (const Labels& labels : labelings)
   {
-    if (eu.empty())
-    {
-      break;
-    }
-    FilterEdges(labels, eu, ev, threads);
+    maxLabel = std::max(maxLabel, labels.size() ? labels.maxCoeff() : 0);
   }
-  numberOfSegments = ComponentsOfEdges(n, eu, ev, segments);
+  const size_t width = maxLabel < 256 ? 1 : (maxLabel < 65536 ? 2 : 4);
+  const size_t k = labelings.size();
+  const size_t row = k * width;
+  std::vector<unsigned char> packed(static_cast<size_t>(n) * row);
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > 20000)
+  for (int v = 0; v < n; ++v)
+  {
+    unsigned char* out = packed.data() + static_cast<size_t>(v) * row;
+    for (size_t p = 0; p < k; ++p)
+    {
+      const std::uint32_t l = static_cast<std::uint32_t>(labelings[p][v]);
+      if (width == 1)
+      {
+        out[p] = static_cast<unsigned char>(l);
+      }
+      else if (width == 2)
+      {
+        const std::uint16_t x = static_cast<std::uint16_t>(l);
+        std::memcpy(out + 2 * p, &x, 2);
+      }
+      else
+      {
+        std::memcpy(out + 4 * p, &l, 4);
+      }
+    }
+  }
+  std::vector<int> eu, ev;
+  AllEdges(adjacency, eu, ev);
+  const long m = static_cast<long>(eu.size());
+  std::vector<unsigned char> keep(static_cast<size_t>(m));
+#pragma omp parallel for num_threads(threads) schedule(static) if (m > 50000)
+  for (long e = 0; e < m; ++e)
+  {
+    keep[static_cast<size_t>(e)] =
+      std::memcmp(packed.data() + static_cast<size_t>(eu[static_cast<size_t>(e)]) * row,
+        packed.data() + static_cast<size_t>(ev[static_cast<size_t>(e)]) * row, row) == 0;
+  }
+  UnionFind uf(n);
+  for (size_t e = 0; e < static_cast<size_t>(m); ++e)
+  {
+    if (keep[e])
+    {
+      uf.Union(eu[e], ev[e]);
+    }
+  }
+  std::vector<int> id(static_cast<size_t>(n), -1);
+  segments.resize(n);
+  int count = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    const int r = uf.Find(v);
+    if (id[static_cast<size_t>(r)] < 0)
+    {
+      id[static_cast<size_t>(r)] = count++;
+    }
+    segments[v] = id[static_cast<size_t>(r)];
+  }
+  numberOfSegments = count;
   return Status::Ok();
 }
 
