@@ -187,6 +187,34 @@ TEST(AffineFit, MergeEqualsAccumulatingTheUnion)
   EXPECT_GE(merged, a.Residual() + b.Residual());
 }
 
+TEST(AffineFit, RemoveVertexInvertsAddVertex)
+{
+  Points rest;
+  PoseList frames;
+  RandomAnimation(40, 5, 0.2, 11, rest, frames);
+  AffineFitStatistics all(5), kept(5);
+  for (int v = 0; v < 40; ++v)
+  {
+    all.AddVertex(v, rest, frames);
+    if (v % 3 != 0)
+    {
+      kept.AddVertex(v, rest, frames);
+    }
+  }
+  for (int v = 0; v < 40; v += 3)
+  {
+    all.RemoveVertex(v, rest, frames);
+  }
+  EXPECT_DOUBLE_EQ(all.Weight(), kept.Weight());
+  EXPECT_NEAR(all.Residual(), kept.Residual(), 1e-10 * kept.Residual());
+  EXPECT_LT((all.HomogeneousMoment() - kept.HomogeneousMoment()).norm(), 1e-10 * 40);
+  EXPECT_LT((all.CrossMoment(2) - kept.CrossMoment(2)).norm(), 1e-9 * kept.CrossMoment(2).norm());
+  AffineFitStatistics one(5);
+  one.AddVertex(7, rest, frames);
+  one.RemoveVertex(7, rest, frames);
+  EXPECT_TRUE(one.IsEmpty());
+}
+
 TEST(AffineFit, RankDeficientSetsUsePseudoInverse)
 {
   Points rest;

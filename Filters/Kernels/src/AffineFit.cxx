@@ -86,6 +86,38 @@ void AffineFitStatistics::AddVertex(
   this->W = total;
 }
 
+void AffineFitStatistics::RemoveVertex(
+  int vertex, const Points& rest, const PoseList& frames, double weight)
+{
+  if (!(weight > 0.0))
+  {
+    return;
+  }
+  const double remaining = this->W - weight;
+  if (!(remaining > 1e-12 * weight))
+  {
+    this->Clear();
+    return;
+  }
+  // Inverse of AddVertex: with δ = x − x̄ (x̄ the mean with the vertex),
+  // S' = S − (w W / W') δ δᵀ and x̄' = x̄ − (w / W') δ.
+  const double c = weight * this->W / remaining;
+  const Eigen::Vector3d dx = rest.row(vertex).transpose() - this->MeanX;
+  this->Sxx.noalias() -= c * dx * dx.transpose();
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    double* d = this->Data.data() + Stride * f;
+    const Eigen::Vector3d dy =
+      frames[f].row(vertex).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    sxy.noalias() -= c * dx * dy.transpose();
+    d[12] = std::max(0.0, d[12] - c * dy.squaredNorm());
+    Eigen::Map<Eigen::Vector3d>(d) -= (weight / remaining) * dy;
+  }
+  this->MeanX -= (weight / remaining) * dx;
+  this->W = remaining;
+}
+
 void AffineFitStatistics::AddTrajectory(const Eigen::Vector3d& x,
   const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>& positions,
   double weight)

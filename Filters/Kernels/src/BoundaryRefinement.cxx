@@ -134,9 +134,11 @@ std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& tr
 }
 
 Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
-  const Labels& labels, int maximumIterations, Labels& refined, BoundaryRefinementResult& result,
-  int numberOfThreads)
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads)
 {
+  const int maximumIterations = parameters.MaximumIterations;
+  const int maximumPassesPerRound = parameters.MaximumPassesPerRound;
   Status status = CheckInput(rest, frames, triangles, labels);
   if (!status)
   {
@@ -167,25 +169,107 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   std::vector<double> residuals(static_cast<size_t>(segments), 0.0);
   std::vector<double> gain(static_cast<size_t>(n), 0.0);
   std::vector<int> target(static_cast<size_t>(n), -1);
-  std::vector<int> candidates;
+  std::vector<int> candidates, worklist, nextWorklist;
   std::vector<char> blocked(static_cast<size_t>(n), 0);
+  std::vector<char> listed(static_cast<size_t>(n), 0);
 
+  // Sets target[v] (−1: no move) and gain[v] for vertex v under the current transforms.
+  auto evaluate = [&](int v) {
+    target[v] = -1;
+    if (!manifold[v])
+    {
+      return;
+    }
+    const int s = current[v];
+    int same = 0;
+    bool boundary = false;
+    for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+    {
+      if (current[*it] == s)
+      {
+        ++same;
+      }
+      else
+      {
+        boundary = true;
+      }
+    }
+    if (!boundary || same == 0)
+    {
+      return;
+    }
+    int internal = 0;
+    for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
+    {
+      int a, b;
+      Opposite(triangles, incident.Triangles[i], v, a, b);
+      if (current[a] == s && current[b] == s)
+      {
+        ++internal;
+      }
+    }
+    if (internal != same - 1)
+    {
+      return; // the same-segment neighbours are not one arc
+    }
+    const double own = VertexResidual(v, rest, frames, transforms[s]);
+    double bestResidual = own;
+    int best = -1;
+    // Distinct other labels of the ring, ascending (ties go to the smaller id).
+    int lastTried = -1;
+    while (true)
+    {
+      int t = std::numeric_limits<int>::max();
+      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+      {
+        const int l = current[*it];
+        if (l != s && l > lastTried && l < t)
+        {
+          t = l;
+        }
+      }
+      if (t == std::numeric_limits<int>::max())
+      {
+        break;
+      }
+      lastTried = t;
+      const double r = VertexResidual(v, rest, frames, transforms[t]);
+      if (r < bestResidual)
+      {
+        bestResidual = r;
+        best = t;
+      }
+    }
+    if (best >= 0)
+    {
+      target[v] = best;
+      gain[v] = own - bestResidual;
+    }
+  };
+
+  // The statistics are computed once, then updated by the moves (exact downdate/update), so a
+  // pass costs O(vertices near the last moves * frames) and a refit only touches the segments
+  // that changed.
+  status = AffineFitStatistics::ComputeSegments(rest, frames, current, segments, stats, threads);
+  if (!status)
+  {
+    return status;
+  }
+  std::vector<char> dirty(static_cast<size_t>(segments), 1);
   while (true)
   {
-    // 1. Refit.
-    status =
-      AffineFitStatistics::ComputeSegments(rest, frames, current, segments, stats, threads);
-    if (!status)
-    {
-      return status;
-    }
+    // 1. Refit the segments that changed.
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int s = 0; s < segments; ++s)
     {
-      residuals[s] = stats[s].Residual();
-      if (!stats[s].IsEmpty())
+      if (dirty[s])
       {
-        stats[s].Solve(transforms[s]);
+        residuals[s] = stats[s].Residual();
+        if (!stats[s].IsEmpty())
+        {
+          stats[s].Solve(transforms[s]);
+        }
+        dirty[s] = 0;
       }
     }
     double error = 0.0;
@@ -199,122 +283,118 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
       break;
     }
 
-    // 2. Candidate moves of the movable boundary vertices.
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 512)
-    for (int v = 0; v < n; ++v)
+    // 2. Passes under the fixed transforms: each evaluates the vertices of the work list (all
+    // vertices in the first pass, then those next to a move and the candidates left over),
+    // and moves an independent set of candidates in order of decreasing gain.
+    worklist.resize(static_cast<size_t>(n));
+    std::iota(worklist.begin(), worklist.end(), 0);
+    int roundMoves = 0, passes = 0;
+    double roundGain = 0.0;
+    while (!worklist.empty() && (maximumPassesPerRound <= 0 || passes < maximumPassesPerRound))
     {
-      target[v] = -1;
-      if (!manifold[v])
+      const int count = static_cast<int>(worklist.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) if (count > 512)
+      for (int i = 0; i < count; ++i)
       {
-        continue;
+        evaluate(worklist[i]);
       }
-      const int s = current[v];
-      int same = 0;
-      int best = std::numeric_limits<int>::max();
-      bool boundary = false;
-      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+      candidates.clear();
+      for (const int v : worklist)
       {
-        if (current[*it] == s)
+        if (target[v] >= 0)
         {
-          ++same;
+          candidates.push_back(v);
+        }
+      }
+      std::stable_sort(candidates.begin(), candidates.end(),
+        [&gain](int x, int y) { return gain[x] > gain[y] || (gain[x] == gain[y] && x < y); });
+      nextWorklist.clear();
+      auto enlist = [&](int v) {
+        if (!listed[v])
+        {
+          listed[v] = 1;
+          nextWorklist.push_back(v);
+        }
+      };
+      int moves = 0;
+      for (const int v : candidates)
+      {
+        if (blocked[v])
+        {
+          continue;
+        }
+        blocked[v] = 1;
+        for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+        {
+          blocked[*it] = 1;
+        }
+        const int from = current[v], to = target[v];
+        stats[from].RemoveVertex(v, rest, frames);
+        stats[to].AddVertex(v, rest, frames);
+        dirty[from] = dirty[to] = 1;
+        current[v] = to;
+        roundGain += gain[v];
+        ++moves;
+      }
+      // Next work list: the moved vertices, their rings, and the unmoved candidates.
+      for (const int v : candidates)
+      {
+        if (current[v] == target[v])
+        {
+          enlist(v);
+          for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+          {
+            enlist(*it);
+          }
         }
         else
         {
-          boundary = true;
+          enlist(v);
         }
       }
-      if (!boundary || same == 0)
+      for (const int v : candidates)
       {
-        continue;
-      }
-      int internal = 0;
-      for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
-      {
-        int a, b;
-        Opposite(triangles, incident.Triangles[i], v, a, b);
-        if (current[a] == s && current[b] == s)
-        {
-          ++internal;
-        }
-      }
-      if (internal != same - 1)
-      {
-        continue; // the same-segment neighbours are not one arc
-      }
-      const double own = VertexResidual(v, rest, frames, transforms[s]);
-      double bestResidual = own;
-      // Distinct other labels of the ring, ascending (ties go to the smaller id).
-      int lastTried = -1;
-      while (true)
-      {
-        int t = std::numeric_limits<int>::max();
+        blocked[v] = 0;
         for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
         {
-          const int l = current[*it];
-          if (l != s && l > lastTried && l < t)
-          {
-            t = l;
-          }
-        }
-        if (t == std::numeric_limits<int>::max())
-        {
-          break;
-        }
-        lastTried = t;
-        const double r = VertexResidual(v, rest, frames, transforms[t]);
-        if (r < bestResidual)
-        {
-          bestResidual = r;
-          best = t;
+          blocked[*it] = 0;
         }
       }
-      if (best != std::numeric_limits<int>::max())
+      for (const int v : nextWorklist)
       {
-        target[v] = best;
-        gain[v] = own - bestResidual;
+        listed[v] = 0;
       }
+      std::sort(nextWorklist.begin(), nextWorklist.end());
+      worklist.swap(nextWorklist);
+      if (moves == 0)
+      {
+        break;
+      }
+      roundMoves += moves;
+      ++passes;
     }
-
-    // 3. Independent set in order of decreasing gain.
-    candidates.clear();
-    for (int v = 0; v < n; ++v)
-    {
-      if (target[v] >= 0)
-      {
-        candidates.push_back(v);
-      }
-    }
-    std::stable_sort(candidates.begin(), candidates.end(),
-      [&gain](int x, int y) { return gain[x] > gain[y]; });
-    std::fill(blocked.begin(), blocked.end(), 0);
-    int moves = 0;
-    double totalGain = 0.0;
-    for (const int v : candidates)
-    {
-      if (blocked[v])
-      {
-        continue;
-      }
-      blocked[v] = 1;
-      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
-      {
-        blocked[*it] = 1;
-      }
-      current[v] = target[v];
-      totalGain += gain[v];
-      ++moves;
-    }
-    if (moves == 0)
+    if (roundMoves == 0)
     {
       result.Converged = true;
       break;
     }
-    result.FixedTransformErrors.push_back(error - totalGain);
-    result.MovesPerRound.push_back(moves);
-    result.MovedVertices += moves;
+    result.FixedTransformErrors.push_back(error - roundGain);
+    result.MovesPerRound.push_back(roundMoves);
+    result.PassesPerRound.push_back(passes);
+    result.MovedVertices += roundMoves;
     ++result.Iterations;
   }
   refined = current;
   return Status::Ok();
+}
+
+Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& labels, int maximumIterations, Labels& refined, BoundaryRefinementResult& result,
+  int numberOfThreads)
+{
+  BoundaryRefinementParameters parameters;
+  parameters.MaximumIterations = maximumIterations;
+  return RefineBoundaries(
+    rest, frames, triangles, labels, parameters, refined, result, numberOfThreads);
 }
 } // namespace animseg

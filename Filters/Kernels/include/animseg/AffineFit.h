@@ -67,6 +67,12 @@ public:
     const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>& positions,
     double weight = 1.0);
 
+  /// Removes vertex `vertex` (added before with the same weight): the exact inverse of
+  /// AddVertex (Welford downdate; removing the last vertex empties the set). Used by the
+  /// boundary refinement to move single vertices; accurate while the set stays much larger than
+  /// the removed part.
+  void RemoveVertex(int vertex, const Points& rest, const PoseList& frames, double weight = 1.0);
+
   /// this ← this ∪ other (the sets are assumed disjoint; the frame counts must match).
   void Merge(const AffineFitStatistics& other);
 

@@ -10,11 +10,16 @@
  *  2. for every movable boundary vertex v of segment s, finds the adjacent segment t (a label of
  *     v's 1-ring) whose current transforms predict v's trajectory best; v is a candidate when
  *     r(v, t) < r(v, s) strictly (ties go to the smaller segment id among the targets);
- *  3. picks, in order of decreasing gain r(v, s) − r(v, t) (ties: smaller vertex index), an
- *     independent set of candidates (no two adjacent) and moves them all.
+ *  3. a pass picks, in order of decreasing gain r(v, s) − r(v, t) (ties: smaller vertex index),
+ *     an independent set of candidates (no two adjacent) and moves them all; passes repeat under
+ *     the same transforms (re-evaluating only the vertices next to a move and the candidates
+ *     left over) until a pass moves nothing or MaximumPassesPerRound passes ran.
  * Under the fixed transforms the error drops by the sum of the gains; the refit of the next
  * round is least squares, so it cannot raise it: E never increases from round to round. The
  * rounds stop when no vertex moves (converged) or after MaximumIterations rounds.
+ *
+ * The per-segment statistics are computed once and then updated per moved vertex (AffineFit's
+ * AddVertex/RemoveVertex), so a round costs O(vertices near the moves × frames).
  *
  * Movable vertices (so that no segment is split or emptied): v's 1-ring must be manifold — its
  * link (the edges opposite v in its triangles) is one simple cycle (interior vertex) or one simple
@@ -52,9 +57,23 @@ struct BoundaryRefinementResult
   /// FixedTransformErrors[i−1]: the error after the moves of round i, under the transforms of
   /// round i's fit (before the refit): Errors[i] ≤ FixedTransformErrors[i−1] < Errors[i−1].
   std::vector<double> FixedTransformErrors;
-  std::vector<int> MovesPerRound; ///< size Iterations
+  std::vector<int> MovesPerRound;  ///< size Iterations
+  std::vector<int> PassesPerRound; ///< size Iterations: passes that moved vertices
   double InitialError() const { return this->Errors.empty() ? 0.0 : this->Errors.front(); }
   double FinalError() const { return this->Errors.empty() ? 0.0 : this->Errors.back(); }
+};
+
+/// Parameters of RefineBoundaries.
+struct BoundaryRefinementParameters
+{
+  /// Cap on the rounds (refit + passes); ≥ 0, 0 only evaluates the error. Default 10: the
+  /// error curve of the shared animations is flat after that (most moves happen in the first
+  /// rounds) and the cost stays bounded on large meshes.
+  int MaximumIterations = 10;
+  /// Cap on the passes (independent sets) under the fixed transforms of one round; 0 (default)
+  /// = until a pass moves nothing (always finite: each pass lowers the error strictly). 1 gives
+  /// one independent set per round.
+  int MaximumPassesPerRound = 0;
 };
 
 /// Which vertices have a manifold 1-ring (link = one simple cycle or one simple path): only
@@ -65,9 +84,14 @@ std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& tr
 /// @param[in] frames     #frames poses, each #V by 3
 /// @param[in] triangles  #F by 3
 /// @param[in] labels     #V non-negative segment ids
-/// @param[in] maximumIterations  cap on the rounds (≥ 0; 0 only evaluates the error); default 10
+/// @param[in] parameters  caps on rounds and passes
 /// @param[out] refined   #V refined segment ids (same id set as `labels`)
 /// @param[out] result    rounds, moves, errors
+Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads = 0);
+
+/// Same with default parameters except the round cap.
 Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& labels, int maximumIterations, Labels& refined, BoundaryRefinementResult& result,
   int numberOfThreads = 0);

@@ -1,0 +1,241 @@
+#include "animseg/BoundaryRefinement.h"
+
+#include "animseg/MotionMerge.h"
+
+#include "KernelTestUtilities.h"
+#include "MotionMergeTestUtilities.h"
+
+#include <set>
+
+using namespace animseg;
+using animseg_test::ArticulatedTube;
+using animseg_test::MakeArticulatedTube;
+
+namespace
+{
+std::set<int> LabelSet(const Labels& labels)
+{
+  return std::set<int>(labels.data(), labels.data() + labels.size());
+}
+
+/// Runs the refinement one round at a time and checks the invariants after every round: no
+/// segment split, none emptied (same id set), the directly evaluated error non-increasing, the
+/// kernel's bookkeeping consistent with the direct evaluation. Returns the final labels.
+Labels RefineCheckingEveryRound(const Points& rest, const PoseList& frames, const Triangles& faces,
+  const Labels& start, int rounds, int* movedRounds = nullptr, int passes = 0)
+{
+  Labels current = start;
+  const int disconnectedAtStart = animseg_test::CountDisconnected(start, faces);
+  double previous = animseg_test::DirectSegmentationError(rest, frames, current);
+  int moved = 0;
+  for (int round = 0; round < rounds; ++round)
+  {
+    Labels next;
+    BoundaryRefinementResult result;
+    BoundaryRefinementParameters parameters;
+    parameters.MaximumIterations = 1;
+    parameters.MaximumPassesPerRound = passes;
+    EXPECT_TRUE(RefineBoundaries(rest, frames, faces, current, parameters, next, result, 2));
+    EXPECT_EQ(LabelSet(next), LabelSet(start)) << "round " << round << ": a segment was emptied";
+    EXPECT_LE(animseg_test::CountDisconnected(next, faces), disconnectedAtStart)
+      << "round " << round << ": a segment was split";
+    const double error = animseg_test::DirectSegmentationError(rest, frames, next);
+    EXPECT_LE(error, previous * (1.0 + 1e-12) + 1e-15) << "round " << round;
+    EXPECT_NEAR(result.InitialError(), previous, 1e-9 * (1.0 + previous));
+    EXPECT_NEAR(result.FinalError(), error, 1e-9 * (1.0 + error));
+    if (result.Iterations == 1)
+    {
+      EXPECT_LT(result.FixedTransformErrors[0], result.Errors[0]);
+      EXPECT_LE(result.Errors[1], result.FixedTransformErrors[0] * (1.0 + 1e-12) + 1e-15);
+      // With one pass per round, the moved vertices are pairwise non-adjacent.
+      std::vector<int> movedVertices;
+      for (Eigen::Index v = 0; v < current.size(); ++v)
+      {
+        if (current[v] != next[v])
+        {
+          movedVertices.push_back(static_cast<int>(v));
+        }
+      }
+      if (passes == 1)
+      {
+        EXPECT_EQ(static_cast<int>(movedVertices.size()), result.MovesPerRound[0]);
+        EXPECT_EQ(result.PassesPerRound[0], 1);
+      }
+      const VertexAdjacency adjacency =
+        BuildVertexAdjacency(static_cast<int>(current.size()), faces);
+      for (const int v : passes == 1 ? movedVertices : std::vector<int>())
+      {
+        for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+        {
+          EXPECT_EQ(current[*it], next[*it]) << "moved neighbours " << v << " and " << *it;
+        }
+      }
+      ++moved;
+    }
+    else
+    {
+      EXPECT_TRUE(result.Converged);
+      EXPECT_EQ(next, current);
+      break;
+    }
+    previous = error;
+    current = next;
+  }
+  if (movedRounds)
+  {
+    *movedRounds = moved;
+  }
+  return current;
+}
+
+/// The true parts with the part boundaries shifted by `shift` rings (a wrong but connected start).
+Labels ShiftedParts(const ArticulatedTube& tube, int around, int ringsPerPart, int shift)
+{
+  Labels labels(tube.Parts.size());
+  const int parts = tube.Parts.maxCoeff() + 1;
+  for (Eigen::Index v = 0; v < labels.size(); ++v)
+  {
+    const int ring = static_cast<int>(v) / around;
+    labels[v] = std::max(0, std::min(parts - 1, (ring + shift) / ringsPerPart));
+  }
+  return labels;
+}
+} // namespace
+
+TEST(BoundaryRefinement, ManifoldRings)
+{
+  Points points;
+  Triangles triangles;
+  animseg_test::MakeGrid(4, 4, points, triangles);
+  const std::vector<char> grid = ManifoldRingVertices(16, triangles);
+  for (int v = 0; v < 16; ++v)
+  {
+    EXPECT_TRUE(grid[v]) << "grid vertex " << v << " (interior cycle or border path)";
+  }
+  // A bow tie: two triangles sharing only vertex 0: its link is two disjoint edges.
+  Triangles bowtie(2, 3);
+  bowtie << 0, 1, 2, 0, 3, 4;
+  const std::vector<char> flags = ManifoldRingVertices(5, bowtie);
+  EXPECT_FALSE(flags[0]);
+  EXPECT_TRUE(flags[1]);
+  // Three triangles on one edge (a fin): the edge's end vertices are non-manifold.
+  Triangles fin(3, 3);
+  fin << 0, 1, 2, 0, 1, 3, 0, 1, 4;
+  const std::vector<char> finFlags = ManifoldRingVertices(5, fin);
+  EXPECT_FALSE(finFlags[0]);
+  EXPECT_FALSE(finFlags[1]);
+}
+
+TEST(BoundaryRefinement, RestoresShiftedPartBoundaries)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(3, 6, 12, 10);
+  for (int shift : { -2, 2 })
+  {
+    const Labels start = ShiftedParts(tube, 12, 6, shift);
+    for (int passes : { 1, 0 })
+    {
+      int rounds = 0;
+      const Labels refined = RefineCheckingEveryRound(
+        tube.Rest, tube.Frames, tube.Faces, start, 20, &rounds, passes);
+      EXPECT_TRUE(animseg_test::SamePartition(refined, tube.Parts)) << "shift " << shift;
+      if (passes == 1)
+      {
+        EXPECT_GE(rounds, 2) << "one independent set per round moves a ring at most";
+      }
+      EXPECT_LT(animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, refined), 1e-12);
+    }
+  }
+}
+
+TEST(BoundaryRefinement, InvariantsOnNoisyMergedSegmentations)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(4, 5, 12, 8, 0.05);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces,
+    SingleVertexLabels(static_cast<int>(tube.Rest.rows())), tree));
+  for (int count : { 2, 4, 9, 25 })
+  {
+    Labels start;
+    ASSERT_TRUE(tree.Cut(count, start));
+    RefineCheckingEveryRound(tube.Rest, tube.Frames, tube.Faces, start, 10, nullptr, 1);
+    RefineCheckingEveryRound(tube.Rest, tube.Frames, tube.Faces, start, 10, nullptr, 0);
+  }
+}
+
+TEST(BoundaryRefinement, OpenBorderVerticesMoveWithoutSplitting)
+{
+  // A grid (open surface) in which every border vertex has a path link; two "parts" moving
+  // differently, start with a wrong straight boundary.
+  Points rest;
+  Triangles faces;
+  animseg_test::MakeGrid(10, 6, rest, faces);
+  const int n = 60;
+  PoseList frames(6, Points(n, 3));
+  Labels truth(n), start(n);
+  for (int v = 0; v < n; ++v)
+  {
+    const int i = v % 10;
+    truth[v] = i < 5 ? 0 : 1;
+    start[v] = i < 3 ? 0 : 1;
+  }
+  for (int f = 0; f < 6; ++f)
+  {
+    const double a = 0.3 * (f + 1);
+    for (int v = 0; v < n; ++v)
+    {
+      const Eigen::Vector3d x = rest.row(v).transpose();
+      Eigen::Vector3d y = x;
+      if (truth[v] == 1) // rotate about the line x = 4.5 (the joint) around y
+      {
+        const double dx = x[0] - 4.5;
+        y << 4.5 + std::cos(a) * dx, x[1], std::sin(a) * dx + 0.2 * f;
+      }
+      frames[f].row(v) = y.transpose();
+    }
+  }
+  const Labels refined = RefineCheckingEveryRound(rest, frames, faces, start, 20);
+  EXPECT_GT(animseg_test::MajorityAgreement(refined, truth), 0.95);
+}
+
+TEST(BoundaryRefinement, IdenticalForOneAndTwoThreadsAndCapped)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(3, 6, 12, 8, 0.03);
+  const Labels start = ShiftedParts(tube, 12, 6, 3);
+  Labels one, two, capped;
+  BoundaryRefinementResult r1, r2, rc;
+  ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, 10, one, r1, 1));
+  ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, 10, two, r2, 2));
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(r1.Errors, r2.Errors);
+  EXPECT_EQ(r1.MovesPerRound, r2.MovesPerRound);
+  ASSERT_EQ(r1.Errors.size(), static_cast<size_t>(r1.Iterations + 1));
+  for (size_t i = 1; i < r1.Errors.size(); ++i)
+  {
+    EXPECT_LE(r1.Errors[i], r1.Errors[i - 1]);
+  }
+  ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, 1, capped, rc, 1));
+  EXPECT_EQ(rc.Iterations, 1);
+  EXPECT_FALSE(rc.Converged);
+  // Zero rounds only evaluates.
+  ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, 0, capped, rc, 1));
+  EXPECT_EQ(capped, start);
+  EXPECT_EQ(rc.Errors.size(), 1u);
+}
+
+TEST(BoundaryRefinement, RejectsBadInput)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(2, 3, 8, 4);
+  Labels out;
+  BoundaryRefinementResult result;
+  Status s = RefineBoundaries(
+    tube.Rest, tube.Frames, tube.Faces, tube.Parts.head(5), 10, out, result);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("labels"), std::string::npos) << s.Message();
+  Labels negative = tube.Parts;
+  negative[2] = -1;
+  s = RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, negative, 10, out, result);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("negative"), std::string::npos) << s.Message();
+  EXPECT_FALSE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, tube.Parts, -1, out, result));
+  EXPECT_FALSE(RefineBoundaries(tube.Rest, PoseList(), tube.Faces, tube.Parts, 10, out, result));
+}

@@ -1,0 +1,173 @@
+/**
+ * Quality of motion merge + boundary refinement on the shared horse-gallop animation (skips when
+ * the data is absent): scale-free E_RMS (rigid assignment, per-segment affine fit over all 48
+ * frames) at several counts, printed, and checked against the k-means reference figures of
+ * issue 6 (horse 21.4 / 11.5 / 7.3 at 10 / 18 / 30). Timings are printed, never asserted.
+ */
+#include "animseg/BoundaryRefinement.h"
+#include "animseg/MotionMerge.h"
+
+#include "KernelTestUtilities.h"
+#include "MotionMergeTestUtilities.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+using namespace animseg;
+
+namespace
+{
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+bool ReadHorse(Points& rest, PoseList& frames, Triangles& faces)
+{
+  const std::string dir = animseg_test::SharedDataDirectory();
+  if (dir.empty())
+  {
+    return false;
+  }
+  Triangles restFaces;
+  if (!animseg_test::ReadObj(dir + "/horse-gallop/rest.obj", rest, restFaces))
+  {
+    return false;
+  }
+  frames.clear();
+  for (int f = 1; f <= 48; ++f)
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "/horse-gallop/%04d.obj", f);
+    Points p;
+    if (!animseg_test::ReadObj(dir + name, p, faces))
+    {
+      return false;
+    }
+    frames.push_back(p);
+  }
+  return true;
+}
+} // namespace
+
+TEST(MotionMergeQuality, HorseGallopFromSingleVertices)
+{
+  Points rest;
+  PoseList frames;
+  Triangles faces;
+  if (!ReadHorse(rest, frames, faces))
+  {
+    GTEST_SKIP() << "horse-gallop not found in ANIMSEG_SHARED_DATA";
+  }
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+  EXPECT_NEAR(diagonal, 2.338, 0.001);
+
+  auto start = std::chrono::steady_clock::now();
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(rest, frames, faces, SingleVertexLabels(n), tree));
+  const double mergeTime = Seconds(start);
+  std::printf("horse: %d vertices, %d frames; merge tree from single vertices %.3f s\n", n, k,
+    mergeTime);
+
+  const std::map<int, double> kmeans = { { 10, 21.4 }, { 18, 11.5 }, { 30, 7.3 } };
+  for (int count : { 10, 14, 18, 24, 30, 40 })
+  {
+    start = std::chrono::steady_clock::now();
+    Labels merged;
+    ASSERT_TRUE(tree.Cut(count, merged));
+    const double cutTime = Seconds(start);
+    const double mergedError = animseg_test::ScaleFreeERMS(tree.TotalResidual(count), n, k, diagonal);
+    start = std::chrono::steady_clock::now();
+    Labels refined;
+    BoundaryRefinementResult result;
+    ASSERT_TRUE(RefineBoundaries(rest, frames, faces, merged, 10, refined, result));
+    const double refineTime = Seconds(start);
+    const double direct = animseg_test::DirectSegmentationError(rest, frames, refined);
+    const double refinedError = animseg_test::ScaleFreeERMS(direct, n, k, diagonal);
+    std::printf("  %2d segments: E_RMS merged %6.3f, refined %6.3f (%d rounds, %d moves); "
+                "cut %.2f ms, refine %.3f s\n",
+      count, mergedError, refinedError, result.Iterations, result.MovedVertices, 1000 * cutTime,
+      refineTime);
+    EXPECT_EQ(animseg_test::CountLabels(refined), count);
+    EXPECT_EQ(animseg_test::CountDisconnected(refined, faces), 0);
+    EXPECT_LE(refinedError, mergedError + 1e-9);
+    auto reference = kmeans.find(count);
+    if (reference != kmeans.end())
+    {
+      EXPECT_LT(refinedError, reference->second) << "k-means reference at " << count;
+    }
+  }
+}
+
+#include "animseg/OverSegmentation.h"
+#include "animseg/PoseClustering.h"
+#include "animseg/PoseFeatures.h"
+
+TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
+{
+  Points rest;
+  PoseList frames;
+  Triangles faces;
+  if (!ReadHorse(rest, frames, faces))
+  {
+    GTEST_SKIP() << "horse-gallop not found in ANIMSEG_SHARED_DATA";
+  }
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+  for (int clusters : { 10, 20 })
+  {
+    // Rotation vector -> per-pose top-down clustering -> over-segmentation.
+    auto start = std::chrono::steady_clock::now();
+    PoseFeatureRest featureRest;
+    ASSERT_TRUE(featureRest.Build(rest, faces));
+    PoseFeatureSelection selection;
+    selection.RotationAngle = false;
+    selection.RotationVector = true;
+    std::vector<PoseFeatureValues> values;
+    ASSERT_TRUE(ComputePoseFeaturesForPoses(featureRest, frames, selection, values));
+    std::vector<Eigen::MatrixXd> features;
+    for (const auto& v : values)
+    {
+      features.emplace_back(v.RotationVector);
+    }
+    PoseClusteringTopology topology;
+    ASSERT_TRUE(topology.Build(n, faces));
+    PoseClusteringParameters parameters;
+    parameters.NumberOfClusters = clusters;
+    std::vector<Labels> labelings;
+    std::vector<int> counts;
+    const Eigen::VectorXd weights = VertexAreas(rest, faces);
+    ASSERT_TRUE(
+      ClusterPoses(topology, features, { weights }, parameters, labelings, counts));
+    Labels overSegmentation;
+    int segments = 0;
+    ASSERT_TRUE(ComputeOverSegmentation(
+      topology.GetAdjacency(), labelings, overSegmentation, segments));
+    const double perPoseTime = Seconds(start);
+    start = std::chrono::steady_clock::now();
+    MotionMergeTree tree;
+    ASSERT_TRUE(BuildMotionMergeTree(rest, frames, faces, overSegmentation, tree));
+    const double mergeTime = Seconds(start);
+    std::printf("horse default pipeline, %d clusters per pose: %d over-segments; per-pose stage "
+                "%.3f s, merge tree %.3f s\n",
+      clusters, segments, perPoseTime, mergeTime);
+    for (int count : { 10, 14, 18, 24, 30, 40 })
+    {
+      Labels merged, refined;
+      ASSERT_TRUE(tree.Cut(count, merged));
+      start = std::chrono::steady_clock::now();
+      BoundaryRefinementResult result;
+      ASSERT_TRUE(RefineBoundaries(rest, frames, faces, merged, 10, refined, result));
+      const double refineTime = Seconds(start);
+      std::printf("  %2d segments: E_RMS merged %6.3f, refined %6.3f (%d rounds); refine %.3f s\n",
+        count, animseg_test::ScaleFreeERMS(tree.TotalResidual(count), n, k, diagonal),
+        animseg_test::ScaleFreeERMS(result.FinalError(), n, k, diagonal), result.Iterations,
+        refineTime);
+      EXPECT_EQ(animseg_test::CountDisconnected(refined, faces), 0);
+    }
+  }
+}
