@@ -1,0 +1,852 @@
+#include "animseg/GlobalSegmentation.h"
+
+#include "animseg/MeshTopology.h"
+#include "animseg/Threads.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace animseg
+{
+namespace
+{
+/// Uniform integer in [0, range) from a 32-bit engine (portable, unlike std distributions).
+inline std::uint32_t UniformBelow(std::mt19937& rng, std::uint32_t range)
+{
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(rng()) * range) >> 32);
+}
+
+/// Seed of run `run` derived from `seed` (run 0 uses `seed` itself).
+inline std::uint32_t DerivedSeed(std::uint32_t seed, int run)
+{
+  return run == 0 ? seed : seed + 0x9E3779B9u * static_cast<std::uint32_t>(run);
+}
+
+inline double UniformUnit(std::mt19937& rng)
+{
+  return (static_cast<double>(rng()) + 0.5) / 4294967296.0;
+}
+
+/// `count` distinct indices of [0, n) drawn uniformly (partial Fisher-Yates), in draw order.
+std::vector<int> DrawDistinct(int n, int count, std::mt19937& rng)
+{
+  std::vector<int> pool(n);
+  std::iota(pool.begin(), pool.end(), 0);
+  for (int i = 0; i < count; ++i)
+  {
+    const int j = i + static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n - i)));
+    std::swap(pool[i], pool[j]);
+  }
+  pool.resize(count);
+  return pool;
+}
+
+/// Squared distances of every row of `x` (n by D, with squared norms `xNorm`) to every centre
+/// (rows of c): n by K, computed in fixed row blocks (identical for any thread count).
+void SquaredDistances(const Eigen::MatrixXd& x, const Eigen::VectorXd& xNorm,
+  const Eigen::MatrixXd& c, int threads, Eigen::MatrixXd& d)
+{
+  const Eigen::Index n = x.rows();
+  const Eigen::VectorXd cNorm = c.rowwise().squaredNorm();
+  d.resize(n, c.rows());
+  const Eigen::Index block = 512;
+  const Eigen::Index blocks = (n + block - 1) / block;
+  const Eigen::MatrixXd ct = c.transpose();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (Eigen::Index b = 0; b < blocks; ++b)
+  {
+    const Eigen::Index begin = b * block;
+    const Eigen::Index len = std::min(block, n - begin);
+    Eigen::MatrixXd product = x.middleRows(begin, len) * ct;
+    for (Eigen::Index i = 0; i < len; ++i)
+    {
+      for (Eigen::Index j = 0; j < c.rows(); ++j)
+      {
+        d(begin + i, j) = std::max(0.0, xNorm[begin + i] - 2.0 * product(i, j) + cNorm[j]);
+      }
+    }
+  }
+}
+
+/// Trajectory features: n by 3k (positions, or displacements from the rest pose).
+Eigen::MatrixXd TrajectoryFeatures(
+  const Points& rest, const PoseList& frames, bool displacements, int threads)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  Eigen::MatrixXd x(n, 3 * k);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int f = 0; f < k; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int v = 0; v < n; ++v)
+      {
+        x(v, 3 * f + c) = frames[f](v, c) - (displacements ? rest(v, c) : 0.0);
+      }
+    }
+  }
+  return x;
+}
+
+// ---------------------------------------------------------------------------------------------
+/// Sufficient statistics of rigid fits (rest -> each frame) of vertex clusters, stored in one
+/// flat array: per cluster [n, sum r (3), sum |r|^2, sum_f sum |a_f|^2, then per frame
+/// sum a_f (3) and sum a_f r^T (9, row-major)]. Coordinates are centred (rest and each frame on
+/// their own centroid) to limit cancellation.
+class RigidClusterStatistics
+{
+public:
+  RigidClusterStatistics(const Points& rest, const PoseList& frames, int numberOfClusters,
+    const Labels& clusterOfVertex)
+    : Frames(static_cast<int>(frames.size()))
+    , Stride(6 + 12 * static_cast<int>(frames.size()))
+    , Data(static_cast<size_t>(numberOfClusters) * (6 + 12 * frames.size()), 0.0)
+  {
+    const int n = static_cast<int>(rest.rows());
+    const Eigen::RowVector3d restCentre = rest.colwise().mean();
+    std::vector<Eigen::RowVector3d> frameCentre(this->Frames);
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      frameCentre[f] = frames[f].colwise().mean();
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      double* d = this->Stats(clusterOfVertex[v]);
+      const Eigen::RowVector3d r = rest.row(v) - restCentre;
+      d[0] += 1.0;
+      d[1] += r[0];
+      d[2] += r[1];
+      d[3] += r[2];
+      d[4] += r.squaredNorm();
+      for (int f = 0; f < this->Frames; ++f)
+      {
+        const Eigen::RowVector3d a = frames[f].row(v) - frameCentre[f];
+        double* e = d + 6 + 12 * f;
+        d[5] += a.squaredNorm();
+        for (int i = 0; i < 3; ++i)
+        {
+          e[i] += a[i];
+          for (int j = 0; j < 3; ++j)
+          {
+            e[3 + 3 * i + j] += a[i] * r[j];
+          }
+        }
+      }
+    }
+  }
+
+  double* Stats(int c) { return this->Data.data() + static_cast<size_t>(c) * this->Stride; }
+  const double* Stats(int c) const
+  {
+    return this->Data.data() + static_cast<size_t>(c) * this->Stride;
+  }
+  double Size(int c) const { return this->Stats(c)[0]; }
+
+  /// into <- into + from
+  void Merge(int into, int from)
+  {
+    double* a = this->Stats(into);
+    const double* b = this->Stats(from);
+    for (int i = 0; i < this->Stride; ++i)
+    {
+      a[i] += b[i];
+    }
+  }
+
+  /// Rigid fit error of cluster a (or of a u b when b >= 0), >= 0.
+  double Error(int a, int b = -1) const
+  {
+    const double* sa = this->Stats(a);
+    const double* sb = b >= 0 ? this->Stats(b) : nullptr;
+    auto get = [&](int i) { return sb ? sa[i] + sb[i] : sa[i]; };
+    const double n = get(0);
+    if (n <= 1.0)
+    {
+      return 0.0;
+    }
+    const Eigen::Vector3d rMean(get(1) / n, get(2) / n, get(3) / n);
+    const double restTerm = std::max(0.0, get(4) - n * rMean.squaredNorm());
+    double total = get(5) + this->Frames * restTerm;
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      const int o = 6 + 12 * f;
+      const Eigen::Vector3d aSum(get(o), get(o + 1), get(o + 2));
+      const Eigen::Vector3d aMean = aSum / n;
+      total -= n * aMean.squaredNorm();
+      Eigen::Matrix3d h;
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          h(i, j) = get(o + 3 + 3 * i + j) - n * aMean[i] * rMean[j];
+        }
+      }
+      total -= 2.0 * MaxRotationTrace(h);
+    }
+    return std::max(0.0, total);
+  }
+
+  /// max over rotations R of trace(R^T H): s1 + s2 + sign(det H) s3.
+  static double MaxRotationTrace(const Eigen::Matrix3d& h)
+  {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(h.transpose() * h, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d l = eig.eigenvalues(); // ascending
+    const double s0 = std::sqrt(std::max(0.0, l[0]));
+    const double s1 = std::sqrt(std::max(0.0, l[1]));
+    const double s2 = std::sqrt(std::max(0.0, l[2]));
+    return s2 + s1 + (h.determinant() < 0.0 ? -s0 : s0);
+  }
+
+private:
+  int Frames;
+  int Stride;
+  std::vector<double> Data;
+};
+
+/// Sorted unique neighbour lists of the clusters (clusters adjacent along a mesh edge).
+std::vector<std::vector<int>> ClusterNeighbours(
+  const VertexAdjacency& adjacency, const Labels& cluster, int numberOfClusters)
+{
+  std::vector<std::vector<int>> neighbours(numberOfClusters);
+  const int n = adjacency.NumberOfVertices();
+  for (int u = 0; u < n; ++u)
+  {
+    for (const int* it = adjacency.Begin(u); it != adjacency.End(u); ++it)
+    {
+      const int a = cluster[u], b = cluster[*it];
+      if (a != b)
+      {
+        neighbours[a].push_back(b);
+      }
+    }
+  }
+  for (auto& list : neighbours)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return neighbours;
+}
+
+Status CheckTriangles(int n, const Triangles& triangles)
+{
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (triangles(t, c) < 0 || triangles(t, c) >= n)
+      {
+        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
+          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(n) + ")");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& triangles)
+{
+  if (rest.rows() == 0)
+  {
+    return Status::Error("the rest pose has no vertices");
+  }
+  if (frames.empty())
+  {
+    return Status::Error("the animation has no frames");
+  }
+  if (!rest.allFinite())
+  {
+    return Status::Error("the rest pose has NaN or infinite coordinates");
+  }
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    if (frames[f].rows() != rest.rows())
+    {
+      return Status::Error("frame " + std::to_string(f) + " has " +
+        std::to_string(frames[f].rows()) + " vertices, the rest pose has " +
+        std::to_string(rest.rows()));
+    }
+    if (!frames[f].allFinite())
+    {
+      return Status::Error("frame " + std::to_string(f) + " has NaN or infinite coordinates");
+    }
+  }
+  return CheckTriangles(static_cast<int>(rest.rows()), triangles);
+}
+
+/// [SY07]-style bottom-up merging of vertex clusters (see the header).
+void BottomUpMerging(const Points& rest, const PoseList& frames, const VertexAdjacency& adjacency,
+  int target, int threads, Labels& segments)
+{
+  const int n = static_cast<int>(rest.rows());
+  Labels identity(n);
+  std::iota(identity.data(), identity.data() + n, 0);
+  RigidClusterStatistics stats(rest, frames, n, identity);
+  std::vector<double> error(n, 0.0);
+  std::vector<int> stamp(n, 0);
+  UnionFind sets(n);
+
+  struct Candidate
+  {
+    double Cost;
+    int A, B, StampA, StampB;
+    bool operator>(const Candidate& o) const
+    {
+      if (this->Cost != o.Cost)
+      {
+        return this->Cost > o.Cost;
+      }
+      if (this->A != o.A)
+      {
+        return this->A > o.A;
+      }
+      return this->B > o.B;
+    }
+  };
+  const auto edges = UniqueEdges(adjacency);
+  std::vector<Candidate> initial(edges.rows());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  {
+    const int a = edges(e, 0), b = edges(e, 1);
+    initial[e] = Candidate{ stats.Error(a, b), a, b, 0, 0 };
+  }
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue(
+    std::greater<Candidate>(), std::move(initial));
+
+  int count = n;
+  while (count > target && !queue.empty())
+  {
+    const Candidate top = queue.top();
+    queue.pop();
+    const int ra = sets.Find(top.A), rb = sets.Find(top.B);
+    if (ra == rb)
+    {
+      continue;
+    }
+    if (ra != top.A || rb != top.B || stamp[ra] != top.StampA || stamp[rb] != top.StampB)
+    {
+      // A cluster changed since this pair was scored: score it again (lazy re-evaluation).
+      const int x = std::min(ra, rb), y = std::max(ra, rb);
+      queue.push(Candidate{ stats.Error(x, y) - error[x] - error[y], x, y, stamp[x], stamp[y] });
+      continue;
+    }
+    sets.Union(ra, rb);
+    const int root = sets.Find(ra);
+    const int other = root == ra ? rb : ra;
+    stats.Merge(root, other);
+    error[root] = stats.Error(root);
+    ++stamp[root];
+    --count;
+  }
+  segments.resize(n);
+  for (int v = 0; v < n; ++v)
+  {
+    segments[v] = sets.Find(v);
+  }
+  CompactLabels(segments);
+}
+
+/// Nearest-sample assignment and the [DATTS08]-style spectral clustering of the samples.
+Status SpectralSegmentation(const Points& rest, const PoseList& frames,
+  const GlobalSegmentationOptions& options, int threads, Labels& segments)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const int target = options.NumberOfSegments;
+  int sampleCount = static_cast<int>(std::ceil(options.SampleFraction * n));
+  sampleCount = std::min(n, std::max(sampleCount, 2 * target));
+  std::mt19937 rng(options.Seed);
+  std::vector<int> samples = DrawDistinct(n, sampleCount, rng);
+  std::sort(samples.begin(), samples.end());
+  const int m = sampleCount;
+
+  // s_ij: standard deviation over the frames of the distance between samples i and j.
+  Eigen::MatrixXd spread = Eigen::MatrixXd::Zero(m, m);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = i + 1; j < m; ++j)
+    {
+      double sum = 0.0, sum2 = 0.0;
+      for (int f = 0; f < k; ++f)
+      {
+        const double d = (frames[f].row(samples[i]) - frames[f].row(samples[j])).norm();
+        sum += d;
+        sum2 += d * d;
+      }
+      const double mean = sum / k;
+      spread(i, j) = std::sqrt(std::max(0.0, sum2 / k - mean * mean));
+    }
+  }
+  double sigma = 0.0;
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = i + 1; j < m; ++j)
+    {
+      spread(j, i) = spread(i, j);
+      sigma += spread(i, j);
+    }
+  }
+  sigma = m > 1 ? sigma / (0.5 * m * (m - 1.0)) : 1.0;
+  if (!(sigma > 0.0))
+  {
+    sigma = 1.0;
+  }
+  Eigen::MatrixXd affinity(m, m);
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      affinity(i, j) =
+        i == j ? 0.0 : std::exp(-spread(i, j) * spread(i, j) / (2.0 * sigma * sigma));
+    }
+  }
+  Eigen::VectorXd degree = affinity.rowwise().sum();
+  for (int i = 0; i < m; ++i)
+  {
+    degree[i] = degree[i] > 0.0 ? 1.0 / std::sqrt(degree[i]) : 0.0;
+  }
+  const Eigen::MatrixXd normalised = degree.asDiagonal() * affinity * degree.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  if (eig.info() != Eigen::Success)
+  {
+    return Status::Error("the spectral embedding's eigen-decomposition failed");
+  }
+  // Leading eigenvectors (largest eigenvalues: the last columns), rows normalised.
+  Eigen::MatrixXd embedding = eig.eigenvectors().rightCols(target);
+  for (int i = 0; i < m; ++i)
+  {
+    const double norm = embedding.row(i).norm();
+    if (norm > 0.0)
+    {
+      embedding.row(i) /= norm;
+    }
+  }
+  Labels sampleLabels;
+  double best = std::numeric_limits<double>::infinity();
+  for (int restart = 0; restart < 10; ++restart)
+  {
+    Labels candidate;
+    double inertia = 0.0;
+    Status status = KMeansClustering(embedding, target, DerivedSeed(options.Seed, restart + 1000),
+      options.MaxIterations,
+      true, threads, candidate, &inertia);
+    if (!status)
+    {
+      return status;
+    }
+    if (inertia < best)
+    {
+      best = inertia;
+      sampleLabels = candidate;
+    }
+  }
+  // Every vertex: the cluster of its nearest sample in trajectory space.
+  const Eigen::MatrixXd x = TrajectoryFeatures(rest, frames, false, threads);
+  const Eigen::VectorXd xNorm = x.rowwise().squaredNorm();
+  Eigen::MatrixXd centres(m, x.cols());
+  for (int i = 0; i < m; ++i)
+  {
+    centres.row(i) = x.row(samples[i]);
+  }
+  Eigen::MatrixXd d;
+  SquaredDistances(x, xNorm, centres, threads, d);
+  segments.resize(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int v = 0; v < n; ++v)
+  {
+    Eigen::Index j;
+    d.row(v).minCoeff(&j);
+    segments[v] = sampleLabels[j];
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    segments[samples[i]] = sampleLabels[i];
+  }
+  CompactLabels(segments);
+  return Status::Ok();
+}
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+Status KMeansClustering(const Eigen::MatrixXd& features, int numberOfClusters, std::uint32_t seed,
+  int maxIterations, bool plusPlus, int numberOfThreads, Labels& labels, double* inertia,
+  int* iterations)
+{
+  const int n = static_cast<int>(features.rows());
+  const int k = numberOfClusters;
+  if (k < 1 || k > n)
+  {
+    return Status::Error("the number of clusters must be in [1, " + std::to_string(n) +
+      "], got " + std::to_string(k));
+  }
+  if (maxIterations < 1)
+  {
+    return Status::Error("the number of iterations must be at least 1");
+  }
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const Eigen::VectorXd xNorm = features.rowwise().squaredNorm();
+  std::mt19937 rng(seed);
+  Eigen::MatrixXd centres(k, features.cols());
+  if (!plusPlus)
+  {
+    const std::vector<int> seeds = DrawDistinct(n, k, rng);
+    for (int c = 0; c < k; ++c)
+    {
+      centres.row(c) = features.row(seeds[c]);
+    }
+  }
+  else
+  {
+    Eigen::VectorXd nearest = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+    int chosen = static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n)));
+    for (int c = 0; c < k; ++c)
+    {
+      centres.row(c) = features.row(chosen);
+      double total = 0.0;
+      for (int v = 0; v < n; ++v)
+      {
+        nearest[v] = std::min(nearest[v], (features.row(v) - centres.row(c)).squaredNorm());
+        total += nearest[v];
+      }
+      if (c + 1 == k)
+      {
+        break;
+      }
+      if (!(total > 0.0))
+      {
+        chosen = static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n)));
+        continue;
+      }
+      const double pick = UniformUnit(rng) * total;
+      double running = 0.0;
+      chosen = n - 1;
+      for (int v = 0; v < n; ++v)
+      {
+        running += nearest[v];
+        if (running >= pick && nearest[v] > 0.0)
+        {
+          chosen = v;
+          break;
+        }
+      }
+    }
+  }
+
+  labels.setConstant(n, -1);
+  Eigen::MatrixXd d;
+  Eigen::VectorXd best(n);
+  int iteration = 0;
+  for (; iteration < maxIterations; ++iteration)
+  {
+    SquaredDistances(features, xNorm, centres, threads, d);
+    int changed = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : changed)
+    for (int v = 0; v < n; ++v)
+    {
+      Eigen::Index j;
+      best[v] = d.row(v).minCoeff(&j);
+      if (labels[v] != static_cast<int>(j))
+      {
+        labels[v] = static_cast<int>(j);
+        ++changed;
+      }
+    }
+    // Re-seed empty clusters with the vertices farthest from their centres.
+    std::vector<int> size(k, 0);
+    for (int v = 0; v < n; ++v)
+    {
+      ++size[labels[v]];
+    }
+    for (int c = 0; c < k; ++c)
+    {
+      if (size[c] > 0)
+      {
+        continue;
+      }
+      int far = -1;
+      for (int v = 0; v < n; ++v)
+      {
+        if (size[labels[v]] > 1 && (far < 0 || best[v] > best[far]))
+        {
+          far = v;
+        }
+      }
+      if (far < 0)
+      {
+        break;
+      }
+      --size[labels[far]];
+      labels[far] = c;
+      size[c] = 1;
+      best[far] = 0.0;
+      ++changed;
+    }
+    if (changed == 0 && iteration > 0)
+    {
+      break;
+    }
+    centres.setZero();
+    for (int v = 0; v < n; ++v)
+    {
+      centres.row(labels[v]) += features.row(v);
+    }
+    for (int c = 0; c < k; ++c)
+    {
+      centres.row(c) /= static_cast<double>(std::max(size[c], 1));
+    }
+  }
+  if (inertia)
+  {
+    SquaredDistances(features, xNorm, centres, threads, d);
+    double total = 0.0;
+    for (int v = 0; v < n; ++v)
+    {
+      total += d(v, labels[v]);
+    }
+    *inertia = total;
+  }
+  if (iterations)
+  {
+    *iterations = std::min(iteration + 1, maxIterations);
+  }
+  return Status::Ok();
+}
+
+Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  int target, int numberOfThreads, Labels& segments)
+{
+  Status status = CheckInput(rest, frames, triangles);
+  if (!status)
+  {
+    return status;
+  }
+  const int n = static_cast<int>(rest.rows());
+  if (segments.size() != n || (n > 0 && segments.minCoeff() < 0))
+  {
+    return Status::Error("the segmentation must have one id >= 0 per vertex");
+  }
+  if (target < 1)
+  {
+    return Status::Error("the target number of segments must be at least 1");
+  }
+  (void)numberOfThreads;
+  const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
+  Labels components;
+  const int count0 = ConnectedComponents(
+    adjacency, [&](int u, int v) { return segments[u] == segments[v]; }, components);
+  int count = count0;
+  if (count > target)
+  {
+    RigidClusterStatistics stats(rest, frames, count0, components);
+    auto neighbours = ClusterNeighbours(adjacency, components, count0);
+    std::vector<double> error(count0);
+    for (int c = 0; c < count0; ++c)
+    {
+      error[c] = stats.Error(c);
+    }
+    std::vector<int> parent(count0);
+    std::iota(parent.begin(), parent.end(), 0);
+    using Entry = std::pair<double, int>; // (size, id), smallest first
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for (int c = 0; c < count0; ++c)
+    {
+      queue.push({ stats.Size(c), c });
+    }
+    std::vector<char> alive(count0, 1);
+    while (count > target && !queue.empty())
+    {
+      const Entry top = queue.top();
+      queue.pop();
+      const int c = top.second;
+      if (!alive[c] || top.first != stats.Size(c))
+      {
+        continue;
+      }
+      int bestNeighbour = -1;
+      double bestCost = std::numeric_limits<double>::infinity();
+      for (int b : neighbours[c])
+      {
+        const double cost = stats.Error(b, c) - error[b] - error[c];
+        if (cost < bestCost)
+        {
+          bestCost = cost;
+          bestNeighbour = b;
+        }
+      }
+      if (bestNeighbour < 0)
+      {
+        continue; // a separate piece of the mesh: never merged
+      }
+      const int b = bestNeighbour;
+      stats.Merge(b, c);
+      error[b] = stats.Error(b);
+      alive[c] = 0;
+      parent[c] = b;
+      std::vector<int> merged;
+      std::set_union(neighbours[b].begin(), neighbours[b].end(), neighbours[c].begin(),
+        neighbours[c].end(), std::back_inserter(merged));
+      merged.erase(std::remove_if(merged.begin(), merged.end(),
+                     [&](int x) { return x == b || x == c; }),
+        merged.end());
+      neighbours[b] = std::move(merged);
+      for (int x : neighbours[c])
+      {
+        if (x == b)
+        {
+          continue;
+        }
+        auto& list = neighbours[x];
+        list.erase(std::remove(list.begin(), list.end(), c), list.end());
+        auto it = std::lower_bound(list.begin(), list.end(), b);
+        if (it == list.end() || *it != b)
+        {
+          list.insert(it, b);
+        }
+      }
+      std::vector<int>().swap(neighbours[c]);
+      queue.push({ stats.Size(b), b });
+      --count;
+    }
+    if (count > target)
+    {
+      return Status::Error("the mesh has more separate pieces than the target number of "
+                           "segments (" +
+        std::to_string(target) + "): connected segments cannot reach it");
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      int c = components[v];
+      while (parent[c] != c)
+      {
+        c = parent[c];
+      }
+      components[v] = c;
+    }
+  }
+  segments = components;
+  CompactLabels(segments);
+  return Status::Ok();
+}
+
+int CountDisconnectedSegments(int numberOfVertices, const Triangles& triangles,
+  const Labels& segments)
+{
+  if (segments.size() != numberOfVertices || numberOfVertices == 0)
+  {
+    return 0;
+  }
+  const VertexAdjacency adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
+  Labels components;
+  const int count = ConnectedComponents(
+    adjacency, [&](int u, int v) { return segments[u] == segments[v]; }, components);
+  // A segment is disconnected when it holds more than one component.
+  std::vector<int> firstComponent(segments.maxCoeff() + 1, -1);
+  std::vector<char> disconnected(segments.maxCoeff() + 1, 0);
+  (void)count;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    int& first = firstComponent[segments[v]];
+    if (first < 0)
+    {
+      first = components[v];
+    }
+    else if (first != components[v])
+    {
+      disconnected[segments[v]] = 1;
+    }
+  }
+  return static_cast<int>(std::count(disconnected.begin(), disconnected.end(), 1));
+}
+
+Status ComputeGlobalSegmentation(const Points& rest, const PoseList& frames,
+  const Triangles& triangles, const GlobalSegmentationOptions& options, Labels& segments)
+{
+  Status status = CheckInput(rest, frames, triangles);
+  if (!status)
+  {
+    return status;
+  }
+  const int n = static_cast<int>(rest.rows());
+  if (options.NumberOfSegments < 1 || options.NumberOfSegments > n)
+  {
+    return Status::Error("NumberOfSegments must be in [1, " + std::to_string(n) + "], got " +
+      std::to_string(options.NumberOfSegments));
+  }
+  if (options.MaxIterations < 1)
+  {
+    return Status::Error("MaxIterations must be at least 1");
+  }
+  if (options.Restarts < 1)
+  {
+    return Status::Error("Restarts must be at least 1");
+  }
+  if (!(options.SampleFraction > 0.0 && options.SampleFraction <= 1.0))
+  {
+    return Status::Error("SampleFraction must be in (0, 1]");
+  }
+  if ((options.Method == GlobalSegmentationMethod::BottomUp || options.Connected) &&
+    triangles.rows() == 0)
+  {
+    return Status::Error("BottomUp and the Connected option need the mesh triangles");
+  }
+  const int threads = ResolveThreadCount(options.NumberOfThreads);
+  Labels result;
+  switch (options.Method)
+  {
+    case GlobalSegmentationMethod::KMeans:
+    {
+      const Eigen::MatrixXd x = TrajectoryFeatures(
+        rest, frames, options.Feature == TrajectoryFeature::Displacements, threads);
+      double best = std::numeric_limits<double>::infinity();
+      for (int run = 0; run < options.Restarts && status; ++run)
+      {
+        Labels candidate;
+        double inertia = 0.0;
+        status = KMeansClustering(x, options.NumberOfSegments, DerivedSeed(options.Seed, run),
+          options.MaxIterations, options.KMeansPlusPlus, threads, candidate, &inertia);
+        if (status && inertia < best)
+        {
+          best = inertia;
+          result = std::move(candidate);
+        }
+      }
+      break;
+    }
+    case GlobalSegmentationMethod::Spectral:
+      status = SpectralSegmentation(rest, frames, options, threads, result);
+      break;
+    case GlobalSegmentationMethod::BottomUp:
+    {
+      const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
+      BottomUpMerging(rest, frames, adjacency, options.NumberOfSegments, threads, result);
+      break;
+    }
+  }
+  if (!status)
+  {
+    return status;
+  }
+  if (options.Connected)
+  {
+    status = MakeSegmentsConnected(rest, frames, triangles, options.NumberOfSegments, threads, result);
+    if (!status)
+    {
+      return status;
+    }
+  }
+  segments = std::move(result);
+  return Status::Ok();
+}
+} // namespace animseg

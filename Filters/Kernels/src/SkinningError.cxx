@@ -1,0 +1,544 @@
+#include "animseg/SkinningError.h"
+
+#include "animseg/AffineFit.h"
+#include "animseg/MeshTopology.h"
+#include "animseg/Threads.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace animseg
+{
+namespace
+{
+using Matrix3 = Eigen::Matrix3d;
+using Vector3 = Eigen::Vector3d;
+
+/// The rotation R (det +1) maximising trace(R X^T), X = U S V^T: R = U diag(1, 1, det(U V^T)) V^T.
+Matrix3 KabschRotation(const Matrix3& x)
+{
+  Eigen::JacobiSVD<Matrix3> svd(x, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3 d = Matrix3::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+  {
+    d(2, 2) = -1.0;
+  }
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
+/// Fills the error figures of `result` from the #V by k squared reconstruction distances and the
+/// per-frame maxima (value, vertex).
+void FillErrors(const Eigen::MatrixXd& errorSquared, const std::vector<double>& frameMax,
+  const std::vector<int>& frameMaxVertex, const Labels& segments, int numberOfSegments,
+  double diagonal, int threads, SkinningErrorResult& result)
+{
+  const Eigen::Index n = errorSquared.rows();
+  const Eigen::Index k = errorSquared.cols();
+  result.NumberOfSegments = numberOfSegments;
+  result.BoundingBoxDiagonal = diagonal;
+  result.FrameERMS.resize(k);
+  result.PointERMS.resize(n);
+  Eigen::VectorXd frameSum(k);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index f = 0; f < k; ++f)
+  {
+    double s = 0.0;
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      s += errorSquared(v, f);
+    }
+    frameSum[f] = s;
+    result.FrameERMS[f] = 1000.0 * std::sqrt(s / (3.0 * static_cast<double>(n)));
+  }
+  Eigen::VectorXd pointSum(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    double s = 0.0;
+    for (Eigen::Index f = 0; f < k; ++f)
+    {
+      s += errorSquared(v, f);
+    }
+    pointSum[v] = s;
+    result.PointERMS[v] = 1000.0 * std::sqrt(s / (3.0 * static_cast<double>(k)));
+  }
+  double total = 0.0;
+  for (Eigen::Index f = 0; f < k; ++f)
+  {
+    total += frameSum[f];
+  }
+  result.ERMS = 1000.0 * std::sqrt(total / (3.0 * static_cast<double>(n) * static_cast<double>(k)));
+  result.ScaleFreeERMS = diagonal > 0.0 ? result.ERMS * 2.0 / diagonal : 0.0;
+
+  Eigen::VectorXd segmentSum = Eigen::VectorXd::Zero(numberOfSegments);
+  result.SegmentSize = Eigen::VectorXi::Zero(numberOfSegments);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    segmentSum[segments[v]] += pointSum[v];
+    ++result.SegmentSize[segments[v]];
+  }
+  result.SegmentERMS.resize(numberOfSegments);
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const int size = result.SegmentSize[s];
+    result.SegmentERMS[s] = size > 0
+      ? 1000.0 * std::sqrt(segmentSum[s] / (3.0 * size * static_cast<double>(k)))
+      : 0.0;
+  }
+  result.MaxError = 0.0;
+  result.MaxErrorVertex = -1;
+  result.MaxErrorFrame = -1;
+  for (Eigen::Index f = 0; f < k; ++f)
+  {
+    if (result.MaxErrorFrame < 0 || frameMax[f] > result.MaxError)
+    {
+      result.MaxError = frameMax[f];
+      result.MaxErrorVertex = frameMaxVertex[f];
+      result.MaxErrorFrame = static_cast<int>(f);
+    }
+  }
+}
+
+/// Rigid-assignment fit and residuals. Also returns the squared errors (#V by k).
+/// The per-segment sufficient statistics and the affine solve are AffineFitStatistics'
+/// (AffineFit.h); the Kabsch solve uses its centred cross-covariance. Residuals are direct.
+Status FitAndEvaluate(const Points& rest, const PoseList& frames, const Labels& segments,
+  SkinningFit fit, int threads, SkinningErrorResult& result, Eigen::MatrixXd& errorSquared)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
+
+  std::vector<AffineFitStatistics> statistics;
+  Status status = AffineFitStatistics::ComputeSegments(
+    rest, frames, segments, numberOfSegments, statistics, threads);
+  if (!status)
+  {
+    return status;
+  }
+  result.Transforms.assign(static_cast<size_t>(numberOfSegments) * k, Transform34::Zero());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const AffineFitStatistics& stats = statistics[s];
+    AffineTransforms transforms;
+    stats.Solve(transforms); // identity for an empty id
+    if (fit == SkinningFit::Rigid && !stats.IsEmpty())
+    {
+      const double w = stats.Weight();
+      const Eigen::Matrix4d moment = stats.HomogeneousMoment();
+      const Vector3 meanX = moment.topRightCorner<3, 1>() / w;
+      for (int f = 0; f < k; ++f)
+      {
+        const Eigen::Matrix<double, 4, 3> cross = stats.CrossMoment(f);
+        const Vector3 meanY = cross.row(3).transpose() / w;
+        // X = sum (y - mean y)(x - mean x)^T
+        const Matrix3 x = cross.topRows<3>().transpose() - w * meanY * meanX.transpose();
+        const Matrix3 r = KabschRotation(x);
+        transforms[f].leftCols<3>() = r;
+        transforms[f].col(3) = meanY - r * meanX;
+      }
+    }
+    std::copy(transforms.begin(), transforms.end(),
+      result.Transforms.begin() + static_cast<std::ptrdiff_t>(s) * k);
+  }
+
+  errorSquared.resize(n, k);
+  std::vector<double> frameMax(k, 0.0);
+  std::vector<int> frameMaxVertex(k, -1);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int f = 0; f < k; ++f)
+  {
+    const Points& a = frames[f];
+    double maxValue = -1.0;
+    int maxVertex = -1;
+    for (int v = 0; v < n; ++v)
+    {
+      const Transform34& t = result.Transforms[static_cast<size_t>(segments[v]) * k + f];
+      const Vector3 e = a.row(v).transpose() - t.leftCols<3>() * rest.row(v).transpose() - t.col(3);
+      const double e2 = e.squaredNorm();
+      errorSquared(v, f) = e2;
+      if (e2 > maxValue)
+      {
+        maxValue = e2;
+        maxVertex = v;
+      }
+    }
+    frameMax[f] = std::sqrt(std::max(maxValue, 0.0));
+    frameMaxVertex[f] = maxVertex;
+  }
+  FillErrors(errorSquared, frameMax, frameMaxVertex, segments, numberOfSegments,
+    BoundingBoxDiagonal(rest), threads, result);
+  return Status::Ok();
+}
+
+/**
+ * min 1/2 w^T G w - h^T w  subject to  w >= 0, sum w = 1, over the `allowed` entries (others 0).
+ * Primal active-set method started from the vertex e_start of the simplex. `g` is already
+ * regularised (positive definite). Returns w (size m).
+ */
+Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
+  const std::vector<char>& allowed, int start)
+{
+  const int m = static_cast<int>(h.size());
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(m);
+  w[start] = 1.0;
+  std::vector<char> free(m, 0);
+  free[start] = 1;
+  const double scale = std::max({ g.diagonal().cwiseAbs().maxCoeff(), h.cwiseAbs().maxCoeff(),
+    std::numeric_limits<double>::min() });
+  const double tolerance = 1e-12 * scale;
+  for (int iteration = 0; iteration < 10 * m + 20; ++iteration)
+  {
+    std::vector<int> index;
+    for (int i = 0; i < m; ++i)
+    {
+      if (free[i])
+      {
+        index.push_back(i);
+      }
+    }
+    const int p = static_cast<int>(index.size());
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(p + 1, p + 1);
+    Eigen::VectorXd rhs(p + 1);
+    for (int i = 0; i < p; ++i)
+    {
+      for (int j = 0; j < p; ++j)
+      {
+        kkt(i, j) = g(index[i], index[j]);
+      }
+      kkt(i, p) = kkt(p, i) = 1.0;
+      rhs[i] = h[index[i]];
+    }
+    rhs[p] = 1.0;
+    const Eigen::VectorXd solution = kkt.fullPivLu().solve(rhs);
+    bool feasible = true;
+    for (int i = 0; i < p; ++i)
+    {
+      if (!(solution[i] > 0.0))
+      {
+        feasible = false;
+      }
+    }
+    if (feasible)
+    {
+      for (int i = 0; i < p; ++i)
+      {
+        w[index[i]] = solution[i];
+      }
+      const double nu = solution[p];
+      const Eigen::VectorXd gradient = g * w - h;
+      int entering = -1;
+      double most = -tolerance;
+      for (int j = 0; j < m; ++j)
+      {
+        if (!free[j] && allowed[j])
+        {
+          const double lambda = gradient[j] + nu;
+          if (lambda < most)
+          {
+            most = lambda;
+            entering = j;
+          }
+        }
+      }
+      if (entering < 0)
+      {
+        break;
+      }
+      free[entering] = 1;
+      continue;
+    }
+    // Step from w toward the solution until the first weight reaches 0.
+    double alpha = 1.0;
+    int leaving = -1;
+    for (int i = 0; i < p; ++i)
+    {
+      const double wi = w[index[i]], zi = solution[i];
+      if (zi <= 0.0 && wi - zi > 0.0)
+      {
+        const double step = wi / (wi - zi);
+        if (step < alpha)
+        {
+          alpha = step;
+          leaving = index[i];
+        }
+      }
+    }
+    for (int i = 0; i < p; ++i)
+    {
+      w[index[i]] += alpha * (solution[i] - w[index[i]]);
+    }
+    if (leaving >= 0)
+    {
+      w[leaving] = 0.0;
+      free[leaving] = 0;
+    }
+    for (int i = 0; i < p; ++i)
+    {
+      if (free[index[i]] && w[index[i]] <= 0.0)
+      {
+        w[index[i]] = 0.0;
+        free[index[i]] = 0;
+      }
+    }
+    if (std::count(free.begin(), free.end(), 1) == 0)
+    {
+      // Cannot happen with exact arithmetic; restart from the start vertex.
+      w.setZero();
+      w[start] = 1.0;
+      break;
+    }
+  }
+  w = w.cwiseMax(0.0);
+  const double sum = w.sum();
+  if (sum > 0.0)
+  {
+    w /= sum;
+  }
+  else
+  {
+    w.setZero();
+    w[start] = 1.0;
+  }
+  return w;
+}
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+double BoundingBoxDiagonal(const Points& rest)
+{
+  if (rest.rows() == 0)
+  {
+    return 0.0;
+  }
+  return (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+}
+
+Status ValidateSkinningInput(const Points& rest, const PoseList& frames, const Labels& segments)
+{
+  if (rest.rows() == 0)
+  {
+    return Status::Error("the rest pose has no vertices");
+  }
+  if (frames.empty())
+  {
+    return Status::Error("the animation has no frames");
+  }
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    if (frames[f].rows() != rest.rows())
+    {
+      return Status::Error("frame " + std::to_string(f) + " has " +
+        std::to_string(frames[f].rows()) + " vertices, the rest pose has " +
+        std::to_string(rest.rows()));
+    }
+    if (!frames[f].allFinite())
+    {
+      return Status::Error("frame " + std::to_string(f) + " has NaN or infinite coordinates");
+    }
+  }
+  if (!rest.allFinite())
+  {
+    return Status::Error("the rest pose has NaN or infinite coordinates");
+  }
+  if (segments.size() != rest.rows())
+  {
+    return Status::Error("the segmentation has " + std::to_string(segments.size()) +
+      " labels for " + std::to_string(rest.rows()) + " vertices");
+  }
+  for (Eigen::Index v = 0; v < segments.size(); ++v)
+  {
+    if (segments[v] < 0)
+    {
+      return Status::Error("the segment id of vertex " + std::to_string(v) + " is negative (" +
+        std::to_string(segments[v]) + ")");
+    }
+  }
+  return Status::Ok();
+}
+
+Status ComputeSkinningError(const Points& rest, const PoseList& frames, const Labels& segments,
+  const SkinningErrorOptions& options, SkinningErrorResult& result)
+{
+  Status status = ValidateSkinningInput(rest, frames, segments);
+  if (!status)
+  {
+    return status;
+  }
+  const int threads = ResolveThreadCount(options.NumberOfThreads);
+  Eigen::MatrixXd errorSquared;
+  return FitAndEvaluate(rest, frames, segments, options.Fit, threads, result, errorSquared);
+}
+
+Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
+  const Labels& segments, const Triangles& triangles, const SmoothSkinningOptions& options,
+  SkinningErrorResult& result, SkinningWeights& weights)
+{
+  Status status = ValidateSkinningInput(rest, frames, segments);
+  if (!status)
+  {
+    return status;
+  }
+  if (options.MaxInfluences < 1 || options.MaxInfluences > 16)
+  {
+    return Status::Error("MaxInfluences must be in 1..16, got " +
+      std::to_string(options.MaxInfluences));
+  }
+  const int n = static_cast<int>(rest.rows());
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (triangles(t, c) < 0 || triangles(t, c) >= n)
+      {
+        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
+          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(n) + ")");
+      }
+    }
+  }
+  const int threads = ResolveThreadCount(options.NumberOfThreads);
+  const int k = static_cast<int>(frames.size());
+  const int maxInfluences = options.MaxInfluences;
+
+  SkinningErrorResult rigid;
+  Eigen::MatrixXd errorSquared;
+  status = FitAndEvaluate(rest, frames, segments, options.Fit, threads, rigid, errorSquared);
+  if (!status)
+  {
+    return status;
+  }
+  const int numberOfSegments = rigid.NumberOfSegments;
+
+  // Segment adjacency (sorted, unique) from the mesh edges.
+  std::vector<std::vector<int>> neighbours(numberOfSegments);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = segments[triangles(t, c)], b = segments[triangles(t, (c + 1) % 3)];
+      if (a != b)
+      {
+        neighbours[a].push_back(b);
+        neighbours[b].push_back(a);
+      }
+    }
+  }
+  for (auto& list : neighbours)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+
+  weights.Bones.setConstant(n, maxInfluences, -1);
+  weights.Weights.setZero(n, maxInfluences);
+  const auto& bones = rigid.Transforms;
+
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
+  for (int v = 0; v < n; ++v)
+  {
+    const int own = segments[v];
+    std::vector<int> candidates;
+    candidates.reserve(neighbours[own].size() + 1);
+    candidates.push_back(own);
+    candidates.insert(candidates.end(), neighbours[own].begin(), neighbours[own].end());
+    std::sort(candidates.begin(), candidates.end());
+    const int m = static_cast<int>(candidates.size());
+    const int ownIndex =
+      static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
+    if (m == 1)
+    {
+      weights.Bones(v, 0) = own;
+      weights.Weights(v, 0) = 1.0;
+      continue;
+    }
+    // Predictions of every candidate bone over all frames: 3k by m.
+    const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+    Eigen::MatrixXd p(3 * k, m);
+    Eigen::VectorXd target(3 * k);
+    for (int f = 0; f < k; ++f)
+    {
+      target.segment<3>(3 * f) = frames[f].row(v).transpose();
+      for (int b = 0; b < m; ++b)
+      {
+        p.block<3, 1>(3 * f, b) = bones[static_cast<size_t>(candidates[b]) * k + f] * r;
+      }
+    }
+    const Eigen::MatrixXd g = p.transpose() * p;
+    const Eigen::VectorXd h = p.transpose() * target;
+    Eigen::MatrixXd gRegular = g;
+    const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
+    gRegular.diagonal().array() += ridge;
+
+    std::vector<char> allowed(m, 1);
+    Eigen::VectorXd w = SimplexLeastSquares(gRegular, h, allowed, ownIndex);
+    std::vector<int> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
+    if ((w.array() > 0.0).count() > maxInfluences)
+    {
+      std::sort(order.begin(), order.end(), byWeight);
+      std::fill(allowed.begin(), allowed.end(), 0);
+      for (int i = 0; i < maxInfluences; ++i)
+      {
+        allowed[order[i]] = 1;
+      }
+      const int start = allowed[ownIndex] ? ownIndex : order[0];
+      w = SimplexLeastSquares(gRegular, h, allowed, start);
+    }
+    // Never worse than the vertex's own bone alone.
+    const double blended = w.dot(g * w) - 2.0 * h.dot(w);
+    const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
+    if (!(blended <= single))
+    {
+      w.setZero();
+      w[ownIndex] = 1.0;
+    }
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), byWeight);
+    for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
+    {
+      weights.Bones(v, i) = candidates[order[i]];
+      weights.Weights(v, i) = w[order[i]];
+    }
+  }
+
+  // Direct residuals of the blended skin.
+  std::vector<double> frameMax(k, 0.0);
+  std::vector<int> frameMaxVertex(k, -1);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int f = 0; f < k; ++f)
+  {
+    double maxValue = -1.0;
+    int maxVertex = -1;
+    for (int v = 0; v < n; ++v)
+    {
+      const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+      Vector3 reconstructed = Vector3::Zero();
+      for (int i = 0; i < maxInfluences && weights.Bones(v, i) >= 0; ++i)
+      {
+        reconstructed += weights.Weights(v, i) *
+          (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
+      }
+      const double e2 = (frames[f].row(v).transpose() - reconstructed).squaredNorm();
+      errorSquared(v, f) = e2;
+      if (e2 > maxValue)
+      {
+        maxValue = e2;
+        maxVertex = v;
+      }
+    }
+    frameMax[f] = std::sqrt(std::max(maxValue, 0.0));
+    frameMaxVertex[f] = maxVertex;
+  }
+  FillErrors(errorSquared, frameMax, frameMaxVertex, segments, numberOfSegments,
+    rigid.BoundingBoxDiagonal, threads, result);
+  result.Transforms = std::move(rigid.Transforms);
+  return Status::Ok();
+}
+} // namespace animseg
