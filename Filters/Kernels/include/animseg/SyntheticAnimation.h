@@ -36,6 +36,13 @@ enum class SyntheticShape
  *   Around the circumference: legs have 4 ceil(Resolution / 4) vertices, the spine twice as many.
  * - Chain: one tube of radius 0.5 along +x, P in [2, 64] parts of length 1.5, Resolution
  *   vertices around, hemispherical caps; part ids 0..P-1 from the root end.
+ * Joints: each non-root part turns about its joint (on the bone axis; a leg's hip sits a little
+ * below the torso so that its blend zone lies in the leg tube) by a primary angle (spine: about
+ * y, pitch; legs: about y, swing) and a secondary one of half the amplitude (spine: about z;
+ * legs: about x). The blend zone of a joint extends BlendWidth times the shorter of its two parts'
+ * lengths on each side; a vertex there takes the part of its side of the joint (TruePartId) and
+ * blends in the other part's motion with weight smoothstep, 0.5 at the joint (BlendWeight). There
+ * is no collision handling: limbs may interpenetrate in some poses (the mesh stays valid).
  * Ring spacing along each tube equals the spacing around it, so #V grows as Resolution^2
  * (Quadruped: about 11.6 Resolution^2 vertices, Resolution 300 gives 1,033,202; Chain with 10
  * parts: about 5.3 Resolution^2). Every closed genus-0 mesh here has #F = 2 #V - 4.
