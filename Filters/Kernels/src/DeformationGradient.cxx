@@ -24,13 +24,33 @@ void PolarDecomposition(const Eigen::Matrix3d& Q, Eigen::Matrix3d& R, Eigen::Mat
 //------------------------------------------------------------------------------
 double RotationAngle(const Eigen::Matrix3d& R)
 {
-  const Eigen::Quaterniond q(R);
-  return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w()));
+  // sin = |vee(R - R^T)| / 2 and cos = (tr R - 1) / 2; atan2 of the pair is accurate near 0
+  // (sin ~ angle) and near pi (cos ~ -1), unlike acos of the trace.
+  const double x = R(2, 1) - R(1, 2);
+  const double y = R(0, 2) - R(2, 0);
+  const double z = R(1, 0) - R(0, 1);
+  const double sine = 0.5 * std::sqrt(x * x + y * y + z * z);
+  const double cosine = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
+  return std::atan2(sine, cosine);
 }
 
 //------------------------------------------------------------------------------
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R)
 {
+  const double cosine = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
+  if (cosine > -0.5)
+  {
+    // Angle below 120 degrees: the skew part gives the axis accurately.
+    const Eigen::Vector3d vee(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+    const double sine = 0.5 * vee.norm();
+    if (sine == 0.0)
+    {
+      return Eigen::Vector3d::Zero();
+    }
+    const double angle = std::atan2(sine, cosine);
+    return vee * (0.5 * angle / sine);
+  }
+  // Large angles: through the quaternion (robust near pi).
   Eigen::Quaterniond q(R);
   if (q.w() < 0.0)
   {
@@ -188,7 +208,7 @@ inline void Polar2(const double M[4], double& c, double& sn, double S2[3])
 {
   const double x = M[0] + M[3];
   const double y = M[2] - M[1];
-  const double r = std::hypot(x, y);
+  const double r = std::sqrt(x * x + y * y); // entries are O(stretch): no overflow
   if (r > 0.0)
   {
     c = x / r;

@@ -548,45 +548,58 @@ std::vector<int> UniformSeeds(
   return seeds;
 }
 
+/// A heap entry of the region growing: 16 bytes. The cluster that offered the entry is looked up
+/// in `offer` (an entry is only pushed when it lowers the vertex's best cost, so the cheapest
+/// entry of a vertex is its latest and pops first; later, costlier ones find it labelled).
 struct GrowEntry
 {
   double Cost;
-  std::uint64_t Order;
+  std::uint32_t Order;
   int Vertex;
-  int Cluster;
   bool operator>(const GrowEntry& other) const
   {
     return this->Cost > other.Cost || (this->Cost == other.Cost && this->Order > other.Order);
   }
 };
 
+struct GrowWorkspace
+{
+  std::vector<double> Best;
+  std::vector<int> Offer;
+  std::vector<GrowEntry> Heap;
+};
+
 void Grow(const Problem& problem, const std::vector<int>& seeds,
-  const std::vector<double>& reference, Labels& labels, std::vector<double>& best,
-  std::vector<GrowEntry>& heapStorage)
+  const std::vector<double>& reference, Labels& labels, GrowWorkspace& work)
 {
   const int d = problem.D;
   const VertexAdjacency& adjacency = *problem.Adjacency;
   labels.setConstant(problem.N, -1);
-  best.assign(static_cast<size_t>(problem.N), std::numeric_limits<double>::infinity());
-  heapStorage.clear();
-  std::priority_queue<GrowEntry, std::vector<GrowEntry>, std::greater<GrowEntry>> heap(
-    std::greater<GrowEntry>(), std::move(heapStorage));
-  std::uint64_t order = 0;
+  work.Best.assign(static_cast<size_t>(problem.N), std::numeric_limits<double>::infinity());
+  work.Offer.assign(static_cast<size_t>(problem.N), -1);
+  std::vector<GrowEntry>& heap = work.Heap;
+  heap.clear();
+  const std::greater<GrowEntry> later;
+  std::uint32_t order = 0;
   for (size_t c = 0; c < seeds.size(); ++c)
   {
-    best[seeds[c]] = 0.0;
-    heap.push(GrowEntry{ 0.0, order++, seeds[c], static_cast<int>(c) });
+    work.Best[seeds[c]] = 0.0;
+    work.Offer[seeds[c]] = static_cast<int>(c);
+    heap.push_back(GrowEntry{ 0.0, order++, seeds[c] });
+    std::push_heap(heap.begin(), heap.end(), later);
   }
   while (!heap.empty())
   {
-    const GrowEntry top = heap.top();
-    heap.pop();
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const GrowEntry top = heap.back();
+    heap.pop_back();
     if (labels[top.Vertex] >= 0)
     {
       continue;
     }
-    labels[top.Vertex] = top.Cluster;
-    const double* ref = reference.data() + static_cast<size_t>(top.Cluster) * d;
+    const int cluster = work.Offer[top.Vertex];
+    labels[top.Vertex] = cluster;
+    const double* ref = reference.data() + static_cast<size_t>(cluster) * d;
     for (const int* it = adjacency.Begin(top.Vertex); it != adjacency.End(top.Vertex); ++it)
     {
       const int v = *it;
@@ -595,10 +608,12 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
         continue;
       }
       const double cost = problem.Distance2(v, ref);
-      if (cost < best[v])
+      if (cost < work.Best[v])
       {
-        best[v] = cost;
-        heap.push(GrowEntry{ cost, order++, v, top.Cluster });
+        work.Best[v] = cost;
+        work.Offer[v] = cluster;
+        heap.push_back(GrowEntry{ cost, order++, v });
+        std::push_heap(heap.begin(), heap.end(), later);
       }
     }
   }
@@ -616,14 +631,13 @@ void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& 
   {
     std::copy(problem.Feature(seeds[c]), problem.Feature(seeds[c]) + d, reference.begin() + c * d);
   }
-  std::vector<double> best;
-  std::vector<GrowEntry> heapStorage;
+  GrowWorkspace work;
   std::vector<int> depth(static_cast<size_t>(problem.N));
   std::vector<int> queue;
   std::vector<double> weight(static_cast<size_t>(m));
   for (int pass = 0; pass < iterations; ++pass)
   {
-    Grow(problem, seeds, reference, labels, best, heapStorage);
+    Grow(problem, seeds, reference, labels, work);
     if (pass + 1 == iterations)
     {
       break;
