@@ -285,8 +285,8 @@ Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& t
 }
 
 /// [SY07]-style bottom-up merging of vertex clusters (see the header).
-void BottomUpMerging(const Points& rest, const PoseList& frames, const VertexAdjacency& adjacency,
-  int target, int threads, Labels& segments)
+Status BottomUpMerging(const Points& rest, const PoseList& frames,
+  const VertexAdjacency& adjacency, int target, int threads, Labels& segments)
 {
   const int n = static_cast<int>(rest.rows());
   Labels identity(n);
@@ -349,12 +349,19 @@ void BottomUpMerging(const Points& rest, const PoseList& frames, const VertexAdj
     ++stamp[root];
     --count;
   }
+  if (count > target)
+  {
+    return Status::Error("BottomUp: the mesh has " + std::to_string(count) +
+      " separate pieces, more than the target number of segments (" + std::to_string(target) +
+      ")");
+  }
   segments.resize(n);
   for (int v = 0; v < n; ++v)
   {
     segments[v] = sets.Find(v);
   }
   CompactLabels(segments);
+  return Status::Ok();
 }
 
 /// Nearest-sample assignment and the [DATTS08]-style spectral clustering of the samples.
@@ -404,12 +411,63 @@ Status SpectralSegmentation(const Points& rest, const PoseList& frames,
     sigma = 1.0;
   }
   Eigen::MatrixXd affinity(m, m);
-  for (int i = 0; i < m; ++i)
+  if (options.Affinity == SpectralAffinity::DistanceVariation)
   {
-    for (int j = 0; j < m; ++j)
+    // Self-tuning local scales: the distance variation to the 7th nearest sample, floored at
+    // 1e-3 sigma (samples on one rigid part have variation 0).
+    const int neighbour = std::min(7, m - 1);
+    Eigen::VectorXd scale(m);
+    for (int i = 0; i < m; ++i)
     {
-      affinity(i, j) =
-        i == j ? 0.0 : std::exp(-spread(i, j) * spread(i, j) / (2.0 * sigma * sigma));
+      std::vector<double> row(spread.row(i).data(), spread.row(i).data() + m);
+      std::nth_element(row.begin(), row.begin() + neighbour, row.end());
+      scale[i] = std::max(row[neighbour], 1e-3 * sigma);
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      for (int j = 0; j < m; ++j)
+      {
+        affinity(i, j) =
+          i == j ? 0.0 : std::exp(-spread(i, j) * spread(i, j) / (scale[i] * scale[j]));
+      }
+    }
+  }
+  else
+  {
+    Eigen::MatrixXd distance2(m, m);
+    for (int i = 0; i < m; ++i)
+    {
+      for (int j = 0; j < m; ++j)
+      {
+        double d2 = 0.0;
+        for (int f = 0; f < k; ++f)
+        {
+          d2 += (frames[f].row(samples[i]) - frames[f].row(samples[j])).squaredNorm();
+        }
+        distance2(i, j) = d2;
+      }
+    }
+    const int neighbour = std::min(7, m - 1);
+    Eigen::VectorXd scale(m);
+    for (int i = 0; i < m; ++i)
+    {
+      std::vector<double> row(m);
+      for (int j = 0; j < m; ++j)
+      {
+        row[j] = distance2(i, j);
+      }
+      std::nth_element(row.begin(), row.begin() + neighbour, row.end());
+      scale[i] = std::sqrt(row[neighbour]);
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      for (int j = 0; j < m; ++j)
+      {
+        const double denominator = scale[i] * scale[j];
+        affinity(i, j) = i == j ? 0.0
+                                : (denominator > 0.0 ? std::exp(-distance2(i, j) / denominator)
+                                                     : (distance2(i, j) > 0.0 ? 0.0 : 1.0));
+      }
     }
   }
   Eigen::VectorXd degree = affinity.rowwise().sum();
@@ -452,23 +510,64 @@ Status SpectralSegmentation(const Points& rest, const PoseList& frames,
       sampleLabels = candidate;
     }
   }
-  // Every vertex: the cluster of its nearest sample in trajectory space.
-  const Eigen::MatrixXd x = TrajectoryFeatures(rest, frames, false, threads);
-  const Eigen::VectorXd xNorm = x.rowwise().squaredNorm();
-  Eigen::MatrixXd centres(m, x.cols());
-  for (int i = 0; i < m; ++i)
-  {
-    centres.row(i) = x.row(samples[i]);
-  }
-  Eigen::MatrixXd d;
-  SquaredDistances(x, xNorm, centres, threads, d);
   segments.resize(n);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int v = 0; v < n; ++v)
+  if (options.Affinity == SpectralAffinity::DistanceVariation)
   {
-    Eigen::Index j;
-    d.row(v).minCoeff(&j);
-    segments[v] = sampleLabels[j];
+    // Every vertex: the cluster whose samples' distances to it vary least over the frames (mean
+    // standard deviation over the cluster's samples).
+    std::vector<int> clusterSize(target, 0);
+    for (int i = 0; i < m; ++i)
+    {
+      ++clusterSize[sampleLabels[i]];
+    }
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+    for (int v = 0; v < n; ++v)
+    {
+      std::vector<double> total(target, 0.0);
+      for (int i = 0; i < m; ++i)
+      {
+        double sum = 0.0, sum2 = 0.0;
+        for (int f = 0; f < k; ++f)
+        {
+          const double d = (frames[f].row(v) - frames[f].row(samples[i])).norm();
+          sum += d;
+          sum2 += d * d;
+        }
+        const double mean = sum / k;
+        total[sampleLabels[i]] += std::sqrt(std::max(0.0, sum2 / k - mean * mean));
+      }
+      int best = 0;
+      double bestValue = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < target; ++c)
+      {
+        if (clusterSize[c] > 0 && total[c] / clusterSize[c] < bestValue)
+        {
+          bestValue = total[c] / clusterSize[c];
+          best = c;
+        }
+      }
+      segments[v] = best;
+    }
+  }
+  else
+  {
+    // Every vertex: the cluster of its nearest sample in trajectory space.
+    const Eigen::MatrixXd x = TrajectoryFeatures(rest, frames, false, threads);
+    const Eigen::VectorXd xNorm = x.rowwise().squaredNorm();
+    Eigen::MatrixXd centres(m, x.cols());
+    for (int i = 0; i < m; ++i)
+    {
+      centres.row(i) = x.row(samples[i]);
+    }
+    Eigen::MatrixXd d;
+    SquaredDistances(x, xNorm, centres, threads, d);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int v = 0; v < n; ++v)
+    {
+      Eigen::Index j;
+      d.row(v).minCoeff(&j);
+      segments[v] = sampleLabels[j];
+    }
   }
   for (int i = 0; i < m; ++i)
   {
@@ -830,7 +929,7 @@ Status ComputeGlobalSegmentation(const Points& rest, const PoseList& frames,
     case GlobalSegmentationMethod::BottomUp:
     {
       const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
-      BottomUpMerging(rest, frames, adjacency, options.NumberOfSegments, threads, result);
+      status = BottomUpMerging(rest, frames, adjacency, options.NumberOfSegments, threads, result);
       break;
     }
   }

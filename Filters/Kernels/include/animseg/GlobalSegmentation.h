@@ -10,9 +10,11 @@
  *   paper used 5 for every method; the default 100 converges on the shared animations). An empty
  *   cluster is re-seeded with the vertex farthest from its centre.
  * - Spectral ([DATTS08]-style): SampleFraction (1%) of the vertices, at least 2 NumberOfSegments,
- *   drawn uniformly with the seed. Affinity of two samples: exp(-s_ij^2 / (2 sigma^2)), s_ij the
- *   standard deviation over the frames of their Euclidean distance (0 for samples that move
- *   rigidly together), sigma the mean of s_ij over all pairs. Normalised spectral embedding
+ *   drawn uniformly with the seed. Affinity of two samples (SpectralAffinity): by default from the
+ *   distance of their trajectories with self-tuning local scales; optionally from the variation
+ *   of their Euclidean distance over the frames (rigidity, as [DATTS08] motivate it; on
+ *   horse-gallop it scores much worse, 20-26 scale-free E_RMS at 10-30 segments). Normalised
+ *   spectral embedding
  *   (Ng-Jordan-Weiss: D^-1/2 W D^-1/2, the NumberOfSegments leading eigenvectors, rows
  *   normalised), k-means of the samples' embeddings (k-means++ seeding, 10 restarts with derived
  *   seeds, lowest inertia wins). Every vertex then takes the cluster of its nearest sample in
@@ -21,7 +23,11 @@
  *   (sharing a mesh edge) whose union increases the total rigid fit error least is merged, until
  *   NumberOfSegments remain. The rigid fit error of a cluster is sum_f min_{R,t} sum_v
  *   ||R r_v + t - a_vf||^2 (rotations only, det R = +1), from sufficient statistics. Ties go to the
- *   pair with the smaller ids. Segments are connected by construction.
+ *   pair with the smaller ids. Lazy re-evaluation: a queued pair one of whose clusters has grown
+ *   since it was scored is re-scored when it reaches the top of the queue (exact greedy when merge
+ *   costs only grow, which is the usual case; it keeps the cost near O(#E log #E) evaluations).
+ *   Segments are connected by construction; a mesh with more separate pieces than the target is
+ *   an error.
  *
  * Connected option (MakeSegmentsConnected): the segments are split into their connected mesh
  * components; while there are more components than the target, the component with the fewest
@@ -57,6 +63,17 @@ enum class TrajectoryFeature
   Displacements ///< a_vf - r_v concatenated (3k values)
 };
 
+/// The affinity of two samples in the Spectral method.
+enum class SpectralAffinity
+{
+  /// exp(-||p_i - p_j||^2 / (sigma_i sigma_j)), p the trajectory (concatenated coordinates),
+  /// sigma_i the distance from sample i to its 7th nearest sample (self-tuning local scale)
+  TrajectoryDistance,
+  /// exp(-s_ij^2 / (2 sigma^2)), s_ij the standard deviation over the frames of the distance
+  /// between the samples (0 for samples moving rigidly together), sigma the mean s_ij
+  DistanceVariation
+};
+
 struct GlobalSegmentationOptions
 {
   GlobalSegmentationMethod Method = GlobalSegmentationMethod::KMeans;
@@ -69,6 +86,8 @@ struct GlobalSegmentationOptions
   int Restarts = 1;
   TrajectoryFeature Feature = TrajectoryFeature::Positions; ///< KMeans only
   double SampleFraction = 0.01; ///< Spectral only, in (0, 1]
+  /// Spectral only: the affinity of two samples (see the file comment)
+  SpectralAffinity Affinity = SpectralAffinity::TrajectoryDistance;
   int NumberOfThreads = 0;
 };
 
