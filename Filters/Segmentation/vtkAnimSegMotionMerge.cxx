@@ -1,0 +1,182 @@
+#include "vtkAnimSegMotionMerge.h"
+
+#include "vtkAnimSegEigen.h"
+#include "vtkAnimSegPoseSeries.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include "animseg/MotionMerge.h"
+#include "animseg/Threads.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkAnimSegMotionMerge);
+
+struct vtkAnimSegMotionMerge::vtkInternals
+{
+  bool Valid = false;
+  vtkMTimeType InputTime = 0;
+  bool FromVertices = false;
+  int NumberOfPoses = 0;
+  const vtkPolyData* Rest = nullptr;
+  animseg::Labels Initial;
+  animseg::MotionMergeTree Tree;
+};
+
+namespace
+{
+/// The largest modification time of the series' poses and the rest pose.
+vtkMTimeType SeriesTime(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+{
+  vtkMTimeType t = rest ? rest->GetMTime() : 0;
+  for (vtkPolyData* pose : poses)
+  {
+    t = std::max(t, pose->GetMTime());
+  }
+  return t;
+}
+} // namespace
+
+vtkAnimSegMotionMerge::vtkAnimSegMotionMerge()
+  : Internals(new vtkInternals)
+{
+  this->UseRestPosePort();
+  this->SetInputArrayName("SegmentId");
+  this->SetSegmentArrayName("SegmentId");
+}
+
+vtkAnimSegMotionMerge::~vtkAnimSegMotionMerge()
+{
+  this->SetInputArrayName(nullptr);
+  this->SetSegmentArrayName(nullptr);
+}
+
+int vtkAnimSegMotionMerge::GetNumberOfInitialSegments() const
+{
+  return this->Internals->Valid ? this->Internals->Tree.MaximumNumberOfSegments() : 0;
+}
+
+int vtkAnimSegMotionMerge::GetMinimumNumberOfSegments() const
+{
+  return this->Internals->Valid ? this->Internals->Tree.MinimumNumberOfSegments() : 0;
+}
+
+int vtkAnimSegMotionMerge::ExecuteSeries(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet* output)
+{
+  if (!this->SegmentArrayName || !*this->SegmentArrayName)
+  {
+    vtkErrorMacro(<< "SegmentArrayName is empty");
+    return 0;
+  }
+  const vtkIdType n = poses[0]->GetNumberOfPoints();
+  animseg::Labels initial;
+  if (this->StartFromVertices)
+  {
+    initial = animseg::SingleVertexLabels(static_cast<int>(n));
+  }
+  else
+  {
+    vtkDataArray* array = this->InputArrayName
+      ? poses[0]->GetPointData()->GetArray(this->InputArrayName)
+      : nullptr;
+    if (!array)
+    {
+      vtkErrorMacro(<< "the first pose has no point array '"
+                    << (this->InputArrayName ? this->InputArrayName : "")
+                    << "' with the initial segmentation (run the over-segmentation first, or "
+                       "turn StartFromVertices on)");
+      return 0;
+    }
+    if (array->GetNumberOfTuples() != n)
+    {
+      vtkErrorMacro(<< "the initial segmentation '" << this->InputArrayName << "' has "
+                    << array->GetNumberOfTuples() << " values but the poses have " << n
+                    << " points");
+      return 0;
+    }
+    initial = vtkAnimSegEigen::ToLabels(array);
+  }
+
+  vtkInternals& cache = *this->Internals;
+  const vtkMTimeType inputTime = SeriesTime(poses, rest);
+  const bool reuse = cache.Valid && cache.InputTime == inputTime &&
+    cache.FromVertices == this->StartFromVertices &&
+    cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&
+    cache.Initial.size() == initial.size() &&
+    cache.Initial == initial;
+  if (!reuse)
+  {
+    cache.Valid = false;
+    animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
+    animseg::PoseList frames(poses.size());
+    const int count = static_cast<int>(poses.size());
+    const int threads = this->GetResolvedNumberOfThreads();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int i = 0; i < count; ++i)
+    {
+      frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
+    }
+    const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
+    this->UpdateProgress(0.2);
+    const animseg::Status status = animseg::BuildMotionMergeTree(
+      restPoints, frames, triangles, initial, cache.Tree, threads);
+    if (!status)
+    {
+      vtkErrorMacro(<< status.Message());
+      return 0;
+    }
+    cache.Valid = true;
+    cache.InputTime = inputTime;
+    cache.FromVertices = this->StartFromVertices;
+    cache.NumberOfPoses = count;
+    cache.Rest = rest;
+    cache.Initial = initial;
+    ++this->TreeBuildCount;
+  }
+  this->UpdateProgress(0.9);
+
+  animseg::Labels labels;
+  const animseg::Status status = cache.Tree.Cut(this->NumberOfSegments, labels);
+  if (!status)
+  {
+    vtkErrorMacro(<< status.Message());
+    return 0;
+  }
+  vtkSmartPointer<vtkIntArray> segments =
+    vtkAnimSegEigen::ToIntArray(labels, this->SegmentArrayName);
+  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(output))
+  {
+    pose->GetPointData()->AddArray(segments);
+  }
+  vtkNew<vtkIntArray> count;
+  count->SetName("NumberOfSegments");
+  count->InsertNextValue(this->NumberOfSegments);
+  output->GetFieldData()->AddArray(count);
+  vtkNew<vtkDoubleArray> residual;
+  residual->SetName("MotionMergeResidual");
+  residual->InsertNextValue(cache.Tree.TotalResidual(this->NumberOfSegments));
+  output->GetFieldData()->AddArray(residual);
+  return 1;
+}
+
+void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
+  os << indent << "StartFromVertices: " << (this->StartFromVertices ? "On" : "Off") << "\n";
+  os << indent << "InputArrayName: " << (this->InputArrayName ? this->InputArrayName : "(none)")
+     << "\n";
+  os << indent
+     << "SegmentArrayName: " << (this->SegmentArrayName ? this->SegmentArrayName : "(none)")
+     << "\n";
+  os << indent << "TreeBuildCount: " << this->TreeBuildCount << "\n";
+}

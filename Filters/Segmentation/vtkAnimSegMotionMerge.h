@@ -1,0 +1,97 @@
+/**
+ * @class   vtkAnimSegMotionMerge
+ * @brief   Greedy bottom-up merging of adjacent segments by the least-squares affine-fit error of
+ *          their vertex trajectories, to exactly NumberOfSegments segments.
+ *
+ * Input: a pose series whose first pose carries an integer point array with the initial
+ * segmentation (InputArrayName, default "SegmentId", e.g. from vtkAnimSegOverSegmentation), and a
+ * rest pose (port 1, or the pose RestPoseIndex). With StartFromVertices on, no initial array is
+ * needed: every vertex starts as its own segment (for small meshes: about 5 kB of statistics per
+ * vertex for 48 poses, ~210 MB for 42k vertices).
+ *
+ * Each step merges the adjacent pair of segments whose union increases the total residual of
+ * the per-segment, per-pose affine fits (rest pose → every pose of the series) the least; see
+ * animseg/MotionMerge.h. The whole merge tree is kept: when only NumberOfSegments changes, the
+ * filter re-targets by cutting the cached tree (O(#V)) without re-running the merges. The cache is
+ * keyed on the modification times of the input series, its poses and the rest pose, the
+ * StartFromVertices flag and the values of the initial segmentation.
+ *
+ * Output: the copied series with ONE integer array (SegmentArrayName, default "SegmentId"),
+ * values 0..N−1 numbered in the order of first appearance by vertex index, shared by all poses;
+ * field data "NumberOfSegments" (1 tuple) and "MotionMergeResidual" (the total squared residual
+ * of the affine fits of the result). Segments of different mesh components are never merged, so
+ * NumberOfSegments below the number of components of the segment adjacency graph is an error, as
+ * is a count above the number of initial segments.
+ */
+#ifndef vtkAnimSegMotionMerge_h
+#define vtkAnimSegMotionMerge_h
+
+#include "AnimSegSegmentationModule.h"
+#include "vtkAnimSegPoseSeriesAlgorithm.h"
+
+#include <memory>
+
+class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegMotionMerge : public vtkAnimSegPoseSeriesAlgorithm
+{
+public:
+  static vtkAnimSegMotionMerge* New();
+  vtkTypeMacro(vtkAnimSegMotionMerge, vtkAnimSegPoseSeriesAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The number of segments of the output, >= 1. Default 10. */
+  vtkSetClampMacro(NumberOfSegments, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSegments, int);
+  ///@}
+
+  ///@{
+  /**
+   * Start from one segment per vertex instead of the input segmentation (no per-pose stage).
+   * Default off. Memory grows with the vertex count (see the class description).
+   */
+  vtkSetMacro(StartFromVertices, bool);
+  vtkGetMacro(StartFromVertices, bool);
+  vtkBooleanMacro(StartFromVertices, bool);
+  ///@}
+
+  ///@{
+  /** Name of the initial segmentation point array read from the first pose. Default "SegmentId". */
+  vtkSetStringMacro(InputArrayName);
+  vtkGetStringMacro(InputArrayName);
+  ///@}
+
+  ///@{
+  /** Name of the output segment point array. Default "SegmentId". */
+  vtkSetStringMacro(SegmentArrayName);
+  vtkGetStringMacro(SegmentArrayName);
+  ///@}
+
+  /// Number of initial segments of the cached merge tree (0 before the first execution).
+  int GetNumberOfInitialSegments() const;
+  /// Smallest reachable count of the cached tree (components of the segment graph).
+  int GetMinimumNumberOfSegments() const;
+  /// How many times the merge tree was built (re-targeting does not build it).
+  vtkGetMacro(TreeBuildCount, int);
+
+protected:
+  vtkAnimSegMotionMerge();
+  ~vtkAnimSegMotionMerge() override;
+
+  int ExecuteSeries(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest,
+    vtkMultiBlockDataSet* output) override;
+
+  int NumberOfSegments = 10;
+  bool StartFromVertices = false;
+  char* InputArrayName = nullptr;
+  char* SegmentArrayName = nullptr;
+  int TreeBuildCount = 0;
+
+private:
+  vtkAnimSegMotionMerge(const vtkAnimSegMotionMerge&) = delete;
+  void operator=(const vtkAnimSegMotionMerge&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,440 @@
+/**
+ * Filter tests of vtkAnimSegMotionMerge and vtkAnimSegBoundaryRefinement, plus the quality
+ * figures of the default pipeline's kernels on elephant-gallop (skips when the data is absent).
+ */
+#include "vtkAnimSegBoundaryRefinement.h"
+#include "vtkAnimSegMotionMerge.h"
+#include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegSequenceReader.h"
+#include "vtkAnimSegSyntheticAnimationSource.h"
+
+#include "FilterTestUtilities.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include "vtkAnimSegEigen.h"
+
+#include "animseg/AffineFit.h"
+#include "animseg/BoundaryRefinement.h"
+#include "animseg/MeshTopology.h"
+#include "animseg/MotionMerge.h"
+#include "animseg/OverSegmentation.h"
+#include "animseg/PoseClustering.h"
+#include "animseg/PoseFeatures.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+
+namespace
+{
+struct ErrorCatcher
+{
+  std::string Text;
+  vtkNew<vtkCallbackCommand> Callback;
+  explicit ErrorCatcher(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+      static_cast<ErrorCatcher*>(clientData)->Text += static_cast<const char*>(callData);
+    });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+};
+
+/// Adjusted Rand index of two labelings.
+double AdjustedRandIndex(const animseg::Labels& a, const animseg::Labels& b)
+{
+  std::map<std::pair<int, int>, double> joint;
+  std::map<int, double> ca, cb;
+  for (Eigen::Index v = 0; v < a.size(); ++v)
+  {
+    joint[{ a[v], b[v] }] += 1.0;
+    ca[a[v]] += 1.0;
+    cb[b[v]] += 1.0;
+  }
+  auto c2 = [](double x) { return x * (x - 1.0) / 2.0; };
+  double index = 0.0, sa = 0.0, sb = 0.0;
+  for (const auto& j : joint)
+  {
+    index += c2(j.second);
+  }
+  for (const auto& c : ca)
+  {
+    sa += c2(c.second);
+  }
+  for (const auto& c : cb)
+  {
+    sb += c2(c.second);
+  }
+  const double expected = sa * sb / c2(static_cast<double>(a.size()));
+  const double maximum = 0.5 * (sa + sb);
+  return (index - expected) / (maximum - expected);
+}
+
+animseg::Labels PointLabels(vtkDataObject* series, int pose, const char* name)
+{
+  vtkPolyData* p = vtkAnimSegPoseSeries::GetPose(series, pose);
+  vtkDataArray* array = p ? p->GetPointData()->GetArray(name) : nullptr;
+  return array ? vtkAnimSegEigen::ToLabels(array) : animseg::Labels();
+}
+
+int FieldInt(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a ? static_cast<int>(a->GetComponent(0, 0)) : -1;
+}
+
+double FieldDouble(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a ? a->GetComponent(0, 0) : -1.0;
+}
+
+int CountDisconnected(const animseg::Labels& labels, const animseg::Triangles& faces)
+{
+  const animseg::VertexAdjacency adjacency =
+    animseg::BuildVertexAdjacency(static_cast<int>(labels.size()), faces);
+  animseg::Labels components;
+  const int count = animseg::ConnectedComponents(
+    adjacency, [&labels](int u, int v) { return labels[u] == labels[v]; }, components);
+  return count - static_cast<int>(std::set<int>(labels.data(), labels.data() + labels.size()).size());
+}
+
+/// A small synthetic chain with rigid parts (no blend) for exact tests.
+vtkSmartPointer<vtkAnimSegSyntheticAnimationSource> MakeSource(int parts, double blend = 0.0)
+{
+  auto source = vtkSmartPointer<vtkAnimSegSyntheticAnimationSource>::New();
+  source->SetShape(vtkAnimSegSyntheticAnimationSource::CHAIN);
+  source->SetNumberOfParts(parts);
+  source->SetNumberOfPoses(12);
+  source->SetResolution(8);
+  source->SetBlendWidth(blend);
+  source->Update();
+  return source;
+}
+} // namespace
+
+TEST(MotionMergeFilter, FromVerticesRecoversSyntheticPartsAndSharesOneArray)
+{
+  auto source = MakeSource(4, 0.1);
+  vtkMultiBlockDataSet* input = source->GetOutput();
+  const auto snapshot = animseg_test::SnapshotCoordinates(input);
+  const auto arrays = animseg_test::PointArrayCounts(input);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  merge->SetNumberOfSegments(4);
+  vtkNew<vtkAnimSegBoundaryRefinement> refine;
+  refine->SetInputConnection(merge->GetOutputPort());
+  refine->SetRestPoseConnection(source->GetOutputPort(1));
+  refine->Update();
+  vtkMultiBlockDataSet* merged = merge->GetOutput();
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(merged), 12);
+  vtkDataArray* first = vtkAnimSegPoseSeries::GetPose(merged, 0)->GetPointData()->GetArray("SegmentId");
+  ASSERT_NE(first, nullptr);
+  for (int p = 1; p < 12; ++p)
+  {
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPose(merged, p)->GetPointData()->GetArray("SegmentId"), first)
+      << "one shared array";
+  }
+  EXPECT_EQ(FieldInt(merged, "NumberOfSegments"), 4);
+  const animseg::Labels labels = vtkAnimSegEigen::ToLabels(first);
+  EXPECT_EQ(labels.minCoeff(), 0);
+  EXPECT_EQ(labels.maxCoeff(), 3);
+  const animseg::Labels truth = PointLabels(input, 0, "TruePartId");
+  const animseg::Labels refined = PointLabels(refine->GetOutput(), 0, "SegmentId");
+  const double ariMerged = AdjustedRandIndex(labels, truth);
+  const double ariRefined = AdjustedRandIndex(refined, truth);
+  std::printf("synthetic chain, 4 parts: ARI merged %.4f, refined %.4f\n", ariMerged, ariRefined);
+  EXPECT_GE(ariRefined, 0.95);
+  EXPECT_LE(refine->GetErrorAfter(), refine->GetErrorBefore());
+  EXPECT_EQ(FieldInt(refine->GetOutput(), "RefinementIterations"), refine->GetIterationsRun());
+  EXPECT_DOUBLE_EQ(FieldDouble(refine->GetOutput(), "RefinementErrorAfter"), refine->GetErrorAfter());
+  EXPECT_EQ(FieldInt(refine->GetOutput(), "NumberOfSegments"), 4);
+  EXPECT_EQ(animseg_test::SnapshotCoordinates(input), snapshot) << "input left untouched";
+  EXPECT_EQ(animseg_test::PointArrayCounts(input), arrays);
+}
+
+TEST(MotionMergeFilter, QuadrupedAtItsTruePartCount)
+{
+  auto source = vtkSmartPointer<vtkAnimSegSyntheticAnimationSource>::New();
+  source->SetNumberOfPoses(16);
+  source->SetResolution(8);
+  source->Update();
+  const int parts = source->GetNumberOfParts();
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  merge->SetNumberOfSegments(parts);
+  vtkNew<vtkAnimSegBoundaryRefinement> refine;
+  refine->SetInputConnection(merge->GetOutputPort());
+  refine->SetRestPoseConnection(source->GetOutputPort(1));
+  refine->Update();
+  const animseg::Labels truth = PointLabels(source->GetOutput(), 0, "TruePartId");
+  const double ari =
+    AdjustedRandIndex(PointLabels(refine->GetOutput(), 0, "SegmentId"), truth);
+  std::printf("synthetic quadruped, %d parts: ARI merged %.4f, refined %.4f\n", parts,
+    AdjustedRandIndex(PointLabels(merge->GetOutput(), 0, "SegmentId"), truth), ari);
+  EXPECT_GE(ari, 0.95);
+}
+
+TEST(MotionMergeFilter, RetargetingReusesTheTreeAndEqualsRerunning)
+{
+  auto source = MakeSource(5, 0.1);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  for (int count : { 5, 2, 9, 1, 30 })
+  {
+    merge->SetNumberOfSegments(count);
+    merge->Update();
+    EXPECT_EQ(merge->GetTreeBuildCount(), 1) << "re-targeting must not rebuild the tree";
+    const animseg::Labels cut = PointLabels(merge->GetOutput(), 0, "SegmentId");
+    EXPECT_EQ(static_cast<int>(std::set<int>(cut.data(), cut.data() + cut.size()).size()), count);
+    vtkNew<vtkAnimSegMotionMerge> fresh;
+    fresh->SetInputConnection(source->GetOutputPort(0));
+    fresh->SetRestPoseConnection(source->GetOutputPort(1));
+    fresh->StartFromVerticesOn();
+    fresh->SetNumberOfSegments(count);
+    fresh->SetNumberOfThreads(1);
+    fresh->Update();
+    EXPECT_EQ(PointLabels(fresh->GetOutput(), 0, "SegmentId"), cut) << count;
+  }
+  // A change of the input rebuilds.
+  source->SetSeed(7);
+  merge->Update();
+  EXPECT_EQ(merge->GetTreeBuildCount(), 2);
+  EXPECT_EQ(merge->GetExecutionCount(), 6);
+}
+
+TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
+{
+  auto source = MakeSource(3);
+  // Initial segmentation: TruePartId refined into 4 stripes per part (by vertex index).
+  vtkSmartPointer<vtkMultiBlockDataSet> series = source->GetOutput();
+  const animseg::Labels truth = PointLabels(series, 0, "TruePartId");
+  animseg::Labels initial(truth.size());
+  for (Eigen::Index v = 0; v < truth.size(); ++v)
+  {
+    initial[v] = 4 * truth[v] + static_cast<int>(v % 4);
+  }
+  vtkSmartPointer<vtkIntArray> array = vtkAnimSegEigen::ToIntArray(initial, "Initial");
+  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
+  {
+    pose->GetPointData()->AddArray(array);
+  }
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputData(series);
+  merge->SetRestPoseData(source->GetRestPoseOutput());
+  merge->SetInputArrayName("Initial");
+  merge->SetNumberOfSegments(3);
+  merge->Update();
+  EXPECT_EQ(merge->GetNumberOfInitialSegments(), 12);
+  EXPECT_EQ(merge->GetMinimumNumberOfSegments(), 1);
+  const animseg::Labels result = PointLabels(merge->GetOutput(), 0, "SegmentId");
+  EXPECT_NEAR(AdjustedRandIndex(result, truth), 1.0, 1e-12);
+
+  ErrorCatcher errors(merge);
+  merge->SetNumberOfSegments(13);
+  merge->Update();
+  EXPECT_NE(errors.Text.find("12 segments"), std::string::npos) << errors.Text;
+  errors.Text.clear();
+  merge->SetNumberOfSegments(3);
+  merge->SetInputArrayName("Missing");
+  merge->Update();
+  EXPECT_NE(errors.Text.find("Missing"), std::string::npos) << errors.Text;
+  // Negative ids.
+  animseg::Labels negative = initial;
+  negative[3] = -1;
+  vtkSmartPointer<vtkIntArray> bad = vtkAnimSegEigen::ToIntArray(negative, "Bad");
+  vtkAnimSegPoseSeries::GetPose(series, 0)->GetPointData()->AddArray(bad);
+  errors.Text.clear();
+  merge->SetInputArrayName("Bad");
+  merge->Update();
+  EXPECT_NE(errors.Text.find("negative"), std::string::npos) << errors.Text;
+  // Wrong length.
+  vtkNew<vtkIntArray> shortArray;
+  shortArray->SetName("Short");
+  shortArray->SetNumberOfValues(5);
+  vtkAnimSegPoseSeries::GetPose(series, 0)->GetPointData()->AddArray(shortArray);
+  errors.Text.clear();
+  merge->SetInputArrayName("Short");
+  merge->Update();
+  EXPECT_NE(errors.Text.find("5 values"), std::string::npos) << errors.Text;
+
+  vtkNew<vtkAnimSegBoundaryRefinement> refine;
+  ErrorCatcher refineErrors(refine);
+  refine->SetInputData(series);
+  refine->SetRestPoseData(source->GetRestPoseOutput());
+  refine->SetInputArrayName("Bad");
+  refine->Update();
+  EXPECT_NE(refineErrors.Text.find("negative"), std::string::npos) << refineErrors.Text;
+  refineErrors.Text.clear();
+  refine->SetInputArrayName("Missing");
+  refine->Update();
+  EXPECT_NE(refineErrors.Text.find("Missing"), std::string::npos) << refineErrors.Text;
+}
+
+TEST(MotionMergeFilter, RefinementKeepsSegmentsAndIsThreadIndependent)
+{
+  auto source = MakeSource(4, 0.2);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  merge->SetNumberOfSegments(12);
+  merge->Update();
+  const animseg::Labels before = PointLabels(merge->GetOutput(), 0, "SegmentId");
+  const animseg::Triangles faces =
+    vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(merge->GetOutput(), 0));
+  animseg::Labels results[2];
+  for (int threads : { 1, 2 })
+  {
+    vtkNew<vtkAnimSegBoundaryRefinement> refine;
+    refine->SetInputConnection(merge->GetOutputPort());
+    refine->SetRestPoseConnection(source->GetOutputPort(1));
+    refine->SetNumberOfThreads(threads);
+    refine->Update();
+    results[threads - 1] = PointLabels(refine->GetOutput(), 0, "SegmentId");
+    EXPECT_LE(refine->GetErrorAfter(), refine->GetErrorBefore());
+    EXPECT_EQ(std::set<int>(before.data(), before.data() + before.size()),
+      std::set<int>(results[threads - 1].data(),
+        results[threads - 1].data() + results[threads - 1].size()));
+    EXPECT_EQ(CountDisconnected(results[threads - 1], faces), 0);
+  }
+  EXPECT_EQ(results[0], results[1]);
+  vtkNew<vtkAnimSegMotionMerge> merge2;
+  merge2->SetInputConnection(source->GetOutputPort(0));
+  merge2->SetRestPoseConnection(source->GetOutputPort(1));
+  merge2->StartFromVerticesOn();
+  merge2->SetNumberOfSegments(12);
+  merge2->SetNumberOfThreads(2);
+  merge2->Update();
+  EXPECT_EQ(PointLabels(merge2->GetOutput(), 0, "SegmentId"), before);
+}
+
+// -------------------------------------------------------------------------------------------
+// Quality and timing of the default pipeline's kernels on the shared animations (printed only).
+namespace
+{
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void RunDefaultPipeline(const std::string& name, const std::string& path, double referenceDiagonal,
+  const std::map<int, double>& targets)
+{
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  const std::vector<vtkPolyData*> poses =
+    vtkAnimSegPoseSeries::CollectPoses(reader->GetSeriesOutput());
+  ASSERT_EQ(poses.size(), 48u);
+  const animseg::Points rest = vtkAnimSegEigen::ToPoints(reader->GetRestPoseOutput()->GetPoints());
+  animseg::PoseList frames;
+  for (vtkPolyData* p : poses)
+  {
+    frames.push_back(vtkAnimSegEigen::ToPoints(p->GetPoints()));
+  }
+  const animseg::Triangles faces = vtkAnimSegEigen::ToTriangles(poses[0]);
+  const int n = static_cast<int>(rest.rows()), k = 48;
+  const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
+  EXPECT_NEAR(diagonal, referenceDiagonal, 0.001);
+  auto erms = [&](double squared) {
+    return 1000.0 * std::sqrt(squared / (3.0 * n * k)) * 2.0 / diagonal;
+  };
+
+  for (int clusters : { 20 })
+  {
+    auto start = std::chrono::steady_clock::now();
+    animseg::PoseFeatureRest featureRest;
+    ASSERT_TRUE(featureRest.Build(rest, faces));
+    animseg::PoseFeatureSelection selection;
+    selection.RotationAngle = false;
+    selection.RotationVector = true;
+    std::vector<animseg::PoseFeatureValues> values;
+    ASSERT_TRUE(animseg::ComputePoseFeaturesForPoses(featureRest, frames, selection, values));
+    std::vector<Eigen::MatrixXd> features;
+    for (const auto& v : values)
+    {
+      features.emplace_back(v.RotationVector);
+    }
+    const double featureTime = Seconds(start);
+    start = std::chrono::steady_clock::now();
+    animseg::PoseClusteringTopology topology;
+    ASSERT_TRUE(topology.Build(n, faces));
+    animseg::PoseClusteringParameters parameters;
+    parameters.NumberOfClusters = clusters;
+    std::vector<animseg::Labels> labelings;
+    std::vector<int> counts;
+    ASSERT_TRUE(animseg::ClusterPoses(topology, features, { animseg::VertexAreas(rest, faces) },
+      parameters, labelings, counts));
+    const double clusterTime = Seconds(start);
+    start = std::chrono::steady_clock::now();
+    animseg::Labels overSegmentation;
+    int segments = 0;
+    ASSERT_TRUE(animseg::ComputeOverSegmentation(
+      topology.GetAdjacency(), labelings, overSegmentation, segments));
+    const double overTime = Seconds(start);
+    start = std::chrono::steady_clock::now();
+    animseg::MotionMergeTree tree;
+    ASSERT_TRUE(animseg::BuildMotionMergeTree(rest, frames, faces, overSegmentation, tree));
+    const double mergeTime = Seconds(start);
+    std::printf("%s (%d vertices), %d clusters per pose -> %d over-segments. features %.3f s, "
+                "clustering %.3f s, over-segmentation %.3f s, merge tree %.3f s\n",
+      name.c_str(), n, clusters, segments, featureTime, clusterTime, overTime, mergeTime);
+    for (int count : { 10, 14, 18, 24, 30, 40 })
+    {
+      start = std::chrono::steady_clock::now();
+      animseg::Labels merged, refined;
+      ASSERT_TRUE(tree.Cut(count, merged));
+      const double cutTime = Seconds(start);
+      start = std::chrono::steady_clock::now();
+      animseg::BoundaryRefinementResult result;
+      ASSERT_TRUE(animseg::RefineBoundaries(rest, frames, faces, merged, 10, refined, result));
+      const double refineTime = Seconds(start);
+      const double e = erms(result.FinalError());
+      std::printf("  %2d segments: E_RMS merged %6.3f refined %6.3f (%d rounds, %d moves); "
+                  "cut %.2f ms, refine %.3f s\n",
+        count, erms(tree.TotalResidual(count)), e, result.Iterations, result.MovedVertices,
+        1000.0 * cutTime, refineTime);
+      EXPECT_EQ(CountDisconnected(refined, faces), 0);
+      auto target = targets.find(count);
+      if (target != targets.end())
+      {
+        EXPECT_LT(e, target->second) << "k-means reference at " << count;
+      }
+    }
+  }
+}
+} // namespace
+
+TEST(MotionMergeQuality, ElephantGallopDefaultPipeline)
+{
+  const std::string dir = animseg_test::SharedDataDirectory();
+  if (dir.empty())
+  {
+    GTEST_SKIP() << "ANIMSEG_SHARED_DATA not set or absent";
+  }
+  // Checked against the k-means reference figures of issue 6 (19.4 / 12.3 / 6.9).
+  RunDefaultPipeline("elephant-gallop", dir + "/elephant-gallop/elephant-gallop.pvd", 2.477,
+    { { 10, 19.4 }, { 18, 12.3 }, { 30, 6.9 } });
+}
