@@ -571,3 +571,95 @@ TEST(P2PCleaning, DeterministicAndClearErrors)
   TargetSolution sol;
   EXPECT_FALSE(SolveTargetNumberOfSegments(g, 0, sol));
 }
+
+#include "animseg/PoseClustering.h"
+#include "animseg/PoseFeatures.h"
+
+TEST(P2PCleaning, HorseGallopRealData)
+{
+  const std::string dir = animseg_test::SharedDataDirectory();
+  if (dir.empty())
+  {
+    GTEST_SKIP() << "ANIMSEG_SHARED_DATA is not set or absent: no horse-gallop";
+  }
+  Points rest;
+  Triangles F;
+  if (!animseg_test::ReadObj(dir + "/horse-gallop/rest.obj", rest, F))
+  {
+    GTEST_SKIP() << "horse-gallop/rest.obj is missing";
+  }
+  PoseList poses;
+  for (int i = 1; i <= 48; ++i)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/%04d.obj", i);
+    Points p;
+    Triangles t;
+    ASSERT_TRUE(animseg_test::ReadObj(dir + "/horse-gallop" + name, p, t)) << name;
+    poses.push_back(p);
+  }
+  const int n = static_cast<int>(rest.rows());
+  // The paper's configuration: rotation angle against the rest pose, top-down, 10 clusters.
+  PoseFeatureRest featureRest;
+  ASSERT_TRUE(featureRest.Build(rest, F));
+  std::vector<PoseFeatureValues> values;
+  ASSERT_TRUE(ComputePoseFeaturesForPoses(featureRest, poses, PoseFeatureSelection(), values));
+  PoseClusteringTopology topology;
+  ASSERT_TRUE(topology.Build(n, F));
+  std::vector<Eigen::MatrixXd> features;
+  for (const auto& v : values)
+  {
+    features.push_back(v.RotationAngle);
+  }
+  std::vector<Labels> clusters;
+  std::vector<int> counts;
+  PoseClusteringParameters parameters;
+  parameters.NumberOfClusters = 10;
+  ASSERT_TRUE(ClusterPoses(topology, features, { VertexAreas(poses[0], F) }, parameters, clusters, counts));
+
+  const VertexAdjacency A = BuildVertexAdjacency(n, F);
+  Labels over;
+  int r = 0;
+  ASSERT_TRUE(ComputeOverSegmentation(A, clusters, over, r, 1));
+  // Real-time builder and reversed pose order agree with the offline result.
+  OverSegmentationBuilder builder(A);
+  for (const Labels& l : clusters)
+  {
+    ASSERT_TRUE(builder.AddPose(l));
+  }
+  EXPECT_TRUE((builder.Segments().array() == over.array()).all());
+  std::vector<Labels> reversed(clusters.rbegin(), clusters.rend());
+  Labels over2;
+  int r2 = 0;
+  ASSERT_TRUE(ComputeOverSegmentation(A, reversed, over2, r2, 2));
+  EXPECT_TRUE((over2.array() == over.array()).all());
+  std::cout << "horse-gallop, 48 poses x 10 clusters: over-segmentation " << r << " segments ("
+            << "paper's figure with its clustering: 640)" << std::endl;
+  EXPECT_GT(r, 10);
+
+  SegmentGraph g;
+  ASSERT_TRUE(BuildSegmentGraph(A, clusters, over, VertexAreas(poses[0], F), g));
+  for (double h : { 0.1, 0.3, 0.5, 1.0 })
+  {
+    CleaningResult res;
+    ASSERT_TRUE(CleanSegmentGraph(g, h, res));
+    EXPECT_TRUE(AllSegmentsConnected(A, res.VertexLabels)) << "h " << h;
+    CleaningOptions shuffled;
+    shuffled.ShuffleSeed = 3;
+    CleaningResult res2;
+    ASSERT_TRUE(CleanSegmentGraph(g, h, res2, shuffled));
+    EXPECT_TRUE((res.VertexLabels.array() == res2.VertexLabels.array()).all());
+    std::cout << "  h = " << h << ": " << res.NumberOfSegments << " segments" << std::endl;
+  }
+  for (int target : { 10, 18, 30 })
+  {
+    TargetSolution sol;
+    ASSERT_TRUE(SolveTargetNumberOfSegments(g, target, sol));
+    CleaningResult res;
+    ASSERT_TRUE(CleanSegmentGraph(g, sol.H, res));
+    EXPECT_EQ(res.NumberOfSegments, sol.Reached);
+    std::cout << "  target " << target << ": reached " << sol.Reached << " at h = " << sol.H
+              << (sol.Exact ? " (exact)" : " (nearest)") << ", " << sol.NumberOfRuns << " runs"
+              << std::endl;
+  }
+}
