@@ -1,0 +1,110 @@
+/**
+ * @class   vtkAnimSegSeriesWriter
+ * @brief   Writes a pose series as a ParaView .pvd collection of .vtp files, atomically.
+ *
+ * Input port 0: a pose series (vtkMultiBlockDataSet or vtkPartitionedDataSetCollection whose
+ * leaves are vtkPolyData, see vtkAnimSegPoseSeries). Input port 1 (optional): a rest pose
+ * (vtkPolyData).
+ *
+ * FileName names the target FOLDER `DIR`; with SeriesName `NAME` (default "series") the writer
+ * makes:
+ * ```
+ * DIR/NAME.pvd                    the collection: one DataSet per pose, timestep = pose time
+ * DIR/frames/NAME_0000.vtp ...    one file per pose, in series order (4 digits or more)
+ * DIR/rest.vtp                    the rest pose, only when port 1 has one
+ * ```
+ * Each .vtp is binary, zlib-compressed, appended (raw) data, with every point, cell and field
+ * array of the pose. The timestep of pose i is vtkAnimSegPoseSeries::GetPoseTime(pose, i); when
+ * those times are not strictly increasing the indices 0,1,2.. are written instead (with a
+ * warning), so that the series' order survives any .pvd reader. Times are written with 17
+ * significant digits, so they read back exactly. vtkAnimSegSequenceReader reads DIR (or
+ * DIR/NAME.pvd) back into the same series and the same rest pose (DIR/rest.vtp is found by its
+ * rest-file convention).
+ *
+ * Atomicity: everything is written into a new hidden folder `.DIR.tmp-*` beside DIR (same
+ * parent, hence same file system) and renamed to DIR only once complete. When DIR already
+ * exists, it is first renamed aside (`.DIR.old-*`), the new folder renamed in, and only then is
+ * the old one deleted; a failure at any step removes the temporary folder and leaves the
+ * earlier DIR untouched (renamed back if needed). To avoid deleting unrelated data, an existing
+ * DIR is replaced only when it is empty or looks like this writer's output (nothing but `.pvd`
+ * files, `rest.vtp` and a `frames` folder); otherwise the write fails. The parent of DIR must
+ * exist. Every failure is a vtkErrorMacro naming the path, and Write() returns 0.
+ */
+#ifndef vtkAnimSegSeriesWriter_h
+#define vtkAnimSegSeriesWriter_h
+
+#include "AnimSegIOModule.h"
+#include "vtkWriter.h"
+
+#include <string>
+
+class vtkAlgorithmOutput;
+class vtkPolyData;
+
+class ANIMSEGIO_EXPORT vtkAnimSegSeriesWriter : public vtkWriter
+{
+public:
+  static vtkAnimSegSeriesWriter* New();
+  vtkTypeMacro(vtkAnimSegSeriesWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The target folder DIR (see the class description). Default: none.
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// NAME of DIR/NAME.pvd and DIR/frames/NAME_NNNN.vtp: a plain file name (no '/', '\\', XML
+  /// special characters, not starting with '.'). Default: "series".
+  vtkSetStdStringFromCharMacro(SeriesName);
+  vtkGetCharFromStdStringMacro(SeriesName);
+  ///@}
+
+  ///@{
+  /// zlib compression level of the .vtp files, 1 (fastest) to 9 (smallest). Default: 1, which
+  /// is several times faster than 9 and within a few percent of its size on mesh data.
+  vtkSetClampMacro(CompressionLevel, int, 1, 9);
+  vtkGetMacro(CompressionLevel, int);
+  ///@}
+
+  ///@{
+  /// The rest pose to write as DIR/rest.vtp (input port 1, optional).
+  void SetRestPoseData(vtkPolyData* rest);
+  void SetRestPoseConnection(vtkAlgorithmOutput* output);
+  ///@}
+
+  ///@{
+  /// For tests only: make the write fail (as an I/O error would) after this many files have been
+  /// written into the temporary folder. Default: -1 (never).
+  vtkSetMacro(TestingFailAfterFiles, int);
+  vtkGetMacro(TestingFailAfterFiles, int);
+  ///@}
+
+  /// The .pvd path that a successful write made (DIR/NAME.pvd), "" before.
+  const char* GetWrittenCollectionFileName() { return this->WrittenCollection.c_str(); }
+
+protected:
+  vtkAnimSegSeriesWriter();
+  ~vtkAnimSegSeriesWriter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  void WriteData() override {}
+
+  /// Writes the whole series; "" on success, else the error message.
+  std::string WriteSeries(vtkDataObject* series, vtkPolyData* rest);
+
+  std::string FileName;
+  std::string SeriesName = "series";
+  int CompressionLevel = 1;
+  int TestingFailAfterFiles = -1;
+  std::string WrittenCollection;
+
+private:
+  vtkAnimSegSeriesWriter(const vtkAnimSegSeriesWriter&) = delete;
+  void operator=(const vtkAnimSegSeriesWriter&) = delete;
+};
+
+#endif

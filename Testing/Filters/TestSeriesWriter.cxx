@@ -1,0 +1,574 @@
+// Tests of vtkAnimSegSeriesWriter: the folder layout, read -> write -> read round trips
+// (points, connectivity, every array, time values, rest pose), atomic replacement, and errors.
+#include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegSequenceReader.h"
+#include "vtkAnimSegSeriesWriter.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+class TempDir
+{
+public:
+  TempDir()
+  {
+    std::random_device rd;
+    for (;;)
+    {
+      this->Path = fs::temp_directory_path() /
+        ("animseg-writer-test-" + std::to_string(rd()) + std::to_string(rd()));
+      if (fs::create_directory(this->Path))
+      {
+        break;
+      }
+    }
+  }
+  ~TempDir()
+  {
+    std::error_code ec;
+    fs::remove_all(this->Path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (this->Path / name).string(); }
+  std::string str() const { return this->Path.string(); }
+  fs::path Path;
+};
+
+/// Runs an algorithm, collecting its error (and optionally warning) messages.
+bool RunAlgorithm(vtkAlgorithm* algorithm, std::string* errors = nullptr, std::string* warnings = nullptr)
+{
+  struct Collector : vtkCommand
+  {
+    static Collector* New() { return new Collector; }
+    void Execute(vtkObject*, unsigned long, void* data) override
+    {
+      this->Text += data ? static_cast<const char*>(data) : "";
+    }
+    std::string Text;
+  };
+  vtkNew<Collector> collector, warningCollector;
+  algorithm->AddObserver(vtkCommand::ErrorEvent, collector);
+  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collector);
+  algorithm->AddObserver(vtkCommand::WarningEvent, warningCollector);
+  algorithm->Modified();
+  int ok = 0;
+  if (auto* writer = vtkAnimSegSeriesWriter::SafeDownCast(algorithm))
+  {
+    ok = writer->Write();
+  }
+  else
+  {
+    ok = algorithm->GetExecutive()->Update();
+  }
+  algorithm->RemoveAllObservers();
+  algorithm->GetExecutive()->RemoveAllObservers();
+  if (errors)
+  {
+    *errors = collector->Text;
+  }
+  if (warnings)
+  {
+    *warnings = warningCollector->Text;
+  }
+  return ok && collector->Text.empty();
+}
+
+/// A small animated strip: a 4 x 3 grid of points, 12 triangles, moving with pose k, with point,
+/// cell and field arrays of several types; one shared per-vertex array over all poses.
+vtkSmartPointer<vtkMultiBlockDataSet> MakeSeries(int poses, bool withTimes = true)
+{
+  auto series = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  series->SetNumberOfBlocks(poses);
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j < 2; ++j)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = j * 4 + i, b = a + 1, c = a + 4, d = a + 5;
+      const vtkIdType t1[3] = { a, b, d }, t2[3] = { a, d, c };
+      polys->InsertNextCell(3, t1);
+      polys->InsertNextCell(3, t2);
+    }
+  }
+  vtkNew<vtkIntArray> shared;
+  shared->SetName("SegmentId");
+  for (int v = 0; v < 12; ++v)
+  {
+    shared->InsertNextValue(v % 3);
+  }
+  for (int k = 0; k < poses; ++k)
+  {
+    vtkNew<vtkPolyData> pd;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (int v = 0; v < 12; ++v)
+    {
+      points->InsertNextPoint(
+        (v % 4) + 0.1 * k + 1.0 / 3.0, (v / 4) * (1.0 + 0.01 * k), std::sin(0.3 * v + k));
+    }
+    pd->SetPoints(points);
+    pd->SetPolys(polys);
+    pd->GetPointData()->AddArray(shared);
+    vtkNew<vtkFloatArray> vec;
+    vec->SetName("Displacement");
+    vec->SetNumberOfComponents(3);
+    for (int v = 0; v < 12; ++v)
+    {
+      vec->InsertNextTuple3(0.5 * k, -v, 1.0f / (v + 1));
+    }
+    pd->GetPointData()->AddArray(vec);
+    vtkNew<vtkUnsignedCharArray> color;
+    color->SetName("SegmentColor");
+    color->SetNumberOfComponents(3);
+    for (int c = 0; c < 12; ++c)
+    {
+      color->InsertNextTuple3(c * 20, 255 - c, k);
+    }
+    pd->GetCellData()->AddArray(color);
+    vtkNew<vtkStringArray> label;
+    label->SetName("Label");
+    label->InsertNextValue("pose " + std::to_string(k));
+    pd->GetFieldData()->AddArray(label);
+    if (withTimes)
+    {
+      vtkAnimSegPoseSeries::SetPoseTime(pd, 0.1 + 0.5 * k);
+    }
+    series->SetBlock(k, pd);
+  }
+  return series;
+}
+
+vtkSmartPointer<vtkPolyData> MakeRest()
+{
+  auto series = MakeSeries(1, false);
+  auto rest = vtkSmartPointer<vtkPolyData>::New();
+  rest->DeepCopy(vtkAnimSegPoseSeries::GetPose(series, 0));
+  for (vtkIdType v = 0; v < rest->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    rest->GetPoint(v, p);
+    p[2] = 0.0;
+    rest->GetPoints()->SetPoint(v, p);
+  }
+  return rest;
+}
+
+std::vector<vtkIdType> Connectivity(vtkPolyData* pd)
+{
+  std::vector<vtkIdType> ids;
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    pd->GetCellPoints(c, cell);
+    ids.push_back(cell->GetNumberOfIds());
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      ids.push_back(cell->GetId(k));
+    }
+  }
+  return ids;
+}
+
+void ExpectSameArrays(vtkFieldData* a, vtkFieldData* b, const std::set<std::string>& skip)
+{
+  int compared = 0;
+  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* x = a->GetAbstractArray(i);
+    const std::string name = x->GetName() ? x->GetName() : "";
+    if (skip.count(name))
+    {
+      continue;
+    }
+    vtkAbstractArray* y = b->GetAbstractArray(name.c_str());
+    ASSERT_NE(y, nullptr) << "array " << name << " missing after the round trip";
+    EXPECT_EQ(x->GetDataType(), y->GetDataType()) << name;
+    ASSERT_EQ(x->GetNumberOfComponents(), y->GetNumberOfComponents()) << name;
+    ASSERT_EQ(x->GetNumberOfTuples(), y->GetNumberOfTuples()) << name;
+    for (vtkIdType t = 0; t < x->GetNumberOfValues(); ++t)
+    {
+      ASSERT_EQ(x->GetVariantValue(t), y->GetVariantValue(t)) << name << " value " << t;
+    }
+    ++compared;
+  }
+  int others = 0;
+  for (int i = 0; i < b->GetNumberOfArrays(); ++i)
+  {
+    others += skip.count(b->GetAbstractArray(i)->GetName()) ? 0 : 1;
+  }
+  EXPECT_EQ(compared, others) << "the round trip added arrays";
+}
+
+/// Same points (exactly), connectivity and arrays; the bookkeeping field arrays are skipped.
+void ExpectSamePose(vtkPolyData* a, vtkPolyData* b)
+{
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  EXPECT_EQ(a->GetPoints()->GetDataType(), b->GetPoints()->GetDataType());
+  for (vtkIdType v = 0; v < a->GetNumberOfPoints(); ++v)
+  {
+    double p[3], q[3];
+    a->GetPoint(v, p);
+    b->GetPoint(v, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "vertex " << v;
+  }
+  EXPECT_EQ(Connectivity(a), Connectivity(b));
+  ExpectSameArrays(a->GetPointData(), b->GetPointData(), {});
+  ExpectSameArrays(a->GetCellData(), b->GetCellData(), {});
+  ExpectSameArrays(a->GetFieldData(), b->GetFieldData(),
+    { vtkAnimSegPoseSeries::FileNameArrayName(), vtkAnimSegPoseSeries::TimeArrayName() });
+}
+
+std::vector<std::string> Entries(const fs::path& dir)
+{
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+  {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool Contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+vtkSmartPointer<vtkAnimSegSequenceReader> ReadBack(const std::string& path)
+{
+  auto reader = vtkSmartPointer<vtkAnimSegSequenceReader>::New();
+  reader->SetFileName(path.c_str());
+  std::string errors;
+  EXPECT_TRUE(RunAlgorithm(reader, &errors)) << errors;
+  return reader;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+TEST(SeriesWriter, LayoutAndRoundTrip)
+{
+  TempDir dir;
+  auto series = MakeSeries(3);
+  auto rest = MakeRest();
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(series);
+  writer->SetRestPoseData(rest);
+  writer->SetFileName((dir / "out").c_str());
+  std::string errors;
+  ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  EXPECT_EQ(std::string(writer->GetWrittenCollectionFileName()), dir / "out/series.pvd");
+
+  // DIR/series.pvd, DIR/frames/series_NNNN.vtp, DIR/rest.vtp; nothing left beside DIR.
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
+  EXPECT_EQ(Entries(dir.Path / "out"), (std::vector<std::string>{ "frames", "rest.vtp", "series.pvd" }));
+  EXPECT_EQ(Entries(dir.Path / "out/frames"),
+    (std::vector<std::string>{ "series_0000.vtp", "series_0001.vtp", "series_0002.vtp" }));
+  {
+    std::ifstream in(dir / "out/frames/series_0001.vtp", std::ios::binary);
+    std::string head(400, '\0');
+    in.read(&head[0], 400);
+    EXPECT_TRUE(Contains(head, "compressor=\"vtkZLibDataCompressor\"")) << head;
+    EXPECT_TRUE(Contains(head, "format=\"appended\"")) << head;
+  }
+
+  // Read back (the folder, then the .pvd): identical poses, times and rest pose.
+  for (const std::string path : { dir / "out", dir / "out/series.pvd" })
+  {
+    SCOPED_TRACE(path);
+    auto reader = ReadBack(path);
+    vtkMultiBlockDataSet* back = reader->GetSeriesOutput();
+    ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(back), 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkPolyData* a = vtkAnimSegPoseSeries::GetPose(series, k);
+      vtkPolyData* b = vtkAnimSegPoseSeries::GetPose(back, k);
+      ExpectSamePose(a, b);
+      EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(b, -1), vtkAnimSegPoseSeries::GetPoseTime(a, -2));
+    }
+    EXPECT_EQ(std::string(reader->GetRestPoseSource()), dir / "out/rest.vtp");
+    ExpectSamePose(rest, reader->GetRestPoseOutput());
+
+    // Write what was read, read again: still identical (a second round trip).
+    vtkNew<vtkAnimSegSeriesWriter> again;
+    again->SetInputData(back);
+    again->SetRestPoseData(reader->GetRestPoseOutput());
+    again->SetFileName((dir / "again").c_str());
+    again->SetSeriesName("copy");
+    ASSERT_TRUE(RunAlgorithm(again, &errors)) << errors;
+    auto reader2 = ReadBack(dir / "again");
+    for (int k = 0; k < 3; ++k)
+    {
+      ExpectSamePose(vtkAnimSegPoseSeries::GetPose(back, k),
+        vtkAnimSegPoseSeries::GetPose(reader2->GetSeriesOutput(), k));
+      EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(
+                  vtkAnimSegPoseSeries::GetPose(reader2->GetSeriesOutput(), k), -1),
+        0.1 + 0.5 * k);
+    }
+    ExpectSamePose(rest, reader2->GetRestPoseOutput());
+  }
+}
+
+TEST(SeriesWriter, RoundTripFromOBJFolder)
+{
+  TempDir dir;
+  fs::create_directories(dir.Path / "in");
+  for (int k : { 10, 9 })
+  {
+    std::ofstream out(dir / ("in/" + std::to_string(k) + ".obj"));
+    out << "v 0.1 0.2 0.30000000000000004\nv 1 " << k << " 0\nv 0 1 1e-9\nv 2 2 2\n"
+        << "f 1 2 3\nf 2 4 3\n";
+  }
+  auto first = ReadBack(dir / "in");
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputConnection(first->GetOutputPort(0));
+  writer->SetRestPoseConnection(first->GetOutputPort(1));
+  writer->SetFileName((dir / "out").c_str());
+  std::string errors;
+  ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  auto second = ReadBack(dir / "out");
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(second->GetSeriesOutput()), 2);
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkPolyData* a = vtkAnimSegPoseSeries::GetPose(first->GetSeriesOutput(), k);
+    vtkPolyData* b = vtkAnimSegPoseSeries::GetPose(second->GetSeriesOutput(), k);
+    ExpectSamePose(a, b);
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(b, -1), static_cast<double>(k));
+  }
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetPose(second->GetSeriesOutput(), 0)->GetPoint(0)[2],
+    0.30000000000000004);
+  ExpectSamePose(first->GetRestPoseOutput(), second->GetRestPoseOutput());
+}
+
+TEST(SeriesWriter, PartitionedCollectionAndTimesFallback)
+{
+  TempDir dir;
+  auto series = MakeSeries(3, /*withTimes*/ false);
+  vtkNew<vtkPartitionedDataSetCollection> collection;
+  for (unsigned int k = 0; k < 3; ++k)
+  {
+    vtkNew<vtkPartitionedDataSet> part;
+    part->SetPartition(0, vtkAnimSegPoseSeries::GetPose(series, k));
+    collection->SetPartitionedDataSet(k, part);
+  }
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(collection);
+  writer->SetFileName((dir / "out").c_str());
+  std::string errors;
+  ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  auto reader = ReadBack(dir / "out");
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(reader->GetSeriesOutput()), 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkPolyData* b = vtkAnimSegPoseSeries::GetPose(reader->GetSeriesOutput(), k);
+    ExpectSamePose(vtkAnimSegPoseSeries::GetPose(series, k), b);
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(b, -1), static_cast<double>(k)); // index fallback
+  }
+  // No rest pose given: none written, the reader falls back to the first frame.
+  EXPECT_FALSE(fs::exists(dir / "out/rest.vtp"));
+  EXPECT_STREQ(reader->GetRestPoseSource(), "first frame");
+
+  // Times that are not strictly increasing are replaced by the indices (with a warning).
+  auto unordered = MakeSeries(3);
+  vtkAnimSegPoseSeries::SetPoseTime(vtkAnimSegPoseSeries::GetPose(unordered, 2), 0.0);
+  writer->SetInputData(unordered);
+  std::string warnings;
+  ASSERT_TRUE(RunAlgorithm(writer, &errors, &warnings)) << errors;
+  EXPECT_TRUE(Contains(warnings, "not strictly increasing")) << warnings;
+  reader = ReadBack(dir / "out");
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkPolyData* b = vtkAnimSegPoseSeries::GetPose(reader->GetSeriesOutput(), k);
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(b, -1), static_cast<double>(k));
+    EXPECT_EQ(b->GetPoint(0)[0], vtkAnimSegPoseSeries::GetPose(unordered, k)->GetPoint(0)[0]);
+  }
+}
+
+TEST(SeriesWriter, ReplacesAnEarlierSeriesCompletely)
+{
+  TempDir dir;
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetFileName((dir / "out").c_str());
+  writer->SetInputData(MakeSeries(5));
+  writer->SetRestPoseData(MakeRest());
+  ASSERT_TRUE(RunAlgorithm(writer));
+  // A shorter series without a rest pose replaces it: no stale frame or rest file remains.
+  vtkNew<vtkAnimSegSeriesWriter> second;
+  second->SetFileName((dir / "out").c_str());
+  second->SetInputData(MakeSeries(2));
+  ASSERT_TRUE(RunAlgorithm(second));
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
+  EXPECT_EQ(Entries(dir.Path / "out"), (std::vector<std::string>{ "frames", "series.pvd" }));
+  EXPECT_EQ(Entries(dir.Path / "out/frames").size(), 2u);
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(ReadBack(dir / "out")->GetSeriesOutput()), 2);
+}
+
+TEST(SeriesWriter, FailureMidWriteKeepsTheEarlierResult)
+{
+  TempDir dir;
+  auto earlier = MakeSeries(4);
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetFileName((dir / "out").c_str());
+  writer->SetInputData(earlier);
+  ASSERT_TRUE(RunAlgorithm(writer));
+  const auto before = Entries(dir.Path / "out/frames");
+
+  // Fail after each possible number of files (poses, rest, .pvd).
+  for (int failAfter = 0; failAfter <= 6; ++failAfter)
+  {
+    SCOPED_TRACE(failAfter);
+    vtkNew<vtkAnimSegSeriesWriter> failing;
+    failing->SetFileName((dir / "out").c_str());
+    failing->SetInputData(MakeSeries(5));
+    failing->SetRestPoseData(MakeRest());
+    failing->SetTestingFailAfterFiles(failAfter);
+    std::string errors;
+    EXPECT_FALSE(RunAlgorithm(failing, &errors));
+    EXPECT_TRUE(Contains(errors, "simulated failure")) << errors;
+    EXPECT_EQ(std::string(failing->GetWrittenCollectionFileName()), "");
+    // The earlier series is intact and nothing else was left beside it.
+    EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
+    EXPECT_EQ(Entries(dir.Path / "out/frames"), before);
+    auto reader = ReadBack(dir / "out");
+    ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(reader->GetSeriesOutput()), 4);
+    for (int k = 0; k < 4; ++k)
+    {
+      ExpectSamePose(vtkAnimSegPoseSeries::GetPose(earlier, k),
+        vtkAnimSegPoseSeries::GetPose(reader->GetSeriesOutput(), k));
+    }
+  }
+
+  // A failed first write leaves nothing at all.
+  vtkNew<vtkAnimSegSeriesWriter> fresh;
+  fresh->SetFileName((dir / "new").c_str());
+  fresh->SetInputData(MakeSeries(2));
+  fresh->SetTestingFailAfterFiles(1);
+  EXPECT_FALSE(RunAlgorithm(fresh));
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
+}
+
+TEST(SeriesWriter, ErrorsLeaveNothingBehind)
+{
+  TempDir dir;
+  std::string errors;
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(MakeSeries(2));
+
+  // No target.
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "no FileName")) << errors;
+
+  // Parent folder missing; parent is a file.
+  writer->SetFileName((dir / "no/such/out").c_str());
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "does not exist") && Contains(errors, dir / "no/such")) << errors;
+  {
+    std::ofstream(dir / "plain") << "x";
+  }
+  writer->SetFileName((dir / "plain/out").c_str());
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, dir / "plain")) << errors;
+
+  // The target is a file, or a folder that is not a series: never replaced.
+  writer->SetFileName((dir / "plain").c_str());
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "not a folder")) << errors;
+  fs::create_directory(dir.Path / "precious");
+  {
+    std::ofstream(dir / "precious/notes.txt") << "keep me";
+  }
+  writer->SetFileName((dir / "precious").c_str());
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "notes.txt") && Contains(errors, "not replacing")) << errors;
+  EXPECT_EQ(Entries(dir.Path / "precious"), (std::vector<std::string>{ "notes.txt" }));
+
+  // A bad series name; an empty series; a leaf that is not a vtkPolyData.
+  writer->SetFileName((dir / "out").c_str());
+  writer->SetSeriesName("../evil");
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "SeriesName")) << errors;
+  writer->SetSeriesName("series");
+  vtkNew<vtkMultiBlockDataSet> empty;
+  writer->SetInputData(empty);
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "no poses")) << errors;
+  vtkNew<vtkMultiBlockDataSet> mixed;
+  mixed->SetBlock(0, vtkAnimSegPoseSeries::GetPose(MakeSeries(1), 0));
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(2, 2, 2);
+  mixed->SetBlock(1, image);
+  writer->SetInputData(mixed);
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "pose 1 is not a vtkPolyData")) << errors;
+
+  // Nothing was created by any failed write.
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "plain", "precious" }));
+
+  // An existing empty folder is a valid target.
+  fs::create_directory(dir.Path / "emptydir");
+  writer->SetInputData(MakeSeries(2));
+  writer->SetFileName((dir / "emptydir/").c_str());
+  ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  EXPECT_TRUE(fs::exists(dir / "emptydir/series.pvd"));
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "emptydir", "plain", "precious" }));
+}
+
+TEST(SeriesWriter, RealHorseRoundTrip)
+{
+  const char* env = std::getenv("ANIMSEG_SHARED_DATA");
+  const std::string data = env ? env : "";
+  if (data.empty() || !fs::exists(data + "/horse-gallop/0001.obj"))
+  {
+    GTEST_SKIP() << "shared data absent (ANIMSEG_SHARED_DATA/horse-gallop)";
+  }
+  TempDir dir;
+  auto first = ReadBack(data + "/horse-gallop");
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(first->GetSeriesOutput());
+  writer->SetRestPoseData(first->GetRestPoseOutput());
+  writer->SetFileName((dir / "horse").c_str());
+  writer->SetSeriesName("horse");
+  std::string errors;
+  ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  auto second = ReadBack(dir / "horse");
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(second->GetSeriesOutput()), 48);
+  for (int k = 0; k < 48; k += 47)
+  {
+    ExpectSamePose(vtkAnimSegPoseSeries::GetPose(first->GetSeriesOutput(), k),
+      vtkAnimSegPoseSeries::GetPose(second->GetSeriesOutput(), k));
+  }
+  EXPECT_EQ(std::string(second->GetRestPoseSource()), dir / "horse/rest.vtp");
+  ExpectSamePose(first->GetRestPoseOutput(), second->GetRestPoseOutput());
+}
