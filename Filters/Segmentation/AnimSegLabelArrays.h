@@ -1,0 +1,91 @@
+/**
+ * Private helpers of the segmentation filters (not wrapped, not installed): reading a per-pose
+ * integer label array with one clear error, and the identity of an array for caches.
+ */
+#ifndef AnimSegLabelArrays_h
+#define AnimSegLabelArrays_h
+
+#include "vtkAnimSegEigen.h"
+#include "vtkAnimSegPoseSeries.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace AnimSegLabelArrays
+{
+/// The point array `name` of a pose, or nullptr with `error` set (names the pose).
+inline vtkDataArray* GetLabelArray(vtkPolyData* pose, int index, const char* name, std::string& error)
+{
+  std::ostringstream msg;
+  if (!name || !*name)
+  {
+    error = "no label array name is set";
+    return nullptr;
+  }
+  vtkDataArray* array = pose->GetPointData()->GetArray(name);
+  if (!array)
+  {
+    msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << " has no point array '" << name << "'";
+    error = msg.str();
+    return nullptr;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << ": array '" << name << "' has "
+        << array->GetNumberOfComponents() << " components, expected 1";
+    error = msg.str();
+    return nullptr;
+  }
+  if (array->GetNumberOfTuples() != pose->GetNumberOfPoints())
+  {
+    msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << ": array '" << name << "' has "
+        << array->GetNumberOfTuples() << " values for " << pose->GetNumberOfPoints() << " points";
+    error = msg.str();
+    return nullptr;
+  }
+  return array;
+}
+
+/// Labels of an array, checking that every value is a non-negative integer.
+inline bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const char* name,
+  animseg::Labels& labels, std::string& error)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  labels.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double x = array->GetComponent(i, 0);
+    if (!(x >= 0.0) || x != std::floor(x) || x > 2147483647.0)
+    {
+      std::ostringstream msg;
+      msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << ": array '" << name
+          << "' has the value " << x << " at point " << i << " (expected a non-negative integer)";
+      error = msg.str();
+      return false;
+    }
+    labels[i] = static_cast<int>(x);
+  }
+  return true;
+}
+
+/// Identity of an array's content for caches: the object and its modification time.
+struct ArrayKey
+{
+  vtkSmartPointer<vtkDataArray> Array; // held, so that the address cannot be reused
+  vtkMTimeType Time = 0;
+  bool Matches(vtkDataArray* a) const { return a && a == this->Array && a->GetMTime() == this->Time; }
+  void Set(vtkDataArray* a)
+  {
+    this->Array = a;
+    this->Time = a ? a->GetMTime() : 0;
+  }
+};
+} // namespace AnimSegLabelArrays
+
+#endif
