@@ -12,14 +12,19 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "animseg/Threads.h"
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include <unistd.h>
@@ -155,6 +160,7 @@ void vtkAnimSegSeriesWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "SeriesName: " << this->SeriesName << "\n";
   os << indent << "CompressionLevel: " << this->CompressionLevel << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "TestingFailAfterFiles: " << this->TestingFailAfterFiles << "\n";
 }
 
@@ -324,19 +330,65 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     char index[32];
     std::snprintf(index, sizeof(index), "%0*zu", digits, i);
     relativeFiles[i] = "frames/" + name + "_" + index + ".vtp";
-    if (simulatedFailure())
+  }
+  // Poses are written in parallel chunks of `threads`. Each worker writes a private deep copy
+  // made on this thread, so that no VTK object (poses may share arrays and cell arrays) is
+  // touched by two threads at once; the files do not depend on the thread count.
+  const size_t threads = static_cast<size_t>(
+    std::max(1, std::min(animseg::ResolveThreadCount(this->NumberOfThreads),
+                  static_cast<int>(poses.size()))));
+  for (size_t begin = 0; begin < poses.size(); begin += threads)
+  {
+    const size_t end = std::min(poses.size(), begin + threads);
+    std::vector<vtkSmartPointer<vtkPolyData>> copies(end - begin);
+    std::vector<std::string> errors(end - begin);
+    for (size_t i = begin; i < end; ++i)
     {
-      return fail("simulated failure (testing hook) before writing pose " + std::to_string(i));
+      // Always a copy, also with one thread: the XML writer's output depends on cached state
+      // of shared arrays (e.g. the information keys a previous write left), a copy has none.
+      copies[i - begin] = vtkSmartPointer<vtkPolyData>::New();
+      copies[i - begin]->DeepCopy(poses[i]);
     }
-    const std::string error =
-      WritePolyData(poses[i], temporary / relativeFiles[i], this->CompressionLevel);
-    if (!error.empty())
+    auto work = [&](size_t i) {
+      errors[i - begin] = WritePolyData(
+        copies[i - begin], temporary / relativeFiles[i], this->CompressionLevel);
+    };
+    std::vector<std::thread> pool;
+    size_t last = end;
+    for (size_t i = begin; i < end; ++i)
     {
-      return fail("cannot write " + vtkAnimSegPoseSeries::DescribePose(poses[i], int(i)) +
-        " of series " + Quote(target.string()) + ": " + error);
+      if (this->TestingFailAfterFiles >= 0 && i >= static_cast<size_t>(this->TestingFailAfterFiles))
+      {
+        last = i;
+        break;
+      }
+      if (i + 1 < end)
+      {
+        pool.emplace_back(work, i);
+      }
+      else
+      {
+        work(i);
+      }
     }
-    ++written;
-    this->UpdateProgress(0.95 * static_cast<double>(i + 1) / static_cast<double>(poses.size()));
+    for (std::thread& t : pool)
+    {
+      t.join();
+    }
+    for (size_t i = begin; i < last; ++i)
+    {
+      if (!errors[i - begin].empty())
+      {
+        return fail("cannot write " + vtkAnimSegPoseSeries::DescribePose(poses[i], int(i)) +
+          " of series " + Quote(target.string()) + ": " + errors[i - begin]);
+      }
+      ++written;
+    }
+    if (last < end)
+    {
+      return fail("simulated failure (testing hook) before writing pose " + std::to_string(last));
+    }
+    this->UpdateProgress(0.95 * static_cast<double>(end) / static_cast<double>(poses.size()));
   }
   if (rest)
   {
@@ -344,7 +396,10 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     {
       return fail("simulated failure (testing hook) before writing the rest pose");
     }
-    const std::string error = WritePolyData(rest, temporary / "rest.vtp", this->CompressionLevel);
+    vtkNew<vtkPolyData> restCopy;
+    restCopy->DeepCopy(rest);
+    const std::string error =
+      WritePolyData(restCopy, temporary / "rest.vtp", this->CompressionLevel);
     if (!error.empty())
     {
       return fail("cannot write the rest pose of series " + Quote(target.string()) + ": " + error);

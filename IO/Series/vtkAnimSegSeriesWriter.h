@@ -62,10 +62,19 @@ public:
   ///@}
 
   ///@{
-  /// zlib compression level of the .vtp files, 1 (fastest) to 9 (smallest). Default: 1, which
-  /// is several times faster than 9 and within a few percent of its size on mesh data.
+  /// zlib compression level of the .vtp files, 1 (fastest) to 9 (smallest). Default: 1: on the
+  /// elephant animation level 5 took about twice and level 9 about thirty times as long, for
+  /// files of about the same total size (46 MB).
   vtkSetClampMacro(CompressionLevel, int, 1, 9);
   vtkGetMacro(CompressionLevel, int);
+  ///@}
+
+  ///@{
+  /// Number of threads writing pose files (each writes a private copy of its pose); 0 (the
+  /// default) uses the library-wide default (animseg::SetNumberOfThreads). The files are the
+  /// same for any thread count.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkGetMacro(NumberOfThreads, int);
   ///@}
 
   ///@{
@@ -99,6 +108,7 @@ protected:
   std::string FileName;
   std::string SeriesName = "series";
   int CompressionLevel = 1;
+  int NumberOfThreads = 0;
   int TestingFailAfterFiles = -1;
   std::string WrittenCollection;
 

@@ -29,6 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <set>
 #include <sstream>
@@ -338,6 +339,32 @@ TEST(SeriesWriter, LayoutAndRoundTrip)
         0.1 + 0.5 * k);
     }
     ExpectSamePose(rest, reader2->GetRestPoseOutput());
+  }
+}
+
+TEST(SeriesWriter, FilesDoNotDependOnTheThreadCount)
+{
+  TempDir dir;
+  auto series = MakeSeries(5);
+  for (int threads : { 1, 2, 3 })
+  {
+    vtkNew<vtkAnimSegSeriesWriter> writer;
+    writer->SetInputData(series);
+    writer->SetNumberOfThreads(threads);
+    writer->SetFileName((dir / ("t" + std::to_string(threads))).c_str());
+    std::string errors;
+    ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  }
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  for (const std::string file : { "series.pvd", "frames/series_0000.vtp", "frames/series_0004.vtp" })
+  {
+    const std::string one = slurp(dir / ("t1/" + file));
+    EXPECT_FALSE(one.empty()) << file;
+    EXPECT_TRUE(one == slurp(dir / ("t2/" + file))) << file << " differs for 2 threads";
+    EXPECT_TRUE(one == slurp(dir / ("t3/" + file))) << file << " differs for 3 threads";
   }
 }
 
