@@ -28,6 +28,7 @@ struct vtkAnimSegCleaning::vtkInternals
 {
   animseg::SegmentGraph Graph;
   bool Valid = false;
+  std::vector<animseg::CriticalValue> Critical; // complete breakpoint list of Graph, once computed
   // Cache keys: every array the graph was built from, the area pose's points, the connectivity.
   std::vector<AnimSegLabelArrays::ArrayKey> ClusterKeys;
   std::vector<AnimSegLabelArrays::ArrayKey> SegmentKeys;
@@ -110,6 +111,7 @@ bool vtkAnimSegCleaning::PrepareGraph(const std::vector<vtkPolyData*>& poses, vt
     return true;
   }
   in.Valid = false;
+  in.Critical.clear();
 
   // One over-segmentation shared by all poses.
   animseg::Labels segmentation;
@@ -198,7 +200,8 @@ int vtkAnimSegCleaning::ExecuteSeries(
   {
     animseg::TargetSolution solution;
     animseg::Status s =
-      animseg::SolveTargetNumberOfSegments(graph, this->TargetNumberOfSegments, solution);
+      animseg::SolveTargetNumberOfSegments(
+      graph, this->TargetNumberOfSegments, solution, &this->Internals->Critical);
     if (!s)
     {
       vtkErrorMacro(<< s.Message());
@@ -290,12 +293,16 @@ vtkDoubleArray* vtkAnimSegCleaning::ComputeCriticalH()
   {
     return nullptr;
   }
-  std::vector<animseg::CriticalValue> values;
-  animseg::Status s = animseg::ComputeCriticalH(this->Internals->Graph, values);
-  if (!s)
+  std::vector<animseg::CriticalValue>& values = this->Internals->Critical;
+  if (values.empty())
   {
-    vtkErrorMacro(<< s.Message());
-    return nullptr;
+    animseg::Status s = animseg::ComputeCriticalH(this->Internals->Graph, values);
+    if (!s)
+    {
+      values.clear();
+      vtkErrorMacro(<< s.Message());
+      return nullptr;
+    }
   }
   for (const animseg::CriticalValue& v : values)
   {

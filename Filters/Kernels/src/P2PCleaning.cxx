@@ -290,7 +290,8 @@ Status ComputeCriticalH(
 }
 
 //------------------------------------------------------------------------------
-Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution)
+Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
+  std::vector<CriticalValue>* criticalCache)
 {
   solution = TargetSolution();
   solution.Target = target;
@@ -386,13 +387,18 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
   }
   // The count jumps over the target (or the target is outside [count(1), r]): sweep everything.
   solution.UsedFullSweep = true;
-  std::vector<CriticalValue> values;
-  s = ComputeCriticalH(graph, values);
-  if (!s)
+  std::vector<CriticalValue> local;
+  std::vector<CriticalValue>& values = criticalCache ? *criticalCache : local;
+  if (values.empty())
   {
-    return s;
+    s = ComputeCriticalH(graph, values);
+    if (!s)
+    {
+      values.clear();
+      return s;
+    }
+    solution.NumberOfRuns += static_cast<int>(values.size());
   }
-  solution.NumberOfRuns += static_cast<int>(values.size());
   int bestIndex = -1;
   auto width = [&](size_t i) {
     const double hi = i + 1 < values.size() ? values[i + 1].H : 1.0;

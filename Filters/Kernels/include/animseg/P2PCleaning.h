@@ -132,8 +132,14 @@ struct TargetSolution
  * the target; in the latter case (or when the target is outside [count(1), r]) the complete
  * breakpoint list (ComputeCriticalH) decides, since the count is not monotone in h. Among several
  * intervals of the chosen count found by the full sweep, the widest is used.
+ * Cost: a few runs (~log of the number of breakpoints) when bisection settles it; the full sweep
+ * (one run per breakpoint) otherwise.
+ * @param[in,out] criticalCache  optional: the complete breakpoint list of this graph. When it is
+ *   non-empty it is used instead of a new sweep; when empty and a sweep runs, the sweep is stored
+ *   in it (so that later unreachable targets on the same graph are answered at once).
  */
-Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution);
+Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
+  std::vector<CriticalValue>* criticalCache = nullptr);
 } // namespace animseg
 
 #endif
