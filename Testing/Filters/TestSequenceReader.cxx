@@ -10,7 +10,6 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
-#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -18,9 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataWriter.h"
 #include "vtkStringArray.h"
-#include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
 
@@ -148,49 +145,59 @@ std::string OctahedronSTL(int k)
   return text + "endsolid frame\n";
 }
 
-vtkSmartPointer<vtkPolyData> OctahedronPolyData(int k)
+/// The octahedron of frame k as an ASCII VTK XML PolyData file, with a point array "Weight".
+void WriteVTP(const std::string& path, int k)
 {
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const auto& p : OctahedronPoints(k))
-  {
-    points->InsertNextPoint(p.data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const auto& t : kTriangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  vtkNew<vtkFloatArray> weight;
-  weight->SetName("Weight");
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+                     "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\"6\" "
+                     "NumberOfPolys=\"8\">\n<PointData>\n<DataArray type=\"Float32\" "
+                     "Name=\"Weight\" format=\"ascii\">";
   for (int v = 0; v < 6; ++v)
   {
-    weight->InsertNextValue(static_cast<float>(10 * k + v));
+    text += " " + std::to_string(10 * k + v);
   }
-  pd->GetPointData()->AddArray(weight);
-  return pd;
+  text += "</DataArray>\n</PointData>\n<Points>\n<DataArray type=\"Float64\" "
+          "NumberOfComponents=\"3\" format=\"ascii\">";
+  for (const auto& p : OctahedronPoints(k))
+  {
+    text += " " + Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]);
+  }
+  text += "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+          "format=\"ascii\">";
+  for (const auto& t : kTriangles)
+  {
+    text += " " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]);
+  }
+  text += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">";
+  for (int c = 1; c <= 8; ++c)
+  {
+    text += " " + std::to_string(3 * c);
+  }
+  text += "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  WriteText(path, text);
 }
 
-void WriteVTP(const std::string& path, vtkPolyData* pd)
+/// The octahedron of frame k as an ASCII legacy VTK POLYDATA file, with a point array "Weight".
+void WriteLegacyVTK(const std::string& path, int k)
 {
-  fs::create_directories(fs::path(path).parent_path());
-  vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetInputData(pd);
-  w->SetFileName(path.c_str());
-  ASSERT_EQ(w->Write(), 1) << path;
-}
-
-void WriteLegacyVTK(const std::string& path, vtkPolyData* pd)
-{
-  vtkNew<vtkPolyDataWriter> w;
-  w->SetInputData(pd);
-  w->SetFileName(path.c_str());
-  w->SetFileTypeToBinary();
-  ASSERT_EQ(w->Write(), 1) << path;
+  std::string text = "# vtk DataFile Version 3.0\nframe " + std::to_string(k) +
+    "\nASCII\nDATASET POLYDATA\nPOINTS 6 double\n";
+  for (const auto& p : OctahedronPoints(k))
+  {
+    text += Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]) + "\n";
+  }
+  text += "POLYGONS 8 32\n";
+  for (const auto& t : kTriangles)
+  {
+    text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
+      std::to_string(t[2]) + "\n";
+  }
+  text += "POINT_DATA 6\nSCALARS Weight float 1\nLOOKUP_TABLE default\n";
+  for (int v = 0; v < 6; ++v)
+  {
+    text += std::to_string(10 * k + v) + "\n";
+  }
+  WriteText(path, text);
 }
 
 /// Runs an algorithm, collecting its error messages; true when it succeeded without error.
@@ -391,11 +398,11 @@ TEST(SequenceReader, EveryFormat)
       }
       else if (ext == "vtp")
       {
-        WriteVTP(path, OctahedronPolyData(k));
+        WriteVTP(path, k);
       }
       else
       {
-        WriteLegacyVTK(path, OctahedronPolyData(k));
+        WriteLegacyVTK(path, k);
       }
     }
     vtkNew<vtkAnimSegSequenceReader> reader;
@@ -440,9 +447,9 @@ TEST(SequenceReader, PVDCollectionWithTimesPartsAndRelativePaths)
   TempDir dir;
   for (int k = 0; k < 4; ++k)
   {
-    WriteVTP(dir / ("data/f" + std::to_string(k) + ".vtp"), OctahedronPolyData(k));
+    WriteVTP(dir / ("data/f" + std::to_string(k) + ".vtp"), k);
   }
-  WriteVTP(dir / "data/other-part.vtp", OctahedronPolyData(9));
+  WriteVTP(dir / "data/other-part.vtp", 9);
   // Listed out of time order; timestep 0.25 has two parts (part 1 listed first).
   WriteText(dir / "anim.pvd",
     "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n"
@@ -541,7 +548,7 @@ TEST(SequenceReader, RestPoseBesidePVDOrFrames)
   TempDir dir;
   for (int k = 0; k < 2; ++k)
   {
-    WriteVTP(dir / ("frames/a_" + std::to_string(k) + ".vtp"), OctahedronPolyData(k));
+    WriteVTP(dir / ("frames/a_" + std::to_string(k) + ".vtp"), k);
   }
   WriteText(dir / "a.pvd",
     "<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"0\" file=\"frames/a_0.vtp\"/>"
@@ -552,11 +559,11 @@ TEST(SequenceReader, RestPoseBesidePVDOrFrames)
   EXPECT_STREQ(reader->GetRestPoseSource(), "first frame");
 
   // Beside the frames ...
-  WriteVTP(dir / "frames/rest.vtp", OctahedronPolyData(40));
+  WriteVTP(dir / "frames/rest.vtp", 40);
   ASSERT_TRUE(RunAlgorithm(reader));
   EXPECT_EQ(std::string(reader->GetRestPoseSource()), dir / "frames/rest.vtp");
   // ... and, preferred, beside the .pvd (the elephant's layout).
-  WriteVTP(dir / "rest.vtp", OctahedronPolyData(50));
+  WriteVTP(dir / "rest.vtp", 50);
   ASSERT_TRUE(RunAlgorithm(reader));
   EXPECT_EQ(std::string(reader->GetRestPoseSource()), dir / "rest.vtp");
   ExpectPointsEqual(reader->GetRestPoseOutput(), OctahedronPoints(50));
@@ -611,7 +618,7 @@ TEST(SequenceReader, ThreadCountDoesNotChangeTheResult)
   TempDir dir;
   for (int k = 0; k < 9; ++k)
   {
-    WriteVTP(dir / ("f" + std::to_string(k) + ".vtp"), OctahedronPolyData(k));
+    WriteVTP(dir / ("f" + std::to_string(k) + ".vtp"), k);
   }
   vtkNew<vtkAnimSegSequenceReader> one, two;
   one->SetFileName(dir.str().c_str());
@@ -687,8 +694,8 @@ TEST(SequenceReader, ErrorsNameThePath)
   EXPECT_TRUE(Contains(errors, "not a regular file")) << errors;
 
   // A truncated .vtp in a series read through a folder.
-  WriteVTP(dir / "trunc/a.vtp", OctahedronPolyData(1));
-  WriteVTP(dir / "trunc/b.vtp", OctahedronPolyData(2));
+  WriteVTP(dir / "trunc/a.vtp", 1);
+  WriteVTP(dir / "trunc/b.vtp", 2);
   {
     const auto size = fs::file_size(dir / "trunc/b.vtp");
     fs::resize_file(dir / "trunc/b.vtp", size / 2);
