@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 project(AnimSeg VERSION 0.1.0 DESCRIPTION "Multi-resolution segmentation of mesh animations"
-  LANGUAGES CXX)
+  LANGUAGES C CXX) # C: VTK::ChartsCore pulls in VTK::mpi, whose find_package(MPI) needs C
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,7 +36,8 @@ set(animseg_vtk_components
   FiltersCore FiltersGeneral FiltersSources
   IOCore IOGeometry IOLegacy IOPLY IOXML
   InteractionStyle InteractionWidgets RenderingAnnotation RenderingCore RenderingFreeType
-  RenderingOpenGL2 RenderingUI)
+  RenderingOpenGL2 RenderingUI
+  ChartsCore ViewsContext2D RenderingContextOpenGL2 IOImage)
 if(ANIMSEG_WRAP_PYTHON)
   list(APPEND animseg_vtk_components Python WrappingPythonCore)
 endif()
@@ -72,7 +73,7 @@ add_subdirectory(Filters/Kernels)
 vtk_module_find_modules(animseg_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${animseg_module_files}
-  REQUEST_MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO
+  REQUEST_MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO AnimSeg::Rendering
   PROVIDES_MODULES animseg_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

@@ -2,9 +2,11 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkExecutive.h"
+#include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkSmartPointer.h"
+#include "vtkWriter.h"
 
 #include "animseg/Threads.h"
 
@@ -78,6 +80,8 @@ CliOutputWindow* TheWindow = nullptr;
 void InstallOutputWindow(bool quiet)
 {
   QuietMode = quiet;
+  // VTK 9.1 also logs every error through vtkLogger on stderr; the CLI prints its own message.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   if (!TheWindow)
   {
     TheWindow = CliOutputWindow::New();
@@ -132,7 +136,9 @@ double RunStage(vtkAlgorithm* algorithm, const std::string& stage, int port)
     TheWindow->Errors.clear();
   }
   const auto start = std::chrono::steady_clock::now();
-  const int ok = algorithm->GetExecutive()->Update(port);
+  // A writer writes on Write(); any other algorithm produces on Update().
+  auto* writer = vtkWriter::SafeDownCast(algorithm);
+  const int ok = writer ? writer->Write() : algorithm->GetExecutive()->Update(port);
   const double seconds = SecondsSince(start);
   const bool failed = !ok || (TheWindow && !TheWindow->Errors.empty());
   if (failed)

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+class vtkAnimSegSegmentation;
+
 namespace animseg_cli
 {
 using Arguments = std::vector<std::string>;
@@ -15,6 +17,11 @@ using Arguments = std::vector<std::string>;
 int RunInfo(const Arguments& arguments);
 int RunSegment(const Arguments& arguments);
 int RunDemo(const Arguments& arguments);
+
+class CommandLine;
+/// The segmentation options shared by segment and demo, and their application to the filter.
+void AddSegmentationOptions(CommandLine& commandLine);
+void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation);
 } // namespace animseg_cli
 
 #endif

@@ -15,8 +15,12 @@ target_include_directories(AnimSegKernels PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels>")
 target_link_libraries(AnimSegKernels PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
-install(TARGETS AnimSegKernels EXPORT AnimSegKernelsTargets
-  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-install(DIRECTORY include/animseg DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels")
-install(EXPORT AnimSegKernelsTargets NAMESPACE AnimSeg::
-  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/AnimSeg")
+# Installed in the export set of the VTK modules (AnimSegTargets, written by vtk_module_build),
+# which link it.
+if(ANIMSEG_BUILD_VTK)
+  install(TARGETS AnimSegKernels EXPORT AnimSegTargets
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  if(NOT SKBUILD)
+    install(DIRECTORY include/animseg DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels")
+  endif()
+endif()

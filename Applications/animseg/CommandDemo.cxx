@@ -1,0 +1,111 @@
+// animseg demo: the built-in synthetic animation through the whole default pipeline.
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "vtkAnimSegColorPropagation.h"
+#include "vtkAnimSegEigen.h"
+#include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegSegmentation.h"
+#include "vtkAnimSegSeriesWriter.h"
+#include "vtkAnimSegSyntheticAnimationSource.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include "animseg/PartitionComparison.h"
+#include "animseg/SkinningError.h"
+
+#include <iomanip>
+#include <iostream>
+
+namespace animseg_cli
+{
+namespace
+{
+animseg::PoseList FramesOf(vtkMultiBlockDataSet* series)
+{
+  animseg::PoseList frames;
+  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
+  {
+    frames.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+  }
+  return frames;
+}
+} // namespace
+
+int RunDemo(const Arguments& arguments)
+{
+  CommandLine commandLine("demo",
+    "Generates the built-in synthetic animation (a quadruped of rigid parts bending at its "
+    "joints, with known parts), segments it with the default method at its true number of parts, "
+    "colours the segments, writes DIR/series.pvd (+ one .vtp per pose and rest.vtp; open it in "
+    "ParaView) and prints how well the known parts were recovered.");
+  commandLine.AddOption("output", "DIR", "folder to write", "demo-output");
+  commandLine.AddOption("parts", "P", "rigid parts of the synthetic animation", "10");
+  commandLine.AddOption("poses", "K", "frames of the synthetic animation", "24");
+  commandLine.AddOption("resolution", "R", "vertices around each limb", "16");
+  commandLine.AddOption("seed", "S", "seed of the motion", "1");
+  AddCommonOptions(commandLine);
+  if (!commandLine.Parse(arguments))
+  {
+    return 0;
+  }
+  ApplyCommonOptions(commandLine);
+  const auto start = std::chrono::steady_clock::now();
+
+  vtkNew<vtkAnimSegSyntheticAnimationSource> source;
+  source->SetNumberOfParts(commandLine.GetInt("parts"));
+  source->SetNumberOfPoses(commandLine.GetInt("poses"));
+  source->SetResolution(commandLine.GetInt("resolution"));
+  source->SetSeed(static_cast<unsigned int>(commandLine.GetInt("seed")));
+  RunStage(source, "synthetic animation");
+
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  segmentation->SetInputConnection(0, source->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(source->GetOutputPort(1));
+  segmentation->SetNumberOfSegments(source->GetNumberOfParts());
+  RunStage(segmentation, "segmentation");
+
+  vtkNew<vtkAnimSegColorPropagation> colors;
+  colors->SetInputConnection(segmentation->GetOutputPort());
+  RunStage(colors, "colours");
+
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputConnection(0, colors->GetOutputPort());
+  writer->SetInputConnection(1, source->GetOutputPort(1));
+  writer->SetFileName(commandLine.Get("output").c_str());
+  RunStage(writer, "writing");
+
+  // How well the known parts were recovered, and the skinning error of the result.
+  auto* result = vtkMultiBlockDataSet::SafeDownCast(colors->GetOutputDataObject(0));
+  vtkPolyData* first = vtkAnimSegPoseSeries::GetPose(result, 0);
+  const animseg::Labels segments =
+    vtkAnimSegEigen::ToLabels(first->GetPointData()->GetArray("SegmentId"));
+  const animseg::Labels truth =
+    vtkAnimSegEigen::ToLabels(first->GetPointData()->GetArray("TruePartId"));
+  animseg::SkinningErrorResult error;
+  const animseg::Status status = animseg::ComputeSkinningError(
+    vtkAnimSegEigen::ToPoints(source->GetRestPoseOutput()->GetPoints()), FramesOf(result),
+    segments, animseg::SkinningErrorOptions(), error);
+  if (!status)
+  {
+    throw UsageError("skinning error: " + status.Message());
+  }
+
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "synthetic animation: " << first->GetNumberOfPoints() << " vertices, "
+            << first->GetNumberOfPolys() << " triangles, "
+            << vtkAnimSegPoseSeries::GetNumberOfPoses(result) << " poses, "
+            << source->GetNumberOfParts() << " rigid parts\n";
+  std::cout << "over-segmentation:   " << segmentation->GetNumberOfOverSegments() << " segments\n";
+  std::cout << "segmentation:        " << segmentation->GetReachedSegments() << " segments\n";
+  std::cout << "adjusted Rand index: " << animseg::AdjustedRandIndex(segments, truth)
+            << " against the true parts (1 = recovered exactly)\n";
+  std::cout << "skinning error:      E_RMS " << error.ERMS << ", scale-free " << error.ScaleFreeERMS
+            << "\n";
+  std::cout << "written:             " << commandLine.Get("output")
+            << "/series.pvd (SegmentId, SegmentColor, PoseClusterId, TruePartId)\n";
+  std::cout << "total time:          " << SecondsSince(start) << " s\n";
+  return 0;
+}
+} // namespace animseg_cli

@@ -1,0 +1,195 @@
+// animseg segment: the whole pipeline on an animation, written as a .pvd series.
+#include "CliInput.h"
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include "vtkAnimSegSegmentation.h"
+#include "vtkAnimSegSequenceReader.h"
+#include "vtkAnimSegSeriesWriter.h"
+#include "vtkNew.h"
+
+#include <iostream>
+#include <map>
+
+namespace animseg_cli
+{
+namespace
+{
+int ParseChoice(const CommandLine& commandLine, const std::string& option,
+  const std::map<std::string, int>& choices)
+{
+  const std::string value = commandLine.Get(option);
+  auto found = choices.find(value);
+  if (found == choices.end())
+  {
+    std::string allowed;
+    for (const auto& choice : choices)
+    {
+      allowed += (allowed.empty() ? "" : ", ") + choice.first;
+    }
+    throw UsageError("--" + option + " must be one of " + allowed + ", got '" + value + "'");
+  }
+  return found->second;
+}
+} // namespace
+
+void AddSegmentationOptions(CommandLine& commandLine)
+{
+  commandLine.AddOption("method", "default|faithful",
+    "default: per-pose clusters -> over-segmentation -> motion merge -> boundary refinement (best "
+    "skinning error); faithful: the paper's method (angle feature, top-down clusters, "
+    "p2p-cleaning with h)",
+    "default");
+  commandLine.AddOption("clusters", "K", "clusters per pose", "10");
+  commandLine.AddOption("segments", "N",
+    "number of segments (exact for the default method; the nearest reachable count for faithful)",
+    "18");
+  commandLine.AddOption("h", "H", "faithful method: p2p-cleaning parameter h in [0, 1] instead of --segments");
+  commandLine.AddOption("mode", "offline|realtime|variable",
+    "over-segmentation mode (variable: one segmentation per pair of consecutive poses, faithful "
+    "method only)",
+    "offline");
+  commandLine.AddOption("feature", "auto|angle|vector|stretch|displacement",
+    "per-pose feature (auto: vector for default, angle for faithful)", "auto");
+  commandLine.AddOption("clustering", "topdown|region", "per-pose clustering method", "topdown");
+  commandLine.AddOption(
+    "no-pose-stage", "", "default method: merge from single vertices (small meshes only)");
+  commandLine.AddOption("refine-iters", "N", "default method: boundary refinement rounds", "10");
+}
+
+void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation)
+{
+  const bool faithful = ParseChoice(commandLine, "method", { { "default", 0 }, { "faithful", 1 } });
+  segmentation->SetMethod(faithful ? vtkAnimSegSegmentation::FAITHFUL : vtkAnimSegSegmentation::DEFAULT);
+  const int clusters = commandLine.GetInt("clusters");
+  if (clusters < 1)
+  {
+    throw UsageError("--clusters must be at least 1, got " + std::to_string(clusters));
+  }
+  segmentation->SetNumberOfClusters(clusters);
+  const int segments = commandLine.GetInt("segments");
+  if (segments < 1)
+  {
+    throw UsageError("--segments must be at least 1, got " + std::to_string(segments));
+  }
+  segmentation->SetNumberOfSegments(segments);
+  if (commandLine.Has("h"))
+  {
+    if (!faithful)
+    {
+      throw UsageError("--h is a parameter of the faithful method (add --method faithful)");
+    }
+    if (commandLine.Has("segments"))
+    {
+      throw UsageError("give either --h or --segments, not both");
+    }
+    const double h = commandLine.GetDouble("h");
+    if (!(h >= 0.0 && h <= 1.0))
+    {
+      throw UsageError("--h must be in [0, 1], got " + commandLine.Get("h"));
+    }
+    segmentation->SetH(h);
+    segmentation->SetNumberOfSegments(0);
+  }
+  const int mode =
+    ParseChoice(commandLine, "mode", { { "offline", 0 }, { "realtime", 1 }, { "variable", 2 } });
+  if (mode == 2 && !faithful)
+  {
+    throw UsageError("--mode variable needs --method faithful (the default method makes one "
+                     "segmentation for all poses)");
+  }
+  segmentation->SetOverSegmentationMode(mode);
+  segmentation->SetFeature(ParseChoice(commandLine, "feature",
+    { { "auto", vtkAnimSegSegmentation::FEATURE_BY_METHOD },
+      { "angle", vtkAnimSegSegmentation::ROTATION_ANGLE },
+      { "vector", vtkAnimSegSegmentation::ROTATION_VECTOR },
+      { "stretch", vtkAnimSegSegmentation::STRETCH },
+      { "displacement", vtkAnimSegSegmentation::DISPLACEMENT } }));
+  segmentation->SetClusteringMethod(
+    ParseChoice(commandLine, "clustering", { { "topdown", 0 }, { "region", 1 } }));
+  segmentation->SetUsePoseStage(!commandLine.Has("no-pose-stage"));
+  const int refine = commandLine.GetInt("refine-iters");
+  if (refine < 0)
+  {
+    throw UsageError("--refine-iters must be 0 or more, got " + std::to_string(refine));
+  }
+  segmentation->SetNumberOfRefinementIterations(refine);
+}
+
+JsonObject StageTimes(vtkAnimSegSegmentation* segmentation)
+{
+  JsonObject times;
+  for (int i = 0; i < segmentation->GetNumberOfStages(); ++i)
+  {
+    times.Set(segmentation->GetStageName(i), segmentation->GetStageSeconds(i));
+  }
+  return times;
+}
+
+int RunSegment(const Arguments& arguments)
+{
+  CommandLine commandLine("segment",
+    "Segments an animation into near-rigid parts and writes DIR/series.pvd with one .vtp per "
+    "pose carrying PoseClusterId (per pose) and SegmentId, plus DIR/rest.vtp.");
+  AddInputArguments(commandLine);
+  commandLine.AddOption("output", "DIR", "folder to write (replaced atomically)");
+  AddSegmentationOptions(commandLine);
+  commandLine.AddOption("json", "FILE", "also write a machine-readable report of counts and times");
+  AddCommonOptions(commandLine);
+  if (!commandLine.Parse(arguments))
+  {
+    return 0;
+  }
+  ApplyCommonOptions(commandLine);
+  if (!commandLine.Has("output"))
+  {
+    throw UsageError("--output DIR is required (see animseg segment --help)");
+  }
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  ConfigureSegmentation(commandLine, segmentation);
+
+  vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
+  segmentation->SetInputConnection(0, reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  const double segmentSeconds = RunStage(segmentation, "segmentation");
+  for (int i = 0; i < segmentation->GetNumberOfStages(); ++i)
+  {
+    Progress("  " + std::string(segmentation->GetStageName(i)) + ": " +
+      std::to_string(segmentation->GetStageSeconds(i)) + " s");
+  }
+
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputConnection(0, segmentation->GetOutputPort());
+  writer->SetInputConnection(1, reader->GetOutputPort(1));
+  writer->SetFileName(commandLine.Get("output").c_str());
+  const double writeSeconds = RunStage(writer, "writing");
+
+  std::cout << "segments:        " << segmentation->GetReachedSegments() << "\n";
+  if (segmentation->GetNumberOfOverSegments() >= 0)
+  {
+    std::cout << "over-segments:   " << segmentation->GetNumberOfOverSegments() << "\n";
+  }
+  if (segmentation->GetUsedH() >= 0.0)
+  {
+    std::cout << "used h:          " << segmentation->GetUsedH() << "\n";
+  }
+  std::cout << "written:         " << commandLine.Get("output") << "\n";
+
+  if (commandLine.Has("json"))
+  {
+    JsonObject report;
+    report.Set("input", commandLine.Positional("INPUT"));
+    report.Set("method", commandLine.Get("method"));
+    report.Set("clusters", commandLine.GetInt("clusters"));
+    report.Set("requested_segments", segmentation->GetNumberOfSegments());
+    report.Set("reached_segments", segmentation->GetReachedSegments());
+    report.Set("over_segments", segmentation->GetNumberOfOverSegments());
+    report.Set("used_h", segmentation->GetUsedH());
+    report.Set("stage_seconds", StageTimes(segmentation));
+    report.Set("segmentation_seconds", segmentSeconds);
+    report.Set("write_seconds", writeSeconds);
+    report.Write(commandLine.Get("json"));
+  }
+  return 0;
+}
+} // namespace animseg_cli

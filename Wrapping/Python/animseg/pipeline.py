@@ -1,0 +1,64 @@
+"""The whole pipeline in one call, with the product's two presets."""
+
+from animseg.AnimSegSegmentation import vtkAnimSegColorPropagation, vtkAnimSegSegmentation
+from animseg.series import _update
+
+_MODES = {"offline": 0, "realtime": 1, "variable": 2}
+_CLUSTERINGS = {"topdown": 0, "region": 1}
+_FEATURES = {
+    "auto": vtkAnimSegSegmentation.FEATURE_BY_METHOD,
+    "angle": vtkAnimSegSegmentation.ROTATION_ANGLE,
+    "vector": vtkAnimSegSegmentation.ROTATION_VECTOR,
+    "stretch": vtkAnimSegSegmentation.STRETCH,
+    "displacement": vtkAnimSegSegmentation.DISPLACEMENT,
+}
+
+
+def _choice(name, value, table):
+    if value not in table:
+        raise ValueError(f"{name} must be one of {', '.join(table)}, got {value!r}")
+    return table[value]
+
+
+def segment(series, rest=None, method="default", segments=18, clusters=10, h=None,
+            mode="offline", feature="auto", clustering="topdown", pose_stage=True,
+            refine_iterations=10, colors=True):
+    """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).
+
+    ``method="default"`` (per-pose clusters -> over-segmentation -> motion merge -> boundary
+    refinement) always reaches ``segments`` exactly; ``method="faithful"`` is the paper's method
+    (angle feature, top-down clusters, p2p-cleaning) with ``h`` or the ``segments`` count nearest
+    reachable. ``rest`` is the rest pose (default: the first pose). The input is not modified.
+    """
+    if method not in ("default", "faithful"):
+        raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
+    seg = vtkAnimSegSegmentation()
+    seg.SetInputDataObject(0, series)
+    if rest is not None:
+        seg.SetRestPoseData(rest)
+    if method == "faithful":
+        seg.SetMethodToFaithful()
+    else:
+        seg.SetMethodToDefault()
+        if h is not None:
+            raise ValueError("h is a parameter of the faithful method")
+    seg.SetNumberOfClusters(int(clusters))
+    if h is not None:
+        if not 0.0 <= h <= 1.0:
+            raise ValueError(f"h must be in [0, 1], got {h}")
+        seg.SetH(float(h))
+        seg.SetNumberOfSegments(0)
+    else:
+        seg.SetNumberOfSegments(int(segments))
+    seg.SetOverSegmentationMode(_choice("mode", mode, _MODES))
+    seg.SetFeature(_choice("feature", feature, _FEATURES))
+    seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
+    seg.SetUsePoseStage(bool(pose_stage))
+    seg.SetNumberOfRefinementIterations(int(refine_iterations))
+    last = seg
+    if colors:
+        painter = vtkAnimSegColorPropagation()
+        painter.SetInputConnection(seg.GetOutputPort())
+        last = painter
+    _update(last, "segmentation")
+    return last.GetOutputDataObject(0)
