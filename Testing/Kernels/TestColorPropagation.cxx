@@ -366,3 +366,20 @@ TEST(ColorPropagation, HorseRegionsAt10_18_40Segments)
     EXPECT_EQ(animseg_test::CountColorConflicts(F, resolutions[i], colorings[i].VertexColorIndex), 0);
   }
 }
+
+TEST(ColorPropagation, LargeMeshDeterministicForThreadCounts)
+{
+  // Above the size where the loops run in parallel (2^18 vertices and triangles).
+  Points P;
+  Triangles F;
+  animseg_test::MakeGrid(520, 520, P, F);
+  const Labels a = animseg_test::BfsRegions(static_cast<int>(P.rows()), F, 300, 9);
+  const Labels b = animseg_test::BfsRegions(static_cast<int>(P.rows()), F, 340, 10);
+  std::vector<SegmentColoring> one, two;
+  ASSERT_TRUE(ColorSegmentationSequence(F, { a, b }, one, ColoringOptions(), 1).IsOk());
+  ASSERT_TRUE(ColorSegmentationSequence(F, { a, b }, two, ColoringOptions(), 2).IsOk());
+  EXPECT_EQ(one[0].VertexColorIndex, two[0].VertexColorIndex);
+  EXPECT_EQ(one[1].VertexColorIndex, two[1].VertexColorIndex);
+  EXPECT_EQ(animseg_test::CountColorConflicts(F, b, one[1].VertexColorIndex), 0);
+  EXPECT_EQ(ColorIndicesToRGB(one[1].VertexColorIndex, 1), ColorIndicesToRGB(one[1].VertexColorIndex, 2));
+}

@@ -33,6 +33,10 @@ const unsigned char WheelColors[ColorWheelSize][3] = {
 
 constexpr int HandMadeRings = 5;
 
+// Below this many vertices (or triangles) a loop runs on one thread: the work is a few
+// microseconds per thousand items, less than what waking a thread team costs on a busy machine.
+constexpr Eigen::Index ParallelThreshold = Eigen::Index(1) << 18;
+
 void HsvToRgb(double h, double s, double v, unsigned char rgb[3])
 {
   const double c = v * s;
@@ -117,7 +121,7 @@ std::vector<std::pair<int, int>> AdjacentPairs(
 {
   const Eigen::Index nf = triangles.rows();
   std::vector<std::vector<std::pair<int, int>>> local(static_cast<size_t>(threads));
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (nf >= ParallelThreshold)
   {
     int t = 0;
 #ifdef _OPENMP
@@ -324,7 +328,7 @@ void Finish(const CompactSegmentation& cs, const std::vector<int>& color, int in
   coloring.SegmentSize = cs.Size;
   coloring.SegmentColorIndex = color;
   coloring.VertexColorIndex.resize(n);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= ParallelThreshold)
   for (Eigen::Index v = 0; v < n; ++v)
   {
     coloring.VertexColorIndex[v] = color[static_cast<size_t>(cs.Vertex[static_cast<size_t>(v)])];
@@ -444,7 +448,7 @@ Status PropagateSegmentColors(const Triangles& triangles, const Labels& previous
 
   // Overlaps: sorted (f, p) keys, counted.
   std::vector<std::int64_t> keys(static_cast<size_t>(n));
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= ParallelThreshold)
   for (Eigen::Index v = 0; v < n; ++v)
   {
     keys[static_cast<size_t>(v)] =
@@ -556,7 +560,7 @@ Colors ColorIndicesToRGB(const Labels& colorIndex, int numberOfThreads)
   const int threads = ResolveThreadCount(numberOfThreads);
   const Eigen::Index n = colorIndex.size();
   Colors rgb(n, 3);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= ParallelThreshold)
   for (Eigen::Index v = 0; v < n; ++v)
   {
     PaletteColor(colorIndex[v], rgb.data() + 3 * v);
