@@ -375,24 +375,22 @@ bool SameCells(vtkCellArray* a, vtkCellArray* b)
     SameIds(a->GetConnectivityArray(), b->GetConnectivityArray());
 }
 
-/// Makes `pose` share the cell arrays of `reference` where they are identical.
+/// Makes `pose` share the cell arrays of `reference` where they are identical and not empty
+/// (empty ones are left alone: vtkPolyData returns a static placeholder for a missing array).
 void ShareCells(vtkPolyData* pose, vtkPolyData* reference)
 {
-  if (SameCells(pose->GetPolys(), reference->GetPolys()))
+  vtkCellArray* (vtkPolyData::*getters[4])() = { &vtkPolyData::GetPolys, &vtkPolyData::GetVerts,
+    &vtkPolyData::GetLines, &vtkPolyData::GetStrips };
+  void (vtkPolyData::*setters[4])(vtkCellArray*) = { &vtkPolyData::SetPolys,
+    &vtkPolyData::SetVerts, &vtkPolyData::SetLines, &vtkPolyData::SetStrips };
+  for (int k = 0; k < 4; ++k)
   {
-    pose->SetPolys(reference->GetPolys());
-  }
-  if (SameCells(pose->GetVerts(), reference->GetVerts()))
-  {
-    pose->SetVerts(reference->GetVerts());
-  }
-  if (SameCells(pose->GetLines(), reference->GetLines()))
-  {
-    pose->SetLines(reference->GetLines());
-  }
-  if (SameCells(pose->GetStrips(), reference->GetStrips()))
-  {
-    pose->SetStrips(reference->GetStrips());
+    vtkCellArray* mine = (pose->*getters[k])();
+    vtkCellArray* theirs = (reference->*getters[k])();
+    if (mine != theirs && theirs->GetNumberOfCells() > 0 && SameCells(mine, theirs))
+    {
+      (pose->*setters[k])(theirs);
+    }
   }
 }
 
