@@ -7,8 +7,12 @@
  *   default, which is what matches the reference figures) or its displacements from the rest pose
  *   (Feature = Displacements). Seeding: NumberOfSegments distinct vertices drawn uniformly with the
  *   given seed (default), or k-means++. Iterations until no label changes or MaxIterations (the
- *   paper used 5 for every method; the default 100 converges on the shared animations). An empty
- *   cluster is re-seeded with the vertex farthest from its centre.
+ *   paper used 5 for every method; the default 100 lets the runs converge). An empty cluster is
+ *   re-seeded with the vertex farthest from its centre. Restarts > 1 keeps the run of lowest
+ *   inertia (run r > 0 uses a seed derived from Seed). Single runs depend strongly on the seed
+ *   (horse-gallop, 10 segments: scale-free E_RMS 18.5-21.9 over seeds 1-6); the independently
+ *   measured reference figures (horse 21.4 / 11.5 / 7.3 at 10 / 18 / 30) are reproduced by
+ *   KMeansPlusPlus with Restarts = 10 (21.43 / 11.39 / 7.8-8.5), i.e. the usual library default.
  * - Spectral ([DATTS08]-style): SampleFraction (1%) of the vertices, at least 2 NumberOfSegments,
  *   drawn uniformly with the seed. Affinity of two samples (SpectralAffinity): by default from the
  *   distance of their trajectories with self-tuning local scales; optionally from the variation
