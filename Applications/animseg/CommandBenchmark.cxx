@@ -1,0 +1,67 @@
+// animseg benchmark: the benchmark report of the shared animations (CliBenchmarkReport.h).
+#include "CliBenchmarkReport.h"
+#include "CliSupport.h"
+#include "Commands.h"
+
+#include <iostream>
+#include <stdexcept>
+
+namespace animseg_cli
+{
+// Declared here too until Commands.h lists it.
+int RunBenchmark(const Arguments& arguments);
+
+int RunBenchmark(const Arguments& arguments)
+{
+  CommandLine commandLine("benchmark",
+    "Runs the benchmark report on the shared animations (horse-gallop, elephant-gallop; a "
+    "missing one is skipped): per-stage times of the paper's Table 1 configurations beside the "
+    "paper's figures, and the quality table (scale-free and raw E_RMS, connectivity, exact "
+    "count, time) of ours (Default and Faithful) against k-means, spectral and bottom-up, each "
+    "made connected, and the fair baselines (connected + the same boundary refinement) at every "
+    "count. Writes REPORT_DIR/report.md, report.json and PNG plots (the plots need an X display: "
+    "run under `xvfb-run -a`; without one they are skipped with a message).");
+  commandLine.AddOption("data", "DIR",
+    "folder holding horse-gallop/ and elephant-gallop/ (default: $ANIMSEG_SHARED_DATA, else "
+    "../shared/data)");
+  commandLine.AddOption("counts", "N", "segment counts of the quality table", "10 14 18 24 30 40",
+    true);
+  commandLine.AddOption("output", "REPORT_DIR", "folder of the report (created when missing)");
+  commandLine.AddOption("no-plots", "", "write no PNG plots");
+  AddCommonOptions(commandLine);
+  if (!commandLine.Parse(arguments))
+  {
+    return 0;
+  }
+  ApplyCommonOptions(commandLine);
+  if (!commandLine.Has("output"))
+  {
+    throw UsageError("animseg benchmark: --output REPORT_DIR is required");
+  }
+  BenchmarkReportOptions options;
+  options.DataDirectory = commandLine.Has("data") ? commandLine.Get("data") : std::string();
+  options.OutputDirectory = commandLine.Get("output");
+  options.Counts = commandLine.GetInts("counts");
+  for (int count : options.Counts)
+  {
+    if (count < 1)
+    {
+      throw UsageError("animseg benchmark: --counts must be positive, got " + std::to_string(count));
+    }
+  }
+  options.NumberOfThreads = commandLine.GetInt("threads");
+  options.Plots = !commandLine.Has("no-plots");
+  options.Log = [](const std::string& text) { Progress(text); };
+  try
+  {
+    const int animations = WriteBenchmarkReport(options);
+    std::cout << "report of " << animations << " animation(s): " << options.OutputDirectory
+              << "/report.md\n";
+  }
+  catch (const std::runtime_error& error)
+  {
+    throw UsageError(std::string("benchmark: ") + error.what());
+  }
+  return 0;
+}
+} // namespace animseg_cli
