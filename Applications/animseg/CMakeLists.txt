@@ -7,6 +7,12 @@ target_link_libraries(animseg PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
   VTK::FiltersCore)
 vtk_module_autoinit(TARGETS animseg MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO)
+# animseg benchmark (CliBenchmarkReport.cxx) draws its PNG plots with VTK's charts, off-screen.
+target_link_libraries(animseg PRIVATE VTK::ChartsCore VTK::ViewsContext2D
+  VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::IOImage)
+vtk_module_autoinit(TARGETS animseg MODULES VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
+  VTK::RenderingFreeType)
 if(NOT SKBUILD)
   install(TARGETS animseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
