@@ -7,6 +7,7 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkErrorCode.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -936,9 +937,11 @@ std::string vtkAnimSegSequenceReader::ReadMeshFile(
     vtkNew<ErrorCollector> errors;
     Observe(reader, errors);
     Observe(reader->GetExecutive(), errors);
-    reader->Update();
+    // The executive's status and the reader's error code too: error events are not emitted
+    // when the application turned vtkObject::GlobalWarningDisplay off.
+    const int ok = reader->GetExecutive()->Update();
     vtkPolyData* result = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-    if (errors->HasError || !result)
+    if (!ok || errors->HasError || !result || reader->GetErrorCode() != vtkErrorCode::NoError)
     {
       return "cannot read " + Quote(fileName) +
         (errors->Message.empty() ? std::string() : ": " + errors->Message);

@@ -704,6 +704,16 @@ TEST(SequenceReader, ErrorsNameThePath)
   EXPECT_FALSE(RunAlgorithm(reader, &errors));
   EXPECT_TRUE(Contains(errors, dir / "trunc/b.vtp")) << errors;
 
+  // Failures are detected even when the application turned VTK's warning display off (then no
+  // error events are emitted).
+  vtkObject::GlobalWarningDisplayOff();
+  for (const std::string name : { "garbage/g.vtp", "garbage/g.ply", "garbage/g.vtk",
+         "garbage/g.stl", "trunc/b.vtp" })
+  {
+    EXPECT_NE(vtkAnimSegSequenceReader::ReadMeshFile(dir / name, pd), "") << name;
+  }
+  vtkObject::GlobalWarningDisplayOn();
+
   // Mixed formats; several .pvd files; a malformed .pvd; a .pvd naming a missing file.
   WriteText(dir / "mixed/1.obj", OctahedronOBJ(1));
   WriteText(dir / "mixed/2.ply", OctahedronPLY(2));
