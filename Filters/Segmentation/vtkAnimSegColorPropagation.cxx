@@ -36,6 +36,36 @@ vtkAnimSegColorPropagation::~vtkAnimSegColorPropagation()
   this->SetSegmentArrayName(nullptr);
   this->SetColorArrayName(nullptr);
   this->SetColorIndexArrayName(nullptr);
+  this->SetReferenceColoring(nullptr, nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegColorPropagation::SetReferenceColoring(vtkDataArray* segments, vtkDataArray* colorIndices)
+{
+  if (this->ReferenceSegments)
+  {
+    this->ReferenceSegments->Delete();
+    this->ReferenceSegments = nullptr;
+  }
+  if (this->ReferenceColorIndices)
+  {
+    this->ReferenceColorIndices->Delete();
+    this->ReferenceColorIndices = nullptr;
+  }
+  if (segments && colorIndices)
+  {
+    this->ReferenceSegments = vtkIntArray::New();
+    this->ReferenceSegments->DeepCopy(segments);
+    this->ReferenceColorIndices = vtkIntArray::New();
+    this->ReferenceColorIndices->DeepCopy(colorIndices);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegColorPropagation::HasReferenceColoring()
+{
+  return this->ReferenceSegments != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -230,8 +260,31 @@ int vtkAnimSegColorPropagation::ExecuteSeries(
         vtkErrorMacro(<< error);
         return 0;
       }
+      if (p == 0 && this->ReferenceSegments)
+      {
+        const vtkIdType n = poses[0]->GetNumberOfPoints();
+        if (this->ReferenceSegments->GetNumberOfComponents() != 1 ||
+          this->ReferenceColorIndices->GetNumberOfComponents() != 1 ||
+          this->ReferenceSegments->GetNumberOfTuples() != n ||
+          this->ReferenceColorIndices->GetNumberOfTuples() != n)
+        {
+          vtkErrorMacro(<< "the reference colouring has "
+                        << this->ReferenceSegments->GetNumberOfTuples() << " segment values and "
+                        << this->ReferenceColorIndices->GetNumberOfTuples()
+                        << " colour indices (one component each expected) for " << n << " points");
+          return 0;
+        }
+        previousSegments = vtkAnimSegEigen::ToLabels(this->ReferenceSegments);
+        previousColors = vtkAnimSegEigen::ToLabels(this->ReferenceColorIndices);
+        if (previousSegments.size() > 0 && previousSegments.minCoeff() < 0)
+        {
+          vtkErrorMacro(<< "the reference segmentation has negative values");
+          return 0;
+        }
+      }
+      const bool propagate = p == 0 ? this->ReferenceSegments != nullptr : this->PropagateColors;
       animseg::SegmentColoring coloring;
-      const animseg::Status status = (p == 0 || !this->PropagateColors)
+      const animseg::Status status = !propagate
         ? animseg::ColorSegments(triangles, segments, coloring, options, threads)
         : animseg::PropagateSegmentColors(
             triangles, previousSegments, previousColors, segments, coloring, options, threads);
@@ -274,4 +327,5 @@ void vtkAnimSegColorPropagation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfColors: " << this->NumberOfColors << "\n";
   os << indent << "SharedSegmentation: " << this->SharedSegmentation << "\n";
   os << indent << "NumberOfDistinctSegmentations: " << this->NumberOfDistinctSegmentations << "\n";
+  os << indent << "ReferenceColoring: " << (this->ReferenceSegments ? "set" : "none") << "\n";
 }

@@ -27,6 +27,12 @@
  * Adjacent segments (a triangle edge joins them) never share a palette index; more than 12
  * colours are used only where a segment has 12 or more differently coloured neighbours.
  *
+ * A reference colouring (SetReferenceColoring: a segmentation and its per-point palette indices
+ * of the same mesh, e.g. the previous output of this filter at another resolution) makes the
+ * first pose take its colours from the reference by the same overlap rule instead of being
+ * coloured afresh, so that a viewer changing the resolution keeps the colours of the parts that
+ * persist.
+ *
  * After an execution, GetNumberOfColors() is the number of palette entries used (largest index
  * + 1, over all poses), GetSharedSegmentation() whether one segmentation was found, and
  * GetNumberOfDistinctSegmentations() how many different ones were coloured.
@@ -37,6 +43,8 @@
 #include "AnimSegSegmentationModule.h"
 #include "vtkAnimSegPoseSeriesAlgorithm.h"
 
+class vtkDataArray;
+class vtkIntArray;
 class vtkLookupTable;
 
 class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegColorPropagation : public vtkAnimSegPoseSeriesAlgorithm
@@ -85,6 +93,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The reference colouring (see the class description): a one-component integer segmentation
+   * and the per-point palette indices of it, both with one value per point. The arrays are
+   * copied. ClearReferenceColoring() (or nullptr) removes it. Default: none.
+   */
+  void SetReferenceColoring(vtkDataArray* segments, vtkDataArray* colorIndices);
+  void ClearReferenceColoring() { this->SetReferenceColoring(nullptr, nullptr); }
+  bool HasReferenceColoring();
+  ///@}
+
+  ///@{
   /// Results of the last execution (see the class description).
   vtkGetMacro(NumberOfColors, int);
   vtkGetMacro(SharedSegmentation, bool);
@@ -123,6 +142,8 @@ protected:
   int NumberOfColors = 0;
   bool SharedSegmentation = false;
   int NumberOfDistinctSegmentations = 0;
+  vtkIntArray* ReferenceSegments = nullptr;
+  vtkIntArray* ReferenceColorIndices = nullptr;
 
 private:
   vtkAnimSegColorPropagation(const vtkAnimSegColorPropagation&) = delete;

@@ -315,3 +315,56 @@ TEST(ColorPropagationFilter, HorseAtThreeResolutions)
     ExpectRGBMatchesIndex(pose);
   }
 }
+
+TEST(ColorPropagationFilter, ReferenceColoringCarriesColoursAcrossResolutions)
+{
+  const int nx = 20, ny = 10;
+  Grid g(nx, ny, 2);
+  Labels coarse(nx * ny), fine(nx * ny);
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      coarse[j * nx + i] = i < 8 ? 0 : 1;
+      fine[j * nx + i] = i < 8 ? (j < 3 ? 2 : 3) : (i < 15 ? 4 : 5);
+    }
+  }
+  auto colourOf = [&](const Labels& labels, vtkAnimSegColorPropagation* filter) {
+    auto series = animseg_test::MakeSeries(g.frames, g.F);
+    auto array = SegmentArray(labels);
+    for (int p = 0; p < 2; ++p)
+    {
+      vtkAnimSegPoseSeries::GetPose(series, p)->GetPointData()->AddArray(array);
+    }
+    filter->SetInputData(series);
+    filter->Update();
+    return vtkSmartPointer<vtkPolyData>(vtkAnimSegPoseSeries::GetPose(filter->GetOutputDataObject(0), 0));
+  };
+  vtkNew<vtkAnimSegColorPropagation> filter;
+  vtkSmartPointer<vtkPolyData> first = colourOf(coarse, filter);
+  const Labels c0 = IndexLabels(first);
+  filter->SetReferenceColoring(first->GetPointData()->GetArray("SegmentId"),
+    first->GetPointData()->GetArray("SegmentColorIndex"));
+  EXPECT_TRUE(filter->HasReferenceColoring());
+  vtkSmartPointer<vtkPolyData> second = colourOf(fine, filter);
+  const Labels c1 = IndexLabels(second);
+  EXPECT_TRUE(filter->GetSharedSegmentation());
+  EXPECT_EQ(c1[5 * nx], c0[0]) << "the larger piece of the left part keeps its colour";
+  EXPECT_EQ(c1[10], c0[19]) << "the larger piece of the right part keeps its colour";
+  EXPECT_EQ(animseg_test::CountColorConflicts(g.F, fine, c1), 0);
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetPose(filter->GetOutputDataObject(0), 1)
+              ->GetPointData()->GetArray("SegmentColor"),
+    second->GetPointData()->GetArray("SegmentColor"))
+    << "still one shared array";
+  // A reference of the wrong size is an error.
+  vtkNew<vtkIntArray> small;
+  small->SetNumberOfValues(3);
+  small->FillValue(0);
+  filter->SetReferenceColoring(small, small);
+  filter->GlobalWarningDisplayOff();
+  EXPECT_EQ(filter->GetExecutive()->Update(), 0);
+  filter->GlobalWarningDisplayOn();
+  filter->ClearReferenceColoring();
+  EXPECT_FALSE(filter->HasReferenceColoring());
+  EXPECT_EQ(filter->GetExecutive()->Update(), 1);
+}
