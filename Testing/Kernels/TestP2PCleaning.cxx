@@ -475,6 +475,32 @@ TEST(P2PCleaning, CriticalHListIsConsistentWithDirectRuns)
       EXPECT_EQ(below.NumberOfSegments, values[i - 1].Count);
     }
   }
+  // The sweep (which re-runs only the steps from the first changed decision) equals a naive sweep
+  // of complete runs.
+  {
+    std::vector<CriticalValue> naive;
+    double h = 0.0;
+    for (;;)
+    {
+      CleaningResult res;
+      ASSERT_TRUE(CleanSegmentGraph(g, h, res, counts));
+      if (naive.empty() || naive.back().Count != res.NumberOfSegments)
+      {
+        naive.push_back({ h, res.NumberOfSegments });
+      }
+      if (res.IntervalHigh > 1.0)
+      {
+        break;
+      }
+      h = res.IntervalHigh;
+    }
+    ASSERT_EQ(naive.size(), values.size());
+    for (size_t i = 0; i < naive.size(); ++i)
+    {
+      EXPECT_EQ(naive[i].H, values[i].H);
+      EXPECT_EQ(naive[i].Count, values[i].Count);
+    }
+  }
   // A run's reported interval of constancy holds at both of its ends.
   for (int j = 0; j <= 40; ++j)
   {

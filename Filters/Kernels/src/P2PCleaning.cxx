@@ -25,6 +25,17 @@ bool AreaAtMost(std::int64_t a, double h, std::int64_t x)
   {
     return false;
   }
+  // Fast path: the double product is within a relative 2^-52 of h * x (a and x < 2^53).
+  const double hx = h * static_cast<double>(x);
+  const double ad = static_cast<double>(a);
+  if (ad < hx * (1.0 - 1e-12))
+  {
+    return true;
+  }
+  if (ad > hx * (1.0 + 1e-12))
+  {
+    return false;
+  }
   int e = 0;
   const double m = std::frexp(h, &e); // h = m * 2^e, m in [0.5, 1)
   const std::int64_t M = static_cast<std::int64_t>(std::ldexp(m, 53)); // exact
@@ -74,6 +85,253 @@ double CriticalRatio(std::int64_t a, std::int64_t x)
   return c;
 }
 
+namespace
+{
+/// The cleaning state machine. With logging on, every write to the state is recorded so that the
+/// state at the start of any step can be restored (used by the sweep over h, which re-runs only
+/// the steps from the first decision that changes).
+class Engine
+{
+public:
+  Engine(const SegmentGraph& graph, bool logging)
+    : G(graph)
+    , Logging(logging)
+  {
+    const size_t r = static_cast<size_t>(graph.NumberOfSegments);
+    const size_t k = static_cast<size_t>(graph.NumberOfPoses);
+    this->Parent.resize(r);
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+    this->Area.assign(graph.Area.begin(), graph.Area.end());
+    this->MinVertex.assign(graph.MinVertex.begin(), graph.MinVertex.end());
+    this->Best.assign(r, -1);
+    this->Absorbed.assign(r, 0);
+    this->StepLow.assign(k, 0.0);
+    this->StepHigh.assign(k, 2.0);
+    this->StepAbsorptions.assign(k, 0);
+    this->Mark.assign(k + 1, 0);
+  }
+
+  /// Runs steps `from` down to 0 (the state must be the one at the start of step `from`).
+  void Run(double h, int from, std::mt19937* rng)
+  {
+    for (int p = from; p >= 0; --p)
+    {
+      this->Mark[static_cast<size_t>(p)] = this->Log.size();
+      this->Step(h, p, rng);
+    }
+  }
+
+  /// Restores the state at the start of step p (logging only).
+  void RestoreStartOf(int p)
+  {
+    const size_t mark = this->Mark[static_cast<size_t>(p)];
+    while (this->Log.size() > mark)
+    {
+      const Entry& e = this->Log.back();
+      switch (e.Kind)
+      {
+        case 0:
+          this->Parent[static_cast<size_t>(e.Index)] = static_cast<int>(e.Old);
+          break;
+        case 1:
+          this->Area[static_cast<size_t>(e.Index)] = e.Old;
+          break;
+        default:
+          this->MinVertex[static_cast<size_t>(e.Index)] = static_cast<int>(e.Old);
+          break;
+      }
+      this->Log.pop_back();
+    }
+  }
+
+  int Find(int x)
+  {
+    while (this->Parent[static_cast<size_t>(x)] != x)
+    {
+      const int grand = this->Parent[static_cast<size_t>(this->Parent[static_cast<size_t>(x)])];
+      this->SetParent(x, grand);
+      x = grand;
+    }
+    return x;
+  }
+
+  const SegmentGraph& G;
+  bool Logging;
+  std::vector<int> Parent, MinVertex, Best;
+  std::vector<std::int64_t> Area;
+  std::vector<char> Absorbed;
+  std::vector<int> Touched, Taken, Order;
+  // Per step of the last run: the largest threshold passed, the smallest failed, and the number
+  // of absorptions.
+  std::vector<double> StepLow, StepHigh;
+  std::vector<int> StepAbsorptions;
+
+private:
+  struct Entry
+  {
+    int Kind;
+    int Index;
+    std::int64_t Old;
+  };
+  std::vector<Entry> Log;
+  std::vector<size_t> Mark;
+
+  void SetParent(int i, int v)
+  {
+    if (this->Logging)
+    {
+      this->Log.push_back({ 0, i, this->Parent[static_cast<size_t>(i)] });
+    }
+    this->Parent[static_cast<size_t>(i)] = v;
+  }
+  void SetArea(int i, std::int64_t v)
+  {
+    if (this->Logging)
+    {
+      this->Log.push_back({ 1, i, this->Area[static_cast<size_t>(i)] });
+    }
+    this->Area[static_cast<size_t>(i)] = v;
+  }
+  void SetMinVertex(int i, int v)
+  {
+    if (this->Logging)
+    {
+      this->Log.push_back({ 2, i, this->MinVertex[static_cast<size_t>(i)] });
+    }
+    this->MinVertex[static_cast<size_t>(i)] = v;
+  }
+
+  // B is a better absorber than C: larger area, then smaller smallest vertex.
+  bool Better(int b, int c) const
+  {
+    const std::int64_t ab = this->Area[static_cast<size_t>(b)], ac = this->Area[static_cast<size_t>(c)];
+    return ab > ac ||
+      (ab == ac && this->MinVertex[static_cast<size_t>(b)] < this->MinVertex[static_cast<size_t>(c)]);
+  }
+  void Offer(int a, int b)
+  {
+    if (this->Area[static_cast<size_t>(b)] <= this->Area[static_cast<size_t>(a)])
+    {
+      return;
+    }
+    int& cur = this->Best[static_cast<size_t>(a)];
+    if (cur < 0)
+    {
+      cur = b;
+      this->Touched.push_back(a);
+    }
+    else if (cur != b && this->Better(b, cur))
+    {
+      cur = b;
+    }
+  }
+
+  void Step(double h, int p, std::mt19937* rng)
+  {
+    const SegmentGraph& g = this->G;
+    const size_t r = static_cast<size_t>(g.NumberOfSegments);
+    double low = 0.0, high = 2.0;
+    int absorptions = 0;
+    const int begin = g.PoseEdgeOffsets[static_cast<size_t>(p)];
+    const int end = g.PoseEdgeOffsets[static_cast<size_t>(p) + 1];
+    if (begin == end)
+    {
+      this->StepLow[static_cast<size_t>(p)] = low;
+      this->StepHigh[static_cast<size_t>(p)] = high;
+      this->StepAbsorptions[static_cast<size_t>(p)] = 0;
+      return;
+    }
+    const int* edges = g.PoseEdges.data() + begin;
+    if (rng)
+    {
+      this->Order.assign(edges, edges + (end - begin));
+      std::shuffle(this->Order.begin(), this->Order.end(), *rng);
+      edges = this->Order.data();
+    }
+    this->Touched.clear();
+    for (int i = 0; i < end - begin; ++i)
+    {
+      const int e = edges[i];
+      int a = this->Find(g.EdgeA[static_cast<size_t>(e)]);
+      int b = this->Find(g.EdgeB[static_cast<size_t>(e)]);
+      if (rng && ((*rng)() & 1u))
+      {
+        std::swap(a, b);
+      }
+      // a != b: the current segments at step p are uniform in pose p, the edge's ends differ there.
+      this->Offer(a, b);
+      this->Offer(b, a);
+    }
+    if (rng)
+    {
+      std::shuffle(this->Touched.begin(), this->Touched.end(), *rng);
+    }
+    // Decisions, on the start-of-step areas.
+    this->Taken.clear();
+    const std::int64_t* cluster = g.ClusterArea.data() + static_cast<size_t>(p) * r;
+    const std::int64_t* parentArea = g.ParentArea.data() + static_cast<size_t>(p) * r;
+    // The interval bounds are the extreme ratios a / x (compared exactly as fractions), turned
+    // into their smallest passing double once per step.
+    std::int64_t lowA = 0, lowX = 1, highA = 1, highX = 0; // 0/1 and 1/0 (= +infinity)
+    for (const int a : this->Touched)
+    {
+      const std::int64_t x = std::min(cluster[a], parentArea[a]);
+      const std::int64_t aa = this->Area[static_cast<size_t>(a)];
+      if (AreaAtMost(aa, h, x))
+      {
+        this->Absorbed[static_cast<size_t>(a)] = 1;
+        this->Taken.push_back(a);
+        if (static_cast<UInt128>(aa) * static_cast<UInt128>(lowX) >
+          static_cast<UInt128>(lowA) * static_cast<UInt128>(x))
+        {
+          lowA = aa;
+          lowX = x;
+        }
+      }
+      else if (static_cast<UInt128>(aa) * static_cast<UInt128>(highX) <
+        static_cast<UInt128>(highA) * static_cast<UInt128>(x))
+      {
+        highA = aa;
+        highX = x;
+      }
+    }
+    low = lowA > 0 ? CriticalRatio(lowA, lowX) : 0.0;
+    high = highX > 0 ? CriticalRatio(highA, highX) : 2.0;
+    // Apply together: each absorbed segment joins the root of its chain.
+    for (const int a : this->Taken)
+    {
+      int root = this->Best[static_cast<size_t>(a)];
+      while (this->Absorbed[static_cast<size_t>(root)])
+      {
+        root = this->Best[static_cast<size_t>(root)];
+      }
+      this->SetParent(a, root);
+    }
+    for (const int a : this->Taken)
+    {
+      const int root = this->Parent[static_cast<size_t>(a)];
+      this->SetArea(root, this->Area[static_cast<size_t>(root)] + this->Area[static_cast<size_t>(a)]);
+      if (this->MinVertex[static_cast<size_t>(a)] < this->MinVertex[static_cast<size_t>(root)])
+      {
+        this->SetMinVertex(root, this->MinVertex[static_cast<size_t>(a)]);
+      }
+    }
+    for (const int a : this->Taken)
+    {
+      this->Absorbed[static_cast<size_t>(a)] = 0;
+    }
+    for (const int a : this->Touched)
+    {
+      this->Best[static_cast<size_t>(a)] = -1;
+    }
+    absorptions = static_cast<int>(this->Taken.size());
+    this->StepLow[static_cast<size_t>(p)] = low;
+    this->StepHigh[static_cast<size_t>(p)] = high;
+    this->StepAbsorptions[static_cast<size_t>(p)] = absorptions;
+  }
+};
+} // namespace
+
 //------------------------------------------------------------------------------
 Status CleanSegmentGraph(
   const SegmentGraph& g, double h, CleaningResult& result, const CleaningOptions& options)
@@ -86,128 +344,17 @@ Status CleanSegmentGraph(
   }
   const int r = g.NumberOfSegments;
   const int k = g.NumberOfPoses;
-  std::vector<int> parent(static_cast<size_t>(r));
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<std::int64_t> area(g.Area.begin(), g.Area.end());
-  std::vector<int> minVertex(g.MinVertex.begin(), g.MinVertex.end());
-  std::vector<int> best(static_cast<size_t>(r), -1);
-  std::vector<char> absorbed(static_cast<size_t>(r), 0);
-  std::vector<int> touched, taken;
-  auto find = [&](int x) {
-    while (parent[static_cast<size_t>(x)] != x)
-    {
-      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-      x = parent[static_cast<size_t>(x)];
-    }
-    return x;
-  };
-  // B is a better absorber than C (both candidates): larger area, then smaller smallest vertex.
-  auto better = [&](int b, int c) {
-    const std::int64_t ab = area[static_cast<size_t>(b)], ac = area[static_cast<size_t>(c)];
-    return ab > ac ||
-      (ab == ac && minVertex[static_cast<size_t>(b)] < minVertex[static_cast<size_t>(c)]);
-  };
-  auto offer = [&](int a, int b) {
-    if (area[static_cast<size_t>(b)] <= area[static_cast<size_t>(a)])
-    {
-      return;
-    }
-    int& cur = best[static_cast<size_t>(a)];
-    if (cur < 0)
-    {
-      cur = b;
-      touched.push_back(a);
-    }
-    else if (cur != b && better(b, cur))
-    {
-      cur = b;
-    }
-  };
-
+  Engine engine(g, false);
   std::mt19937 rng(options.ShuffleSeed);
-  std::vector<int> order;
+  engine.Run(h, k - 1, options.ShuffleSeed != 0 ? &rng : nullptr);
   double low = 0.0, high = 2.0;
   int absorptions = 0;
-  for (int p = k - 1; p >= 0; --p)
+  for (int p = 0; p < k; ++p)
   {
-    const int begin = g.PoseEdgeOffsets[static_cast<size_t>(p)];
-    const int end = g.PoseEdgeOffsets[static_cast<size_t>(p) + 1];
-    if (begin == end)
-    {
-      continue;
-    }
-    const int* edges = g.PoseEdges.data() + begin;
-    if (options.ShuffleSeed != 0)
-    {
-      order.assign(edges, edges + (end - begin));
-      std::shuffle(order.begin(), order.end(), rng);
-      edges = order.data();
-    }
-    touched.clear();
-    for (int i = 0; i < end - begin; ++i)
-    {
-      const int e = edges[i];
-      int a = find(g.EdgeA[static_cast<size_t>(e)]);
-      int b = find(g.EdgeB[static_cast<size_t>(e)]);
-      if (options.ShuffleSeed != 0 && (rng() & 1u))
-      {
-        std::swap(a, b);
-      }
-      // a != b: current segments at step p are uniform in pose p, and the edge's ends differ there.
-      offer(a, b);
-      offer(b, a);
-    }
-    if (options.ShuffleSeed != 0)
-    {
-      std::shuffle(touched.begin(), touched.end(), rng);
-    }
-    // Decisions (start-of-step areas).
-    taken.clear();
-    const std::int64_t* cluster = g.ClusterArea.data() + static_cast<size_t>(p) * r;
-    const std::int64_t* parentArea = g.ParentArea.data() + static_cast<size_t>(p) * r;
-    for (const int a : touched)
-    {
-      const std::int64_t x = std::min(cluster[a], parentArea[a]);
-      const std::int64_t aa = area[static_cast<size_t>(a)];
-      if (AreaAtMost(aa, h, x))
-      {
-        absorbed[static_cast<size_t>(a)] = 1;
-        taken.push_back(a);
-        low = std::max(low, CriticalRatio(aa, x));
-      }
-      else
-      {
-        high = std::min(high, CriticalRatio(aa, x));
-      }
-    }
-    // Apply together: each absorbed segment joins the root of its chain.
-    for (const int a : taken)
-    {
-      int root = best[static_cast<size_t>(a)];
-      while (absorbed[static_cast<size_t>(root)])
-      {
-        root = best[static_cast<size_t>(root)];
-      }
-      parent[static_cast<size_t>(a)] = root;
-    }
-    for (const int a : taken)
-    {
-      const int root = parent[static_cast<size_t>(a)];
-      area[static_cast<size_t>(root)] += area[static_cast<size_t>(a)];
-      minVertex[static_cast<size_t>(root)] =
-        std::min(minVertex[static_cast<size_t>(root)], minVertex[static_cast<size_t>(a)]);
-    }
-    for (const int a : taken)
-    {
-      absorbed[static_cast<size_t>(a)] = 0;
-    }
-    for (const int a : touched)
-    {
-      best[static_cast<size_t>(a)] = -1;
-    }
-    absorptions += static_cast<int>(taken.size());
+    low = std::max(low, engine.StepLow[static_cast<size_t>(p)]);
+    high = std::min(high, engine.StepHigh[static_cast<size_t>(p)]);
+    absorptions += engine.StepAbsorptions[static_cast<size_t>(p)];
   }
-
   result.NumberOfSegments = r - absorptions;
   result.NumberOfAbsorptions = absorptions;
   result.IntervalLow = low;
@@ -221,11 +368,13 @@ Status CleanSegmentGraph(
     roots.reserve(static_cast<size_t>(result.NumberOfSegments));
     for (int s = 0; s < r; ++s)
     {
-      if (find(s) == s)
+      if (engine.Find(s) == s)
       {
         roots.push_back(s);
       }
     }
+    const auto& area = engine.Area;
+    const auto& minVertex = engine.MinVertex;
     std::sort(roots.begin(), roots.end(), [&](int a, int b) {
       const std::int64_t aa = area[static_cast<size_t>(a)], ab = area[static_cast<size_t>(b)];
       return aa > ab ||
@@ -241,7 +390,7 @@ Status CleanSegmentGraph(
     result.SegmentLabels.resize(r);
     for (int s = 0; s < r; ++s)
     {
-      result.SegmentLabels[s] = id[static_cast<size_t>(find(s))];
+      result.SegmentLabels[s] = id[static_cast<size_t>(engine.Find(s))];
     }
     result.VertexLabels.resize(g.NumberOfVertices);
     for (int v = 0; v < g.NumberOfVertices; ++v)
@@ -257,30 +406,43 @@ Status ComputeCriticalH(
   const SegmentGraph& graph, std::vector<CriticalValue>& values, bool* complete, int maximumRuns)
 {
   values.clear();
-  CleaningOptions options;
-  options.ComputeLabels = false;
-  CleaningResult run;
+  const int r = graph.NumberOfSegments;
+  const int k = graph.NumberOfPoses;
+  Engine engine(graph, true);
   double h = 0.0;
   int runs = 0;
   bool done = false;
+  int from = k - 1;
   while (maximumRuns <= 0 || runs < maximumRuns)
   {
-    Status s = CleanSegmentGraph(graph, h, run, options);
-    if (!s)
-    {
-      return s;
-    }
+    // Steps above `from` are those of the previous run (no decision there changes at h).
+    engine.Run(h, from, nullptr);
     ++runs;
-    if (values.empty() || values.back().Count != run.NumberOfSegments)
+    int absorptions = 0;
+    double high = 2.0;
+    int highStep = -1;
+    for (int p = k - 1; p >= 0; --p)
     {
-      values.push_back({ h, run.NumberOfSegments });
+      absorptions += engine.StepAbsorptions[static_cast<size_t>(p)];
+      if (engine.StepHigh[static_cast<size_t>(p)] < high)
+      {
+        high = engine.StepHigh[static_cast<size_t>(p)];
+        highStep = p; // the first (highest) step attaining the minimum
+      }
     }
-    if (!(run.IntervalHigh <= 1.0))
+    const int count = r - absorptions;
+    if (values.empty() || values.back().Count != count)
+    {
+      values.push_back({ h, count });
+    }
+    if (!(high <= 1.0))
     {
       done = true;
       break;
     }
-    h = run.IntervalHigh;
+    h = high;
+    engine.RestoreStartOf(highStep);
+    from = highStep;
   }
   if (complete)
   {
