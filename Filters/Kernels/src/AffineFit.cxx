@@ -374,44 +374,59 @@ Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& 
       statistics[s].MeanX = sumX[s] / w;
     }
   }
-  // Sxx: centred products in vertex order.
+  // Sxx: centred products in vertex order; the centred rest positions are kept for the frames.
+  Points centred(n, 3);
   for (int v = 0; v < n; ++v)
   {
     AffineFitStatistics& s = statistics[labels[v]];
     const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
+    centred.row(v) = dx.transpose();
     s.Sxx.noalias() += dx * dx.transpose();
   }
   // Per frame: mean, then centred cross products and squared norms (each frame independently).
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int f = 0; f < k; ++f)
+  // Each frame accumulates into a compact buffer of all segments (13 doubles each), so that the
+  // scattered per-vertex updates stay in cache, and is then copied to the segments.
+#pragma omp parallel num_threads(threads)
   {
-    const Points& y = frames[f];
-    for (int v = 0; v < n; ++v)
+    std::vector<double> buffer(static_cast<size_t>(Stride) * numberOfSegments);
+#pragma omp for schedule(static)
+    for (int f = 0; f < k; ++f)
     {
-      double* d = statistics[labels[v]].Data.data() + Stride * f;
-      d[0] += y(v, 0);
-      d[1] += y(v, 1);
-      d[2] += y(v, 2);
-    }
-    for (int s = 0; s < numberOfSegments; ++s)
-    {
-      if (statistics[s].W > 0.0)
+      std::fill(buffer.begin(), buffer.end(), 0.0);
+      const Points& y = frames[f];
+      for (int v = 0; v < n; ++v)
       {
-        double* d = statistics[s].Data.data() + Stride * f;
-        d[0] /= statistics[s].W;
-        d[1] /= statistics[s].W;
-        d[2] /= statistics[s].W;
+        double* d = buffer.data() + Stride * labels[v];
+        d[0] += y(v, 0);
+        d[1] += y(v, 1);
+        d[2] += y(v, 2);
       }
-    }
-    for (int v = 0; v < n; ++v)
-    {
-      AffineFitStatistics& s = statistics[labels[v]];
-      double* d = s.Data.data() + Stride * f;
-      const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
-      const Eigen::Vector3d dy = y.row(v).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
-      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
-      sxy.noalias() += dx * dy.transpose();
-      d[12] += dy.squaredNorm();
+      for (int s = 0; s < numberOfSegments; ++s)
+      {
+        const double w = statistics[s].W;
+        if (w > 0.0)
+        {
+          double* d = buffer.data() + Stride * s;
+          d[0] /= w;
+          d[1] /= w;
+          d[2] /= w;
+        }
+      }
+      for (int v = 0; v < n; ++v)
+      {
+        const int s = labels[v];
+        double* d = buffer.data() + Stride * s;
+        const Eigen::Vector3d dx = centred.row(v).transpose();
+        const Eigen::Vector3d dy = y.row(v).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+        sxy.noalias() += dx * dy.transpose();
+        d[12] += dy.squaredNorm();
+      }
+      for (int s = 0; s < numberOfSegments; ++s)
+      {
+        std::copy(buffer.data() + Stride * s, buffer.data() + Stride * (s + 1),
+          statistics[s].Data.data() + Stride * f);
+      }
     }
   }
   return Status::Ok();
