@@ -1,6 +1,8 @@
 #include "vtkAnimSegCleaning.h"
 #include "vtkAnimSegCombineSegmentations.h"
 #include "vtkAnimSegOverSegmentation.h"
+#include "vtkAnimSegPoseClustering.h"
+#include "vtkAnimSegPoseFeature.h"
 
 #include "FilterTestUtilities.h"
 
@@ -20,6 +22,7 @@
 #include "animseg/OverSegmentation.h"
 #include "animseg/P2PCleaning.h"
 #include "animseg/SegmentGraph.h"
+#include "animseg/SyntheticAnimation.h"
 
 #include <gtest/gtest.h>
 
@@ -485,4 +488,67 @@ TEST(CombineFilter, CombinesTwoAnimationsOfOneMesh)
   catcher.Errors.clear();
   bad->Update();
   EXPECT_NE(catcher.Errors.find("input 1 has 100 points"), std::string::npos) << catcher.Errors;
+}
+
+TEST(SegmentationPipeline, EditingAPoseUpdatesOnlyThatPoseAndHOnlyTheCleaning)
+{
+  animseg::SyntheticAnimationParameters parameters;
+  parameters.NumberOfPoses = 8;
+  parameters.NumberOfParts = 6;
+  parameters.Resolution = 10;
+  animseg::SyntheticAnimation animation;
+  ASSERT_TRUE(animseg::GenerateSyntheticAnimation(parameters, animation));
+  vtkSmartPointer<vtkMultiBlockDataSet> series =
+    animseg_test::MakeSeries(animation.Poses, animation.Faces);
+  vtkSmartPointer<vtkPolyData> rest = animseg_test::MakePose(animation.Rest, animation.Faces);
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(series);
+  vtkNew<vtkAnimSegPoseFeature> feature;
+  feature->SetInputConnection(producer->GetOutputPort());
+  feature->SetRestPoseData(rest);
+  vtkNew<vtkAnimSegPoseClustering> clustering;
+  clustering->SetInputConnection(feature->GetOutputPort());
+  clustering->SetNumberOfClusters(6);
+  vtkNew<vtkAnimSegOverSegmentation> realTime, offline;
+  realTime->SetModeToRealTime();
+  realTime->SetInputConnection(clustering->GetOutputPort());
+  offline->SetInputConnection(clustering->GetOutputPort());
+  vtkNew<vtkAnimSegCleaning> clean;
+  clean->SetInputConnection(realTime->GetOutputPort());
+  clean->SetTargetNumberOfSegments(6);
+  clean->Update();
+  offline->Update();
+  EXPECT_EQ(realTime->GetNumberOfPoseUpdates(), 8);
+  EXPECT_EQ(realTime->GetNumberOfSegments(), offline->GetNumberOfSegments());
+  EXPECT_GT(realTime->GetNumberOfSegments(), 6);
+  std::cout << "synthetic 6-part animation, 8 poses x 6 clusters: " << realTime->GetNumberOfSegments()
+            << " segments; target 6 -> " << clean->GetReachedSegments() << " at h = "
+            << clean->GetUsedH() << std::endl;
+
+  // Changing H or the target runs only the cleaning.
+  const int featureRuns = feature->GetExecutionCount(), clusteringRuns = clustering->GetExecutionCount();
+  const int osRuns = realTime->GetExecutionCount(), cleanRuns = clean->GetExecutionCount();
+  clean->SetTargetNumberOfSegments(0);
+  clean->SetH(0.2);
+  clean->Update();
+  clean->SetTargetNumberOfSegments(4);
+  clean->Update();
+  EXPECT_EQ(feature->GetExecutionCount(), featureRuns);
+  EXPECT_EQ(clustering->GetExecutionCount(), clusteringRuns);
+  EXPECT_EQ(realTime->GetExecutionCount(), osRuns);
+  EXPECT_EQ(clean->GetExecutionCount(), cleanRuns + 2);
+
+  // Edit pose 3 (new coordinates): one pose recomputed by every stage, same as from scratch.
+  vtkPolyData* pose3 = vtkAnimSegPoseSeries::GetPose(series, 3);
+  vtkNew<vtkPoints> moved;
+  moved->DeepCopy(vtkAnimSegPoseSeries::GetPose(series, 6)->GetPoints());
+  pose3->SetPoints(moved);
+  series->Modified();
+  clean->Update();
+  offline->Update();
+  EXPECT_EQ(feature->GetNumberOfPosesComputed(), 1);
+  EXPECT_EQ(clustering->GetNumberOfPosesComputed(), 1);
+  EXPECT_LE(realTime->GetNumberOfPoseUpdates(), 1);
+  EXPECT_TRUE((ToLabels(Segments(realTime->GetOutput(), 0)).array() ==
+    ToLabels(Segments(offline->GetOutput(), 0)).array()).all());
 }
