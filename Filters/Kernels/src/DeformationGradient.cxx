@@ -31,7 +31,14 @@ double RotationAngle(const Eigen::Matrix3d& R)
   const double z = R(1, 0) - R(0, 1);
   const double sine = 0.5 * std::sqrt(x * x + y * y + z * z);
   const double cosine = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
-  return std::atan2(sine, cosine);
+  // atan2(sine, cosine) through std::atan, which is much cheaper than std::atan2 here: the
+  // half-angle form tan(a/2) = sin / (1 + cos) below 120 degrees, pi - atan(sin / -cos) above
+  // (both accurate: no cancellation in either branch).
+  if (cosine > -0.5)
+  {
+    return 2.0 * std::atan(sine / (1.0 + cosine));
+  }
+  return M_PI - std::atan(sine / -cosine);
 }
 
 //------------------------------------------------------------------------------
@@ -47,7 +54,7 @@ Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R)
     {
       return Eigen::Vector3d::Zero();
     }
-    const double angle = std::atan2(sine, cosine);
+    const double angle = 2.0 * std::atan(sine / (1.0 + cosine)); // atan2(sine, cosine)
     return vee * (0.5 * angle / sine);
   }
   // Large angles: through the quaternion (robust near pi).

@@ -548,59 +548,71 @@ std::vector<int> UniformSeeds(
   return seeds;
 }
 
-/// A heap entry of the region growing: 16 bytes. The cluster that offered the entry is looked up
-/// in `offer` (an entry is only pushed when it lowers the vertex's best cost, so the cheapest
-/// entry of a vertex is its latest and pops first; later, costlier ones find it labelled).
-struct GrowEntry
-{
-  double Cost;
-  std::uint32_t Order;
-  int Vertex;
-  bool operator>(const GrowEntry& other) const
-  {
-    return this->Cost > other.Cost || (this->Cost == other.Cost && this->Order > other.Order);
-  }
-};
+/// Number of cost levels of the region-growing queue.
+constexpr int GrowLevels = 4096;
 
+/**
+ * The growth queue: a bucket queue over the feature distance sqrt(cost), quantised into
+ * GrowLevels levels of the feature's bounding-box diagonal, first-in first-out within a level.
+ * Versus an exact heap this only reorders vertices whose distances differ by less than
+ * diagonal / GrowLevels, and it is O(1) per operation. An entry is pushed only when it lowers the
+ * vertex's best exact cost; the cluster that offered that best cost is kept in `Offer`, and a
+ * vertex is assigned to it when its first entry pops (later entries find it labelled).
+ */
 struct GrowWorkspace
 {
   std::vector<double> Best;
   std::vector<int> Offer;
-  std::vector<GrowEntry> Heap;
+  std::vector<std::vector<int>> Levels;
+  std::vector<size_t> Heads;
 };
 
 void Grow(const Problem& problem, const std::vector<int>& seeds,
-  const std::vector<double>& reference, Labels& labels, GrowWorkspace& work)
+  const std::vector<double>& reference, double diagonal, Labels& labels, GrowWorkspace& work)
 {
   const int d = problem.D;
   const VertexAdjacency& adjacency = *problem.Adjacency;
   labels.setConstant(problem.N, -1);
   work.Best.assign(static_cast<size_t>(problem.N), std::numeric_limits<double>::infinity());
   work.Offer.assign(static_cast<size_t>(problem.N), -1);
-  std::vector<GrowEntry>& heap = work.Heap;
-  heap.clear();
-  const std::greater<GrowEntry> later;
-  std::uint32_t order = 0;
+  work.Levels.resize(GrowLevels);
+  work.Heads.assign(GrowLevels, 0);
+  for (auto& level : work.Levels)
+  {
+    level.clear();
+  }
+  const double scale = diagonal > 0.0 ? (GrowLevels - 1) / diagonal : 0.0;
+  auto levelOf = [&](double cost) {
+    const double q = std::sqrt(cost) * scale;
+    return q >= GrowLevels - 1 ? GrowLevels - 1 : static_cast<int>(q);
+  };
   for (size_t c = 0; c < seeds.size(); ++c)
   {
     work.Best[seeds[c]] = 0.0;
     work.Offer[seeds[c]] = static_cast<int>(c);
-    heap.push_back(GrowEntry{ 0.0, order++, seeds[c] });
-    std::push_heap(heap.begin(), heap.end(), later);
+    work.Levels[0].push_back(seeds[c]);
   }
-  while (!heap.empty())
+  int current = 0;
+  while (current < GrowLevels)
   {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const GrowEntry top = heap.back();
-    heap.pop_back();
-    if (labels[top.Vertex] >= 0)
+    std::vector<int>& level = work.Levels[current];
+    if (work.Heads[current] == level.size())
+    {
+      level.clear();
+      work.Heads[current] = 0;
+      ++current;
+      continue;
+    }
+    const int vertex = level[work.Heads[current]++];
+    if (labels[vertex] >= 0)
     {
       continue;
     }
-    const int cluster = work.Offer[top.Vertex];
-    labels[top.Vertex] = cluster;
+    const int cluster = work.Offer[vertex];
+    labels[vertex] = cluster;
     const double* ref = reference.data() + static_cast<size_t>(cluster) * d;
-    for (const int* it = adjacency.Begin(top.Vertex); it != adjacency.End(top.Vertex); ++it)
+    int lowest = current;
+    for (const int* it = adjacency.Begin(vertex); it != adjacency.End(vertex); ++it)
     {
       const int v = *it;
       if (labels[v] >= 0)
@@ -612,11 +624,30 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
       {
         work.Best[v] = cost;
         work.Offer[v] = cluster;
-        heap.push_back(GrowEntry{ cost, order++, v });
-        std::push_heap(heap.begin(), heap.end(), later);
+        const int l = levelOf(cost);
+        work.Levels[l].push_back(v);
+        lowest = std::min(lowest, l);
       }
     }
+    current = lowest;
   }
+}
+
+/// Diagonal of the bounding box of the features (the largest possible feature distance).
+double FeatureDiagonal(const Problem& problem)
+{
+  double sum = 0.0;
+  for (int k = 0; k < problem.D; ++k)
+  {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int v = 0; v < problem.N; ++v)
+    {
+      lo = std::min(lo, problem.F[static_cast<size_t>(v) * problem.D + k]);
+      hi = std::max(hi, problem.F[static_cast<size_t>(v) * problem.D + k]);
+    }
+    sum += (hi - lo) * (hi - lo);
+  }
+  return std::sqrt(sum);
 }
 
 void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& topology, int k,
@@ -632,12 +663,13 @@ void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& 
     std::copy(problem.Feature(seeds[c]), problem.Feature(seeds[c]) + d, reference.begin() + c * d);
   }
   GrowWorkspace work;
+  const double diagonal = FeatureDiagonal(problem);
   std::vector<int> depth(static_cast<size_t>(problem.N));
   std::vector<int> queue;
   std::vector<double> weight(static_cast<size_t>(m));
   for (int pass = 0; pass < iterations; ++pass)
   {
-    Grow(problem, seeds, reference, labels, work);
+    Grow(problem, seeds, reference, diagonal, labels, work);
     if (pass + 1 == iterations)
     {
       break;
