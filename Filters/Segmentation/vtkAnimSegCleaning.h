@@ -33,11 +33,10 @@
 
 #include "AnimSegSegmentationModule.h"
 #include "vtkAnimSegPoseSeriesAlgorithm.h"
+#include "vtkDoubleArray.h" // for the vtkNew member
 #include "vtkNew.h"
 
 #include <memory>
-
-class vtkDoubleArray;
 
 class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegCleaning : public vtkAnimSegPoseSeriesAlgorithm
 {
