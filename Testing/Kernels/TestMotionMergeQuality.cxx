@@ -106,6 +106,8 @@ TEST(MotionMergeQuality, HorseGallopFromSingleVertices)
 #include "animseg/PoseClustering.h"
 #include "animseg/PoseFeatures.h"
 
+// Rotation vector -> per-pose top-down clustering (K clusters per pose) -> over-segmentation ->
+// motion merge -> boundary refinement, for K = 10 and 40, and the best of the two per count.
 TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
 {
   Points rest;
@@ -118,9 +120,10 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
   const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
-  for (int clusters : { 10, 20 })
+  const std::vector<int> targetCounts = { 10, 14, 18, 24, 30, 40 };
+  std::map<int, double> best;
+  for (int clusters : { 10, 40 })
   {
-    // Rotation vector -> per-pose top-down clustering -> over-segmentation.
     auto start = std::chrono::steady_clock::now();
     PoseFeatureRest featureRest;
     ASSERT_TRUE(featureRest.Build(rest, faces));
@@ -155,7 +158,7 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
     std::printf("horse default pipeline, %d clusters per pose: %d over-segments; per-pose stage "
                 "%.3f s, merge tree %.3f s\n",
       clusters, segments, perPoseTime, mergeTime);
-    for (int count : { 10, 14, 18, 24, 30, 40 })
+    for (int count : targetCounts)
     {
       Labels merged, refined;
       ASSERT_TRUE(tree.Cut(count, merged));
@@ -163,11 +166,26 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
       BoundaryRefinementResult result;
       ASSERT_TRUE(RefineBoundaries(rest, frames, faces, merged, 10, refined, result));
       const double refineTime = Seconds(start);
+      const double e = animseg_test::ScaleFreeERMS(result.FinalError(), n, k, diagonal);
       std::printf("  %2d segments: E_RMS merged %6.3f, refined %6.3f (%d rounds); refine %.3f s\n",
-        count, animseg_test::ScaleFreeERMS(tree.TotalResidual(count), n, k, diagonal),
-        animseg_test::ScaleFreeERMS(result.FinalError(), n, k, diagonal), result.Iterations,
-        refineTime);
+        count, animseg_test::ScaleFreeERMS(tree.TotalResidual(count), n, k, diagonal), e,
+        result.Iterations, refineTime);
       EXPECT_EQ(animseg_test::CountDisconnected(refined, faces), 0);
+      EXPECT_EQ(animseg_test::CountLabels(refined), count);
+      best[count] = best.count(count) ? std::min(best[count], e) : e;
     }
   }
+  const std::map<int, double> kmeans = { { 10, 21.4 }, { 18, 11.5 }, { 30, 7.3 } };
+  const std::map<int, double> prototype = { { 10, 11.63 }, { 18, 6.01 }, { 30, 3.55 } };
+  std::printf("horse best of K = 10, 40:");
+  for (int count : targetCounts)
+  {
+    std::printf("  %d: %.3f", count, best[count]);
+    if (kmeans.count(count))
+    {
+      EXPECT_LT(best[count], kmeans.at(count)) << "k-means reference at " << count;
+      std::printf(" (prototype %.2f)", prototype.at(count));
+    }
+  }
+  std::printf("\n");
 }
