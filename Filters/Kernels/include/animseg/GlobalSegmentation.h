@@ -31,7 +31,8 @@
  *   since it was scored is re-scored when it reaches the top of the queue (exact greedy when merge
  *   costs only grow, which is the usual case; it keeps the cost near O(#E log #E) evaluations).
  *   Segments are connected by construction; a mesh with more separate pieces than the target is
- *   an error.
+ *   an error. Memory: 6 + 12k doubles per vertex (elephant-gallop, 42k vertices x 48 frames:
+ *   about 200 MB); time on elephant-gallop about 4.4 s of CPU.
  *
  * Connected option (MakeSegmentsConnected): the segments are split into their connected mesh
  * components; while there are more components than the target, the component with the fewest
