@@ -402,8 +402,8 @@ Status CleanSegmentGraph(
 }
 
 //------------------------------------------------------------------------------
-Status ComputeCriticalH(
-  const SegmentGraph& graph, std::vector<CriticalValue>& values, bool* complete, int maximumRuns)
+Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& values,
+  bool* complete, int maximumRuns, int* numberOfRuns)
 {
   values.clear();
   const int r = graph.NumberOfSegments;
@@ -447,6 +447,10 @@ Status ComputeCriticalH(
   if (complete)
   {
     *complete = done;
+  }
+  if (numberOfRuns)
+  {
+    *numberOfRuns = runs;
   }
   return Status::Ok();
 }
@@ -553,13 +557,14 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
   std::vector<CriticalValue>& values = criticalCache ? *criticalCache : local;
   if (values.empty())
   {
-    s = ComputeCriticalH(graph, values);
+    int runs = 0;
+    s = ComputeCriticalH(graph, values, nullptr, 0, &runs);
     if (!s)
     {
       values.clear();
       return s;
     }
-    solution.NumberOfRuns += static_cast<int>(values.size());
+    solution.NumberOfRuns += runs;
   }
   int bestIndex = -1;
   auto width = [&](size_t i) {

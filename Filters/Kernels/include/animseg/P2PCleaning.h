@@ -109,7 +109,7 @@ struct CriticalValue
  *                         sweep reached h = 1.
  */
 Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& values,
-  bool* complete = nullptr, int maximumRuns = 0);
+  bool* complete = nullptr, int maximumRuns = 0, int* numberOfRuns = nullptr);
 
 /// The outcome of SolveTargetNumberOfSegments.
 struct TargetSolution
@@ -119,7 +119,7 @@ struct TargetSolution
   bool Exact = false;  ///< Reached == Target
   double H = 0.0;      ///< the h used: the middle of the interval [Low, High] that gives Reached
   double Low = 0.0, High = 0.0; ///< that interval (High is capped at 1)
-  int NumberOfRuns = 0;
+  int NumberOfRuns = 0;        ///< cleaning runs made (probes + sweep runs)
   bool UsedFullSweep = false; ///< bisection alone did not settle it
 };
 
