@@ -10,9 +10,9 @@ vtk_module_autoinit(TARGETS animseg MODULES AnimSeg::Core AnimSeg::Segmentation 
 # animseg benchmark (CliBenchmarkReport.cxx) draws its PNG plots with VTK's charts, off-screen.
 target_link_libraries(animseg PRIVATE VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::IOImage)
+  VTK::InteractionStyle VTK::IOImage)
 vtk_module_autoinit(TARGETS animseg MODULES VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
-  VTK::RenderingFreeType)
+  VTK::RenderingFreeType VTK::InteractionStyle)
 if(NOT SKBUILD)
   install(TARGETS animseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()

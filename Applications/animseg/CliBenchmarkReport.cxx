@@ -81,6 +81,21 @@ void Check(const animseg::Status& status, const std::string& what)
   }
 }
 
+/// The best (smallest) wall time in ms of `repeats` runs of `run` (short stages are repeated so
+/// that one preemption by another job does not decide the figure).
+template <class Run>
+double BestOf(int repeats, Run run)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < repeats; ++r)
+  {
+    Clock clock;
+    run();
+    best = std::min(best, clock.Ms());
+  }
+  return best;
+}
+
 std::string Fixed(double value, int digits)
 {
   if (!std::isfinite(value))
@@ -783,7 +798,8 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
         "**milliseconds**; per-pose columns are ms per pose. The paper's rows (i7-870, "
         "multi-threaded, elephant gallop, 24 poses) are converted from seconds. \"real-time\" is "
         "the sum of the per-pose columns (ms per pose), \"off-line\" is poses × (feature + "
-        "clustering) + over-segmentation + segment graph + one cleaning.\n\n"
+        "clustering) + over-segmentation + segment graph + one cleaning. Feature and clustering "
+        "are timed once (all poses); the shorter stages are the best of 3 runs.\n\n"
         "| animation | poses | clusters | feature /pose | clustering /pose | propagate colours "
         "/pose | variable seg. /pose | variable colours /pose | over-segmentation (segments) | "
         "p2p-cleaning (segments) | solve target 18 | real-time /pose | off-line |\n"
@@ -1148,47 +1164,47 @@ PaperStageTimes MeasurePaperStages(
 
   // Colour propagation between consecutive pose clusterings.
   std::vector<animseg::SegmentColoring> colorings;
-  clock.Reset();
-  Check(animseg::ColorSegmentationSequence(animation.Triangles, labels, colorings,
-          animseg::ColoringOptions(), threads),
-    "colour propagation");
-  t.PropagateColorsMsPerPose = clock.Ms() / poses;
+  t.PropagateColorsMsPerPose = BestOf(3, [&]() {
+    Check(animseg::ColorSegmentationSequence(animation.Triangles, labels, colorings,
+            animseg::ColoringOptions(), threads),
+      "colour propagation");
+  }) / poses;
 
   // Variable segmentation and its colours.
   std::vector<animseg::Labels> variable;
   std::vector<int> variableCounts;
-  clock.Reset();
-  Check(animseg::ComputeVariableSegmentation(adjacency, labels, variable, variableCounts, threads),
-    "variable segmentation");
-  t.VariableMsPerPose = clock.Ms() / poses;
-  clock.Reset();
-  Check(animseg::ColorSegmentationSequence(animation.Triangles, variable, colorings,
-          animseg::ColoringOptions(), threads),
-    "variable colours");
-  t.VariableColorsMsPerPose = clock.Ms() / poses;
+  t.VariableMsPerPose = BestOf(3, [&]() {
+    Check(animseg::ComputeVariableSegmentation(adjacency, labels, variable, variableCounts, threads),
+      "variable segmentation");
+  }) / poses;
+  t.VariableColorsMsPerPose = BestOf(3, [&]() {
+    Check(animseg::ColorSegmentationSequence(animation.Triangles, variable, colorings,
+            animseg::ColoringOptions(), threads),
+      "variable colours");
+  }) / poses;
 
   // Offline over-segmentation.
   animseg::Labels segments;
-  clock.Reset();
-  Check(animseg::ComputeOverSegmentation(adjacency, labels, segments, t.OverSegments, threads),
-    "over-segmentation");
-  t.OverSegmentationMs = clock.Ms();
+  t.OverSegmentationMs = BestOf(3, [&]() {
+    Check(animseg::ComputeOverSegmentation(adjacency, labels, segments, t.OverSegments, threads),
+      "over-segmentation");
+  });
 
   // p2p-cleaning: the segment graph, solving the target, one cleaning at the solved h.
   animseg::SegmentGraph graph;
-  clock.Reset();
-  const Eigen::VectorXd restAreas = animseg::VertexAreas(animation.Rest, animation.Triangles);
-  Check(animseg::BuildSegmentGraph(adjacency, labels, segments, restAreas, graph, threads),
-    "segment graph");
-  t.SegmentGraphMs = clock.Ms();
+  t.SegmentGraphMs = BestOf(3, [&]() {
+    const Eigen::VectorXd restAreas = animseg::VertexAreas(animation.Rest, animation.Triangles);
+    Check(animseg::BuildSegmentGraph(adjacency, labels, segments, restAreas, graph, threads),
+      "segment graph");
+  });
   animseg::TargetSolution solution;
-  clock.Reset();
-  Check(animseg::SolveTargetNumberOfSegments(graph, t.CleaningTarget, solution), "solve target");
-  t.SolveTargetMs = clock.Ms();
+  t.SolveTargetMs = BestOf(3, [&]() {
+    Check(animseg::SolveTargetNumberOfSegments(graph, t.CleaningTarget, solution), "solve target");
+  });
   animseg::CleaningResult cleaned;
-  clock.Reset();
-  Check(animseg::CleanSegmentGraph(graph, solution.H, cleaned), "cleaning");
-  t.CleaningMs = clock.Ms();
+  t.CleaningMs = BestOf(3, [&]() {
+    Check(animseg::CleanSegmentGraph(graph, solution.H, cleaned), "cleaning");
+  });
   t.CleanedSegments = cleaned.NumberOfSegments;
 
   t.RealTimeMsPerPose = t.FeatureMsPerPose + t.ClusteringMsPerPose + t.PropagateColorsMsPerPose +

@@ -36,7 +36,7 @@ int RunBenchmark(const Arguments& arguments)
   ApplyCommonOptions(commandLine);
   if (!commandLine.Has("output"))
   {
-    throw UsageError("animseg benchmark: --output REPORT_DIR is required");
+    throw UsageError("benchmark: --output REPORT_DIR is required");
   }
   BenchmarkReportOptions options;
   options.DataDirectory = commandLine.Has("data") ? commandLine.Get("data") : std::string();
@@ -46,7 +46,7 @@ int RunBenchmark(const Arguments& arguments)
   {
     if (count < 1)
     {
-      throw UsageError("animseg benchmark: --counts must be positive, got " + std::to_string(count));
+      throw UsageError("benchmark: --counts must be positive, got " + std::to_string(count));
     }
   }
   options.NumberOfThreads = commandLine.GetInt("threads");

@@ -16,7 +16,7 @@ if(TARGET AnimSegBenchmark)
   target_include_directories(AnimSegBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Applications/animseg")
   target_link_libraries(AnimSegBenchmark PRIVATE VTK::ChartsCore VTK::ViewsContext2D
     VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::RenderingFreeType VTK::IOImage)
+    VTK::RenderingFreeType VTK::InteractionStyle VTK::IOImage)
   vtk_module_autoinit(TARGETS AnimSegBenchmark MODULES VTK::RenderingContextOpenGL2
-    VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 endif()
