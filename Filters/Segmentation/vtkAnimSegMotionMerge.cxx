@@ -6,6 +6,8 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
@@ -67,6 +69,34 @@ int vtkAnimSegMotionMerge::GetNumberOfInitialSegments() const
 int vtkAnimSegMotionMerge::GetMinimumNumberOfSegments() const
 {
   return this->Internals->Valid ? this->Internals->Tree.MinimumNumberOfSegments() : 0;
+}
+
+int vtkAnimSegMotionMerge::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->GeometryAlreadyValidated = false;
+  vtkInternals& cache = *this->Internals;
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (cache.Valid && input)
+  {
+    const std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(input);
+    vtkPolyData* rest = nullptr;
+    if (this->GetNumberOfInputConnections(1) > 0)
+    {
+      rest = vtkPolyData::GetData(inputVector[1], 0);
+    }
+    else if (this->RestPoseIndex < static_cast<int>(poses.size()))
+    {
+      rest = poses[static_cast<size_t>(this->RestPoseIndex)];
+    }
+    const bool allPoses = std::find(poses.begin(), poses.end(), nullptr) == poses.end();
+    this->GeometryAlreadyValidated = rest && allPoses &&
+      static_cast<int>(poses.size()) == cache.NumberOfPoses && cache.Rest == rest &&
+      cache.InputTime == SeriesTime(poses, rest);
+  }
+  const int ok = this->Superclass::RequestData(request, inputVector, outputVector);
+  this->GeometryAlreadyValidated = false;
+  return ok;
 }
 
 int vtkAnimSegMotionMerge::ExecuteSeries(

@@ -80,6 +80,14 @@ protected:
   int ExecuteSeries(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest,
     vtkMultiBlockDataSet* output) override;
 
+  /// Checks whether the cached tree will be reused (same input times), so that re-targeting
+  /// skips the coordinate checks (they passed when the tree was built and the coordinates have
+  /// not changed since), then runs the base class.
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  bool NeedsGeometry() override { return !this->GeometryAlreadyValidated; }
+  bool GeometryAlreadyValidated = false;
+
   int NumberOfSegments = 10;
   bool StartFromVertices = false;
   char* InputArrayName = nullptr;
