@@ -489,11 +489,16 @@ TEST(PoseClusteringFilter, PerPoseCachingThroughThePipeline)
   EXPECT_EQ(clustering->GetNumberOfPosesComputed(), 0);
 }
 
-TEST(PoseClusteringFilter, SyntheticAnimationClustersDoNotStraddleParts)
+class SyntheticStraddle : public ::testing::TestWithParam<animseg::SyntheticShape>
 {
+};
+
+TEST_P(SyntheticStraddle, ClustersDoNotStraddleDifferentlyMovingParts)
+{
+  const bool chain = GetParam() == animseg::SyntheticShape::Chain;
   animseg::SyntheticAnimationParameters parameters;
-  parameters.Shape = animseg::SyntheticShape::Chain;
-  parameters.NumberOfParts = 5;
+  parameters.Shape = GetParam();
+  parameters.NumberOfParts = chain ? 5 : 10;
   parameters.NumberOfPoses = 6;
   parameters.Resolution = 16;
   parameters.BlendWidth = 0.0;
@@ -507,7 +512,7 @@ TEST(PoseClusteringFilter, SyntheticAnimationClustersDoNotStraddleParts)
   vtkNew<vtkAnimSegPoseClustering> clustering;
   clustering->SetInputConnection(feature->GetOutputPort());
   clustering->SetFeatureArrayName("RotationVector");
-  clustering->SetNumberOfClusters(10);
+  clustering->SetNumberOfClusters(2 * parameters.NumberOfParts);
   const int n = static_cast<int>(animation.Rest.rows());
   const animseg::VertexAdjacency adjacency = animseg::BuildVertexAdjacency(n, animation.Faces);
   const animseg::Labels& part = animation.TruePartId;
@@ -568,6 +573,9 @@ TEST(PoseClusteringFilter, SyntheticAnimationClustersDoNotStraddleParts)
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(PoseClusteringFilter, SyntheticStraddle,
+  ::testing::Values(animseg::SyntheticShape::Chain, animseg::SyntheticShape::Quadruped));
 
 TEST(PoseClusteringFilter, RealAnimationsClustersConnected)
 {
