@@ -14,15 +14,18 @@
  *   measured reference figures (horse 21.4 / 11.5 / 7.3 at 10 / 18 / 30) are reproduced by
  *   KMeansPlusPlus with Restarts = 10 (21.43 / 11.39 / 7.8-8.5), i.e. the usual library default.
  * - Spectral ([DATTS08]-style): SampleFraction (1%) of the vertices, at least 2 NumberOfSegments,
- *   drawn uniformly with the seed. Affinity of two samples (SpectralAffinity): by default from the
- *   distance of their trajectories with self-tuning local scales; optionally from the variation
- *   of their Euclidean distance over the frames (rigidity, as [DATTS08] motivate it; on
- *   horse-gallop it scores much worse, 20-26 scale-free E_RMS at 10-30 segments). Normalised
- *   spectral embedding
- *   (Ng-Jordan-Weiss: D^-1/2 W D^-1/2, the NumberOfSegments leading eigenvectors, rows
- *   normalised), k-means of the samples' embeddings (k-means++ seeding, 10 restarts with derived
- *   seeds, lowest inertia wins). Every vertex then takes the cluster of its nearest sample in
- *   trajectory space (concatenated coordinates over all frames).
+ *   drawn uniformly with the seed. Normalised spectral embedding of the samples (Ng-Jordan-Weiss:
+ *   D^-1/2 W D^-1/2, the NumberOfSegments leading eigenvectors, rows normalised), k-means of the
+ *   embeddings (k-means++ seeding, 10 restarts with derived seeds, lowest inertia wins), then
+ *   every vertex joins a sample cluster. Two variants (SpectralAffinity):
+ *   TrajectoryDistance (default): affinity exp(-||p_i - p_j||^2 / (sigma_i sigma_j)) of the
+ *   trajectories (self-tuning local scales), every vertex takes the cluster of its nearest sample
+ *   in trajectory space. DistanceVariation: affinity from the standard deviation over the frames
+ *   of the samples' distance (rigidity, as [DATTS08] motivate it; local scales too), every vertex
+ *   takes the cluster whose samples' distances to it vary least on average. DistanceVariation
+ *   recovers exactly rigid parts (synthetic tests) but scores much worse on horse-gallop
+ *   (scale-free E_RMS 39.8 / 19.4 / 12.0 at 10 / 18 / 30 against 20.1 / 11.4 / 9.0), hence the
+ *   default.
  * - BottomUp ([SY07]-style): every vertex starts as its own cluster; the pair of adjacent clusters
  *   (sharing a mesh edge) whose union increases the total rigid fit error least is merged, until
  *   NumberOfSegments remain. The rigid fit error of a cluster is sum_f min_{R,t} sum_v
