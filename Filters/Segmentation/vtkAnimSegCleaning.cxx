@@ -201,7 +201,8 @@ int vtkAnimSegCleaning::ExecuteSeries(
     animseg::TargetSolution solution;
     animseg::Status s =
       animseg::SolveTargetNumberOfSegments(
-      graph, this->TargetNumberOfSegments, solution, &this->Internals->Critical);
+      graph, this->TargetNumberOfSegments, solution, &this->Internals->Critical,
+      this->GetResolvedNumberOfThreads());
     if (!s)
     {
       vtkErrorMacro(<< s.Message());
@@ -296,7 +297,8 @@ vtkDoubleArray* vtkAnimSegCleaning::ComputeCriticalH()
   std::vector<animseg::CriticalValue>& values = this->Internals->Critical;
   if (values.empty())
   {
-    animseg::Status s = animseg::ComputeCriticalH(this->Internals->Graph, values);
+    animseg::Status s = animseg::ComputeCriticalH(
+      this->Internals->Graph, values, nullptr, 0, nullptr, this->GetResolvedNumberOfThreads());
     if (!s)
     {
       values.clear();

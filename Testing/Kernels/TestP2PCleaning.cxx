@@ -475,6 +475,20 @@ TEST(P2PCleaning, CriticalHListIsConsistentWithDirectRuns)
       EXPECT_EQ(below.NumberOfSegments, values[i - 1].Count);
     }
   }
+  // Identical for any thread count (chunked parallel sweep).
+  {
+    std::vector<CriticalValue> one, two;
+    bool c1 = false, c2 = false;
+    ASSERT_TRUE(ComputeCriticalH(g, one, &c1, 0, nullptr, 1));
+    ASSERT_TRUE(ComputeCriticalH(g, two, &c2, 0, nullptr, 2));
+    EXPECT_TRUE(c1 && c2);
+    ASSERT_EQ(one.size(), two.size());
+    for (size_t i = 0; i < one.size(); ++i)
+    {
+      EXPECT_EQ(one[i].H, two[i].H);
+      EXPECT_EQ(one[i].Count, two[i].Count);
+    }
+  }
   // The sweep (which re-runs only the steps from the first changed decision) equals a naive sweep
   // of complete runs.
   {

@@ -1,5 +1,7 @@
 #include "animseg/P2PCleaning.h"
 
+#include "animseg/Threads.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -401,17 +403,17 @@ Status CleanSegmentGraph(
   return Status::Ok();
 }
 
-//------------------------------------------------------------------------------
-Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& values,
-  bool* complete, int maximumRuns, int* numberOfRuns)
+namespace
 {
-  values.clear();
+/// Sweeps h from `start` until the interval of the last run reaches `end` (or h = 1 when `end`
+/// > 1): appends (interval low, count) for every run. Returns false when maximumRuns stopped it.
+bool SweepRange(const SegmentGraph& graph, double start, double end, int maximumRuns,
+  std::vector<CriticalValue>& entries, int& runs)
+{
   const int r = graph.NumberOfSegments;
   const int k = graph.NumberOfPoses;
   Engine engine(graph, true);
-  double h = 0.0;
-  int runs = 0;
-  bool done = false;
+  double h = start;
   int from = k - 1;
   while (maximumRuns <= 0 || runs < maximumRuns)
   {
@@ -419,30 +421,74 @@ Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& v
     engine.Run(h, from, nullptr);
     ++runs;
     int absorptions = 0;
-    double high = 2.0;
+    double low = 0.0, high = 2.0;
     int highStep = -1;
     for (int p = k - 1; p >= 0; --p)
     {
       absorptions += engine.StepAbsorptions[static_cast<size_t>(p)];
+      low = std::max(low, engine.StepLow[static_cast<size_t>(p)]);
       if (engine.StepHigh[static_cast<size_t>(p)] < high)
       {
         high = engine.StepHigh[static_cast<size_t>(p)];
         highStep = p; // the first (highest) step attaining the minimum
       }
     }
-    const int count = r - absorptions;
-    if (values.empty() || values.back().Count != count)
+    entries.push_back({ low, r - absorptions });
+    if (!(high <= 1.0) || high >= end)
     {
-      values.push_back({ h, count });
-    }
-    if (!(high <= 1.0))
-    {
-      done = true;
-      break;
+      return true;
     }
     h = high;
     engine.RestoreStartOf(highStep);
     from = highStep;
+  }
+  return false;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& values,
+  bool* complete, int maximumRuns, int* numberOfRuns, int numberOfThreads)
+{
+  values.clear();
+  const int threads = maximumRuns > 0 ? 1 : ResolveThreadCount(numberOfThreads);
+  // Chunks of h, denser near 0 where the breakpoints crowd; each is swept independently and the
+  // lists are merged, so the result does not depend on the thread count.
+  const int chunks = threads == 1 ? 1 : 64;
+  std::vector<std::vector<CriticalValue>> lists(static_cast<size_t>(chunks));
+  std::vector<int> runs(static_cast<size_t>(chunks), 0);
+  std::vector<char> finished(static_cast<size_t>(chunks), 1);
+  auto boundary = [&](int j) {
+    if (j >= chunks)
+    {
+      return 2.0;
+    }
+    const double t = static_cast<double>(j) / chunks;
+    return t * t * t;
+  };
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (chunks > 1)
+  for (int j = 0; j < chunks; ++j)
+  {
+    finished[static_cast<size_t>(j)] = SweepRange(graph, boundary(j), boundary(j + 1), maximumRuns,
+      lists[static_cast<size_t>(j)], runs[static_cast<size_t>(j)]);
+  }
+  bool done = true;
+  int total = 0;
+  for (int j = 0; j < chunks; ++j)
+  {
+    done = done && finished[static_cast<size_t>(j)];
+    total += runs[static_cast<size_t>(j)];
+    for (const CriticalValue& v : lists[static_cast<size_t>(j)])
+    {
+      if (!values.empty() && v.H <= values.back().H)
+      {
+        continue; // the interval holding a chunk boundary, seen by both chunks
+      }
+      if (values.empty() || values.back().Count != v.Count)
+      {
+        values.push_back(v);
+      }
+    }
   }
   if (complete)
   {
@@ -450,14 +496,14 @@ Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& v
   }
   if (numberOfRuns)
   {
-    *numberOfRuns = runs;
+    *numberOfRuns = total;
   }
   return Status::Ok();
 }
 
 //------------------------------------------------------------------------------
 Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
-  std::vector<CriticalValue>* criticalCache)
+  std::vector<CriticalValue>* criticalCache, int numberOfThreads)
 {
   solution = TargetSolution();
   solution.Target = target;
@@ -558,7 +604,7 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
   if (values.empty())
   {
     int runs = 0;
-    s = ComputeCriticalH(graph, values, nullptr, 0, &runs);
+    s = ComputeCriticalH(graph, values, nullptr, 0, &runs, numberOfThreads);
     if (!s)
     {
       values.clear();

@@ -109,7 +109,8 @@ struct CriticalValue
  *                         sweep reached h = 1.
  */
 Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& values,
-  bool* complete = nullptr, int maximumRuns = 0, int* numberOfRuns = nullptr);
+  bool* complete = nullptr, int maximumRuns = 0, int* numberOfRuns = nullptr,
+  int numberOfThreads = 0);
 
 /// The outcome of SolveTargetNumberOfSegments.
 struct TargetSolution
@@ -139,7 +140,7 @@ struct TargetSolution
  *   in it (so that later unreachable targets on the same graph are answered at once).
  */
 Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
-  std::vector<CriticalValue>* criticalCache = nullptr);
+  std::vector<CriticalValue>* criticalCache = nullptr, int numberOfThreads = 0);
 } // namespace animseg
 
 #endif
