@@ -1,7 +1,10 @@
 #include "vtkAnimSegColorPropagation.h"
+#include "vtkAnimSegSegmentation.h"
+#include "vtkAnimSegSequenceReader.h"
 
 #include "ColorTestUtilities.h"
 #include "FilterTestUtilities.h"
+#include "vtkAnimSegEigen.h"
 
 #include "vtkExecutive.h"
 #include "vtkIntArray.h"
@@ -14,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
+#include <sys/stat.h>
 
 using animseg::Labels;
 using animseg::Points;
@@ -367,4 +372,57 @@ TEST(ColorPropagationFilter, ReferenceColoringCarriesColoursAcrossResolutions)
   filter->ClearReferenceColoring();
   EXPECT_FALSE(filter->HasReferenceColoring());
   EXPECT_EQ(filter->GetExecutive()->Update(), 1);
+}
+
+TEST(ColorPropagationFilter, HorsePipelineAt10_18_40Segments)
+{
+  const std::string dir = animseg_test::SharedDataDirectory();
+  struct stat info;
+  if (dir.empty() || stat((dir + "/horse-gallop/0001.obj").c_str(), &info) != 0)
+  {
+    GTEST_SKIP() << "horse-gallop not found (ANIMSEG_SHARED_DATA)";
+  }
+  // The real pipeline (default method) on every 4th frame, re-targeted to 10, 18 and 40
+  // segments; each result coloured with the previous one as reference.
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName((dir + "/horse-gallop").c_str());
+  reader->SetStride(4);
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  segmentation->SetInputConnection(reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  vtkNew<vtkAnimSegColorPropagation> colours;
+  colours->SetInputConnection(segmentation->GetOutputPort());
+  Triangles F;
+  Labels previousColors;
+  for (int k : { 10, 18, 40 })
+  {
+    segmentation->SetNumberOfSegments(k);
+    colours->Update();
+    vtkDataObject* out = colours->GetOutputDataObject(0);
+    vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(out, 0);
+    ASSERT_NE(pose, nullptr);
+    if (F.rows() == 0)
+    {
+      F = vtkAnimSegEigen::ToTriangles(pose);
+    }
+    EXPECT_TRUE(colours->GetSharedSegmentation());
+    const Labels segments = SegmentLabels(pose);
+    const Labels colors = IndexLabels(pose);
+    std::set<int> distinct(segments.data(), segments.data() + segments.size());
+    EXPECT_EQ(static_cast<int>(distinct.size()), k);
+    int pairs = 0;
+    EXPECT_EQ(animseg_test::CountColorConflicts(F, segments, colors, &pairs), 0) << k << " segments";
+    EXPECT_GT(pairs, k - 2);
+    EXPECT_LE(colours->GetNumberOfColors(), 12);
+    ExpectRGBMatchesIndex(pose);
+    if (previousColors.size() == colors.size())
+    {
+      const double kept = (previousColors.array() == colors.array()).cast<double>().mean();
+      std::printf("horse %d segments: %.0f%% of the vertices keep their colour\n", k, 100 * kept);
+      EXPECT_GT(kept, 0.5) << "refining keeps most colours";
+    }
+    previousColors = colors;
+    colours->SetReferenceColoring(pose->GetPointData()->GetArray("SegmentId"),
+      pose->GetPointData()->GetArray("SegmentColorIndex"));
+  }
 }
