@@ -229,3 +229,44 @@ TEST(MotionMerge, RejectsBadInput)
   ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 2, reference));
   EXPECT_EQ(labels, reference);
 }
+
+TEST(MotionMerge, CutAndRefineKeepsTheBetterVariant)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(4, 5, 12, 8, 0.05);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces,
+    SingleVertexLabels(static_cast<int>(tube.Rest.rows())), tree));
+  for (int count : { 1, 3, 4, 7, 15 })
+  {
+    MotionMergeRefineParameters parameters;
+    Labels best, best2, oneStage, reference;
+    MotionMergeRefineResult result, result2, oneResult;
+    ASSERT_TRUE(CutAndRefine(
+      tree, tube.Rest, tube.Frames, tube.Faces, count, parameters, best, result, 1));
+    ASSERT_TRUE(CutAndRefine(
+      tree, tube.Rest, tube.Frames, tube.Faces, count, parameters, best2, result2, 2));
+    EXPECT_EQ(best, best2) << "thread independent";
+    EXPECT_EQ(animseg_test::CountLabels(best), count);
+    EXPECT_EQ(best.maxCoeff(), count - 1);
+    EXPECT_EQ(animseg_test::CountDisconnected(best, tube.Faces), 0);
+    EXPECT_LE(result.Error, result.OneStageError);
+    EXPECT_NEAR(result.Error, animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, best),
+      1e-9 * (1.0 + result.Error));
+    // Factor <= 1: exactly cut + refinement.
+    parameters.TwoStageFactor = 1.0;
+    ASSERT_TRUE(CutAndRefine(
+      tree, tube.Rest, tube.Frames, tube.Faces, count, parameters, oneStage, oneResult, 1));
+    Labels cut, refined;
+    ASSERT_TRUE(tree.Cut(count, cut));
+    BoundaryRefinementResult r;
+    ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, cut, 10, refined, r, 1));
+    CompactLabels(refined);
+    EXPECT_EQ(oneStage, refined);
+    EXPECT_FALSE(oneResult.UsedTwoStage);
+    EXPECT_DOUBLE_EQ(oneResult.OneStageError, result.OneStageError);
+  }
+  Labels labels;
+  MotionMergeRefineResult result;
+  EXPECT_FALSE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, 0,
+    MotionMergeRefineParameters(), labels, result));
+}

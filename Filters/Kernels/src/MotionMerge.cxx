@@ -1,10 +1,12 @@
 #include "animseg/MotionMerge.h"
 
 #include "animseg/AffineFit.h"
+#include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -281,6 +283,79 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
       queue.push(Candidate{ newCosts[i], nc[i], c });
     }
   }
+  return Status::Ok();
+}
+
+Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseList& frames,
+  const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
+{
+  result = MotionMergeRefineResult();
+  if (tree.NumberOfVertices() != rest.rows())
+  {
+    return Status::Error("the merge tree has " + std::to_string(tree.NumberOfVertices()) +
+      " vertices but the mesh has " + std::to_string(rest.rows()));
+  }
+  Labels cut;
+  Status status = tree.Cut(numberOfSegments, cut);
+  if (!status)
+  {
+    return status;
+  }
+  BoundaryRefinementParameters refine;
+  refine.MaximumIterations = parameters.RefinementIterations;
+  const int finer = static_cast<int>(std::min<double>(
+    tree.MaximumNumberOfSegments(), std::round(parameters.TwoStageFactor * numberOfSegments)));
+  const bool twoStage = parameters.TwoStageFactor > 1.0 && finer > numberOfSegments;
+  Labels one;
+  BoundaryRefinementResult oneResult;
+  if (!twoStage || parameters.KeepBetter)
+  {
+    status = RefineBoundaries(rest, frames, triangles, cut, refine, one, oneResult, numberOfThreads);
+    if (!status)
+    {
+      return status;
+    }
+    result.OneStageError = oneResult.FinalError();
+  }
+  if (twoStage)
+  {
+    Labels fine, fineRefined, merged, two;
+    BoundaryRefinementResult fineResult, twoResult;
+    status = tree.Cut(finer, fine);
+    if (status)
+    {
+      status = RefineBoundaries(
+        rest, frames, triangles, fine, refine, fineRefined, fineResult, numberOfThreads);
+    }
+    if (status)
+    {
+      status = MotionMerge(
+        rest, frames, triangles, fineRefined, numberOfSegments, merged, numberOfThreads);
+    }
+    if (status)
+    {
+      status =
+        RefineBoundaries(rest, frames, triangles, merged, refine, two, twoResult, numberOfThreads);
+    }
+    if (!status)
+    {
+      return status;
+    }
+    result.TwoStageError = twoResult.FinalError();
+    if (!parameters.KeepBetter || result.TwoStageError < result.OneStageError)
+    {
+      result.UsedTwoStage = true;
+      result.Error = result.TwoStageError;
+      labels = two;
+    }
+  }
+  if (!result.UsedTwoStage)
+  {
+    result.Error = result.OneStageError;
+    labels = one;
+  }
+  CompactLabels(labels);
   return Status::Ok();
 }
 

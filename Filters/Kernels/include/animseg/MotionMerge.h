@@ -90,6 +90,37 @@ Labels SingleVertexLabels(int numberOfVertices);
 Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, MotionMergeTree& tree, int numberOfThreads = 0);
 
+/// Parameters of CutAndRefine.
+struct MotionMergeRefineParameters
+{
+  /// Rounds cap of each boundary refinement (BoundaryRefinement.h). Default 10.
+  int RefinementIterations = 10;
+  /// Two-stage variant: cut at round(Factor·N) segments (at most the number of leaves), refine,
+  /// merge the refined segmentation again down to N (a new, small merge), refine. ≤ 1 disables it.
+  /// Default 2: measured on horse- and elephant-gallop, it repairs boundaries of the fine atoms
+  /// before the last merges are decided (e.g. elephant at 10 segments 7.94 → 7.44).
+  double TwoStageFactor = 2.0;
+  /// Keep whichever of the one-stage (cut N, refine) and two-stage results has the lower
+  /// error (ties: one-stage). Default on: neither variant wins at every count.
+  bool KeepBetter = true;
+};
+
+/// What CutAndRefine did.
+struct MotionMergeRefineResult
+{
+  double OneStageError = 0.0; ///< total squared error of cut N + refinement
+  double TwoStageError = -1.0; ///< of the two-stage variant (−1 when not run)
+  bool UsedTwoStage = false;
+  double Error = 0.0; ///< of the returned labels
+};
+
+/// Segmentation with exactly `numberOfSegments` segments from the tree, boundary-refined: the
+/// one-stage and/or two-stage variant (see MotionMergeRefineParameters). Labels 0..N−1 in order
+/// of first appearance. Every segment stays connected when the tree's leaves are connected.
+Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseList& frames,
+  const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
+
 /// Convenience: BuildMotionMergeTree then Cut(numberOfSegments). Fails when the count exceeds the
 /// number of initial segments or is below the number of components of the segment graph.
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
