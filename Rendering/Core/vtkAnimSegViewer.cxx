@@ -250,11 +250,20 @@ int vtkAnimSegViewer::UpdatePipeline()
 {
   Internals& in = *this->Internal;
   vtkDataObject* output = nullptr;
+  this->LastUpstreamSeconds = 0.0;
+  this->LastColorSeconds = 0.0;
   if (this->ColorSegments)
   {
     if (in.Producer)
     {
       in.Colors->SetInputConnection(in.Producer->GetOutputPort(in.ProducerPort));
+      const double start = Seconds();
+      if (!in.Producer->GetExecutive()->Update(in.ProducerPort))
+      {
+        vtkErrorMacro(<< "the pipeline failed to update (see the errors above)");
+        return 0;
+      }
+      this->LastUpstreamSeconds = Seconds() - start;
     }
     else if (in.Data)
     {
@@ -266,20 +275,24 @@ int vtkAnimSegViewer::UpdatePipeline()
       return 0;
     }
     in.Colors->SetSegmentArrayName(this->SegmentArrayName);
+    const double start = Seconds();
     if (!in.Colors->GetExecutive()->Update())
     {
       vtkErrorMacro(<< "the pipeline failed to update (see the errors above)");
       return 0;
     }
+    this->LastColorSeconds = Seconds() - start;
     output = in.Colors->GetOutputDataObject(0);
   }
   else if (in.Producer)
   {
+    const double start = Seconds();
     if (!in.Producer->GetExecutive()->Update(in.ProducerPort))
     {
       vtkErrorMacro(<< "the pipeline failed to update (see the errors above)");
       return 0;
     }
+    this->LastUpstreamSeconds = Seconds() - start;
     output = in.Producer->GetOutputDataObject(in.ProducerPort);
   }
   else if (in.Data)
@@ -743,7 +756,9 @@ void vtkAnimSegViewer::Render()
 {
   if (this->Internal->Initialized && this->Internal->Window)
   {
+    const double start = Seconds();
     this->Internal->Window->Render();
+    this->LastRenderSeconds = Seconds() - start;
   }
 }
 
@@ -812,4 +827,7 @@ void vtkAnimSegViewer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Playing: " << this->Playing << "\n";
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "LastChangeSeconds: " << this->LastChangeSeconds << "\n";
+  os << indent << "LastUpstreamSeconds: " << this->LastUpstreamSeconds << "\n";
+  os << indent << "LastColorSeconds: " << this->LastColorSeconds << "\n";
+  os << indent << "LastRenderSeconds: " << this->LastRenderSeconds << "\n";
 }

@@ -199,8 +199,17 @@ public:
   const char* GetStatusText();
   ///@}
 
-  /// Wall time in seconds of the last SetPose/SetResolution (pipeline update and render).
+  ///@{
+  /**
+   * Wall times in seconds: of the last SetPose/SetResolution as a whole (pipeline update and
+   * render), and its parts: the upstream pipeline's update (the input connection's producer),
+   * the colouring (the internal vtkAnimSegColorPropagation), and the last render.
+   */
   vtkGetMacro(LastChangeSeconds, double);
+  vtkGetMacro(LastUpstreamSeconds, double);
+  vtkGetMacro(LastColorSeconds, double);
+  vtkGetMacro(LastRenderSeconds, double);
+  ///@}
 
   /// Renders the window (when initialized).
   void Render();
@@ -249,6 +258,9 @@ protected:
   int NumberOfSegments = 0;
   int ScreenshotCount = 0;
   double LastChangeSeconds = 0.0;
+  double LastUpstreamSeconds = 0.0;
+  double LastColorSeconds = 0.0;
+  double LastRenderSeconds = 0.0;
 
 private:
   vtkAnimSegViewer(const vtkAnimSegViewer&) = delete;
