@@ -375,6 +375,40 @@ TEST(PoseClusteringFilter, ClustersOnEveryPose)
   (void)a;
 }
 
+TEST(PoseClusteringFilter, ThreadCountDoesNotChangeResults)
+{
+  animseg::SyntheticAnimationParameters parameters;
+  parameters.NumberOfPoses = 5;
+  parameters.Resolution = 12;
+  animseg::SyntheticAnimation animation;
+  ASSERT_TRUE(animseg::GenerateSyntheticAnimation(parameters, animation).IsOk());
+  auto series = animseg_test::MakeSeries(animation.Poses, animation.Faces);
+  vtkNew<vtkAnimSegPoseFeature> feature;
+  feature->SetRestPoseData(animseg_test::MakePose(animation.Rest, animation.Faces));
+  feature->SetInputDataObject(0, series);
+  for (const int method : { 0, 1 })
+  {
+    std::vector<animseg::Labels> results[2];
+    for (int t = 0; t < 2; ++t)
+    {
+      vtkNew<vtkAnimSegPoseClustering> clustering;
+      clustering->SetInputConnection(feature->GetOutputPort());
+      clustering->SetMethod(method);
+      clustering->SetSeed(3);
+      clustering->SetNumberOfThreads(t + 1);
+      clustering->Update();
+      for (vtkPolyData* leaf :
+        vtkAnimSegPoseSeries::CollectPoses(clustering->GetOutputDataObject(0)))
+      {
+        results[t].push_back(
+          vtkAnimSegEigen::ToLabels(leaf->GetPointData()->GetArray("PoseClusterId")));
+      }
+    }
+    ASSERT_EQ(results[0].size(), 5u);
+    EXPECT_EQ(results[0], results[1]) << "method " << method;
+  }
+}
+
 TEST(PoseClusteringFilter, Errors)
 {
   RigidAnimation a = MakeRigidAnimation(3);

@@ -48,8 +48,9 @@ namespace animseg
  */
 void PolarDecomposition(const Eigen::Matrix3d& Q, Eigen::Matrix3d& R, Eigen::Matrix3d& S);
 
-/// Rotation angle of a rotation matrix, in [0, pi] (accurate near 0 and near pi: computed from
-/// the quaternion, not from acos of the trace).
+/// Rotation angle of a rotation matrix, in [0, pi]: atan2(|vee(R - R^T)| / 2, (tr R - 1) / 2),
+/// evaluated with std::atan in half-angle form; accurate near 0 and near pi (unlike acos of the
+/// trace).
 double RotationAngle(const Eigen::Matrix3d& R);
 
 /// Axis-angle vector of a rotation matrix: angle in [0, pi] times the unit axis (the zero vector
