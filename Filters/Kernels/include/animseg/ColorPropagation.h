@@ -65,7 +65,9 @@
  * neighbour rule; it then tries its next-largest overlap. The new segments left without a colour
  * are coloured by the greedy rule above (same traversal, neighbours' colours fixed). The paper
  * mixes the colours of the two largest past clusters in that case; we keep palette indices
- * instead, so that every colour stays a palette colour and an index array exists.
+ * instead, so that every colour stays a palette colour and an index array exists; the paper's
+ * remedies for mixed colours (changing the cyclic order, avoiding complementary neighbours) are
+ * therefore not needed and not implemented.
  * The same rule colours any pair of segmentations of one mesh (e.g. one pose at two resolutions).
  *
  * Everything is deterministic, independent of the thread count, and invariant under
