@@ -115,38 +115,70 @@ Status BuildSegmentGraph(const VertexAdjacency& adjacency, const std::vector<Lab
   // CAV: each segment must be uniform in each pose; labels compacted per pose.
   g.Cav.assign(static_cast<size_t>(k) * static_cast<size_t>(r), 0);
   g.NumberOfClusters.assign(static_cast<size_t>(k), 0);
-  for (int p = 0; p < k; ++p)
   {
-    const Labels& L = poseLabels[static_cast<size_t>(p)];
-    std::unordered_map<int, int> compact;
-    compact.reserve(64);
-    int* cav = g.Cav.data() + static_cast<size_t>(p) * static_cast<size_t>(r);
-    for (int s = 0; s < r; ++s)
+    std::vector<int> rep(static_cast<size_t>(r));
+    std::vector<int> table;
+    for (int p = 0; p < k; ++p)
     {
-      const int first = vList[static_cast<size_t>(vOff[static_cast<size_t>(s)])];
-      const int label = L[first];
-      if (label < 0)
+      const Labels& L = poseLabels[static_cast<size_t>(p)];
+      for (int s = 0; s < r; ++s)
       {
-        std::ostringstream msg;
-        msg << "pose " << p << " has a negative cluster label (" << label << ") at vertex " << first;
-        return Status::Error(msg.str());
+        rep[static_cast<size_t>(s)] = L[g.MinVertex[static_cast<size_t>(s)]];
       }
-      for (int i = vOff[static_cast<size_t>(s)] + 1; i < vOff[static_cast<size_t>(s) + 1]; ++i)
+      // Uniformity, in vertex order (sequential reads).
+      int maxLabel = 0;
+      for (int v = 0; v < n; ++v)
       {
-        const int v = vList[static_cast<size_t>(i)];
-        if (L[v] != label)
+        const int label = L[v];
+        const int expected = rep[static_cast<size_t>(g.VertexSegment[v])];
+        if (label != expected || label < 0)
         {
           std::ostringstream msg;
-          msg << "the segmentation is not a refinement of the clusters of pose " << p
-              << ": vertices " << first << " and " << v << " are in one segment but in clusters "
-              << label << " and " << L[v];
+          if (label < 0)
+          {
+            msg << "pose " << p << " has a negative cluster label (" << label << ") at vertex " << v;
+          }
+          else
+          {
+            msg << "the segmentation is not a refinement of the clusters of pose " << p
+                << ": vertices " << g.MinVertex[static_cast<size_t>(g.VertexSegment[v])] << " and "
+                << v << " are in one segment but in clusters " << expected << " and " << label;
+          }
           return Status::Error(msg.str());
         }
+        maxLabel = std::max(maxLabel, label);
       }
-      auto it = compact.emplace(label, static_cast<int>(compact.size())).first;
-      cav[s] = it->second;
+      // Compact ids in order of first appearance by segment.
+      int* cav = g.Cav.data() + static_cast<size_t>(p) * static_cast<size_t>(r);
+      int m = 0;
+      if (maxLabel < 4 * n + 1024)
+      {
+        table.assign(static_cast<size_t>(maxLabel) + 1, -1);
+        for (int s = 0; s < r; ++s)
+        {
+          int& id = table[static_cast<size_t>(rep[static_cast<size_t>(s)])];
+          if (id < 0)
+          {
+            id = m++;
+          }
+          cav[s] = id;
+        }
+      }
+      else
+      {
+        std::unordered_map<int, int> compact;
+        for (int s = 0; s < r; ++s)
+        {
+          auto it = compact.emplace(rep[static_cast<size_t>(s)], m).first;
+          if (it->second == m)
+          {
+            ++m;
+          }
+          cav[s] = it->second;
+        }
+      }
+      g.NumberOfClusters[static_cast<size_t>(p)] = m;
     }
-    g.NumberOfClusters[static_cast<size_t>(p)] = static_cast<int>(compact.size());
   }
 
   // Segment adjacency (CSR, sorted, unique).
