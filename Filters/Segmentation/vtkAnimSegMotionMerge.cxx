@@ -138,6 +138,17 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
 
   vtkInternals& cache = *this->Internals;
   const vtkMTimeType inputTime = SeriesTime(poses, rest);
+  auto convert = [&](animseg::Points& restPoints, animseg::PoseList& frames) {
+    restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
+    frames.resize(poses.size());
+    const int count = static_cast<int>(poses.size());
+    const int threads = this->GetResolvedNumberOfThreads();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int i = 0; i < count; ++i)
+    {
+      frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
+    }
+  };
   const bool reuse = cache.Valid && cache.InputTime == inputTime &&
     cache.FromVertices == this->StartFromVertices &&
     cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&
@@ -146,15 +157,11 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   if (!reuse)
   {
     cache.Valid = false;
-    animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
-    animseg::PoseList frames(poses.size());
+    animseg::Points restPoints;
+    animseg::PoseList frames;
+    convert(restPoints, frames);
     const int count = static_cast<int>(poses.size());
     const int threads = this->GetResolvedNumberOfThreads();
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (int i = 0; i < count; ++i)
-    {
-      frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
-    }
     const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
     this->UpdateProgress(0.2);
     const animseg::Status status = animseg::BuildMotionMergeTree(
@@ -175,11 +182,37 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   this->UpdateProgress(0.9);
 
   animseg::Labels labels;
-  const animseg::Status status = cache.Tree.Cut(this->NumberOfSegments, labels);
-  if (!status)
+  double residual = 0.0;
+  int usedTwoStage = -1;
+  if (this->RefineResult)
   {
-    vtkErrorMacro(<< status.Message());
-    return 0;
+    animseg::Points restPoints;
+    animseg::PoseList frames;
+    convert(restPoints, frames);
+    animseg::MotionMergeRefineParameters parameters;
+    parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
+    parameters.TwoStageFactor = this->TwoStageFactor;
+    animseg::MotionMergeRefineResult result;
+    const animseg::Status status = animseg::CutAndRefine(cache.Tree, restPoints, frames,
+      vtkAnimSegEigen::ToTriangles(poses[0]), this->NumberOfSegments, parameters, labels, result,
+      this->GetResolvedNumberOfThreads());
+    if (!status)
+    {
+      vtkErrorMacro(<< status.Message());
+      return 0;
+    }
+    residual = result.Error;
+    usedTwoStage = result.UsedTwoStage ? 1 : 0;
+  }
+  else
+  {
+    const animseg::Status status = cache.Tree.Cut(this->NumberOfSegments, labels);
+    if (!status)
+    {
+      vtkErrorMacro(<< status.Message());
+      return 0;
+    }
+    residual = cache.Tree.TotalResidual(this->NumberOfSegments);
   }
   vtkSmartPointer<vtkIntArray> segments =
     vtkAnimSegEigen::ToIntArray(labels, this->SegmentArrayName);
@@ -191,10 +224,17 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   count->SetName("NumberOfSegments");
   count->InsertNextValue(this->NumberOfSegments);
   output->GetFieldData()->AddArray(count);
-  vtkNew<vtkDoubleArray> residual;
-  residual->SetName("MotionMergeResidual");
-  residual->InsertNextValue(cache.Tree.TotalResidual(this->NumberOfSegments));
-  output->GetFieldData()->AddArray(residual);
+  vtkNew<vtkDoubleArray> residualArray;
+  residualArray->SetName("MotionMergeResidual");
+  residualArray->InsertNextValue(residual);
+  output->GetFieldData()->AddArray(residualArray);
+  if (usedTwoStage >= 0)
+  {
+    vtkNew<vtkIntArray> two;
+    two->SetName("MotionMergeUsedTwoStage");
+    two->InsertNextValue(usedTwoStage);
+    output->GetFieldData()->AddArray(two);
+  }
   return 1;
 }
 
@@ -208,5 +248,9 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "SegmentArrayName: " << (this->SegmentArrayName ? this->SegmentArrayName : "(none)")
      << "\n";
+  os << indent << "RefineResult: " << (this->RefineResult ? "On" : "Off") << "\n";
+  os << indent << "MaximumNumberOfRefinementIterations: "
+     << this->MaximumNumberOfRefinementIterations << "\n";
+  os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
   os << indent << "TreeBuildCount: " << this->TreeBuildCount << "\n";
 }

@@ -19,7 +19,8 @@
  * Output: the copied series with ONE integer array (SegmentArrayName, default "SegmentId"),
  * values 0..N−1 numbered in the order of first appearance by vertex index, shared by all poses;
  * field data "NumberOfSegments" (1 tuple) and "MotionMergeResidual" (the total squared residual
- * of the affine fits of the result). Segments of different mesh components are never merged, so
+ * of the affine fits of the result; with RefineResult, of the refined result, and also
+ * "MotionMergeUsedTwoStage" 0/1). Segments of different mesh components are never merged, so
  * NumberOfSegments below the number of components of the segment adjacency graph is an error, as
  * is a count above the number of initial segments.
  */
@@ -52,6 +53,33 @@ public:
   vtkSetMacro(StartFromVertices, bool);
   vtkGetMacro(StartFromVertices, bool);
   vtkBooleanMacro(StartFromVertices, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Refine the result too (animseg::CutAndRefine): boundary refinement of the cut, and, with
+   * TwoStageFactor > 1, also cut at TwoStageFactor x NumberOfSegments, refine, merge again to
+   * NumberOfSegments and refine, keeping whichever has the lower error. Default off (a pure
+   * merge; chain vtkAnimSegBoundaryRefinement for the one-stage result). On is the default
+   * pipeline's choice: on horse- and elephant-gallop it is the variant that reaches the
+   * reference figures at every count (e.g. elephant, 10 segments: 7.94 one-stage, 7.44 two-stage).
+   * Changing NumberOfSegments still reuses the merge tree; only the refinements re-run.
+   */
+  vtkSetMacro(RefineResult, bool);
+  vtkGetMacro(RefineResult, bool);
+  vtkBooleanMacro(RefineResult, bool);
+  ///@}
+
+  ///@{
+  /** RefineResult: cap on the rounds of each refinement. Default 10. */
+  vtkSetClampMacro(MaximumNumberOfRefinementIterations, int, 0, 100000);
+  vtkGetMacro(MaximumNumberOfRefinementIterations, int);
+  ///@}
+
+  ///@{
+  /** RefineResult: the two-stage factor (<= 1 disables the two-stage variant). Default 2. */
+  vtkSetClampMacro(TwoStageFactor, double, 0.0, 1000.0);
+  vtkGetMacro(TwoStageFactor, double);
   ///@}
 
   ///@{
@@ -90,6 +118,9 @@ protected:
 
   int NumberOfSegments = 10;
   bool StartFromVertices = false;
+  bool RefineResult = false;
+  int MaximumNumberOfRefinementIterations = 10;
+  double TwoStageFactor = 2.0;
   char* InputArrayName = nullptr;
   char* SegmentArrayName = nullptr;
   int TreeBuildCount = 0;

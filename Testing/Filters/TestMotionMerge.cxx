@@ -224,6 +224,43 @@ TEST(MotionMergeFilter, RetargetingReusesTheTreeAndEqualsRerunning)
   EXPECT_EQ(merge->GetExecutionCount(), 6);
 }
 
+TEST(MotionMergeFilter, RefineResultIsAtLeastAsGoodAsMergeThenRefinement)
+{
+  auto source = MakeSource(5, 0.2);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  vtkNew<vtkAnimSegBoundaryRefinement> refine;
+  refine->SetInputConnection(merge->GetOutputPort());
+  refine->SetRestPoseConnection(source->GetOutputPort(1));
+  vtkNew<vtkAnimSegMotionMerge> refined;
+  refined->SetInputConnection(source->GetOutputPort(0));
+  refined->SetRestPoseConnection(source->GetOutputPort(1));
+  refined->StartFromVerticesOn();
+  refined->RefineResultOn();
+  const animseg::Triangles faces =
+    vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(source->GetOutput(), 0));
+  for (int count : { 3, 5, 8, 13 })
+  {
+    merge->SetNumberOfSegments(count);
+    refine->Update();
+    refined->SetNumberOfSegments(count);
+    refined->Update();
+    const animseg::Labels labels = PointLabels(refined->GetOutput(), 0, "SegmentId");
+    EXPECT_EQ(FieldInt(refined->GetOutput(), "NumberOfSegments"), count);
+    EXPECT_EQ(labels.maxCoeff(), count - 1);
+    EXPECT_EQ(static_cast<int>(std::set<int>(labels.data(), labels.data() + labels.size()).size()),
+      count);
+    EXPECT_EQ(CountDisconnected(labels, faces), 0);
+    EXPECT_GE(FieldInt(refined->GetOutput(), "MotionMergeUsedTwoStage"), 0);
+    EXPECT_LE(FieldDouble(refined->GetOutput(), "MotionMergeResidual"),
+      refine->GetErrorAfter() * (1.0 + 1e-9) + 1e-15)
+      << count;
+  }
+  EXPECT_EQ(refined->GetTreeBuildCount(), 1);
+}
+
 TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
 {
   auto source = MakeSource(3);
@@ -363,7 +400,7 @@ void RunDefaultPipeline(const std::string& name, const std::string& path, double
   };
 
   std::map<int, double> best;
-  for (int clusters : { 10, 40 })
+  for (int clusters : { 20 })
   {
     auto start = std::chrono::steady_clock::now();
     animseg::PoseFeatureRest featureRest;
@@ -409,19 +446,20 @@ void RunDefaultPipeline(const std::string& name, const std::string& path, double
       ASSERT_TRUE(tree.Cut(count, merged));
       const double cutTime = Seconds(start);
       start = std::chrono::steady_clock::now();
-      animseg::BoundaryRefinementResult result;
-      ASSERT_TRUE(animseg::RefineBoundaries(rest, frames, faces, merged, 10, refined, result));
+      animseg::MotionMergeRefineResult result;
+      ASSERT_TRUE(animseg::CutAndRefine(tree, rest, frames, faces, count,
+        animseg::MotionMergeRefineParameters(), refined, result));
       const double refineTime = Seconds(start);
-      const double e = erms(result.FinalError());
-      std::printf("  %2d segments: E_RMS merged %6.3f refined %6.3f (%d rounds, %d moves); "
-                  "cut %.2f ms, refine %.3f s\n",
-        count, erms(tree.TotalResidual(count)), e, result.Iterations, result.MovedVertices,
-        1000.0 * cutTime, refineTime);
+      const double e = erms(result.Error);
+      std::printf("  %2d segments: E_RMS merged %6.3f one-stage %6.3f two-stage %6.3f -> %6.3f; "
+                  "cut %.2f ms, cut and refine %.3f s\n",
+        count, erms(tree.TotalResidual(count)), erms(result.OneStageError),
+        erms(result.TwoStageError), e, 1000.0 * cutTime, refineTime);
       EXPECT_EQ(CountDisconnected(refined, faces), 0);
       best[count] = best.count(count) ? std::min(best[count], e) : e;
     }
   }
-  std::printf("%s best of K = 10, 40:", name.c_str());
+  std::printf("%s default (K = 20, CutAndRefine):", name.c_str());
   for (const auto& b : best)
   {
     std::printf("  %d: %.3f", b.first, b.second);

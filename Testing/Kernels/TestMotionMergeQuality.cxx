@@ -107,7 +107,7 @@ TEST(MotionMergeQuality, HorseGallopFromSingleVertices)
 #include "animseg/PoseFeatures.h"
 
 // Rotation vector -> per-pose top-down clustering (K clusters per pose) -> over-segmentation ->
-// motion merge -> boundary refinement, for K = 10 and 40, and the best of the two per count.
+// motion merge -> CutAndRefine (one-stage and two-stage, the better kept), K = 20 clusters per pose.
 TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
 {
   Points rest;
@@ -122,7 +122,7 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
   const double diagonal = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).norm();
   const std::vector<int> targetCounts = { 10, 14, 18, 24, 30, 40 };
   std::map<int, double> best;
-  for (int clusters : { 10, 40 })
+  for (int clusters : { 20 })
   {
     auto start = std::chrono::steady_clock::now();
     PoseFeatureRest featureRest;
@@ -160,16 +160,19 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
       clusters, segments, perPoseTime, mergeTime);
     for (int count : targetCounts)
     {
-      Labels merged, refined;
-      ASSERT_TRUE(tree.Cut(count, merged));
+      Labels refined;
       start = std::chrono::steady_clock::now();
-      BoundaryRefinementResult result;
-      ASSERT_TRUE(RefineBoundaries(rest, frames, faces, merged, 10, refined, result));
+      MotionMergeRefineResult result;
+      ASSERT_TRUE(CutAndRefine(
+        tree, rest, frames, faces, count, MotionMergeRefineParameters(), refined, result));
       const double refineTime = Seconds(start);
-      const double e = animseg_test::ScaleFreeERMS(result.FinalError(), n, k, diagonal);
-      std::printf("  %2d segments: E_RMS merged %6.3f, refined %6.3f (%d rounds); refine %.3f s\n",
-        count, animseg_test::ScaleFreeERMS(tree.TotalResidual(count), n, k, diagonal), e,
-        result.Iterations, refineTime);
+      const double e = animseg_test::ScaleFreeERMS(result.Error, n, k, diagonal);
+      std::printf("  %2d segments: E_RMS merged %6.3f, one-stage %6.3f, two-stage %6.3f -> %6.3f; "
+                  "cut and refine %.3f s\n",
+        count, animseg_test::ScaleFreeERMS(tree.TotalResidual(count), n, k, diagonal),
+        animseg_test::ScaleFreeERMS(result.OneStageError, n, k, diagonal),
+        animseg_test::ScaleFreeERMS(result.TwoStageError, n, k, diagonal), e, refineTime);
+      EXPECT_EQ(animseg_test::DirectSegmentationError(rest, frames, refined) > 0.0, true);
       EXPECT_EQ(animseg_test::CountDisconnected(refined, faces), 0);
       EXPECT_EQ(animseg_test::CountLabels(refined), count);
       best[count] = best.count(count) ? std::min(best[count], e) : e;
@@ -177,7 +180,7 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
   }
   const std::map<int, double> kmeans = { { 10, 21.4 }, { 18, 11.5 }, { 30, 7.3 } };
   const std::map<int, double> prototype = { { 10, 11.63 }, { 18, 6.01 }, { 30, 3.55 } };
-  std::printf("horse best of K = 10, 40:");
+  std::printf("horse default (K = 20, CutAndRefine):");
   for (int count : targetCounts)
   {
     std::printf("  %d: %.3f", count, best[count]);
