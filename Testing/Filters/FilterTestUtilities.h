@@ -7,7 +7,9 @@
 
 #include "KernelTestUtilities.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkMultiBlockDataSet.h"
@@ -95,6 +97,32 @@ inline std::vector<int> PointArrayCounts(vtkDataObject* series)
   }
   return counts;
 }
+/// Catches the error events of an object (so they are not printed) and keeps the first message.
+class ErrorCatcher
+{
+public:
+  explicit ErrorCatcher(vtkObject* object)
+  {
+    this->Command->SetCallback(&ErrorCatcher::OnError);
+    this->Command->SetClientData(this);
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+  /// The first error message, "" when there was none.
+  const std::string& Message() const { return this->First; }
+  bool HasError() const { return !this->First.empty(); }
+
+private:
+  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorCatcher*>(clientData);
+    if (self->First.empty())
+    {
+      self->First = callData ? static_cast<const char*>(callData) : "error";
+    }
+  }
+  vtkNew<vtkCallbackCommand> Command;
+  std::string First;
+};
 } // namespace animseg_test
 
 #endif

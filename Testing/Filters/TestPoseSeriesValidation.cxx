@@ -1,0 +1,241 @@
+// The one validation routine (vtkAnimSegPoseSeries::Validate) and the base class that every
+// stage uses: one clear message per bad input, naming the pose and file, input never modified.
+#include "FilterTestUtilities.h"
+
+#include "vtkAnimSegPoseFeature.h"
+#include "vtkAnimSegPoseSeries.h"
+#include "vtkCellArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <limits>
+
+using animseg_test::MakeSeries;
+
+namespace
+{
+/// Three poses of a 4 by 3 grid, the second and third translated.
+vtkSmartPointer<vtkMultiBlockDataSet> GoodSeries(int poses = 3)
+{
+  animseg::Points points;
+  animseg::Triangles triangles;
+  animseg_test::MakeGrid(4, 3, points, triangles);
+  animseg::PoseList frames;
+  for (int i = 0; i < poses; ++i)
+  {
+    animseg::Points moved = points;
+    moved.col(2).array() += 0.1 * i;
+    frames.push_back(moved);
+  }
+  return MakeSeries(frames, triangles);
+}
+
+vtkPolyData* Pose(vtkMultiBlockDataSet* series, int i)
+{
+  return vtkPolyData::SafeDownCast(series->GetBlock(static_cast<unsigned int>(i)));
+}
+
+/// A fresh cell array (unshared) for pose i, so that one pose's connectivity can be edited.
+vtkCellArray* OwnCells(vtkMultiBlockDataSet* series, int i)
+{
+  vtkNew<vtkCellArray> cells;
+  cells->DeepCopy(Pose(series, i)->GetPolys());
+  Pose(series, i)->SetPolys(cells);
+  return cells;
+}
+
+std::string Check(vtkDataObject* series, int minimumPoses = 1)
+{
+  return vtkAnimSegPoseSeries::Validate(series, nullptr, minimumPoses, true);
+}
+} // namespace
+
+TEST(PoseSeriesValidation, AcceptsAGoodSeries)
+{
+  EXPECT_EQ(Check(GoodSeries()), "");
+}
+
+TEST(PoseSeriesValidation, RejectsNullAndNonTrees)
+{
+  EXPECT_NE(Check(nullptr).find("no pose series"), std::string::npos);
+  vtkNew<vtkPolyData> single;
+  EXPECT_NE(Check(single).find("vtkMultiBlockDataSet"), std::string::npos);
+}
+
+TEST(PoseSeriesValidation, RejectsEmptySeries)
+{
+  vtkNew<vtkMultiBlockDataSet> empty;
+  EXPECT_NE(Check(empty).find("empty"), std::string::npos);
+}
+
+TEST(PoseSeriesValidation, RejectsTooFewPoses)
+{
+  const std::string fault = Check(GoodSeries(2), 3);
+  EXPECT_NE(fault.find("has 2 poses, this stage needs at least 3"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsALeafThatIsNotPolyData)
+{
+  auto series = GoodSeries();
+  vtkNew<vtkUnstructuredGrid> grid;
+  series->SetBlock(1, grid);
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 1"), std::string::npos) << fault;
+  EXPECT_NE(fault.find("vtkUnstructuredGrid"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsPointCountMismatchNamingPoseAndFile)
+{
+  auto series = GoodSeries();
+  vtkPolyData* pose = Pose(series, 2);
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(pose->GetPoints());
+  points->InsertNextPoint(9, 9, 9);
+  pose->SetPoints(points);
+  vtkAnimSegPoseSeries::SetPoseFileName(pose, "0003.obj");
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 2 ('0003.obj') has 13 points, pose 0 has 12"), std::string::npos)
+    << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsDifferentConnectivity)
+{
+  auto series = GoodSeries();
+  vtkCellArray* cells = OwnCells(series, 1);
+  vtkNew<vtkCellArray> reversed;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (cells->InitTraversal(); cells->GetNextCell(npts, ids);)
+  {
+    const vtkIdType flipped[3] = { ids[0], ids[2], ids[1] };
+    reversed->InsertNextCell(3, flipped);
+  }
+  Pose(series, 1)->SetPolys(reversed);
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 1: connectivity differs from pose 0"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsNonTriangleCells)
+{
+  auto series = GoodSeries();
+  for (int i = 0; i < 3; ++i)
+  {
+    vtkCellArray* cells = OwnCells(series, i);
+    const vtkIdType quad[4] = { 0, 1, 5, 4 };
+    cells->InsertNextCell(4, quad);
+  }
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 0: cell 12 is not a triangle"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsNonFiniteCoordinates)
+{
+  auto series = GoodSeries();
+  vtkPolyData* pose = Pose(series, 1);
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(pose->GetPoints());
+  points->SetPoint(5, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  pose->SetPoints(points);
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 1: vertex 5 has a non-finite coordinate"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsZeroAreaTriangles)
+{
+  auto series = GoodSeries();
+  vtkPolyData* pose = Pose(series, 2);
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(pose->GetPoints());
+  double p[3];
+  points->GetPoint(0, p);
+  points->SetPoint(1, p); // triangle 0 = (0, 1, 5) collapses to a segment
+  points->SetPoint(5, p[0], p[1], p[2]);
+  pose->SetPoints(points);
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 2: triangle 0"), std::string::npos) << fault;
+  EXPECT_NE(fault.find("zero area"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsUnusedVertices)
+{
+  auto series = GoodSeries();
+  for (int i = 0; i < 3; ++i)
+  {
+    vtkPolyData* pose = Pose(series, i);
+    vtkNew<vtkPoints> points;
+    points->DeepCopy(pose->GetPoints());
+    points->InsertNextPoint(5, 5, 5);
+    pose->SetPoints(points);
+  }
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("vertex 12 is used by no triangle"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsAMismatchedRestPose)
+{
+  auto series = GoodSeries();
+  animseg::Points points;
+  animseg::Triangles triangles;
+  animseg_test::MakeGrid(3, 3, points, triangles);
+  auto rest = animseg_test::MakePose(points, triangles);
+  const std::string fault = vtkAnimSegPoseSeries::Validate(series, rest, 1, true);
+  EXPECT_NE(fault.find("rest pose has 9 points"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, AcceptsPartitionedDataSetCollections)
+{
+  auto series = GoodSeries();
+  vtkNew<vtkPartitionedDataSetCollection> collection;
+  for (unsigned int i = 0; i < 3; ++i)
+  {
+    vtkNew<vtkPartitionedDataSet> partitioned;
+    partitioned->SetPartition(0, series->GetBlock(i));
+    collection->SetPartitionedDataSet(i, partitioned);
+  }
+  EXPECT_EQ(Check(collection), "");
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(collection), 3);
+
+  vtkNew<vtkAnimSegPoseFeature> feature;
+  feature->SetInputDataObject(collection);
+  feature->Update();
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(feature->GetOutputDataObject(0)), 3);
+}
+
+TEST(PoseSeriesValidation, CopySeriesNeverTouchesTheInput)
+{
+  auto series = GoodSeries();
+  const auto before = animseg_test::PointArrayCounts(series);
+  vtkSmartPointer<vtkMultiBlockDataSet> copy;
+  copy.TakeReference(vtkAnimSegPoseSeries::CopySeries(series));
+  vtkNew<vtkDoubleArray> extra;
+  extra->SetName("Extra");
+  extra->SetNumberOfValues(12);
+  vtkAnimSegPoseSeries::GetPose(copy, 0)->GetPointData()->AddArray(extra);
+  EXPECT_EQ(animseg_test::PointArrayCounts(series), before);
+  EXPECT_NE(vtkAnimSegPoseSeries::GetPose(copy, 0), Pose(series, 0));
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(vtkAnimSegPoseSeries::GetPose(copy, 2), -1), 2.0);
+}
+
+TEST(PoseSeriesValidation, AFilterFailsWithTheMessageAndLeavesNoOutput)
+{
+  auto series = GoodSeries();
+  vtkPolyData* pose = Pose(series, 1);
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(pose->GetPoints());
+  points->SetPoint(3, std::numeric_limits<double>::infinity(), 0, 0);
+  pose->SetPoints(points);
+  vtkNew<vtkAnimSegPoseFeature> feature;
+  feature->SetInputDataObject(series);
+  animseg_test::ErrorCatcher errors(feature);
+  feature->Update();
+  const std::string message = errors.Message();
+  EXPECT_NE(message.find("pose 1: vertex 3 has a non-finite coordinate"), std::string::npos)
+    << message;
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(feature->GetOutputDataObject(0)), 0);
+}

@@ -1,0 +1,109 @@
+"""The animseg command line: exit codes, help, and each subcommand end to end."""
+
+import json
+import subprocess
+
+import pytest
+
+COMMANDS = ["demo", "info", "segment"]
+
+
+def run(executable, *args):
+    return subprocess.run([str(executable), *map(str, args)], capture_output=True, text=True,
+                          timeout=600)
+
+
+def test_usage_and_unknown_command(animseg_executable):
+    assert run(animseg_executable).returncode == 2
+    top = run(animseg_executable, "--help")
+    assert top.returncode == 0 and "commands:" in top.stdout
+    unknown = run(animseg_executable, "frobnicate")
+    assert unknown.returncode == 2 and "unknown command" in unknown.stderr
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_command_has_help(animseg_executable, command):
+    result = run(animseg_executable, command, "--help")
+    assert result.returncode == 0
+    assert result.stdout.startswith(f"usage: animseg {command}")
+    assert "--threads" in result.stdout
+
+
+@pytest.fixture(scope="module")
+def demo_output(animseg_executable, tmp_path_factory):
+    out = tmp_path_factory.mktemp("demo") / "out"
+    result = run(animseg_executable, "demo", "--output", out, "--poses", "12")
+    assert result.returncode == 0, result.stderr
+    return out, result.stdout
+
+
+def test_demo_recovers_the_parts(demo_output):
+    out, stdout = demo_output
+    assert (out / "series.pvd").is_file() and (out / "rest.vtp").is_file()
+    line = next(l for l in stdout.splitlines() if l.startswith("adjusted Rand index"))
+    assert float(line.split(":")[1].split()[0]) >= 0.95
+
+
+def test_info_describes_a_valid_animation(animseg_executable, demo_output):
+    out, _ = demo_output
+    result = run(animseg_executable, "info", out, "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert "poses:       12" in result.stdout
+    assert "valid:       yes" in result.stdout
+    assert "rest.vtp" in result.stdout
+    assert result.stderr == ""
+
+
+def test_segment_writes_the_series_and_a_json_report(animseg_executable, demo_output, tmp_path):
+    out, _ = demo_output
+    report = tmp_path / "report.json"
+    result = run(animseg_executable, "segment", out, "--segments", "7", "--output",
+                 tmp_path / "seg", "--json", report, "--quiet")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(report.read_text())
+    assert data["reached_segments"] == 7
+    assert set(data["stage_seconds"]) >= {"feature", "clustering", "motion merge"}
+    assert (tmp_path / "seg" / "series.pvd").is_file()
+    faithful = run(animseg_executable, "segment", out, "--method", "faithful", "--h", "0.3",
+                   "--output", tmp_path / "faithful", "--quiet")
+    assert faithful.returncode == 0, faithful.stderr
+    assert "used h:          0.3" in faithful.stdout
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["segment", "/nonexistent/animation", "--output", "x"], "does not exist"),
+    (["segment", "IN", "--segments", "0", "--output", "x"], "--segments must be at least 1"),
+    (["segment", "IN", "--h", "0.5", "--output", "x"], "faithful"),
+    (["segment", "IN"], "--output DIR is required"),
+    (["segment", "IN", "--mode", "sideways", "--output", "x"], "--mode must be one of"),
+    (["info"], "missing INPUT"),
+    (["info", "IN", "--bogus"], "unknown option --bogus"),
+    (["demo", "--threads", "-1"], "--threads"),
+])
+def test_bad_input_gives_one_message_and_exit_code_2(animseg_executable, demo_output, arguments,
+                                                       message):
+    out, _ = demo_output
+    arguments = [str(out) if a == "IN" else a for a in arguments]
+    result = run(animseg_executable, *arguments, "--quiet")
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+
+
+def test_a_malformed_frame_is_named(animseg_executable, tmp_path):
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "1.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    (frames / "2.obj").write_text("v 0 0 0\nv 1 0 zero\nf 1 2 3\n")
+    result = run(animseg_executable, "info", frames, "--quiet")
+    assert result.returncode == 2
+    assert "2.obj" in result.stderr
+
+
+def test_info_on_the_shared_horse(animseg_executable, shared_data):
+    result = run(animseg_executable, "info", shared_data / "horse-gallop", "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert "poses:       48" in result.stdout
+    assert "vertices:    8431" in result.stdout
+    assert "triangles:   16843" in result.stdout
+    assert "rest.obj" in result.stdout

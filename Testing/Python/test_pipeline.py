@@ -1,0 +1,49 @@
+"""animseg.segment: both presets on the synthetic animation, input untouched, clear errors."""
+
+import animseg
+import pytest
+
+
+def _labels(series, name="SegmentId", pose=0):
+    array = animseg.poses(series)[pose].GetPointData().GetArray(name)
+    return [int(array.GetValue(i)) for i in range(array.GetNumberOfTuples())]
+
+
+def test_default_method_reaches_the_count_and_colours(synthetic):
+    frames, rest, parts = synthetic
+    arrays_before = [p.GetPointData().GetNumberOfArrays() for p in animseg.poses(frames)]
+    result = animseg.segment(frames, rest, segments=parts)
+    assert len(set(_labels(result))) == parts
+    colors = animseg.poses(result)[3].GetPointData().GetArray("SegmentColor")
+    assert colors is not None and colors.GetNumberOfComponents() == 3
+    assert [p.GetPointData().GetNumberOfArrays() for p in animseg.poses(frames)] == arrays_before
+
+
+def test_default_method_recovers_the_true_parts(synthetic):
+    frames, rest, parts = synthetic
+    result = animseg.segment(frames, rest, segments=parts, colors=False)
+    truth = _labels(result, "TruePartId")
+    found = _labels(result)
+    # Each segment's majority true part: distinct for all segments, and it covers >= 95% of the
+    # vertices (the adjusted Rand index itself is tested in C++).
+    counts = {}
+    for t, f in zip(truth, found):
+        counts.setdefault(f, {}).setdefault(t, 0)
+        counts[f][t] += 1
+    majority = {f: max(c, key=c.get) for f, c in counts.items()}
+    assert len(set(majority.values())) == parts
+    agreeing = sum(1 for t, f in zip(truth, found) if majority[f] == t)
+    assert agreeing >= 0.95 * len(truth)
+
+
+def test_faithful_method_with_h(synthetic):
+    frames, rest, _ = synthetic
+    result = animseg.segment(frames, rest, method="faithful", h=0.4, colors=False)
+    assert len(set(_labels(result))) >= 1
+
+
+def test_bad_arguments_raise():
+    with pytest.raises(ValueError, match="method"):
+        animseg.segment(None, method="magic")
+    with pytest.raises(ValueError, match="faithful"):
+        animseg.segment(None, h=0.5)
