@@ -109,22 +109,19 @@ Status ComputeOverSegmentation(const VertexAdjacency& adjacency, const std::vect
   {
     return Status::Error("the over-segmentation needs at least one labeling (pose)");
   }
-  for (size_t p = 0; p < labelings.size(); ++p)
-  {
-    Status s = CheckLabeling(labelings[p], n, "pose", p);
-    if (!s)
-    {
-      return s;
-    }
-  }
-  const int threads = ResolveThreadCount(numberOfThreads);
   // Vertex-major packed label vectors (1, 2 or 4 bytes per label): an edge is kept when the two
   // rows are equal, one memcmp of k labels instead of k scattered reads.
   int maxLabel = 0;
-  for (const Labels& labels : labelings)
+  for (size_t p = 0; p < labelings.size(); ++p)
   {
-    maxLabel = std::max(maxLabel, labels.size() ? labels.maxCoeff() : 0);
+    const Labels& labels = labelings[p];
+    if (labels.size() != n || (n > 0 && labels.minCoeff() < 0))
+    {
+      return CheckLabeling(labels, n, "pose", p); // the error, with its vertex
+    }
+    maxLabel = std::max(maxLabel, n > 0 ? labels.maxCoeff() : 0);
   }
+  const int threads = ResolveThreadCount(numberOfThreads);
   const size_t width = maxLabel < 256 ? 1 : (maxLabel < 65536 ? 2 : 4);
   const size_t k = labelings.size();
   const size_t row = k * width;
