@@ -426,3 +426,64 @@ TEST(ColorPropagationFilter, HorsePipelineAt10_18_40Segments)
       pose->GetPointData()->GetArray("SegmentColorIndex"));
   }
 }
+
+TEST(ColorPropagationFilter, HorseVariableModeIsPropagatedPoseToPose)
+{
+  const std::string dir = animseg_test::SharedDataDirectory();
+  struct stat info;
+  if (dir.empty() || stat((dir + "/horse-gallop/0001.obj").c_str(), &info) != 0)
+  {
+    GTEST_SKIP() << "horse-gallop not found (ANIMSEG_SHARED_DATA)";
+  }
+  // The paper's variable segmentation (one segmentation per pose) on every 6th frame.
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName((dir + "/horse-gallop").c_str());
+  reader->SetStride(6);
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  segmentation->SetInputConnection(reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  segmentation->SetMethodToFaithful();
+  segmentation->SetOverSegmentationMode(2);
+  vtkNew<vtkAnimSegColorPropagation> colours;
+  colours->SetInputConnection(segmentation->GetOutputPort());
+  colours->Update();
+  vtkDataObject* out = colours->GetOutputDataObject(0);
+  const int k = vtkAnimSegPoseSeries::GetNumberOfPoses(out);
+  ASSERT_GE(k, 2);
+  EXPECT_FALSE(colours->GetSharedSegmentation());
+  EXPECT_GE(colours->GetNumberOfDistinctSegmentations(), 2);
+  const Triangles F = vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(out, 0));
+  Labels previous;
+  double keptSum = 0.0;
+  for (int p = 0; p < k; ++p)
+  {
+    vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(out, p);
+    const Labels colors = IndexLabels(pose);
+    EXPECT_EQ(animseg_test::CountColorConflicts(F, SegmentLabels(pose), colors), 0) << "pose " << p;
+    ExpectRGBMatchesIndex(pose);
+    if (p > 0)
+    {
+      keptSum += (previous.array() == colors.array()).cast<double>().mean();
+    }
+    previous = colors;
+  }
+  // Colouring every pose on its own keeps fewer colours.
+  colours->PropagateColorsOff();
+  colours->Update();
+  out = colours->GetOutputDataObject(0);
+  double independentSum = 0.0;
+  for (int p = 0; p < k; ++p)
+  {
+    const Labels colors = IndexLabels(vtkAnimSegPoseSeries::GetPose(out, p));
+    if (p > 0)
+    {
+      independentSum += (previous.array() == colors.array()).cast<double>().mean();
+    }
+    previous = colors;
+  }
+  std::printf("horse variable mode, %d poses: on average %.0f%% of the vertices keep their colour "
+              "from one pose to the next (%.0f%% when each pose is coloured on its own)\n",
+    k, 100 * keptSum / (k - 1), 100 * independentSum / (k - 1));
+  EXPECT_GT(keptSum / (k - 1), 0.5);
+  EXPECT_GE(keptSum, independentSum);
+}
