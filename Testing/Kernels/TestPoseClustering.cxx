@@ -4,6 +4,7 @@
 #include "ArticulatedTestMeshes.h"
 #include "KernelTestUtilities.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -384,6 +385,14 @@ TEST(PoseClustering, HorseGallopClustersAreConnected)
       {
         ExpectValidClustering(topology, labels[p], counts[p], std::max(10, components),
           std::string(Name(method)) + " horse pose " + std::to_string(p));
+        // No starved cluster (a seed that keeps only itself): every cluster has >= 10 vertices.
+        std::vector<int> sizes(static_cast<size_t>(counts[p]), 0);
+        for (Eigen::Index v = 0; v < labels[p].size(); ++v)
+        {
+          ++sizes[labels[p][v]];
+        }
+        EXPECT_GE(*std::min_element(sizes.begin(), sizes.end()), 10)
+          << Name(method) << " horse pose " << p;
       }
     }
   }

@@ -552,16 +552,17 @@ std::vector<int> UniformSeeds(
 constexpr int GrowLevels = 4096;
 
 /**
- * The growth queue: a bucket queue over the feature distance sqrt(cost), quantised into
- * GrowLevels levels of the feature's bounding-box diagonal, first-in first-out within a level.
- * Versus an exact heap this only reorders vertices whose distances differ by less than
- * diagonal / GrowLevels, and it is O(1) per operation. An entry is pushed only when it lowers the
- * vertex's best exact cost; the cluster that offered that best cost is kept in `Offer`, and a
- * vertex is assigned to it when its first entry pops (later entries find it labelled).
+ * The growth queue: a bucket queue over the feature distance, quantised into GrowLevels levels of
+ * the features' bounding-box diagonal, first-in first-out within a level, O(1) per operation.
+ * A vertex is offered again only at a strictly lower level than its best offer so far (so of
+ * clusters offering the same level the first one keeps it: flat features grow like breadth-first
+ * Voronoi regions instead of being stolen over rounding-level differences); the cluster of the
+ * best offer is kept in `Offer`, and the vertex joins it when its first entry pops (later
+ * entries find it labelled).
  */
 struct GrowWorkspace
 {
-  std::vector<double> Best;
+  std::vector<int> BestLevel;
   std::vector<int> Offer;
   std::vector<std::vector<int>> Levels;
   std::vector<size_t> Heads;
@@ -573,7 +574,7 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
   const int d = problem.D;
   const VertexAdjacency& adjacency = *problem.Adjacency;
   labels.setConstant(problem.N, -1);
-  work.Best.assign(static_cast<size_t>(problem.N), std::numeric_limits<double>::infinity());
+  work.BestLevel.assign(static_cast<size_t>(problem.N), GrowLevels);
   work.Offer.assign(static_cast<size_t>(problem.N), -1);
   work.Levels.resize(GrowLevels);
   work.Heads.assign(GrowLevels, 0);
@@ -588,7 +589,7 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
   };
   for (size_t c = 0; c < seeds.size(); ++c)
   {
-    work.Best[seeds[c]] = 0.0;
+    work.BestLevel[seeds[c]] = 0;
     work.Offer[seeds[c]] = static_cast<int>(c);
     work.Levels[0].push_back(seeds[c]);
   }
@@ -619,12 +620,11 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
       {
         continue;
       }
-      const double cost = problem.Distance2(v, ref);
-      if (cost < work.Best[v])
+      const int l = levelOf(problem.Distance2(v, ref));
+      if (l < work.BestLevel[v])
       {
-        work.Best[v] = cost;
+        work.BestLevel[v] = l;
         work.Offer[v] = cluster;
-        const int l = levelOf(cost);
         work.Levels[l].push_back(v);
         lowest = std::min(lowest, l);
       }
@@ -674,7 +674,7 @@ void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& 
     {
       break;
     }
-    // Weighted mean feature of each cluster: the reference of the next pass.
+    // Weighted mean feature of each cluster (breaks ties when the seeds move).
     std::fill(reference.begin(), reference.end(), 0.0);
     std::fill(weight.begin(), weight.end(), 0.0);
     for (int v = 0; v < problem.N; ++v)
@@ -747,6 +747,9 @@ void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& 
       {
         seeds[c] = moved[c];
       }
+      // The next pass grows each cluster around its new seed's feature.
+      std::copy(problem.Feature(seeds[c]), problem.Feature(seeds[c]) + d,
+        reference.begin() + static_cast<size_t>(c) * d);
     }
   }
 }

@@ -34,12 +34,12 @@
  * seed (D'Hondt), and within a component by farthest-point sampling in hop distance, starting at
  * a vertex chosen from Seed. Then NumberOfIterations passes of: grow all clusters at once from
  * their seeds with a priority queue keyed on the feature distance between a vertex and the
- * cluster's reference feature (first pass: the seed's feature; later passes: the cluster's
- * weighted mean feature of the previous pass). The queue is a bucket queue: distances are
- * quantised into 4096 levels of the features' bounding-box diagonal and equal levels are served
- * in first-reached order (so flat features grow like breadth-first Voronoi regions); a vertex
- * joins the cluster that offered it the lowest exact distance by the time it is served. Between
- * passes each seed moves to its
+ * cluster's seed feature. The queue is a bucket queue: distances are quantised into 4096 levels
+ * of the features' bounding-box diagonal, equal levels are served in first-reached order, and a
+ * vertex joins the cluster that first offered it its lowest level (so flat features grow like
+ * breadth-first Voronoi regions). (Growing against the cluster's mean feature instead starves
+ * clusters: in a rigid region of constant feature, a cluster whose mean is off by any amount
+ * loses every vertex to a neighbour whose mean is exact.) Between passes each seed moves to its
  * cluster's most interior vertex (largest hop distance from the cluster's boundary; ties: the
  * feature closest to the cluster mean, then the smaller index). Each cluster grows from one seed
  * along mesh edges, so it is connected.
