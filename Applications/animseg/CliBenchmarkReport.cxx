@@ -52,25 +52,40 @@
 #include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <time.h>
 
 namespace animseg_cli
 {
 namespace
 {
 //------------------------------------------------------------------------------
+double ProcessCpuMs()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1000.0 + t.tv_nsec / 1.0e6;
+}
+
 class Clock
 {
 public:
   Clock() { this->Reset(); }
-  void Reset() { this->Start = std::chrono::steady_clock::now(); }
+  void Reset()
+  {
+    this->Start = std::chrono::steady_clock::now();
+    this->CpuStart = ProcessCpuMs();
+  }
   double Ms() const
   {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - this->Start)
       .count();
   }
+  /// Process CPU time (all threads) since Reset, in ms.
+  double CpuMs() const { return ProcessCpuMs() - this->CpuStart; }
 
 private:
   std::chrono::steady_clock::time_point Start;
+  double CpuStart = 0.0;
 };
 
 void Check(const animseg::Status& status, const std::string& what)
@@ -301,6 +316,7 @@ struct PipelineRun
 {
   animseg::Labels Labels;
   double Seconds = 0.0;
+  double CpuSeconds = 0.0; ///< process CPU time of all threads
   int Reached = 0;
   double UsedH = -1.0;
   int OverSegments = -1;
@@ -319,6 +335,7 @@ PipelineRun RunPipeline(const BenchmarkAnimation& animation, int method, int cou
   filter->Update();
   PipelineRun run;
   run.Seconds = clock.Ms() / 1000.0;
+  run.CpuSeconds = clock.CpuMs() / 1000.0;
   auto* output = vtkMultiBlockDataSet::SafeDownCast(filter->GetOutputDataObject(0));
   vtkPolyData* first = output ? vtkAnimSegPoseSeries::GetPose(output, 0) : nullptr;
   vtkDataArray* segments = first ? first->GetPointData()->GetArray("SegmentId") : nullptr;
@@ -611,7 +628,12 @@ AnimationReport RunAnimation(const BenchmarkAnimation& animation,
   report.Triangles = static_cast<int>(animation.Triangles.rows());
   report.Frames = static_cast<int>(animation.Frames.size());
   report.Diagonal = animation.BoundingBoxDiagonal;
+  // The rest file relative to the animation's folder (the report is machine-independent).
   report.RestSource = animation.RestSource;
+  if (report.RestSource.compare(0, animation.Path.size() + 1, animation.Path + "/") == 0)
+  {
+    report.RestSource = report.RestSource.substr(animation.Path.size() + 1);
+  }
   report.ReadSeconds = animation.ReadSeconds;
 
   // The paper's Table 1 configurations.
@@ -735,7 +757,9 @@ Json StagesJson(const PaperStageTimes& t)
   j.Set("poses", t.Poses)
     .Set("clusters", t.Clusters)
     .Set("feature_ms_per_pose", t.FeatureMsPerPose)
+    .Set("feature_cpu_ms_per_pose", t.FeatureCpuMsPerPose)
     .Set("clustering_ms_per_pose", t.ClusteringMsPerPose)
+    .Set("clustering_cpu_ms_per_pose", t.ClusteringCpuMsPerPose)
     .Set("propagate_colors_ms_per_pose", t.PropagateColorsMsPerPose)
     .Set("variable_segmentation_ms_per_pose", t.VariableMsPerPose)
     .Set("variable_colors_ms_per_pose", t.VariableColorsMsPerPose)
@@ -799,7 +823,9 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
         "multi-threaded, elephant gallop, 24 poses) are converted from seconds. \"real-time\" is "
         "the sum of the per-pose columns (ms per pose), \"off-line\" is poses × (feature + "
         "clustering) + over-segmentation + segment graph + one cleaning. Feature and clustering "
-        "are timed once (all poses); the shorter stages are the best of 3 runs.\n\n"
+        "are timed once (all poses), with the process CPU time of all threads in brackets (on a "
+        "machine shared with other jobs the better estimate of the work); the shorter stages are "
+        "the best of 3 runs.\n\n"
         "| animation | poses | clusters | feature /pose | clustering /pose | propagate colours "
         "/pose | variable seg. /pose | variable colours /pose | over-segmentation (segments) | "
         "p2p-cleaning (segments) | solve target 18 | real-time /pose | off-line |\n"
@@ -809,7 +835,9 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
     for (const PaperStageTimes& t : r.Stages)
     {
       md << "| " << r.Name << " (ours) | " << t.Poses << " | " << t.Clusters << " | "
-         << Fixed(t.FeatureMsPerPose, 2) << " | " << Fixed(t.ClusteringMsPerPose, 2) << " | "
+         << Fixed(t.FeatureMsPerPose, 2) << " (cpu " << Fixed(t.FeatureCpuMsPerPose, 2) << ") | "
+         << Fixed(t.ClusteringMsPerPose, 2) << " (cpu " << Fixed(t.ClusteringCpuMsPerPose, 2)
+         << ") | "
          << Fixed(t.PropagateColorsMsPerPose, 2) << " | " << Fixed(t.VariableMsPerPose, 2)
          << " | " << Fixed(t.VariableColorsMsPerPose, 2) << " | "
          << Fixed(t.OverSegmentationMs, 2) << " (" << t.OverSegments << ") | "
@@ -850,7 +878,8 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
       md << (i ? ", " : "") << r.Default18.Stages[i].first << " "
          << Fixed(r.Default18.Stages[i].second, 3) << " s";
     }
-    md << " | " << Fixed(r.Default18.Seconds, 3) << " s | " << Fixed(r.PeakMiB, 0) << " MiB |\n";
+    md << " | " << Fixed(r.Default18.Seconds, 3) << " s (cpu " << Fixed(r.Default18.CpuSeconds, 3)
+       << " s) | " << Fixed(r.PeakMiB, 0) << " MiB |\n";
   }
 
   md << "\n## Quality: scale-free E_RMS by method and segment count\n\n"
@@ -997,7 +1026,8 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
         }
       }
       md << "  - whole Default pipeline at 18 segments: " << Fixed(r.Default18.Seconds, 3)
-         << " s (target < 1 s)\n";
+         << " s wall, " << Fixed(r.Default18.CpuSeconds, 3)
+         << " s process CPU over both threads (target < 1 s wall)\n";
     }
   }
   md << "\nSee `AnimSegBenchmark` for the finer speed table (threads, real-time mode, "
@@ -1138,6 +1168,7 @@ PaperStageTimes MeasurePaperStages(
   Check(animseg::ComputePoseFeaturesForPoses(featureRest, frames, selection, values, threads),
     "features");
   t.FeatureMsPerPose = clock.Ms() / poses;
+  t.FeatureCpuMsPerPose = clock.CpuMs() / poses;
   std::vector<Eigen::MatrixXd> features(static_cast<size_t>(poses));
   for (int p = 0; p < poses; ++p)
   {
@@ -1161,6 +1192,7 @@ PaperStageTimes MeasurePaperStages(
   Check(animseg::ClusterPoses(topology, features, weights, parameters, labels, counts, threads),
     "clustering");
   t.ClusteringMsPerPose = clock.Ms() / poses;
+  t.ClusteringCpuMsPerPose = clock.CpuMs() / poses;
 
   // Colour propagation between consecutive pose clusterings.
   std::vector<animseg::SegmentColoring> colorings;
@@ -1352,7 +1384,7 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
     }
     a.Set("paper_table1_ms", stages);
     Json def = Json::Object();
-    def.Set("seconds", r.Default18.Seconds).Set("segments", 18);
+    def.Set("seconds", r.Default18.Seconds).Set("cpu_seconds", r.Default18.CpuSeconds).Set("segments", 18);
     Json defStages = Json::Object();
     for (const auto& stage : r.Default18.Stages)
     {

@@ -66,7 +66,9 @@ struct PaperStageTimes
   int Poses = 0;
   int Clusters = 0;
   double FeatureMsPerPose = 0.0;           ///< rotation angle, all poses in parallel
+  double FeatureCpuMsPerPose = 0.0;        ///< process CPU time (all threads) of the same
   double ClusteringMsPerPose = 0.0;        ///< top-down, vertex-area weights included
+  double ClusteringCpuMsPerPose = 0.0;     ///< process CPU time (all threads) of the same
   double PropagateColorsMsPerPose = 0.0;   ///< colour propagation between consecutive pose clusterings
   double VariableMsPerPose = 0.0;          ///< variable segmentation (pairs of poses)
   double VariableColorsMsPerPose = 0.0;    ///< colour propagation between consecutive variable segmentations

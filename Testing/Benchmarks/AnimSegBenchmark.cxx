@@ -49,24 +49,46 @@
 #include <vector>
 
 #include <sys/stat.h>
+#include <time.h>
 
 namespace
 {
 using animseg_cli::BenchmarkAnimation;
 
+/// Process CPU time (all threads) in ms.
+double ProcessCpuMs()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1000.0 + t.tv_nsec / 1.0e6;
+}
+
+/// CPU time / wall time of the last Clock::Ms() call (NaN when not applicable): the next Add()
+/// prints value × ratio as the process CPU time of the figure, which on a machine shared with
+/// other jobs is the better estimate of the work done (for one thread, of the unloaded time).
+double CpuRatio = std::numeric_limits<double>::quiet_NaN();
+
 class Clock
 {
 public:
   Clock() { this->Reset(); }
-  void Reset() { this->Start = std::chrono::steady_clock::now(); }
+  void Reset()
+  {
+    this->Start = std::chrono::steady_clock::now();
+    this->CpuStart = ProcessCpuMs();
+  }
   double Ms() const
   {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - this->Start)
-      .count();
+    const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - this->Start)
+        .count();
+    CpuRatio = wall > 0 ? (ProcessCpuMs() - this->CpuStart) / wall : 0.0;
+    return wall;
   }
 
 private:
   std::chrono::steady_clock::time_point Start;
+  double CpuStart = 0.0;
 };
 
 void Check(const animseg::Status& status, const std::string& what)
@@ -90,6 +112,7 @@ struct Record
   double Target = NoTarget; ///< the issue's target (NaN: none)
   bool AtLeast = false;     ///< the target is a minimum (poses/s) instead of a maximum
   std::string Issue;        ///< where the target comes from
+  double Cpu = NoTarget;    ///< process CPU time of the figure, same unit (NaN: not measured)
 };
 
 std::vector<Record> Records;
@@ -98,7 +121,11 @@ void Add(const std::string& animation, const std::string& stage, const std::stri
   double value, const std::string& unit, double target = NoTarget, bool atLeast = false,
   const std::string& issue = std::string())
 {
-  Records.push_back({ animation, stage, config, value, unit, target, atLeast, issue });
+  // A rate (poses/s) per CPU second is value / ratio; a time is value * ratio.
+  const double cpu = !(std::isfinite(CpuRatio) && CpuRatio > 0) ? NoTarget
+    : (unit == "poses/s" ? value / CpuRatio : value * CpuRatio);
+  CpuRatio = NoTarget;
+  Records.push_back({ animation, stage, config, value, unit, target, atLeast, issue, cpu });
   const Record& r = Records.back();
   std::ostringstream line;
   const bool integral = unit == "segments" || value >= 1000;
@@ -106,6 +133,14 @@ void Add(const std::string& animation, const std::string& stage, const std::stri
        << std::setw(10) << std::fixed
        << std::setprecision(integral ? 0 : (value >= 10 ? 2 : 3)) << value << " "
        << std::left << std::setw(9) << unit;
+  {
+    std::ostringstream c;
+    if (std::isfinite(cpu))
+    {
+      c << std::fixed << std::setprecision(cpu >= 1000 ? 0 : (cpu >= 10 ? 2 : 3)) << cpu;
+    }
+    line << std::right << std::setw(10) << c.str() << "  " << std::left;
+  }
   if (std::isfinite(target))
   {
     const bool met = atLeast ? value >= target : value <= target;
@@ -149,7 +184,8 @@ void BenchmarkAnimationStages(const BenchmarkAnimation& a, const std::string& pa
             << a.Triangles.rows() << " triangles, rest pose " << a.RestSource << "\n";
   std::cout << std::left << std::setw(36) << "stage" << std::setw(50) << "configuration"
             << std::right << std::setw(10) << "value" << " " << std::left << std::setw(9)
-            << "unit" << std::setw(30) << "target (issue)" << "verdict\n";
+            << "unit" << std::right << std::setw(10) << "cpu" << "  " << std::left << std::setw(30)
+            << "target (issue)" << "verdict\n";
 
   // Reading: three fresh readers (the first read of the program warmed the file cache).
   {
@@ -157,9 +193,7 @@ void BenchmarkAnimationStages(const BenchmarkAnimation& a, const std::string& pa
     for (int repeat = 0; repeat < 3; ++repeat)
     {
       BenchmarkAnimation again;
-      Clock clock;
       const std::string error = animseg_cli::LoadBenchmarkAnimation(name, path, 0, again);
-      (void)clock;
       if (!error.empty())
       {
         throw std::runtime_error(error);
@@ -466,6 +500,10 @@ void WriteJson(const std::string& path)
     out << (i ? "," : "") << "\n    {\"animation\": \"" << r.Animation << "\", \"stage\": \""
         << r.Stage << "\", \"configuration\": \"" << r.Config << "\", \"value\": "
         << std::setprecision(8) << r.Value << ", \"unit\": \"" << r.Unit << "\"";
+    if (std::isfinite(r.Cpu))
+    {
+      out << ", \"process_cpu\": " << r.Cpu;
+    }
     if (std::isfinite(r.Target))
     {
       const bool met = r.AtLeast ? r.Value >= r.Target : r.Value <= r.Target;
@@ -559,7 +597,10 @@ int main(int argc, char* argv[])
   data = animseg_cli::FindSharedDataDirectory(data);
   std::cout << "AnimSeg benchmark: data " << data << ", " << animseg::ResolveThreadCount(0)
             << " threads by default; load average at start " << animseg_cli::LoadAverage()
-            << " (other jobs on the machine inflate every time)\n";
+            << " (other jobs on the machine inflate every time)\n"
+            << "value = wall-clock time; cpu = the process CPU time of the same figure (all threads;"
+               " for a rate, poses per CPU second): on a busy machine the better estimate of the"
+               " work, and for 1 thread of the unloaded time\n";
   try
   {
     int found = 0;
