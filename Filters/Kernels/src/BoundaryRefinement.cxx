@@ -258,8 +258,9 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   std::vector<char> dirty(static_cast<size_t>(segments), 1);
   while (true)
   {
-    // 1. Refit the segments that changed.
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    // 1. Refit the segments that changed (in parallel only when there are many: a refit is
+    // O(frames), and small parallel regions cost more than they save on a loaded machine).
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 16) if (segments > 256)
     for (int s = 0; s < segments; ++s)
     {
       if (dirty[s])
@@ -293,7 +294,7 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
     while (!worklist.empty() && (maximumPassesPerRound <= 0 || passes < maximumPassesPerRound))
     {
       const int count = static_cast<int>(worklist.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) if (count > 512)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) if (count > 4096)
       for (int i = 0; i < count; ++i)
       {
         evaluate(worklist[i]);

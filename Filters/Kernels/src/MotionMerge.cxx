@@ -271,7 +271,7 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
     const int count = static_cast<int>(nc.size());
     newCosts.assign(static_cast<size_t>(count), 0.0);
     const AffineFitStatistics& merged = stats[slot[c]];
-#pragma omp parallel for num_threads(threads) schedule(static) if (count > 32)
+#pragma omp parallel for num_threads(threads) schedule(static) if (count > 256)
     for (int i = 0; i < count; ++i)
     {
       const int x = nc[i];
