@@ -164,23 +164,6 @@ vtkImageData* vtkAnimSegRenderer::GetImage()
 
 namespace
 {
-/// A unit square, the symbol of a legend entry.
-vtkSmartPointer<vtkPolyData> SquareSymbol()
-{
-  auto square = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  points->InsertNextPoint(1, 0, 0);
-  points->InsertNextPoint(1, 1, 0);
-  points->InsertNextPoint(0, 1, 0);
-  vtkNew<vtkCellArray> polys;
-  const vtkIdType ids[4] = { 0, 1, 2, 3 };
-  polys->InsertNextCell(4, ids);
-  square->SetPoints(points);
-  square->SetPolys(polys);
-  return square;
-}
-
 bool IsIntegerValued(vtkDataArray* array)
 {
   switch (array->GetDataType())
@@ -203,6 +186,23 @@ bool IsIntegerValued(vtkDataArray* array)
   }
 }
 
+/// A small image of one colour, the icon of a legend entry.
+vtkSmartPointer<vtkImageData> SwatchIcon(const std::array<double, 3>& color)
+{
+  auto icon = vtkSmartPointer<vtkImageData>::New();
+  icon->SetDimensions(8, 8, 1);
+  icon->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* p = static_cast<unsigned char*>(icon->GetScalarPointer());
+  for (int i = 0; i < 64; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      p[3 * i + c] = static_cast<unsigned char>(std::lround(255.0 * color[static_cast<size_t>(c)]));
+    }
+  }
+  return icon;
+}
+
 void AddLegendBox(vtkRenderer* renderer,
   const std::vector<std::pair<std::string, std::array<double, 3>>>& entries, int maximumEntries,
   int total)
@@ -211,18 +211,25 @@ void AddLegendBox(vtkRenderer* renderer,
   const int shown = std::min(static_cast<int>(entries.size()), maximumEntries);
   const bool more = static_cast<int>(entries.size()) > shown;
   legend->SetNumberOfEntries(shown + (more ? 1 : 0));
-  vtkSmartPointer<vtkPolyData> symbol = SquareSymbol();
+  // Colour swatches as icons; a negative entry colour keeps the texts in the text colour.
+  double textColor[3] = { -1.0, -1.0, -1.0 };
+  // An icon alone makes the actor complain on every render, an empty symbol too: one point and
+  // no cell draws nothing.
+  vtkNew<vtkPolyData> noSymbol;
+  vtkNew<vtkPoints> symbolPoints;
+  symbolPoints->InsertNextPoint(0, 0, 0);
+  noSymbol->SetPoints(symbolPoints);
   for (int i = 0; i < shown; ++i)
   {
-    double color[3] = { entries[static_cast<size_t>(i)].second[0],
-      entries[static_cast<size_t>(i)].second[1], entries[static_cast<size_t>(i)].second[2] };
-    legend->SetEntry(i, symbol, entries[static_cast<size_t>(i)].first.c_str(), color);
+    const auto& entry = entries[static_cast<size_t>(i)];
+    legend->SetEntry(
+      i, noSymbol.GetPointer(), SwatchIcon(entry.second).GetPointer(), entry.first.c_str(), textColor);
   }
   if (more)
   {
-    double grey[3] = { 0.5, 0.5, 0.5 };
     const std::string rest = "... " + std::to_string(total - shown) + " more";
-    legend->SetEntry(shown, static_cast<vtkPolyData*>(nullptr), rest.c_str(), grey);
+    legend->SetEntry(shown, noSymbol.GetPointer(), SwatchIcon({ 0.95, 0.95, 0.95 }).GetPointer(),
+      rest.c_str(), textColor);
   }
   legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -231,10 +238,10 @@ void AddLegendBox(vtkRenderer* renderer,
   legend->SetPosition2(0.27, height);
   legend->BorderOff();
   legend->SetPadding(2);
-  // Entry texts take their entry's colour: a mid-grey box keeps yellow and blue readable.
   legend->UseBackgroundOn();
-  legend->SetBackgroundColor(0.55, 0.55, 0.55);
+  legend->SetBackgroundColor(0.95, 0.95, 0.95);
   legend->SetBackgroundOpacity(1.0);
+  legend->GetEntryTextProperty()->SetColor(0.1, 0.1, 0.1);
   legend->GetEntryTextProperty()->SetFontSize(10);
   renderer->AddViewProp(legend);
 }

@@ -19,8 +19,10 @@
  * - any other one-component array is mapped through a blue-to-red lookup table over its range;
  * - no array name (or a missing array) renders the mesh in light grey.
  * Legend (ShowLegend, default on): for a continuous array a scalar bar; otherwise a legend box of
- * the panel's distinct colours, largest first (at most MaximumLegendEntries), each labelled with
- * its value or colour and its vertex count.
+ * the panel's distinct colours, largest first (at most MaximumLegendEntries), each a colour swatch
+ * labelled with its value ("SegmentId 7  812 v") or its colour ("#FF0000  812 v") and its vertex
+ * count. A segment colouring has at most 12 distinct colours on the wheel, so its legend lists
+ * colours, not segments.
  *
  * The camera looks along ViewDirection (default (-1, 0, 0): the side view of the shared horse and
  * elephant, whose up axis is +y) with ViewUp (default (0, 1, 0)), fitted to each panel's pose and
