@@ -20,6 +20,12 @@
  * mesh, C for C mesh components when no initial segment spans two components). Any count in that
  * range is read off the tree by MotionMergeTree::Cut in O(#V + S) without re-running the merges.
  *
+ * CutAndRefine turns a cut into the default pipeline's final segmentation: boundary refinement
+ * of the cut (one-stage) and the two-stage variant (cut at 2N, refine, merge again to N, refine),
+ * keeping the lower error. Measured (scale-free E_RMS, 20 clusters per pose): horse-gallop
+ * 11.63 / 5.95 / 3.50 and elephant-gallop 7.44 / 3.80 / 2.52 at 10 / 18 / 30 segments, where the
+ * one-stage result is 11.63 / 6.01 / 3.70 and 7.94 / 3.81 / 2.62.
+ *
  * Memory: 13·(#frames + 1) doubles per live segment (AffineFit.h), i.e. ~5 kB per segment for
  * 48 frames: negligible from an over-segmentation of a few thousand segments, ~210 MB when
  * starting from every vertex of a 42k-vertex mesh (use single vertices only for small meshes).
