@@ -238,6 +238,14 @@ vtkRenderWindowInteractor* vtkAnimSegViewer::GetInteractor()
 {
   return this->Internal->Interactor;
 }
+vtkSliderWidget* vtkAnimSegViewer::GetPoseSlider()
+{
+  return this->Internal->PoseSlider;
+}
+vtkSliderWidget* vtkAnimSegViewer::GetResolutionSlider()
+{
+  return this->Internal->ResolutionSlider;
+}
 
 //------------------------------------------------------------------------------
 const char* vtkAnimSegViewer::GetStatusText()

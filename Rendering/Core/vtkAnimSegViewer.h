@@ -51,6 +51,7 @@ class vtkImageData;
 class vtkRenderWindow;
 class vtkRenderWindowInteractor;
 class vtkRenderer;
+class vtkSliderWidget;
 
 class ANIMSEGRENDERING_EXPORT vtkAnimSegViewer : public vtkObject
 {
@@ -225,6 +226,9 @@ public:
   vtkRenderWindow* GetRenderWindow();
   vtkRenderer* GetRenderer();
   vtkRenderWindowInteractor* GetInteractor();
+  /// The slider widgets (nullptr before Initialize(); the resolution slider also without a range).
+  vtkSliderWidget* GetPoseSlider();
+  vtkSliderWidget* GetResolutionSlider();
   ///@}
 
   /// Advances to the next pose, wrapping around (the play timer calls it).

@@ -11,7 +11,7 @@ foreach(test_source IN LISTS animseg_rendering_tests)
   target_link_libraries(Rendering${test_name} PRIVATE
     AnimSeg::Core AnimSeg::Segmentation AnimSeg::Rendering GTest::gtest_main
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
-    VTK::IOImage)
+    VTK::IOImage VTK::InteractionWidgets)
   if(XVFB_RUN)
     add_test(NAME Rendering${test_name}
       COMMAND "${XVFB_RUN}" -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:Rendering${test_name}>)

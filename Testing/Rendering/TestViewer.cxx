@@ -10,6 +10,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
+#include "vtkSliderRepresentation.h"
+#include "vtkSliderWidget.h"
 
 #include "vtkAnimSegPoseSeries.h"
 
@@ -130,6 +132,27 @@ TEST_F(ViewerTest, SlidersChangeTheImage)
   EXPECT_TRUE(this->Viewer->HandleKey("Left"));
   EXPECT_EQ(this->Viewer->GetPose(), 5);
   EXPECT_FALSE(this->Viewer->HandleKey("x"));
+}
+
+TEST_F(ViewerTest, MovingTheSliderWidgetsChangesPoseAndResolution)
+{
+  ASSERT_EQ(this->Viewer->Initialize(), 1);
+  vtkSliderWidget* pose = this->Viewer->GetPoseSlider();
+  vtkSliderWidget* resolution = this->Viewer->GetResolutionSlider();
+  ASSERT_NE(pose, nullptr);
+  ASSERT_NE(resolution, nullptr);
+  auto before = Copy(this->Viewer->GetImage());
+  // What a drag does: the representation's value changes and the widget fires its events.
+  static_cast<vtkSliderRepresentation*>(pose->GetRepresentation())->SetValue(3.4);
+  pose->InvokeEvent(vtkCommand::InteractionEvent);
+  EXPECT_EQ(this->Viewer->GetPose(), 3) << "rounded to a pose";
+  static_cast<vtkSliderRepresentation*>(resolution->GetRepresentation())->SetValue(14.6);
+  resolution->InvokeEvent(vtkCommand::InteractionEvent);
+  EXPECT_EQ(this->Viewer->GetResolution(), 10) << "applied when the drag ends";
+  resolution->InvokeEvent(vtkCommand::EndInteractionEvent);
+  EXPECT_EQ(this->Viewer->GetResolution(), 15);
+  EXPECT_EQ(this->Viewer->GetNumberOfSegments(), 15);
+  EXPECT_GT(DifferentPixels(before, this->Viewer->GetImage()), 100);
 }
 
 TEST_F(ViewerTest, ColoursPersistAcrossResolutions)
