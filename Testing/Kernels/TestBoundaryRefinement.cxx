@@ -216,6 +216,12 @@ TEST(BoundaryRefinement, IdenticalForOneAndTwoThreadsAndCapped)
   ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, 1, capped, rc, 1));
   EXPECT_EQ(rc.Iterations, 1);
   EXPECT_FALSE(rc.Converged);
+  // Sparse, large ids are kept as they are.
+  Labels sparse = start * 100000000 + Labels::Constant(start.size(), 7);
+  Labels sparseOut;
+  BoundaryRefinementResult rs;
+  ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, sparse, 10, sparseOut, rs, 1));
+  EXPECT_EQ(sparseOut, one * 100000000 + Labels::Constant(start.size(), 7));
   // Zero rounds only evaluates.
   ASSERT_TRUE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, 0, capped, rc, 1));
   EXPECT_EQ(capped, start);

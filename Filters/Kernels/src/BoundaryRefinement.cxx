@@ -151,7 +151,14 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   }
   const int n = static_cast<int>(rest.rows());
   const int threads = ResolveThreadCount(numberOfThreads);
-  const int segments = n > 0 ? labels.maxCoeff() + 1 : 0;
+  // Work on compact ids 0..S−1 (any non-negative input ids, however large), mapped back at the end.
+  Labels current = labels;
+  const int segments = CompactLabels(current);
+  std::vector<int> originalId(static_cast<size_t>(segments), 0);
+  for (int v = 0; v < n; ++v)
+  {
+    originalId[current[v]] = labels[v];
+  }
 
   const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
   const VertexTriangles incident = BuildVertexTriangles(n, triangles);
@@ -163,7 +170,6 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   }
 
   result = BoundaryRefinementResult();
-  Labels current = labels;
   std::vector<AffineFitStatistics> stats;
   std::vector<AffineTransforms> transforms(static_cast<size_t>(segments));
   std::vector<double> residuals(static_cast<size_t>(segments), 0.0);
@@ -385,7 +391,11 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
     result.MovedVertices += roundMoves;
     ++result.Iterations;
   }
-  refined = current;
+  refined.resize(n);
+  for (int v = 0; v < n; ++v)
+  {
+    refined[v] = originalId[current[v]];
+  }
   return Status::Ok();
 }
 

@@ -9,7 +9,7 @@
  *     vertex v under its segment's transforms);
  *  2. for every movable boundary vertex v of segment s, finds the adjacent segment t (a label of
  *     v's 1-ring) whose current transforms predict v's trajectory best; v is a candidate when
- *     r(v, t) < r(v, s) strictly (ties go to the smaller segment id among the targets);
+ *     r(v, t) < r(v, s) strictly (ties go to the segment whose first vertex has the smaller index);
  *  3. a pass picks, in order of decreasing gain r(v, s) − r(v, t) (ties: smaller vertex index),
  *     an independent set of candidates (no two adjacent) and moves them all; passes repeat under
  *     the same transforms (re-evaluating only the vertices next to a move and the candidates
