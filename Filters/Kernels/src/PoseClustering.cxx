@@ -563,6 +563,7 @@ constexpr int GrowLevels = 4096;
 struct GrowWorkspace
 {
   std::vector<int> BestLevel;
+  std::vector<double> Below;
   std::vector<int> Offer;
   std::vector<std::vector<int>> Levels;
   std::vector<size_t> Heads;
@@ -587,6 +588,14 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
     const double q = std::sqrt(cost) * scale;
     return q >= GrowLevels - 1 ? GrowLevels - 1 : static_cast<int>(q);
   };
+  // below[l]: a cost at or above it cannot have a level < l (a slightly generous bound, so the
+  // exact level is still computed by levelOf; it only saves square roots).
+  work.Below.resize(GrowLevels + 1);
+  for (int l = 0; l <= GrowLevels; ++l)
+  {
+    work.Below[l] = scale > 0.0 ? (l / scale) * (l / scale) * (1.0 + 1e-9)
+                                : (l > 0 ? std::numeric_limits<double>::infinity() : 0.0);
+  }
   for (size_t c = 0; c < seeds.size(); ++c)
   {
     work.BestLevel[seeds[c]] = 0;
@@ -620,7 +629,12 @@ void Grow(const Problem& problem, const std::vector<int>& seeds,
       {
         continue;
       }
-      const int l = levelOf(problem.Distance2(v, ref));
+      const double cost = problem.Distance2(v, ref);
+      if (!(cost < work.Below[work.BestLevel[v]]))
+      {
+        continue;
+      }
+      const int l = levelOf(cost);
       if (l < work.BestLevel[v])
       {
         work.BestLevel[v] = l;
