@@ -17,6 +17,10 @@ using Arguments = std::vector<std::string>;
 int RunInfo(const Arguments& arguments);
 int RunSegment(const Arguments& arguments);
 int RunDemo(const Arguments& arguments);
+int RunEvaluate(const Arguments& arguments);
+int RunBenchmark(const Arguments& arguments);
+int RunRender(const Arguments& arguments);
+int RunView(const Arguments& arguments);
 
 class CommandLine;
 /// The segmentation options shared by segment and demo, and their application to the filter.

@@ -18,9 +18,13 @@ struct Subcommand
 const std::map<std::string, Subcommand>& Subcommands()
 {
   static const std::map<std::string, Subcommand> commands = {
+    { "benchmark", { animseg_cli::RunBenchmark, "per-stage times and quality against the baselines" } },
     { "demo", { animseg_cli::RunDemo, "segment the built-in synthetic animation end to end" } },
+    { "evaluate", { animseg_cli::RunEvaluate, "skinning error (E_RMS) of a segmentation" } },
     { "info", { animseg_cli::RunInfo, "describe and validate an animation" } },
+    { "render", { animseg_cli::RunRender, "contact sheet of poses or resolutions, as PNG" } },
     { "segment", { animseg_cli::RunSegment, "segment an animation and write the series" } },
+    { "view", { animseg_cli::RunView, "interactive viewer with pose and resolution sliders" } },
   };
   return commands;
 }
@@ -31,7 +35,7 @@ void PrintUsage(std::ostream& out)
          "Segments mesh animations into near-rigid parts at any resolution.\n\ncommands:\n";
   for (const auto& entry : Subcommands())
   {
-    out << "  " << entry.first << std::string(10 - entry.first.size(), ' ') << entry.second.Summary
+    out << "  " << entry.first << std::string(11 - entry.first.size(), ' ') << entry.second.Summary
         << "\n";
   }
   out << "\n'animseg <command> --help' describes a command's arguments and options.\n";

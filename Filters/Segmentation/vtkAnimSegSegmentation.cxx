@@ -1,6 +1,5 @@
 #include "vtkAnimSegSegmentation.h"
 
-#include "vtkAnimSegBoundaryRefinement.h"
 #include "vtkAnimSegCleaning.h"
 #include "vtkAnimSegMotionMerge.h"
 #include "vtkAnimSegOverSegmentation.h"
@@ -66,29 +65,25 @@ struct vtkAnimSegSegmentation::Internals
   vtkNew<vtkAnimSegOverSegmentation> OverSegmentation;
   vtkNew<vtkAnimSegCleaning> Cleaning;
   vtkNew<vtkAnimSegMotionMerge> MotionMerge;
-  vtkNew<vtkAnimSegBoundaryRefinement> Refinement;
   std::vector<StageRecord> Records;
   std::vector<StageRecord*> LastStages;
 
   Internals()
   {
-    this->Records.resize(6);
+    this->Records.resize(5);
     this->Watch(0, "feature", this->Feature);
     this->Watch(1, "clustering", this->Clustering);
     this->Watch(2, "over-segmentation", this->OverSegmentation);
     this->Watch(3, "cleaning", this->Cleaning);
-    this->Watch(4, "motion merge", this->MotionMerge);
-    this->Watch(5, "refinement", this->Refinement);
+    this->Watch(4, "motion merge", this->MotionMerge); // includes the refinement
 
     this->Feature->SetInputConnection(0, this->Input->GetOutputPort());
     this->Clustering->SetInputConnection(0, this->Feature->GetOutputPort());
     this->OverSegmentation->SetInputConnection(0, this->Clustering->GetOutputPort());
     this->Cleaning->SetInputConnection(0, this->OverSegmentation->GetOutputPort());
-    this->Refinement->SetInputConnection(0, this->MotionMerge->GetOutputPort());
     for (vtkAnimSegPoseSeriesAlgorithm* stage : { static_cast<vtkAnimSegPoseSeriesAlgorithm*>(
            this->Feature), static_cast<vtkAnimSegPoseSeriesAlgorithm*>(this->Cleaning),
-           static_cast<vtkAnimSegPoseSeriesAlgorithm*>(this->MotionMerge),
-           static_cast<vtkAnimSegPoseSeriesAlgorithm*>(this->Refinement) })
+           static_cast<vtkAnimSegPoseSeriesAlgorithm*>(this->MotionMerge) })
     {
       stage->SetRestPoseConnection(this->Rest->GetOutputPort());
     }
@@ -187,15 +182,12 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     s.MotionMerge->SetStartFromVertices(!this->UsePoseStage);
     s.MotionMerge->SetNumberOfThreads(threads);
     s.MotionMerge->SetNumberOfSegments(this->NumberOfSegments);
+    // The merge filter refines its cut itself (animseg::CutAndRefine: the better of "cut N,
+    // refine" and "cut 2N, refine, merge to N, refine"), which beats refining after the merge.
+    s.MotionMerge->SetRefineResult(this->NumberOfRefinementIterations > 0);
+    s.MotionMerge->SetMaximumNumberOfRefinementIterations(this->NumberOfRefinementIterations);
     stages.push_back(4);
     last = s.MotionMerge;
-    if (this->NumberOfRefinementIterations > 0)
-    {
-      s.Refinement->SetNumberOfThreads(threads);
-      s.Refinement->SetMaximumNumberOfIterations(this->NumberOfRefinementIterations);
-      stages.push_back(5);
-      last = s.Refinement;
-    }
   }
 
   s.LastStages.clear();

@@ -4,8 +4,8 @@
  *
  * Method Default (the product's default, best skinning error):
  *   vtkAnimSegPoseFeature (RotationVector) -> vtkAnimSegPoseClustering (NumberOfClusters)
- *   -> vtkAnimSegOverSegmentation -> vtkAnimSegMotionMerge (NumberOfSegments)
- *   -> vtkAnimSegBoundaryRefinement (NumberOfRefinementIterations)
+ *   -> vtkAnimSegOverSegmentation -> vtkAnimSegMotionMerge (NumberOfSegments, with RefineResult:
+ *   boundary refinement of the cut, NumberOfRefinementIterations rounds; see animseg::CutAndRefine)
  * With UsePoseStage off, the motion merge starts from single vertices (small meshes only).
  *
  * Method Faithful (the paper's method, exactly):
