@@ -869,7 +869,7 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
   md << "\n## Default method: stages at 18 segments\n\n"
         "One run of `vtkAnimSegSegmentation` (Method Default) from the read series, in seconds "
         "(stage times as the filter reports them; the total includes the filter's copies).\n\n"
-        "| animation | stages | total | peak memory (VmHWM, whole process) |\n|---|---|---|---|\n";
+        "| animation | stages | total | peak memory (VmHWM: this process's high-water mark so far, everything it ran before included) |\n|---|---|---|---|\n";
   for (const AnimationReport& r : reports)
   {
     md << "| " << r.Name << " | ";
@@ -989,7 +989,7 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
       }
       md << "\n  - fair baselines as measured by the prototype (10 / 18 / 30): "
          << Fixed(ref->FairBaseline[0], 2) << " / " << Fixed(ref->FairBaseline[1], 2) << " / "
-         << Fixed(ref->FairBaseline[2], 2) << "; ours (best fair baseline here):";
+         << Fixed(ref->FairBaseline[2], 2) << "; the best fair baseline measured here:";
       for (int i = 0; i < 3; ++i)
       {
         double best = std::numeric_limits<double>::infinity();
