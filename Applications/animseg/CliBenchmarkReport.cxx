@@ -4,6 +4,7 @@
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSegmentation.h"
 #include "vtkAnimSegSequenceReader.h"
+#include "vtkAnimSegSyntheticAnimationSource.h"
 
 #include "vtkAxis.h"
 #include "vtkChart.h"
@@ -34,6 +35,7 @@
 #include "animseg/MeshTopology.h"
 #include "animseg/OverSegmentation.h"
 #include "animseg/P2PCleaning.h"
+#include "animseg/PartitionComparison.h"
 #include "animseg/PoseClustering.h"
 #include "animseg/PoseFeatures.h"
 #include "animseg/SegmentGraph.h"
@@ -751,6 +753,73 @@ AnimationReport RunAnimation(const BenchmarkAnimation& animation,
 }
 
 //------------------------------------------------------------------------------
+/// Ground-truth recovery on the synthetic animation (issue 7): both methods at the true part
+/// count, adjusted Rand index against TruePartId.
+struct SyntheticResult
+{
+  bool Ran = false;
+  int Parts = 0, Vertices = 0, Poses = 0;
+  double DefaultARI = 0.0, FaithfulARI = 0.0;
+  int DefaultReached = 0, FaithfulReached = 0;
+  double DefaultScaleFree = 0.0, FaithfulScaleFree = 0.0;
+  std::string Error;
+};
+
+SyntheticResult RunSynthetic(int threads)
+{
+  SyntheticResult result;
+  vtkNew<vtkAnimSegSyntheticAnimationSource> source;
+  source->Update();
+  auto* series = vtkMultiBlockDataSet::SafeDownCast(source->GetOutputDataObject(0));
+  vtkPolyData* rest = source->GetRestPoseOutput();
+  vtkPolyData* first = series ? vtkAnimSegPoseSeries::GetPose(series, 0) : nullptr;
+  vtkDataArray* truth =
+    first ? first->GetPointData()->GetArray(source->GetTruePartIdArrayName()) : nullptr;
+  if (!truth || !rest)
+  {
+    result.Error = "the synthetic animation source produced no TruePartId";
+    return result;
+  }
+  BenchmarkAnimation animation;
+  animation.Name = "synthetic";
+  animation.Series = series;
+  animation.RestPose = rest;
+  animation.Rest = vtkAnimSegEigen::ToPoints(rest->GetPoints());
+  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
+  {
+    animation.Frames.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+  }
+  animation.Triangles = vtkAnimSegEigen::ToTriangles(first);
+  const animseg::Labels parts = vtkAnimSegEigen::ToLabels(truth);
+  result.Parts = CountLabels(parts);
+  result.Vertices = animation.NumberOfVertices();
+  result.Poses = static_cast<int>(animation.Frames.size());
+  for (int method : { int(vtkAnimSegSegmentation::DEFAULT), int(vtkAnimSegSegmentation::FAITHFUL) })
+  {
+    PipelineRun run = RunPipeline(animation, method, result.Parts, threads);
+    QualityRow row;
+    row.Method = "synthetic";
+    row.Target = result.Parts;
+    Score(animation, run.Labels, threads, row);
+    const double ari = animseg::AdjustedRandIndex(run.Labels, parts);
+    if (method == vtkAnimSegSegmentation::DEFAULT)
+    {
+      result.DefaultARI = ari;
+      result.DefaultReached = row.Reached;
+      result.DefaultScaleFree = row.ScaleFree;
+    }
+    else
+    {
+      result.FaithfulARI = ari;
+      result.FaithfulReached = row.Reached;
+      result.FaithfulScaleFree = row.ScaleFree;
+    }
+  }
+  result.Ran = true;
+  return result;
+}
+
+//------------------------------------------------------------------------------
 Json StagesJson(const PaperStageTimes& t)
 {
   Json j = Json::Object();
@@ -789,7 +858,7 @@ std::string MethodLabel(const std::string& key)
 
 void WriteMarkdown(const std::vector<AnimationReport>& reports,
   const BenchmarkReportOptions& options, const std::vector<std::string>& plots,
-  const std::string& loadAtStart, const std::string& path)
+  const std::string& loadAtStart, const SyntheticResult& synthetic, const std::string& path)
 {
   std::ofstream md(path);
   if (!md)
@@ -1029,6 +1098,22 @@ void WriteMarkdown(const std::vector<AnimationReport>& reports,
          << " s wall, " << Fixed(r.Default18.CpuSeconds, 3)
          << " s process CPU over both threads (target < 1 s wall)\n";
     }
+  }
+  if (synthetic.Ran)
+  {
+    md << "- **synthetic animation** (vtkAnimSegSyntheticAnimationSource defaults: "
+       << synthetic.Vertices << " vertices, " << synthetic.Poses << " poses, " << synthetic.Parts
+       << " parts) at its true part count: adjusted Rand index against TruePartId "
+       << Fixed(synthetic.DefaultARI, 4) << " for the Default method (target ≥ 0.95: "
+       << (synthetic.DefaultARI >= 0.95 ? "met" : "missed") << "; " << synthetic.DefaultReached
+       << " segments, scale-free E_RMS " << Fixed(synthetic.DefaultScaleFree, 2) << "), "
+       << Fixed(synthetic.FaithfulARI, 4) << " for the Faithful method ("
+       << synthetic.FaithfulReached << " segments, scale-free E_RMS "
+       << Fixed(synthetic.FaithfulScaleFree, 2) << ")\n";
+  }
+  else if (!synthetic.Error.empty())
+  {
+    md << "- synthetic animation: not measured (" << synthetic.Error << ")\n";
   }
   md << "\nSee `AnimSegBenchmark` for the finer speed table (threads, real-time mode, "
         "re-targeting, evaluation time).\n";
@@ -1279,6 +1364,8 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
       "' (expected horse-gallop/ and elephant-gallop/; set --data or ANIMSEG_SHARED_DATA)");
   }
   MakeDirectory(options.OutputDirectory);
+  Log(options, "synthetic animation: ground-truth recovery");
+  const SyntheticResult synthetic = RunSynthetic(options.NumberOfThreads);
 
   // Plots.
   std::vector<std::string> plots;
@@ -1353,7 +1440,8 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
     }
   }
 
-  WriteMarkdown(reports, options, plots, loadAtStart, options.OutputDirectory + "/report.md");
+  WriteMarkdown(
+    reports, options, plots, loadAtStart, synthetic, options.OutputDirectory + "/report.md");
 
   Json root = Json::Object();
   root.Set("threads", animseg::ResolveThreadCount(options.NumberOfThreads));
@@ -1413,6 +1501,20 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
     animations.Push(a);
   }
   root.Set("animations", animations);
+  if (synthetic.Ran)
+  {
+    Json syn = Json::Object();
+    syn.Set("vertices", synthetic.Vertices)
+      .Set("poses", synthetic.Poses)
+      .Set("parts", synthetic.Parts)
+      .Set("default_adjusted_rand_index", synthetic.DefaultARI)
+      .Set("default_reached", synthetic.DefaultReached)
+      .Set("default_erms_scale_free", synthetic.DefaultScaleFree)
+      .Set("faithful_adjusted_rand_index", synthetic.FaithfulARI)
+      .Set("faithful_reached", synthetic.FaithfulReached)
+      .Set("faithful_erms_scale_free", synthetic.FaithfulScaleFree);
+    root.Set("synthetic", syn);
+  }
   Json plotList = Json::Array();
   for (const std::string& p : plots)
   {
