@@ -5,7 +5,7 @@ import subprocess
 
 import pytest
 
-COMMANDS = ["demo", "info", "segment"]
+COMMANDS = ["benchmark", "demo", "evaluate", "info", "render", "segment", "view"]
 
 
 def run(executable, *args):
@@ -107,3 +107,43 @@ def test_info_on_the_shared_horse(animseg_executable, shared_data):
     assert "vertices:    8431" in result.stdout
     assert "triangles:   16843" in result.stdout
     assert "rest.obj" in result.stdout
+
+
+def _distinct_colours(png):
+    import vtk
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(str(png))
+    reader.Update()
+    scalars = reader.GetOutput().GetPointData().GetScalars()
+    return {scalars.GetTuple(i)[:3] for i in range(0, scalars.GetNumberOfTuples(), 5)}
+
+
+def test_render_makes_a_contact_sheet_of_resolutions(animseg_executable, demo_output, tmp_path):
+    out, _ = demo_output
+    sheet = tmp_path / "sheet.png"
+    result = run(animseg_executable, "render", out, "--segments", "4", "10", "--output", sheet,
+                 "--size", "200", "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert "(2 panels)" in result.stdout
+    assert len(_distinct_colours(sheet)) > 8
+
+
+def test_view_saves_a_screenshot(animseg_executable, demo_output, tmp_path):
+    out, _ = demo_output
+    shot = tmp_path / "view.png"
+    result = run(animseg_executable, "view", out, "--segments", "6", "--screenshot", shot,
+                 "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert "6" in result.stdout
+    assert len(_distinct_colours(shot)) > 5
+
+
+def test_evaluate_scores_a_segmentation(animseg_executable, demo_output, tmp_path):
+    out, _ = demo_output
+    result = run(animseg_executable, "segment", out, "--segments", "10", "--output",
+                 tmp_path / "seg", "--quiet")
+    assert result.returncode == 0, result.stderr
+    scored = run(animseg_executable, "evaluate", out, tmp_path / "seg", "--quiet")
+    assert scored.returncode == 0, scored.stderr
+    assert "connected:             yes" in scored.stdout
+    assert "E_RMS affine" in scored.stdout

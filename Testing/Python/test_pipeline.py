@@ -47,3 +47,12 @@ def test_bad_arguments_raise():
         animseg.segment(None, method="magic")
     with pytest.raises(ValueError, match="faithful"):
         animseg.segment(None, h=0.5)
+
+
+def test_view_renders_off_screen(tmp_path, synthetic):
+    frames, rest, parts = synthetic
+    viewer = animseg.view(frames, rest, segments=parts, screenshot=tmp_path / "shot.png")
+    assert (tmp_path / "shot.png").stat().st_size > 1000
+    assert viewer.GetNumberOfSegments() == parts
+    viewer.SetResolution(parts + 3)
+    assert viewer.GetNumberOfSegments() == parts + 3

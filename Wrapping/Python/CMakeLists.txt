@@ -28,7 +28,8 @@ vtk_module_wrap_python(
 set(animseg_python_files
   animseg/__init__.py
   animseg/series.py
-  animseg/pipeline.py)
+  animseg/pipeline.py
+  animseg/viewer.py)
 set(animseg_python_outputs)
 foreach(file IN LISTS animseg_python_files)
   set(output "${CMAKE_BINARY_DIR}/${ANIMSEG_PYTHON_DESTINATION}/${file}")

@@ -26,5 +26,6 @@ from animseg.series import (  # noqa: F401
     write,
 )
 from animseg.pipeline import segment  # noqa: F401
+from animseg.viewer import view  # noqa: F401
 
 __version__ = "0.1.0"

@@ -1,0 +1,43 @@
+"""The interactive viewer from Python."""
+
+from animseg.AnimSegRendering import vtkAnimSegViewer
+from animseg.AnimSegSegmentation import vtkAnimSegSegmentation
+from animseg.series import _update
+
+
+def view(series, rest=None, segments=18, method="default", clusters=10, max_segments=60,
+         screenshot=None):
+    """Opens a render window on `series` segmented with `method`: a pose slider, a segment-count
+    slider (only the last stages re-run), the count on screen, keys listed on 'h' or '?'.
+
+    With ``screenshot="file.png"`` it renders once off-screen, saves the file and returns the
+    viewer instead of entering the event loop (for scripts and tests).
+    """
+    segmentation = vtkAnimSegSegmentation()
+    segmentation.SetInputDataObject(0, series)
+    if rest is not None:
+        segmentation.SetRestPoseData(rest)
+    if method == "faithful":
+        segmentation.SetMethodToFaithful()
+    elif method != "default":
+        raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
+    segmentation.SetNumberOfClusters(int(clusters))
+    segmentation.SetNumberOfSegments(int(segments))
+    _update(segmentation, "segmentation")
+
+    viewer = vtkAnimSegViewer()
+    viewer.SetInputConnection(segmentation.GetOutputPort())
+    viewer.SetResolutionAlgorithm(segmentation)
+    viewer.SetResolutionParameterToNumberOfSegments()
+    viewer.SetResolutionRange(1, max(2, int(max_segments)))
+    viewer.SetResolutionStep(1)
+    viewer.SetOffScreen(screenshot is not None)
+    if not viewer.Initialize():
+        raise RuntimeError("the viewer could not start (is an X display available?)")
+    viewer.SetResolution(int(segments))
+    if screenshot is not None:
+        if not viewer.SaveScreenshot(str(screenshot)):
+            raise RuntimeError(f"cannot write {screenshot}")
+        return viewer
+    viewer.Start()
+    return viewer
