@@ -295,7 +295,7 @@ const std::vector<MethodInfo>& Methods()
     { "kmeans-fair", "k-means (fair: connected + refinement)", { 0.45, 0.65, 1.00 } },
     { "spectral-fair", "spectral (fair: connected + refinement)", { 0.50, 0.85, 0.50 } },
     { "bottomup-fair", "bottom-up (fair: connected + refinement)", { 0.80, 0.60, 0.90 } },
-    { "kmeans-raw", "k-means (raw, not connected; reference check)", { 0.40, 0.40, 0.40 } },
+    { "kmeans-raw", "k-means++, 10 restarts (raw, not connected; reference check)", { 0.40, 0.40, 0.40 } },
   };
   return methods;
 }
@@ -734,7 +734,11 @@ AnimationReport RunAnimation(const BenchmarkAnimation& animation,
 
       if (baseline.first == animseg::GlobalSegmentationMethod::KMeans)
       {
+        // The reference figures were measured with the usual library settings: k-means++ seeding,
+        // best of 10 restarts (animseg/GlobalSegmentation.h).
         global.Connected = false;
+        global.KMeansPlusPlus = true;
+        global.Restarts = 10;
         clock.Reset();
         Check(animseg::ComputeGlobalSegmentation(
                 animation.Rest, animation.Frames, animation.Triangles, global, labels),

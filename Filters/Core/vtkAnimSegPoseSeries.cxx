@@ -6,6 +6,9 @@
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
@@ -17,6 +20,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include "animseg/Threads.h"
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -113,15 +119,17 @@ bool SameTriangles(vtkPolyData* a, vtkPolyData* b)
 
 /// Geometry checks of one pose: finite coordinates and no zero-area triangle.
 /// Zero area means |cross| <= 1e-12 * (squared bounding-box diagonal): below double rounding
-/// of the coordinates' magnitude, so no real triangle is rejected.
-std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
+/// of the coordinates' magnitude, so no real triangle is rejected. Reads the coordinate and
+/// connectivity arrays directly (this runs on every pose of every stage's input).
+template <class Coordinate, class Index>
+std::string CheckGeometryOf(const Coordinate* xyz, vtkIdType numberOfPoints, const Index* triangles,
+  vtkIdType numberOfTriangles, const std::string& name)
 {
-  vtkPoints* points = pose->GetPoints();
-  const vtkIdType n = points->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < n; ++i)
+  double lower[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double upper[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
   {
-    double p[3];
-    points->GetPoint(i, p);
+    const Coordinate* p = xyz + 3 * i;
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       std::ostringstream msg;
@@ -129,25 +137,27 @@ std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
           << ", " << p[2] << ")";
       return msg.str();
     }
+    for (int c = 0; c < 3; ++c)
+    {
+      lower[c] = std::min(lower[c], static_cast<double>(p[c]));
+      upper[c] = std::max(upper[c], static_cast<double>(p[c]));
+    }
   }
-  double bounds[6];
-  points->GetBounds(bounds);
-  const double diagonal2 = (bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]);
+  const double diagonal2 = (upper[0] - lower[0]) * (upper[0] - lower[0]) +
+    (upper[1] - lower[1]) * (upper[1] - lower[1]) + (upper[2] - lower[2]) * (upper[2] - lower[2]);
   const double tolerance = 1e-12 * diagonal2;
-  vtkCellArray* polys = pose->GetPolys();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  vtkIdType cell = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
+  for (vtkIdType cell = 0; cell < numberOfTriangles; ++cell)
   {
-    double a[3], b[3], c[3], u[3], v[3], w[3];
-    points->GetPoint(ids[0], a);
-    points->GetPoint(ids[1], b);
-    points->GetPoint(ids[2], c);
-    vtkMath::Subtract(b, a, u);
-    vtkMath::Subtract(c, a, v);
+    const Index* ids = triangles + 3 * cell;
+    const Coordinate* a = xyz + 3 * ids[0];
+    const Coordinate* b = xyz + 3 * ids[1];
+    const Coordinate* c = xyz + 3 * ids[2];
+    double u[3], v[3], w[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = static_cast<double>(b[k]) - static_cast<double>(a[k]);
+      v[k] = static_cast<double>(c[k]) - static_cast<double>(a[k]);
+    }
     vtkMath::Cross(u, v, w);
     if (vtkMath::Norm(w) <= tolerance)
     {
@@ -158,6 +168,37 @@ std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
     }
   }
   return std::string();
+}
+
+template <class Coordinate>
+std::string CheckGeometryWith(const Coordinate* xyz, vtkPolyData* pose, const std::string& name)
+{
+  vtkCellArray* polys = pose->GetPolys();
+  const vtkIdType points = pose->GetNumberOfPoints();
+  const vtkIdType triangles = polys->GetNumberOfCells();
+  if (polys->IsStorage64Bit())
+  {
+    return CheckGeometryOf(
+      xyz, points, polys->GetConnectivityArray64()->GetPointer(0), triangles, name);
+  }
+  return CheckGeometryOf(xyz, points, polys->GetConnectivityArray32()->GetPointer(0), triangles, name);
+}
+
+std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
+{
+  vtkDataArray* data = pose->GetPoints()->GetData();
+  if (auto* f = vtkFloatArray::SafeDownCast(data))
+  {
+    return CheckGeometryWith(f->GetPointer(0), pose, name);
+  }
+  if (auto* d = vtkDoubleArray::SafeDownCast(data))
+  {
+    return CheckGeometryWith(d->GetPointer(0), pose, name);
+  }
+  // Other storage: convert once.
+  vtkNew<vtkDoubleArray> converted;
+  converted->DeepCopy(data);
+  return CheckGeometryWith(converted->GetPointer(0), pose, name);
 }
 
 /// The first vertex that no triangle uses, or -1.
@@ -317,17 +358,31 @@ std::string vtkAnimSegPoseSeries::Validate(
     poses.push_back(pose);
   }
   vtkPolyData* reference = poses[0];
-  for (size_t i = 0; i < poses.size(); ++i)
+  const int count = static_cast<int>(poses.size());
+  std::vector<std::string> names(poses.size()), faults(poses.size());
+  for (int i = 0; i < count; ++i)
   {
-    const std::string name = DescribePose(poses[i], static_cast<int>(i));
-    std::string fault = CheckStructure(poses[i], i == 0 ? nullptr : reference, name);
-    if (fault.empty() && checkGeometry)
+    names[i] = DescribePose(poses[i], i);
+    faults[i] = CheckStructure(poses[i], i == 0 ? nullptr : reference, names[i]);
+    if (!faults[i].empty())
     {
-      fault = CheckGeometry(poses[i], name);
+      return faults[i];
     }
-    if (!fault.empty())
+  }
+  if (checkGeometry)
+  {
+    // Poses are independent: check them in parallel, report the first fault in pose order.
+#pragma omp parallel for schedule(dynamic) num_threads(animseg::ResolveThreadCount(0))
+    for (int i = 0; i < count; ++i)
     {
-      return fault;
+      faults[i] = CheckGeometry(poses[i], names[i]);
+    }
+    for (const std::string& fault : faults)
+    {
+      if (!fault.empty())
+      {
+        return fault;
+      }
     }
   }
   const vtkIdType unused = FirstUnusedVertex(reference);
