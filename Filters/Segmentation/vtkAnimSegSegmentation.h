@@ -142,6 +142,9 @@ protected:
   int ExecuteSeries(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest,
     vtkMultiBlockDataSet* output) override;
 
+  /// The internal stages check the coordinates; this filter checks only the structure.
+  bool NeedsGeometry() override { return false; }
+
   int Method = DEFAULT;
   int Feature = FEATURE_BY_METHOD;
   int NumberOfClusters = 10;
