@@ -1,5 +1,6 @@
 #include "vtkAnimSegSequenceReader.h"
 
+#include "AnimSegIOUtilities.h"
 #include "vtkAnimSegPoseSeries.h"
 
 #include "vtkCellArray.h"
@@ -47,6 +48,9 @@ vtkStandardNewMacro(vtkAnimSegSequenceReader);
 
 namespace
 {
+using AnimSegIOUtilities::ErrorCollector;
+using AnimSegIOUtilities::Quote;
+
 const char* const kSupportedExtensions[] = { ".obj", ".ply", ".stl", ".vtp", ".vtk" };
 
 std::string ToLower(std::string s)
@@ -72,40 +76,6 @@ bool IsSupportedExtension(const std::string& ext)
   }
   return false;
 }
-
-std::string Quote(const std::string& s)
-{
-  return "'" + s + "'";
-}
-
-/// Collects the error messages an object emits (so that a reader's failure is seen and reported
-/// with the file name, instead of only printed).
-class ErrorCollector : public vtkCommand
-{
-public:
-  static ErrorCollector* New() { return new ErrorCollector; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    if (this->Message.empty() && callData)
-    {
-      this->Message = static_cast<const char*>(callData);
-      // Drop VTK's "ERROR: In file, line N\nclass (0x..): " prefix where present.
-      const size_t colon = this->Message.find("): ");
-      if (colon != std::string::npos)
-      {
-        this->Message = this->Message.substr(colon + 3);
-      }
-      while (!this->Message.empty() &&
-        std::isspace(static_cast<unsigned char>(this->Message.back())))
-      {
-        this->Message.pop_back();
-      }
-    }
-    this->HasError = true;
-  }
-  bool HasError = false;
-  std::string Message;
-};
 
 void Observe(vtkObject* object, ErrorCollector* collector)
 {

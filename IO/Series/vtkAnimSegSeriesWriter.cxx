@@ -1,5 +1,6 @@
 #include "vtkAnimSegSeriesWriter.h"
 
+#include "AnimSegIOUtilities.h"
 #include "vtkAnimSegPoseSeries.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -35,36 +36,8 @@ vtkStandardNewMacro(vtkAnimSegSeriesWriter);
 
 namespace
 {
-std::string Quote(const std::string& s)
-{
-  return "'" + s + "'";
-}
-
-class ErrorCollector : public vtkCommand
-{
-public:
-  static ErrorCollector* New() { return new ErrorCollector; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    if (this->Message.empty() && callData)
-    {
-      this->Message = static_cast<const char*>(callData);
-      const size_t colon = this->Message.find("): ");
-      if (colon != std::string::npos)
-      {
-        this->Message = this->Message.substr(colon + 3);
-      }
-      while (!this->Message.empty() &&
-        (this->Message.back() == '\n' || this->Message.back() == ' '))
-      {
-        this->Message.pop_back();
-      }
-    }
-    this->HasError = true;
-  }
-  bool HasError = false;
-  std::string Message;
-};
+using AnimSegIOUtilities::ErrorCollector;
+using AnimSegIOUtilities::Quote;
 
 /// A name for a new sibling of `target` that does not exist yet.
 fs::path UniqueSibling(const fs::path& target, const char* tag)

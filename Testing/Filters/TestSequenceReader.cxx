@@ -21,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include "SeriesTestUtilities.h"
+
 #include <array>
 #include <cstdlib>
 #include <filesystem>
@@ -35,30 +37,12 @@ namespace fs = std::filesystem;
 namespace
 {
 /// A fresh temporary folder, removed with its contents at the end of the test.
-class TempDir
+struct TempDir : animseg_test::TempDir
 {
-public:
   TempDir()
+    : animseg_test::TempDir("animseg-reader-test-")
   {
-    std::random_device rd;
-    for (;;)
-    {
-      this->Path = fs::temp_directory_path() /
-        ("animseg-reader-test-" + std::to_string(rd()) + std::to_string(rd()));
-      if (fs::create_directory(this->Path))
-      {
-        break;
-      }
-    }
   }
-  ~TempDir()
-  {
-    std::error_code ec;
-    fs::remove_all(this->Path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (this->Path / name).string(); }
-  std::string str() const { return this->Path.string(); }
-  fs::path Path;
 };
 
 void WriteText(const std::string& path, const std::string& text)
@@ -203,15 +187,7 @@ void WriteLegacyVTK(const std::string& path, int k)
 /// Runs an algorithm, collecting its error messages; true when it succeeded without error.
 bool RunAlgorithm(vtkAlgorithm* algorithm, std::string* errors = nullptr)
 {
-  struct Collector : vtkCommand
-  {
-    static Collector* New() { return new Collector; }
-    void Execute(vtkObject*, unsigned long, void* data) override
-    {
-      this->Text += data ? static_cast<const char*>(data) : "";
-    }
-    std::string Text;
-  };
+  using Collector = animseg_test::MessageCollector;
   vtkNew<Collector> collector;
   const unsigned long t1 = algorithm->AddObserver(vtkCommand::ErrorEvent, collector);
   const unsigned long t2 = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collector);

@@ -26,6 +26,8 @@
 
 #include <gtest/gtest.h>
 
+#include "SeriesTestUtilities.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,44 +42,18 @@ namespace fs = std::filesystem;
 
 namespace
 {
-class TempDir
+struct TempDir : animseg_test::TempDir
 {
-public:
   TempDir()
+    : animseg_test::TempDir("animseg-writer-test-")
   {
-    std::random_device rd;
-    for (;;)
-    {
-      this->Path = fs::temp_directory_path() /
-        ("animseg-writer-test-" + std::to_string(rd()) + std::to_string(rd()));
-      if (fs::create_directory(this->Path))
-      {
-        break;
-      }
-    }
   }
-  ~TempDir()
-  {
-    std::error_code ec;
-    fs::remove_all(this->Path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (this->Path / name).string(); }
-  std::string str() const { return this->Path.string(); }
-  fs::path Path;
 };
 
 /// Runs an algorithm, collecting its error (and optionally warning) messages.
 bool RunAlgorithm(vtkAlgorithm* algorithm, std::string* errors = nullptr, std::string* warnings = nullptr)
 {
-  struct Collector : vtkCommand
-  {
-    static Collector* New() { return new Collector; }
-    void Execute(vtkObject*, unsigned long, void* data) override
-    {
-      this->Text += data ? static_cast<const char*>(data) : "";
-    }
-    std::string Text;
-  };
+  using Collector = animseg_test::MessageCollector;
   vtkNew<Collector> collector, warningCollector;
   algorithm->AddObserver(vtkCommand::ErrorEvent, collector);
   algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collector);
