@@ -1,5 +1,6 @@
 #include "vtkAnimSegColorPropagation.h"
 
+#include "AnimSegLabelArrays.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 
@@ -15,8 +16,6 @@
 #include "animseg/ColorPropagation.h"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -107,58 +106,16 @@ void vtkAnimSegColorPropagation::FillLookupTable(vtkLookupTable* lut, int number
 namespace
 {
 /// The one-component point array `name` of a pose with one value per point, or nullptr with
-/// `error` naming the pose.
+/// `error` naming the pose (AnimSegLabelArrays::GetLabelArray, with this filter's message for an
+/// unset name).
 vtkDataArray* GetLabelArray(vtkPolyData* pose, int index, const char* name, std::string& error)
 {
-  std::ostringstream msg;
   if (!name || !*name)
   {
     error = "no segment array name is set";
     return nullptr;
   }
-  vtkDataArray* array = pose->GetPointData()->GetArray(name);
-  if (!array)
-  {
-    msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << " has no point array '" << name << "'";
-  }
-  else if (array->GetNumberOfComponents() != 1)
-  {
-    msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << ": array '" << name << "' has "
-        << array->GetNumberOfComponents() << " components, expected 1";
-  }
-  else if (array->GetNumberOfTuples() != pose->GetNumberOfPoints())
-  {
-    msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << ": array '" << name << "' has "
-        << array->GetNumberOfTuples() << " values for " << pose->GetNumberOfPoints() << " points";
-  }
-  else
-  {
-    return array;
-  }
-  error = msg.str();
-  return nullptr;
-}
-
-/// The labels of an array, checking that every value is a non-negative integer.
-bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const char* name,
-  animseg::Labels& labels, std::string& error)
-{
-  const vtkIdType n = array->GetNumberOfTuples();
-  labels.resize(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double x = array->GetComponent(i, 0);
-    if (!(x >= 0.0) || x != std::floor(x) || x > 2147483647.0)
-    {
-      std::ostringstream msg;
-      msg << vtkAnimSegPoseSeries::DescribePose(pose, index) << ": array '" << name
-          << "' has the value " << x << " at point " << i << " (expected a non-negative integer)";
-      error = msg.str();
-      return false;
-    }
-    labels[i] = static_cast<int>(x);
-  }
-  return true;
+  return AnimSegLabelArrays::GetLabelArray(pose, index, name, error);
 }
 
 bool SameValues(vtkDataArray* a, vtkDataArray* b)
@@ -254,7 +211,7 @@ int vtkAnimSegColorPropagation::ExecuteSeries(
     {
       animseg::Labels segments;
       std::string error;
-      if (!ToLabels(arrays[static_cast<size_t>(p)], poses[static_cast<size_t>(p)],
+      if (!AnimSegLabelArrays::ToLabels(arrays[static_cast<size_t>(p)], poses[static_cast<size_t>(p)],
             p, this->SegmentArrayName, segments, error))
       {
         vtkErrorMacro(<< error);
