@@ -231,6 +231,21 @@ inline void Polar2(const double M[4], double& c, double& sn, double S2[3])
   S2[1] = 0.5 * ((c * M[1] + sn * M[3]) + (-sn * M[0] + c * M[2]));
   S2[2] = -sn * M[1] + c * M[3];
 }
+
+/// The rotation part of a face's deformation: the polar decomposition (Polar2) of its in-plane
+/// 2x2 map M, turned into the 3D rotation R taking the rest frame A to the pose frame B (third
+/// columns: the normals); S2 is the symmetric in-plane stretch.
+inline void PolarRotation(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B, const double M[4],
+  Eigen::Matrix3d& R, double S2[3])
+{
+  double c, sn;
+  Polar2(M, c, sn, S2);
+  const Eigen::Vector3d r1 = c * B.col(0) + sn * B.col(1);
+  const Eigen::Vector3d r2 = c * B.col(1) - sn * B.col(0);
+  R.noalias() = r1 * A.col(0).transpose();
+  R.noalias() += r2 * A.col(1).transpose();
+  R.noalias() += B.col(2) * A.col(2).transpose();
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -241,14 +256,9 @@ void DeformationGradientRest::Decompose(
   double M[4];
   double s;
   this->PosePlanar(pose, f, B, M, s);
-  double c, sn, S2[3];
-  Polar2(M, c, sn, S2);
   const Eigen::Matrix3d& A = this->Frames[static_cast<size_t>(f)].Basis;
-  const Eigen::Vector3d r1 = c * B.col(0) + sn * B.col(1);
-  const Eigen::Vector3d r2 = c * B.col(1) - sn * B.col(0);
-  R.noalias() = r1 * A.col(0).transpose();
-  R.noalias() += r2 * A.col(1).transpose();
-  R.noalias() += B.col(2) * A.col(2).transpose();
+  double S2[3];
+  PolarRotation(A, B, M, R, S2);
   const double d0 = S2[0] - 1.0, d1 = S2[2] - 1.0, d2 = s - 1.0;
   stretch = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S2[1] * S2[1] + d2 * d2);
 }
@@ -261,14 +271,9 @@ void DeformationGradientRest::Decompose(
   double M[4];
   double s;
   this->PosePlanar(pose, f, B, M, s);
-  double c, sn, S2[3];
-  Polar2(M, c, sn, S2);
   const Eigen::Matrix3d& A = this->Frames[static_cast<size_t>(f)].Basis;
-  const Eigen::Vector3d r1 = c * B.col(0) + sn * B.col(1);
-  const Eigen::Vector3d r2 = c * B.col(1) - sn * B.col(0);
-  R.noalias() = r1 * A.col(0).transpose();
-  R.noalias() += r2 * A.col(1).transpose();
-  R.noalias() += B.col(2) * A.col(2).transpose();
+  double S2[3];
+  PolarRotation(A, B, M, R, S2);
   Eigen::Matrix3d D = Eigen::Matrix3d::Zero();
   D(0, 0) = S2[0];
   D(0, 1) = S2[1];
