@@ -30,7 +30,9 @@ struct vtkAnimSegMotionMerge::vtkInternals
   int NumberOfPoses = 0;
   const vtkPolyData* Rest = nullptr;
   animseg::Labels Initial;
-  animseg::MotionMergeTree Tree;
+  int MergeCost = 0;
+  animseg::MotionMergeTree Tree;      ///< the affine-cost tree (the rigid one for RIGID)
+  animseg::MotionMergeTree RigidTree; ///< AFFINE_AND_RIGID only
 };
 
 namespace
@@ -153,7 +155,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     cache.FromVertices == this->StartFromVertices &&
     cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&
     cache.Initial.size() == initial.size() &&
-    cache.Initial == initial;
+    cache.Initial == initial && cache.MergeCost == this->MergeCost;
   if (!reuse)
   {
     cache.Valid = false;
@@ -164,8 +166,16 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     const int threads = this->GetResolvedNumberOfThreads();
     const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
     this->UpdateProgress(0.2);
-    const animseg::Status status = animseg::BuildMotionMergeTree(
-      restPoints, frames, triangles, initial, cache.Tree, threads);
+    animseg::Status status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
+      this->MergeCost == RIGID ? animseg::MotionMergeCost::Rigid : animseg::MotionMergeCost::Affine,
+      cache.Tree, threads);
+    cache.RigidTree = animseg::MotionMergeTree();
+    if (status && this->MergeCost == AFFINE_AND_RIGID)
+    {
+      this->UpdateProgress(0.5);
+      status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
+        animseg::MotionMergeCost::Rigid, cache.RigidTree, threads);
+    }
     if (!status)
     {
       vtkErrorMacro(<< status.Message());
@@ -177,6 +187,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     cache.NumberOfPoses = count;
     cache.Rest = rest;
     cache.Initial = initial;
+    cache.MergeCost = this->MergeCost;
     ++this->TreeBuildCount;
   }
   this->UpdateProgress(0.9);
@@ -192,8 +203,14 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     animseg::MotionMergeRefineParameters parameters;
     parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
     parameters.TwoStageFactor = this->TwoStageFactor;
+    parameters.MultiLevelFactor = this->MultiLevelFactor;
+    std::vector<const animseg::MotionMergeTree*> trees = { &cache.Tree };
+    if (this->MergeCost == AFFINE_AND_RIGID)
+    {
+      trees.push_back(&cache.RigidTree);
+    }
     animseg::MotionMergeRefineResult result;
-    const animseg::Status status = animseg::CutAndRefine(cache.Tree, restPoints, frames,
+    const animseg::Status status = animseg::CutAndRefine(trees, restPoints, frames,
       vtkAnimSegEigen::ToTriangles(poses[0]), this->NumberOfSegments, parameters, labels, result,
       this->GetResolvedNumberOfThreads());
     if (!status)
@@ -252,5 +269,11 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfRefinementIterations: "
      << this->MaximumNumberOfRefinementIterations << "\n";
   os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
+  os << indent << "MultiLevelFactor: " << this->MultiLevelFactor << "\n";
+  os << indent << "MergeCost: "
+     << (this->MergeCost == RIGID ? "Rigid"
+           : this->MergeCost == AFFINE_AND_RIGID ? "AffineAndRigid"
+                                                 : "Affine")
+     << "\n";
   os << indent << "TreeBuildCount: " << this->TreeBuildCount << "\n";
 }

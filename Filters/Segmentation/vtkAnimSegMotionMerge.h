@@ -83,6 +83,41 @@ public:
   ///@}
 
   ///@{
+  /**
+   * RefineResult: the multi-level factor (animseg::MotionMergeRefineParameters::MultiLevelFactor:
+   * cut at MultiLevelFactor x NumberOfSegments, then refine and merge by halves down to
+   * NumberOfSegments; <= 1 disables it). Default 1 (off); the Default preset of
+   * vtkAnimSegSegmentation sets 8.
+   */
+  vtkSetClampMacro(MultiLevelFactor, double, 0.0, 1000.0);
+  vtkGetMacro(MultiLevelFactor, double);
+  ///@}
+
+  enum MergeCostType
+  {
+    AFFINE = 0,          ///< merges by the affine-fit residual (animseg::MotionMergeCost::Affine)
+    RIGID = 1,           ///< merges by the rigid-fit residual (animseg::MotionMergeCost::Rigid)
+    AFFINE_AND_RIGID = 2 ///< both trees; RefineResult keeps the lower affine error
+  };
+
+  ///@{
+  /**
+   * The cost the merge tree is built with. AFFINE (default): the increase of the affine-fit
+   * residual, the error the result is judged by. RIGID: the increase of the rigid (rotation +
+   * translation) residual, as the bottom-up baseline; its trees are often better at fine levels.
+   * AFFINE_AND_RIGID: both trees are built and cached (about 3x the build time of one); with
+   * RefineResult on, each is cut and refined and the labels of lower affine error are kept
+   * (ties: the affine tree), which is never worse than either alone. Without RefineResult the
+   * affine tree is cut. The Default preset of vtkAnimSegSegmentation uses AFFINE_AND_RIGID.
+   */
+  vtkSetClampMacro(MergeCost, int, AFFINE, AFFINE_AND_RIGID);
+  vtkGetMacro(MergeCost, int);
+  void SetMergeCostToAffine() { this->SetMergeCost(AFFINE); }
+  void SetMergeCostToRigid() { this->SetMergeCost(RIGID); }
+  void SetMergeCostToAffineAndRigid() { this->SetMergeCost(AFFINE_AND_RIGID); }
+  ///@}
+
+  ///@{
   /** Name of the initial segmentation point array read from the first pose. Default "SegmentId". */
   vtkSetStringMacro(InputArrayName);
   vtkGetStringMacro(InputArrayName);
@@ -121,6 +156,8 @@ protected:
   bool RefineResult = false;
   int MaximumNumberOfRefinementIterations = 10;
   double TwoStageFactor = 2.0;
+  double MultiLevelFactor = 1.0;
+  int MergeCost = AFFINE;
   char* InputArrayName = nullptr;
   char* SegmentArrayName = nullptr;
   int TreeBuildCount = 0;

@@ -270,3 +270,165 @@ TEST(MotionMerge, CutAndRefineKeepsTheBetterVariant)
   EXPECT_FALSE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, 0,
     MotionMergeRefineParameters(), labels, result));
 }
+
+#include "animseg/SkinningError.h"
+
+namespace
+{
+/// Total squared error of the per-segment RIGID fits (Kabsch, det R = +1), by SkinningError.h.
+double RigidError(const ArticulatedTube& tube, const Labels& labels)
+{
+  SkinningErrorOptions options;
+  options.Fit = SkinningFit::Rigid;
+  options.NumberOfThreads = 1;
+  SkinningErrorResult result;
+  EXPECT_TRUE(ComputeSkinningError(tube.Rest, tube.Frames, labels, options, result));
+  const double n = static_cast<double>(tube.Rest.rows());
+  const double k = static_cast<double>(tube.Frames.size());
+  const double rms = result.ERMS / 1000.0;
+  return rms * rms * 3.0 * n * k;
+}
+} // namespace
+
+// MotionMergeCost::Rigid: every step's cost is the increase of the summed rigid-fit residual
+// (checked against an independent Kabsch fit of the cuts), the first merge is the cheapest
+// adjacent pair under that cost, TotalResidual stays the affine residual, and the tree is the
+// same for 1 and 2 threads.
+TEST(MotionMerge, RigidCostOrdersTheMergesByTheRigidResidual)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(3, 4, 8, 6, 0.02);
+  const Labels initial = Patches(tube, 8);
+  MotionMergeTree tree, tree2, affine;
+  ASSERT_TRUE(BuildMotionMergeTree(
+    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, tree, 1));
+  ASSERT_TRUE(BuildMotionMergeTree(
+    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, tree2, 2));
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, affine, 1));
+  EXPECT_EQ(tree.Cost, MotionMergeCost::Rigid);
+  EXPECT_EQ(affine.Cost, MotionMergeCost::Affine);
+  ASSERT_EQ(tree.Steps.size(), tree2.Steps.size());
+  for (size_t i = 0; i < tree.Steps.size(); ++i)
+  {
+    EXPECT_EQ(tree.Steps[i].First, tree2.Steps[i].First);
+    EXPECT_EQ(tree.Steps[i].Second, tree2.Steps[i].Second);
+    EXPECT_EQ(tree.Steps[i].Cost, tree2.Steps[i].Cost);
+  }
+  const int leaves = tree.NumberOfLeaves();
+  EXPECT_EQ(tree.MinimumNumberOfSegments(), 1);
+  bool orderDiffers = false;
+  for (int count = leaves; count >= 1; --count)
+  {
+    Labels cut;
+    ASSERT_TRUE(tree.Cut(count, cut));
+    EXPECT_EQ(animseg_test::CountDisconnected(cut, tube.Faces), 0);
+    EXPECT_NEAR(tree.TotalResidual(count), SumOfResiduals(tube, cut),
+      1e-8 * (1.0 + tree.TotalResidual(count)))
+      << "TotalResidual is the affine residual";
+    if (count < leaves)
+    {
+      Labels before;
+      ASSERT_TRUE(tree.Cut(count + 1, before));
+      const double increase = RigidError(tube, cut) - RigidError(tube, before);
+      EXPECT_NEAR(tree.Steps[leaves - count - 1].Cost, increase, 1e-7 * (1.0 + std::abs(increase)))
+        << "step " << leaves - count - 1;
+      const MotionMergeStep& a = affine.Steps[leaves - count - 1];
+      const MotionMergeStep& r = tree.Steps[leaves - count - 1];
+      orderDiffers = orderDiffers || a.First != r.First || a.Second != r.Second;
+    }
+  }
+  EXPECT_TRUE(orderDiffers) << "the two costs should order some merges differently here";
+  // The first merge is the cheapest adjacent pair of leaves under the rigid cost.
+  Labels leaf;
+  ASSERT_TRUE(tree.Cut(leaves, leaf));
+  const double base = RigidError(tube, leaf);
+  double cheapest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index f = 0; f < tube.Faces.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = leaf[tube.Faces(f, c)], b = leaf[tube.Faces(f, (c + 1) % 3)];
+      if (a != b)
+      {
+        Labels merged = leaf;
+        for (Eigen::Index v = 0; v < merged.size(); ++v)
+        {
+          if (merged[v] == b)
+          {
+            merged[v] = a;
+          }
+        }
+        cheapest = std::min(cheapest, RigidError(tube, merged) - base);
+      }
+    }
+  }
+  EXPECT_NEAR(tree.Steps[0].Cost, cheapest, 1e-7 * (1.0 + cheapest));
+}
+
+// The multi-level variant and the choice over several trees: exact count, connected, the error
+// is the true affine error of the labels, never above any variant or any single tree's result,
+// the tie rule picks the earlier tree, and 1 vs 2 threads agree.
+TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(5, 4, 12, 8, 0.05);
+  const Labels initial = Patches(tube, 12);
+  MotionMergeTree affine, rigid;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, affine));
+  ASSERT_TRUE(BuildMotionMergeTree(
+    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, rigid));
+  MotionMergeRefineParameters parameters;
+  parameters.MultiLevelFactor = 8.0;
+  for (int count : { 2, 3, 5, 8 })
+  {
+    Labels each[2];
+    MotionMergeRefineResult eachResult[2];
+    const MotionMergeTree* trees[2] = { &affine, &rigid };
+    for (int t = 0; t < 2; ++t)
+    {
+      ASSERT_TRUE(CutAndRefine(*trees[t], tube.Rest, tube.Frames, tube.Faces, count, parameters,
+        each[t], eachResult[t], 1));
+      const MotionMergeRefineResult& r = eachResult[t];
+      EXPECT_GE(r.MultiLevelError, 0.0) << "the multi-level variant ran (8N > 2N leaves here)";
+      EXPECT_LE(r.Error, r.OneStageError);
+      EXPECT_LE(r.Error, r.TwoStageError);
+      EXPECT_LE(r.Error, r.MultiLevelError);
+      EXPECT_EQ(r.UsedMultiLevel, r.Error == r.MultiLevelError && r.Error < r.OneStageError &&
+          r.Error < r.TwoStageError);
+      EXPECT_EQ(animseg_test::CountLabels(each[t]), count);
+      EXPECT_EQ(each[t].maxCoeff(), count - 1);
+      EXPECT_EQ(animseg_test::CountDisconnected(each[t], tube.Faces), 0);
+      EXPECT_NEAR(r.Error, animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, each[t]),
+        1e-9 * (1.0 + r.Error));
+    }
+    Labels best, best2;
+    MotionMergeRefineResult result, result2;
+    ASSERT_TRUE(CutAndRefine({ &affine, &rigid }, tube.Rest, tube.Frames, tube.Faces, count,
+      parameters, best, result, 1));
+    ASSERT_TRUE(CutAndRefine({ &affine, &rigid }, tube.Rest, tube.Frames, tube.Faces, count,
+      parameters, best2, result2, 2));
+    EXPECT_EQ(best, best2) << "thread independent";
+    const int expected = eachResult[1].Error < eachResult[0].Error ? 1 : 0;
+    EXPECT_EQ(result.UsedTree, expected);
+    EXPECT_EQ(result.Error, eachResult[expected].Error);
+    EXPECT_EQ(best, each[expected]);
+    // The same tree twice: the tie goes to the first.
+    Labels same;
+    MotionMergeRefineResult sameResult;
+    ASSERT_TRUE(CutAndRefine({ &rigid, &rigid }, tube.Rest, tube.Frames, tube.Faces, count,
+      parameters, same, sameResult, 1));
+    EXPECT_EQ(sameResult.UsedTree, 0);
+    EXPECT_EQ(same, each[1]);
+  }
+  // Multi-level off (the default): exactly the two-variant result.
+  Labels a;
+  MotionMergeRefineResult ra;
+  MotionMergeRefineParameters off;
+  ASSERT_TRUE(CutAndRefine(affine, tube.Rest, tube.Frames, tube.Faces, 3, off, a, ra, 1));
+  EXPECT_EQ(ra.MultiLevelError, -1.0);
+  EXPECT_FALSE(ra.UsedMultiLevel);
+  Labels none;
+  MotionMergeRefineResult noneResult;
+  EXPECT_FALSE(CutAndRefine(std::vector<const MotionMergeTree*>(), tube.Rest, tube.Frames,
+    tube.Faces, 3, off, none, noneResult));
+  EXPECT_FALSE(CutAndRefine({ &affine, nullptr }, tube.Rest, tube.Frames, tube.Faces, 3, off,
+    none, noneResult));
+}

@@ -5,8 +5,11 @@
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -54,6 +57,119 @@ Status CheckMesh(int n, const Triangles& triangles)
   }
   return Status::Ok();
 }
+
+/// Additive sufficient statistics of the rigid (rotation + translation, det R = +1) fits from the
+/// rest pose to every frame, one flat block per slot: [n, Σr (3), Σ‖r‖², Σ_f Σ‖a_f‖², then per
+/// frame Σa_f (3) and Σ a_f rᵀ (9, row-major)], with the rest pose and each frame centred on their
+/// own centroid (limits the cancellation). Same formulas as the bottom-up baseline's statistics
+/// (GlobalSegmentation.cxx).
+class RigidStatistics
+{
+public:
+  RigidStatistics(const Points& rest, const PoseList& frames, const Labels& leaf, int leaves)
+    : Frames(static_cast<int>(frames.size()))
+    , Stride(6 + 12 * static_cast<int>(frames.size()))
+    , Data(static_cast<size_t>(leaves) * (6 + 12 * frames.size()), 0.0)
+  {
+    const int n = static_cast<int>(rest.rows());
+    const Eigen::RowVector3d restCentre = rest.colwise().mean();
+    std::vector<Eigen::RowVector3d> frameCentre(static_cast<size_t>(this->Frames));
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      frameCentre[f] = frames[f].colwise().mean();
+    }
+    // Sequential over vertices (fixed order: identical for any thread count).
+    for (int v = 0; v < n; ++v)
+    {
+      double* d = this->Stats(leaf[v]);
+      const Eigen::RowVector3d r = rest.row(v) - restCentre;
+      d[0] += 1.0;
+      d[1] += r[0];
+      d[2] += r[1];
+      d[3] += r[2];
+      d[4] += r.squaredNorm();
+      for (int f = 0; f < this->Frames; ++f)
+      {
+        const Eigen::RowVector3d a = frames[f].row(v) - frameCentre[f];
+        double* e = d + 6 + 12 * f;
+        d[5] += a.squaredNorm();
+        for (int i = 0; i < 3; ++i)
+        {
+          e[i] += a[i];
+          for (int j = 0; j < 3; ++j)
+          {
+            e[3 + 3 * i + j] += a[i] * r[j];
+          }
+        }
+      }
+    }
+  }
+
+  double* Stats(int s) { return this->Data.data() + static_cast<size_t>(s) * this->Stride; }
+  const double* Stats(int s) const
+  {
+    return this->Data.data() + static_cast<size_t>(s) * this->Stride;
+  }
+
+  void Merge(int into, int from)
+  {
+    double* a = this->Stats(into);
+    const double* b = this->Stats(from);
+    for (int i = 0; i < this->Stride; ++i)
+    {
+      a[i] += b[i];
+    }
+  }
+
+  /// Rigid fit residual of slot a (or of a ∪ b when b ≥ 0), ≥ 0.
+  double Residual(int a, int b = -1) const
+  {
+    const double* sa = this->Stats(a);
+    const double* sb = b >= 0 ? this->Stats(b) : nullptr;
+    auto get = [&](int i) { return sb ? sa[i] + sb[i] : sa[i]; };
+    const double n = get(0);
+    if (n <= 1.0)
+    {
+      return 0.0;
+    }
+    const Eigen::Vector3d rMean(get(1) / n, get(2) / n, get(3) / n);
+    const double restTerm = std::max(0.0, get(4) - n * rMean.squaredNorm());
+    double total = get(5) + this->Frames * restTerm;
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      const int o = 6 + 12 * f;
+      const Eigen::Vector3d aMean = Eigen::Vector3d(get(o), get(o + 1), get(o + 2)) / n;
+      total -= n * aMean.squaredNorm();
+      Eigen::Matrix3d h;
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          h(i, j) = get(o + 3 + 3 * i + j) - n * aMean[i] * rMean[j];
+        }
+      }
+      total -= 2.0 * MaxRotationTrace(h);
+    }
+    return std::max(0.0, total);
+  }
+
+private:
+  /// max over rotations R of trace(Rᵀ H): s1 + s2 + sign(det H) s3.
+  static double MaxRotationTrace(const Eigen::Matrix3d& h)
+  {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(h.transpose() * h, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d l = eig.eigenvalues(); // ascending
+    const double s0 = std::sqrt(std::max(0.0, l[0]));
+    const double s1 = std::sqrt(std::max(0.0, l[1]));
+    const double s2 = std::sqrt(std::max(0.0, l[2]));
+    return s2 + s1 + (h.determinant() < 0.0 ? -s0 : s0);
+  }
+
+  int Frames;
+  int Stride;
+  std::vector<double> Data;
+};
 
 /// Removes a and b from the sorted list and appends c (c is larger than every live id).
 void ReplaceNeighbors(std::vector<int>& list, int a, int b, int c)
@@ -132,6 +248,13 @@ double MotionMergeTree::TotalResidual(int numberOfSegments) const
 Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, MotionMergeTree& tree, int numberOfThreads)
 {
+  return BuildMotionMergeTree(
+    rest, frames, triangles, initial, MotionMergeCost::Affine, tree, numberOfThreads);
+}
+
+Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
+{
   Status status = CheckTrajectories(rest, frames);
   if (!status)
   {
@@ -196,6 +319,21 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
     std::sort(neighbors[s].begin(), neighbors[s].end());
   }
   std::vector<double> residual(static_cast<size_t>(maxNodes), 0.0);
+  // The rigid cost: rigid statistics per slot and the rigid residual per node (the tree's
+  // TotalResidual stays the affine one).
+  const bool rigid = cost == MotionMergeCost::Rigid;
+  std::unique_ptr<RigidStatistics> rigidStats;
+  std::vector<double> rigidResidual;
+  if (rigid)
+  {
+    rigidStats = std::make_unique<RigidStatistics>(rest, frames, leaf, leaves);
+    rigidResidual.assign(static_cast<size_t>(maxNodes), 0.0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int s = 0; s < leaves; ++s)
+    {
+      rigidResidual[s] = rigidStats->Residual(s);
+    }
+  }
   std::vector<int> slot(static_cast<size_t>(maxNodes), -1);
   std::vector<char> alive(static_cast<size_t>(maxNodes), 0);
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -217,8 +355,10 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
   for (long long i = 0; i < pairCount; ++i)
   {
     const int a = pairs[i].first, b = pairs[i].second;
-    const double merged = AffineFitStatistics::MergedResidual(stats[a], stats[b]);
-    initialCandidates[i] = Candidate{ merged - residual[a] - residual[b], a, b };
+    const double increase = rigid
+      ? rigidStats->Residual(a, b) - rigidResidual[a] - rigidResidual[b]
+      : AffineFitStatistics::MergedResidual(stats[a], stats[b]) - residual[a] - residual[b];
+    initialCandidates[i] = Candidate{ increase, a, b };
   }
   std::priority_queue<Candidate, std::vector<Candidate>, CandidateAfter> queue(
     CandidateAfter(), std::move(initialCandidates));
@@ -227,6 +367,7 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
   tree.Steps.clear();
   tree.Steps.reserve(static_cast<size_t>(std::max(0, leaves - 1)));
   tree.InitialResidual = total;
+  tree.Cost = cost;
   tree.Leaves = leaves;
 
   int next = leaves;
@@ -247,6 +388,11 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
     alive[a] = alive[b] = 0;
     alive[c] = 1;
     residual[c] = sa.Residual();
+    if (rigid)
+    {
+      rigidStats->Merge(slot[a], slot[b]);
+      rigidResidual[c] = rigidStats->Residual(slot[c]);
+    }
     total += residual[c] - residual[a] - residual[b];
     MotionMergeStep step;
     step.First = a;
@@ -275,8 +421,9 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
     for (int i = 0; i < count; ++i)
     {
       const int x = nc[i];
-      newCosts[i] = AffineFitStatistics::MergedResidual(stats[slot[x]], merged) - residual[x] -
-        residual[c];
+      newCosts[i] = rigid
+        ? rigidStats->Residual(slot[x], slot[c]) - rigidResidual[x] - rigidResidual[c]
+        : AffineFitStatistics::MergedResidual(stats[slot[x]], merged) - residual[x] - residual[c];
     }
     for (int i = 0; i < count; ++i)
     {
@@ -304,63 +451,147 @@ Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseL
   }
   BoundaryRefinementParameters refine;
   refine.MaximumIterations = parameters.RefinementIterations;
-  const int finer = static_cast<int>(std::min<double>(
-    tree.MaximumNumberOfSegments(), std::round(parameters.TwoStageFactor * numberOfSegments)));
+  const int leaves = tree.MaximumNumberOfSegments();
+  auto level = [&](double factor) {
+    return static_cast<int>(std::min<double>(leaves, std::round(factor * numberOfSegments)));
+  };
+  const int finer = level(parameters.TwoStageFactor);
   const bool twoStage = parameters.TwoStageFactor > 1.0 && finer > numberOfSegments;
-  Labels one;
-  BoundaryRefinementResult oneResult;
-  if (!twoStage || parameters.KeepBetter)
+  const int finest = level(parameters.MultiLevelFactor);
+  const bool multiLevel = parameters.MultiLevelFactor > 1.0 && finest > numberOfSegments &&
+    finest > (twoStage ? finer : numberOfSegments);
+  // Refine `current` (a cut with `count` segments), then merge (by halves when `halve`, else
+  // straight to N) and refine, until N segments are refined.
+  auto levels = [&](Labels current, int count, bool halve, Labels& out, double& error) -> Status {
+    while (true)
+    {
+      BoundaryRefinementResult refined;
+      Status s =
+        RefineBoundaries(rest, frames, triangles, current, refine, out, refined, numberOfThreads);
+      if (!s)
+      {
+        return s;
+      }
+      error = refined.FinalError();
+      if (count == numberOfSegments)
+      {
+        return Status::Ok();
+      }
+      count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
+      s = MotionMerge(rest, frames, triangles, out, count, tree.Cost, current, numberOfThreads);
+      if (!s)
+      {
+        return s;
+      }
+    }
+  };
+  Labels best;
+  bool have = false;
+  double bestError = 0.0;
+  auto consider = [&](Labels& candidate, double error, int variant) {
+    if (!have || !parameters.KeepBetter || error < bestError)
+    {
+      have = true;
+      bestError = error;
+      best.swap(candidate);
+      result.UsedTwoStage = variant == 1;
+      result.UsedMultiLevel = variant == 2;
+    }
+  };
+  if ((!twoStage && !multiLevel) || parameters.KeepBetter)
   {
-    status = RefineBoundaries(rest, frames, triangles, cut, refine, one, oneResult, numberOfThreads);
+    Labels one;
+    status = levels(cut, numberOfSegments, false, one, result.OneStageError);
     if (!status)
     {
       return status;
     }
-    result.OneStageError = oneResult.FinalError();
+    consider(one, result.OneStageError, 0);
   }
   if (twoStage)
   {
-    Labels fine, fineRefined, merged, two;
-    BoundaryRefinementResult fineResult, twoResult;
+    Labels fine, two;
     status = tree.Cut(finer, fine);
     if (status)
     {
-      status = RefineBoundaries(
-        rest, frames, triangles, fine, refine, fineRefined, fineResult, numberOfThreads);
-    }
-    if (status)
-    {
-      status = MotionMerge(
-        rest, frames, triangles, fineRefined, numberOfSegments, merged, numberOfThreads);
-    }
-    if (status)
-    {
-      status =
-        RefineBoundaries(rest, frames, triangles, merged, refine, two, twoResult, numberOfThreads);
+      // Refine at Factor·N, merge to N (the tree's cost), refine.
+      status = levels(fine, finer, false, two, result.TwoStageError);
     }
     if (!status)
     {
       return status;
     }
-    result.TwoStageError = twoResult.FinalError();
-    if (!parameters.KeepBetter || result.TwoStageError < result.OneStageError)
+    consider(two, result.TwoStageError, 1);
+  }
+  if (multiLevel)
+  {
+    Labels fine, multi;
+    status = tree.Cut(finest, fine);
+    if (status)
     {
-      result.UsedTwoStage = true;
-      result.Error = result.TwoStageError;
-      labels = two;
+      status = levels(fine, finest, true, multi, result.MultiLevelError);
+    }
+    if (!status)
+    {
+      return status;
+    }
+    consider(multi, result.MultiLevelError, 2);
+  }
+  result.Error = bestError;
+  labels.swap(best);
+  CompactLabels(labels);
+  return Status::Ok();
+}
+
+Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Points& rest,
+  const PoseList& frames, const Triangles& triangles, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads)
+{
+  result = MotionMergeRefineResult();
+  if (trees.empty())
+  {
+    return Status::Error("CutAndRefine needs at least one merge tree");
+  }
+  for (const MotionMergeTree* tree : trees)
+  {
+    if (!tree)
+    {
+      return Status::Error("CutAndRefine was given a null merge tree");
     }
   }
-  if (!result.UsedTwoStage)
+  bool have = false;
+  for (size_t t = 0; t < trees.size(); ++t)
   {
-    result.Error = result.OneStageError;
-    labels = one;
+    Labels candidate;
+    MotionMergeRefineResult candidateResult;
+    const Status status = CutAndRefine(*trees[t], rest, frames, triangles, numberOfSegments,
+      parameters, candidate, candidateResult, numberOfThreads);
+    if (!status)
+    {
+      return status;
+    }
+    if (!have || candidateResult.Error < result.Error)
+    {
+      have = true;
+      result = candidateResult;
+      result.UsedTree = static_cast<int>(t);
+      labels.swap(candidate);
+    }
   }
-  CompactLabels(labels);
   return Status::Ok();
 }
 
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, Labels& labels, int numberOfThreads)
+{
+  return MotionMerge(rest, frames, triangles, initial, numberOfSegments, MotionMergeCost::Affine,
+    labels, numberOfThreads);
+}
+
+Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
+  int numberOfThreads)
 {
   if (numberOfSegments < 1)
   {
@@ -368,7 +599,8 @@ Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& 
       std::to_string(numberOfSegments));
   }
   MotionMergeTree tree;
-  Status status = BuildMotionMergeTree(rest, frames, triangles, initial, tree, numberOfThreads);
+  Status status =
+    BuildMotionMergeTree(rest, frames, triangles, initial, cost, tree, numberOfThreads);
   if (!status)
   {
     return status;

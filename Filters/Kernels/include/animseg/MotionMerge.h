@@ -40,14 +40,21 @@
 
 namespace animseg
 {
+/// What a merge of the tree minimises (the increase of the summed per-segment fit residual).
+enum class MotionMergeCost
+{
+  Affine = 0, ///< least-squares affine fits (AffineFit.h): the error E_RMS measures
+  Rigid = 1   ///< rotation + translation fits (Kabsch, det R = +1), as the bottom-up baseline
+};
+
 /// One merge of the tree: nodes First < Second (both alive before) become node Result.
 struct MotionMergeStep
 {
   int First = -1;
   int Second = -1;
   int Result = -1;
-  double Cost = 0.0;          ///< R(First ∪ Second) − R(First) − R(Second)
-  double TotalResidual = 0.0; ///< Σ over the live segments of R after this merge
+  double Cost = 0.0; ///< R(First ∪ Second) − R(First) − R(Second) of the tree's cost (R rigid or affine)
+  double TotalResidual = 0.0; ///< Σ over the live segments of the AFFINE R after this merge
 };
 
 /// The dendrogram of a motion merge.
@@ -60,6 +67,8 @@ public:
   std::vector<MotionMergeStep> Steps;
   /// Σ of the leaves' residuals (the total residual before any merge).
   double InitialResidual = 0.0;
+  /// The cost the merges were ordered by (CutAndRefine's re-merges use the same cost).
+  MotionMergeCost Cost = MotionMergeCost::Affine;
 
   int NumberOfVertices() const { return static_cast<int>(this->LeafOfVertex.size()); }
   int NumberOfLeaves() const { return this->Leaves; }
@@ -79,7 +88,7 @@ public:
 private:
   int Leaves = 0;
   friend Status BuildMotionMergeTree(const Points&, const PoseList&, const Triangles&,
-    const Labels&, MotionMergeTree&, int);
+    const Labels&, MotionMergeCost, MotionMergeTree&, int);
 };
 
 /// Labels 0..#V−1, one segment per vertex: the initial segmentation of the "start from vertices"
@@ -96,6 +105,13 @@ Labels SingleVertexLabels(int numberOfVertices);
 Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, MotionMergeTree& tree, int numberOfThreads = 0);
 
+/// The same with the merge cost chosen: MotionMergeCost::Affine is the overload above;
+/// MotionMergeCost::Rigid orders the merges by the increase of the summed RIGID fit residual
+/// (6 + 12·#frames more doubles per live segment), while the recorded TotalResidual stays the
+/// affine one (the error the result is judged by).
+Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
+
 /// Parameters of CutAndRefine.
 struct MotionMergeRefineParameters
 {
@@ -106,8 +122,18 @@ struct MotionMergeRefineParameters
   /// Default 2: measured on horse- and elephant-gallop, it repairs boundaries of the fine atoms
   /// before the last merges are decided (e.g. elephant at 10 segments 7.94 → 7.44).
   double TwoStageFactor = 2.0;
-  /// Keep whichever of the one-stage (cut N, refine) and two-stage results has the lower
-  /// error (ties: one-stage). Default on: neither variant wins at every count.
+  /// Multi-level variant, the two-stage one repeated: cut at L = min(#leaves, round(Factor·N))
+  /// segments, then refine, merge the refined segmentation (a new, small merge with the tree's
+  /// cost) to max(N, ⌊L/2⌋), refine, ... until N segments are refined. Run only when L exceeds
+  /// the two-stage count (otherwise it would repeat it); ≤ 1 disables it. Default 1 (off, the
+  /// behaviour before the option existed); the Default preset of vtkAnimSegSegmentation uses 8
+  /// (cut 8N, then 4N, 2N, N): the boundaries of every level are repaired before its merges are
+  /// decided; measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
+  /// segments 2.68 → 2.63 (scale-free E_RMS), where the refined bottom-up baseline gets 2.67.
+  double MultiLevelFactor = 1.0;
+  /// Keep whichever of the variants (one-stage = cut N, refine; two-stage; multi-level) has the
+  /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
+  /// Off: the last variant that ran is returned.
   bool KeepBetter = true;
 };
 
@@ -116,7 +142,11 @@ struct MotionMergeRefineResult
 {
   double OneStageError = 0.0; ///< total squared error of cut N + refinement
   double TwoStageError = -1.0; ///< of the two-stage variant (−1 when not run)
+  double MultiLevelError = -1.0; ///< of the multi-level variant (−1 when not run)
   bool UsedTwoStage = false;
+  bool UsedMultiLevel = false;
+  /// The tree the returned labels came from (the overload over several trees; 0 otherwise).
+  int UsedTree = 0;
   double Error = 0.0; ///< of the returned labels
 };
 
@@ -127,10 +157,25 @@ Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseL
   const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
   Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
 
+/// CutAndRefine of each tree (e.g. an affine-cost and a rigid-cost tree of the same initial
+/// segmentation), keeping the labels of lowest error (ties: the earlier tree); result.UsedTree
+/// says which. Every candidate's error is the exact total squared affine-fit error, so choosing
+/// the lowest is sound: the result is never worse than CutAndRefine of any one of the trees.
+/// The trees must have the same vertex count; at least one tree.
+Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Points& rest,
+  const PoseList& frames, const Triangles& triangles, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads = 0);
+
 /// Convenience: BuildMotionMergeTree then Cut(numberOfSegments). Fails when the count exceeds the
 /// number of initial segments or is below the number of components of the segment graph.
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, Labels& labels, int numberOfThreads = 0);
+
+/// The same with the merge cost chosen.
+Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
+  int numberOfThreads = 0);
 } // namespace animseg
 
 #endif
