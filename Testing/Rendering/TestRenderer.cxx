@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "RenderingTestUtilities.h"
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -27,11 +29,8 @@ using animseg::Triangles;
 
 namespace
 {
-std::string OutputDirectory()
-{
-  const char* dir = std::getenv("ANIMSEG_TEST_OUTPUT");
-  return dir && *dir ? dir : ".";
-}
+using animseg_test::DifferentPixels;
+using animseg_test::OutputDirectory;
 
 vtkSmartPointer<vtkIntArray> SegmentArray(const Labels& labels)
 {
@@ -137,31 +136,6 @@ PixelStats Analyse(vtkImageData* image, const std::set<RGB>& colors, RGB backgro
     }
   }
   return stats;
-}
-
-long DifferentPixels(vtkImageData* a, vtkImageData* b)
-{
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  if (da[0] != db[0] || da[1] != db[1])
-  {
-    return -1;
-  }
-  long different = 0;
-  for (int y = 0; y < da[1]; ++y)
-  {
-    for (int x = 0; x < da[0]; ++x)
-    {
-      const auto* p = static_cast<unsigned char*>(a->GetScalarPointer(x, y, 0));
-      const auto* q = static_cast<unsigned char*>(b->GetScalarPointer(x, y, 0));
-      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 6)
-      {
-        ++different;
-      }
-    }
-  }
-  return different;
 }
 
 void TopView(vtkAnimSegRenderer* r)

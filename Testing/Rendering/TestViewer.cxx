@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "RenderingTestUtilities.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -24,36 +26,8 @@
 
 namespace
 {
-std::string OutputDirectory()
-{
-  const char* dir = std::getenv("ANIMSEG_TEST_OUTPUT");
-  return dir && *dir ? dir : ".";
-}
-
-long DifferentPixels(vtkImageData* a, vtkImageData* b)
-{
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  if (da[0] != db[0] || da[1] != db[1])
-  {
-    return -1;
-  }
-  long different = 0;
-  for (int y = 0; y < da[1]; ++y)
-  {
-    for (int x = 0; x < da[0]; ++x)
-    {
-      const auto* p = static_cast<unsigned char*>(a->GetScalarPointer(x, y, 0));
-      const auto* q = static_cast<unsigned char*>(b->GetScalarPointer(x, y, 0));
-      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 6)
-      {
-        ++different;
-      }
-    }
-  }
-  return different;
-}
+using animseg_test::DifferentPixels;
+using animseg_test::OutputDirectory;
 
 vtkSmartPointer<vtkImageData> Copy(vtkImageData* image)
 {
