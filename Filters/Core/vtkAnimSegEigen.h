@@ -48,6 +48,20 @@ inline animseg::Points ToPoints(vtkPoints* points)
   return result;
 }
 
+/// The #V by 3 points of every pose, frames[i] = ToPoints(poses[i]->GetPoints()), converted with
+/// `threads` OpenMP threads (a resolved count, >= 1).
+inline animseg::PoseList ToPoseList(const std::vector<vtkPolyData*>& poses, int threads)
+{
+  const int k = static_cast<int>(poses.size());
+  animseg::PoseList frames(k);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int i = 0; i < k; ++i)
+  {
+    frames[i] = ToPoints(poses[i]->GetPoints());
+  }
+  return frames;
+}
+
 /// #F by 3 triangle indices of a polydata whose cells are all triangles (validated before).
 inline animseg::Triangles ToTriangles(vtkPolyData* mesh)
 {

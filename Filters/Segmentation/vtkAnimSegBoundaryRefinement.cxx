@@ -59,14 +59,8 @@ int vtkAnimSegBoundaryRefinement::ExecuteSeries(
   }
   const animseg::Labels labels = vtkAnimSegEigen::ToLabels(array);
   const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
-  animseg::PoseList frames(poses.size());
-  const int count = static_cast<int>(poses.size());
   const int threads = this->GetResolvedNumberOfThreads();
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int i = 0; i < count; ++i)
-  {
-    frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
-  }
+  const animseg::PoseList frames = vtkAnimSegEigen::ToPoseList(poses, threads);
   const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
   this->UpdateProgress(0.2);
 

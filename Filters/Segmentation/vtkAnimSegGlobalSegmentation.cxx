@@ -44,13 +44,7 @@ int vtkAnimSegGlobalSegmentation::ExecuteSeries(
   }
   const int threads = this->GetResolvedNumberOfThreads();
   const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
-  const int k = static_cast<int>(poses.size());
-  animseg::PoseList frames(k);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int i = 0; i < k; ++i)
-  {
-    frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
-  }
+  const animseg::PoseList frames = vtkAnimSegEigen::ToPoseList(poses, threads);
   const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
   this->UpdateProgress(0.2);
 

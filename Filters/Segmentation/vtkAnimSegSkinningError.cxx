@@ -146,12 +146,7 @@ int vtkAnimSegSkinningError::ExecuteSeries(
   const int threads = this->GetResolvedNumberOfThreads();
   const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
   const int k = static_cast<int>(poses.size());
-  animseg::PoseList frames(k);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int i = 0; i < k; ++i)
-  {
-    frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
-  }
+  const animseg::PoseList frames = vtkAnimSegEigen::ToPoseList(poses, threads);
   this->UpdateProgress(0.3);
 
   animseg::SkinningErrorResult result;
