@@ -261,6 +261,51 @@ TEST(MotionMergeFilter, RefineResultIsAtLeastAsGoodAsMergeThenRefinement)
   EXPECT_EQ(refined->GetTreeBuildCount(), 1);
 }
 
+// MergeCost AFFINE_AND_RIGID with the multi-level variant: never a higher error than the
+// affine tree alone, exact count and connected segments, both trees cached across re-targeting,
+// a change of MergeCost rebuilds them, and the same labels for 1 and 2 threads.
+TEST(MotionMergeFilter, AffineAndRigidTreesKeepTheLowerError)
+{
+  auto source = MakeSource(5, 0.2);
+  auto makeMerge = [&](int cost, int threads) {
+    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
+    merge->SetInputConnection(source->GetOutputPort(0));
+    merge->SetRestPoseConnection(source->GetOutputPort(1));
+    merge->StartFromVerticesOn();
+    merge->RefineResultOn();
+    merge->SetMultiLevelFactor(8.0);
+    merge->SetMergeCost(cost);
+    merge->SetNumberOfThreads(threads);
+    return merge;
+  };
+  auto affine = makeMerge(vtkAnimSegMotionMerge::AFFINE, 1);
+  auto both = makeMerge(vtkAnimSegMotionMerge::AFFINE_AND_RIGID, 1);
+  auto both2 = makeMerge(vtkAnimSegMotionMerge::AFFINE_AND_RIGID, 2);
+  const animseg::Triangles faces =
+    vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(source->GetOutput(), 0));
+  for (int count : { 3, 5, 8 })
+  {
+    for (vtkAnimSegMotionMerge* m : { affine.Get(), both.Get(), both2.Get() })
+    {
+      m->SetNumberOfSegments(count);
+      m->Update();
+    }
+    const animseg::Labels labels = PointLabels(both->GetOutput(), 0, "SegmentId");
+    EXPECT_EQ(labels, PointLabels(both2->GetOutput(), 0, "SegmentId")) << "thread independent";
+    EXPECT_EQ(labels.maxCoeff(), count - 1);
+    EXPECT_EQ(static_cast<int>(std::set<int>(labels.data(), labels.data() + labels.size()).size()),
+      count);
+    EXPECT_EQ(CountDisconnected(labels, faces), 0);
+    EXPECT_LE(FieldDouble(both->GetOutput(), "MotionMergeResidual"),
+      FieldDouble(affine->GetOutput(), "MotionMergeResidual"))
+      << count;
+  }
+  EXPECT_EQ(both->GetTreeBuildCount(), 1) << "re-targeting must not rebuild the trees";
+  both->SetMergeCostToRigid();
+  both->Update();
+  EXPECT_EQ(both->GetTreeBuildCount(), 2) << "a new cost rebuilds the tree";
+}
+
 TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
 {
   auto source = MakeSource(3);
