@@ -1,3 +1,19 @@
+# Tests that render run under xvfb-run (Debian's VTK renders only through X). Each such test gets
+# its own starting display number: two `xvfb-run -a` started at the same moment by a parallel
+# ctest would otherwise both pick :99 and one of them fails with "bad X server connection".
+find_program(ANIMSEG_XVFB_RUN xvfb-run)
+set_property(GLOBAL PROPERTY animseg_next_display 120)
+function(animseg_xvfb_launcher out_var)
+  if(NOT ANIMSEG_XVFB_RUN)
+    set(${out_var} "" PARENT_SCOPE)
+    return()
+  endif()
+  get_property(display GLOBAL PROPERTY animseg_next_display)
+  math(EXPR next "${display} + 10")
+  set_property(GLOBAL PROPERTY animseg_next_display ${next})
+  set(${out_var} "${ANIMSEG_XVFB_RUN};-a;-n;${display};-s;-screen 0 1600x1200x24" PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(Kernels)
 add_subdirectory(Filters)
 if(TARGET AnimSeg::Rendering)

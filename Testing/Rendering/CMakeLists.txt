@@ -1,7 +1,6 @@
 # Rendering tests: one GoogleTest executable per TestXxx.cxx, run as ONE ctest test per executable
 # under xvfb-run (Debian's VTK renders only through X). Without xvfb-run the tests are not
 # registered (say so), since they cannot open a window.
-find_program(XVFB_RUN xvfb-run)
 file(GLOB animseg_rendering_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.cxx")
 foreach(test_source IN LISTS animseg_rendering_tests)
   get_filename_component(test_name "${test_source}" NAME_WE)
@@ -12,9 +11,9 @@ foreach(test_source IN LISTS animseg_rendering_tests)
     AnimSeg::Core AnimSeg::Segmentation AnimSeg::Rendering GTest::gtest_main
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
     VTK::IOImage VTK::InteractionWidgets)
-  if(XVFB_RUN)
-    add_test(NAME Rendering${test_name}
-      COMMAND "${XVFB_RUN}" -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:Rendering${test_name}>)
+  animseg_xvfb_launcher(launcher)
+  if(launcher)
+    add_test(NAME Rendering${test_name} COMMAND ${launcher} $<TARGET_FILE:Rendering${test_name}>)
     set_tests_properties(Rendering${test_name} PROPERTIES
       ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA};ANIMSEG_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}"
       TIMEOUT 300)
