@@ -16,6 +16,8 @@ include(CTest)
 
 option(ANIMSEG_BUILD_VTK "Build the VTK modules, the command line and the Python package (OFF: only the kernel library and its tests)" ON)
 option(ANIMSEG_WRAP_PYTHON "Build the Python package 'animseg'" ON)
+set(ANIMSEG_WHEEL_DIR "" CACHE PATH
+  "Folder with a scikit-build-core wheel for the pip-install test (Utilities/setup.sh fills it)")
 set(ANIMSEG_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder of the real animations used by tests and benchmarks (tests skip where it is absent)")
 
