@@ -1,5 +1,6 @@
 #include "animseg/GlobalSegmentation.h"
 
+#include "AnimationChecks.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
@@ -268,18 +269,9 @@ Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& t
   {
     return Status::Error("the rest pose has NaN or infinite coordinates");
   }
-  for (size_t f = 0; f < frames.size(); ++f)
+  if (Status status = CheckFrames(rest, frames); !status)
   {
-    if (frames[f].rows() != rest.rows())
-    {
-      return Status::Error("frame " + std::to_string(f) + " has " +
-        std::to_string(frames[f].rows()) + " vertices, the rest pose has " +
-        std::to_string(rest.rows()));
-    }
-    if (!frames[f].allFinite())
-    {
-      return Status::Error("frame " + std::to_string(f) + " has NaN or infinite coordinates");
-    }
+    return status;
   }
   return CheckTriangles(static_cast<int>(rest.rows()), triangles);
 }

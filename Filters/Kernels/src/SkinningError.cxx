@@ -1,5 +1,6 @@
 #include "animseg/SkinningError.h"
 
+#include "AnimationChecks.h"
 #include "animseg/AffineFit.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
@@ -330,18 +331,9 @@ Status ValidateSkinningInput(const Points& rest, const PoseList& frames, const L
   {
     return Status::Error("the animation has no frames");
   }
-  for (size_t f = 0; f < frames.size(); ++f)
+  if (Status status = CheckFrames(rest, frames); !status)
   {
-    if (frames[f].rows() != rest.rows())
-    {
-      return Status::Error("frame " + std::to_string(f) + " has " +
-        std::to_string(frames[f].rows()) + " vertices, the rest pose has " +
-        std::to_string(rest.rows()));
-    }
-    if (!frames[f].allFinite())
-    {
-      return Status::Error("frame " + std::to_string(f) + " has NaN or infinite coordinates");
-    }
+    return status;
   }
   if (!rest.allFinite())
   {
