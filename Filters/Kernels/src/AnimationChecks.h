@@ -1,6 +1,6 @@
 /**
- * Private helper of the kernels (not installed): the per-frame checks of an animation's input,
- * shared by the kernels that take a rest pose and frames.
+ * Private helpers of the kernels (not installed): the per-frame checks of an animation's input,
+ * shared by the kernels that take a rest pose and frames, and the status of a per-pose loop.
  */
 #ifndef animseg_AnimationChecks_h
 #define animseg_AnimationChecks_h
@@ -8,7 +8,9 @@
 #include "animseg/Status.h"
 #include "animseg/Types.h"
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace animseg
 {
@@ -27,6 +29,21 @@ inline Status CheckFrames(const Points& rest, const PoseList& frames)
     if (!frames[f].allFinite())
     {
       return Status::Error("frame " + std::to_string(f) + " has NaN or infinite coordinates");
+    }
+  }
+  return Status::Ok();
+}
+
+/// Ok when every status of a per-pose loop is; else the first failure as "pose p: message".
+inline Status FirstPoseFailure(const std::vector<Status>& statuses)
+{
+  for (size_t p = 0; p < statuses.size(); ++p)
+  {
+    if (!statuses[p])
+    {
+      std::ostringstream msg;
+      msg << "pose " << p << ": " << statuses[p].Message();
+      return Status::Error(msg.str());
     }
   }
   return Status::Ok();

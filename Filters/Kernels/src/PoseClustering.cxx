@@ -1,5 +1,6 @@
 #include "animseg/PoseClustering.h"
 
+#include "AnimationChecks.h"
 #include "animseg/Threads.h"
 
 #include <Eigen/Eigenvalues>
@@ -902,15 +903,6 @@ Status ClusterPoses(const PoseClusteringTopology& topology,
     statuses[p] =
       ClusterPose(topology, features[p], w, parameters, clusters[p], numberOfClusters[p]);
   }
-  for (int p = 0; p < count; ++p)
-  {
-    if (!statuses[p])
-    {
-      std::ostringstream msg;
-      msg << "pose " << p << ": " << statuses[p].Message();
-      return Status::Error(msg.str());
-    }
-  }
-  return Status::Ok();
+  return FirstPoseFailure(statuses);
 }
 } // namespace animseg

@@ -1,5 +1,6 @@
 #include "animseg/PoseFeatures.h"
 
+#include "AnimationChecks.h"
 #include "animseg/Threads.h"
 
 #include <Eigen/Geometry>
@@ -195,15 +196,6 @@ Status ComputePoseFeaturesForPoses(const PoseFeatureRest& rest, const PoseList& 
   {
     statuses[p] = ComputePoseFeatures(rest, poses[p], selection, values[p], 1);
   }
-  for (int p = 0; p < count; ++p)
-  {
-    if (!statuses[p])
-    {
-      std::ostringstream msg;
-      msg << "pose " << p << ": " << statuses[p].Message();
-      return Status::Error(msg.str());
-    }
-  }
-  return Status::Ok();
+  return FirstPoseFailure(statuses);
 }
 } // namespace animseg
