@@ -1,15 +1,20 @@
 /**
  * Helpers shared by the reader and writer tests (TestSequenceReader, TestSeriesWriter): a
- * temporary folder removed with its contents, and an observer that collects message text.
+ * temporary folder removed with its contents, an observer that collects message text, and the
+ * cell connectivity of a polydata.
  */
 #ifndef SeriesTestUtilities_h
 #define SeriesTestUtilities_h
 
 #include "vtkCommand.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
 
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace animseg_test
 {
@@ -53,6 +58,23 @@ struct MessageCollector : vtkCommand
   }
   std::string Text;
 };
+
+/// The cells of `pd` as one list: for each cell its number of points, then its point ids.
+inline std::vector<vtkIdType> Connectivity(vtkPolyData* pd)
+{
+  std::vector<vtkIdType> ids;
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    pd->GetCellPoints(c, cell);
+    ids.push_back(cell->GetNumberOfIds());
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      ids.push_back(cell->GetId(k));
+    }
+  }
+  return ids;
+}
 } // namespace animseg_test
 
 #endif

@@ -37,6 +37,8 @@ namespace fs = std::filesystem;
 namespace
 {
 /// A fresh temporary folder, removed with its contents at the end of the test.
+using animseg_test::Connectivity;
+
 struct TempDir : animseg_test::TempDir
 {
   TempDir()
@@ -206,22 +208,6 @@ std::string BlockName(vtkMultiBlockDataSet* mb, unsigned int i)
 {
   vtkInformation* md = mb->HasMetaData(i) ? mb->GetMetaData(i) : nullptr;
   return (md && md->Has(vtkCompositeDataSet::NAME())) ? md->Get(vtkCompositeDataSet::NAME()) : "";
-}
-
-std::vector<vtkIdType> Connectivity(vtkPolyData* pd)
-{
-  std::vector<vtkIdType> ids;
-  vtkNew<vtkIdList> cell;
-  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-  {
-    pd->GetCellPoints(c, cell);
-    ids.push_back(cell->GetNumberOfIds());
-    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
-    {
-      ids.push_back(cell->GetId(k));
-    }
-  }
-  return ids;
 }
 
 void ExpectPointsEqual(vtkPolyData* a, const std::vector<std::array<double, 3>>& pts,

@@ -42,6 +42,8 @@ namespace fs = std::filesystem;
 
 namespace
 {
+using animseg_test::Connectivity;
+
 struct TempDir : animseg_test::TempDir
 {
   TempDir()
@@ -159,22 +161,6 @@ vtkSmartPointer<vtkPolyData> MakeRest()
     rest->GetPoints()->SetPoint(v, p);
   }
   return rest;
-}
-
-std::vector<vtkIdType> Connectivity(vtkPolyData* pd)
-{
-  std::vector<vtkIdType> ids;
-  vtkNew<vtkIdList> cell;
-  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-  {
-    pd->GetCellPoints(c, cell);
-    ids.push_back(cell->GetNumberOfIds());
-    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
-    {
-      ids.push_back(cell->GetId(k));
-    }
-  }
-  return ids;
 }
 
 void ExpectSameArrays(vtkFieldData* a, vtkFieldData* b, const std::set<std::string>& skip)
