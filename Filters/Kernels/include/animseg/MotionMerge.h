@@ -26,6 +26,18 @@
  * 11.63 / 5.95 / 3.50 and elephant-gallop 7.44 / 3.80 / 2.52 at 10 / 18 / 30 segments, where the
  * one-stage result is 11.63 / 6.01 / 3.70 and 7.94 / 3.81 / 2.62.
  *
+ * Merge cost (MotionMergeCost): the affine residual (default) or the rigid (Kabsch) residual, as
+ * the bottom-up baseline of GlobalSegmentation.h; either way the recorded TotalResidual is the
+ * affine one. The two costs give different trees and neither's refined cuts win at every count,
+ * so the Default preset builds both, refines one-stage, two-stage and multi-level cuts of each
+ * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
+ * several trees). Measured (scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments, 20
+ * clusters per pose): horse-gallop 11.625 / 7.749 / 5.954 / 4.311 / 3.467 / 2.628, elephant-gallop
+ * 7.438 / 5.017 / 3.780 / 3.128 / 2.521 / 2.028, below the bottom-up baseline made connected and
+ * refined (11.625 / 8.115 / 5.959 / 4.506 / 3.610 / 2.671 and 7.440 / 5.105 / 3.814 / 3.179 /
+ * 2.628 / 2.047) at every count (at 10 on the horse by 6e-5 only: all candidates and the
+ * baseline reach nearly the same refined partition).
+ *
  * Memory: 13·(#frames + 1) doubles per live segment (AffineFit.h), i.e. ~5 kB per segment for
  * 48 frames: negligible from an over-segmentation of a few thousand segments, ~210 MB when
  * starting from every vertex of a 42k-vertex mesh (use single vertices only for small meshes).
