@@ -123,6 +123,22 @@ private:
   vtkNew<vtkCallbackCommand> Command;
   std::string First;
 };
+
+/// Catches the error events of an object (so they are not printed) and appends every message to
+/// `Text` (a test may clear it between runs).
+struct ErrorTextCatcher
+{
+  std::string Text;
+  vtkNew<vtkCallbackCommand> Callback;
+  explicit ErrorTextCatcher(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+      static_cast<ErrorTextCatcher*>(clientData)->Text += static_cast<const char*>(callData);
+    });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+};
 } // namespace animseg_test
 
 #endif

@@ -33,19 +33,7 @@
 
 namespace
 {
-struct ErrorCatcher
-{
-  std::string Text;
-  vtkNew<vtkCallbackCommand> Callback;
-  explicit ErrorCatcher(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
-      static_cast<ErrorCatcher*>(clientData)->Text += static_cast<const char*>(callData);
-    });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
-};
+using ErrorCatcher = animseg_test::ErrorTextCatcher;
 
 vtkSmartPointer<vtkAnimSegSyntheticAnimationSource> MakeSource(int parts, double blend = 0.0)
 {

@@ -2,6 +2,8 @@
 
 #include "vtkAnimSegPoseSeries.h"
 
+#include "FilterTestUtilities.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
@@ -28,20 +30,7 @@
 namespace
 {
 /// Collects the error messages an algorithm reports.
-struct ErrorCatcher
-{
-  std::string Text;
-  vtkNew<vtkCallbackCommand> Callback;
-  explicit ErrorCatcher(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long, void* clientData, void* callData) {
-        static_cast<ErrorCatcher*>(clientData)->Text += static_cast<const char*>(callData);
-      });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
-};
+using ErrorCatcher = animseg_test::ErrorTextCatcher;
 
 std::string BlockName(vtkMultiBlockDataSet* series, unsigned int block)
 {
