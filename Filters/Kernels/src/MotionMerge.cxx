@@ -560,25 +560,40 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Poin
       return Status::Error("CutAndRefine was given a null merge tree");
     }
   }
-  bool have = false;
-  for (size_t t = 0; t < trees.size(); ++t)
+  // The trees are independent: with several threads, each tree's CutAndRefine runs on its own
+  // share of the threads, concurrently. Every candidate is identical for any thread count, and
+  // the choice is made afterwards in tree order, so the result is too.
+  const int count = static_cast<int>(trees.size());
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const int outer = std::max(1, std::min(threads, count));
+  const int inner = std::max(1, threads / outer);
+  std::vector<Labels> candidates(static_cast<size_t>(count));
+  std::vector<MotionMergeRefineResult> results(static_cast<size_t>(count));
+  std::vector<Status> statuses(static_cast<size_t>(count), Status::Ok());
+#pragma omp parallel for num_threads(outer) schedule(static, 1)
+  for (int t = 0; t < count; ++t)
   {
-    Labels candidate;
-    MotionMergeRefineResult candidateResult;
-    const Status status = CutAndRefine(*trees[t], rest, frames, triangles, numberOfSegments,
-      parameters, candidate, candidateResult, numberOfThreads);
-    if (!status)
+    statuses[t] = CutAndRefine(*trees[t], rest, frames, triangles, numberOfSegments, parameters,
+      candidates[t], results[t], inner);
+  }
+  for (int t = 0; t < count; ++t)
+  {
+    if (!statuses[t])
     {
-      return status;
-    }
-    if (!have || candidateResult.Error < result.Error)
-    {
-      have = true;
-      result = candidateResult;
-      result.UsedTree = static_cast<int>(t);
-      labels.swap(candidate);
+      return statuses[t];
     }
   }
+  int best = 0;
+  for (int t = 1; t < count; ++t)
+  {
+    if (results[t].Error < results[best].Error)
+    {
+      best = t;
+    }
+  }
+  result = results[best];
+  result.UsedTree = best;
+  labels.swap(candidates[best]);
   return Status::Ok();
 }
 
