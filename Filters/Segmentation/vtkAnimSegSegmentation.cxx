@@ -187,11 +187,12 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     s.MotionMerge->SetRefineResult(this->NumberOfRefinementIterations > 0);
     s.MotionMerge->SetMaximumNumberOfRefinementIterations(this->NumberOfRefinementIterations);
     // Both merge trees (affine cost and rigid cost), each cut and refined one-stage, two-stage
-    // and multi-level; the lowest affine error is kept (exact errors, so never worse than any
-    // one candidate). Measured: this is what beats the refined bottom-up baseline at the fine
-    // counts (horse-gallop, 20 clusters per pose, 40 segments: 2.63 vs 2.67).
+    // and multi-level (cut 16N, bounded by the over-segments, then refine and merge by halves);
+    // the lowest affine error is kept (exact errors, so never worse than any one candidate).
+    // Measured: this is what beats the refined bottom-up baseline at the fine counts
+    // (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; with 8N 2.683).
     s.MotionMerge->SetMergeCostToAffineAndRigid();
-    s.MotionMerge->SetMultiLevelFactor(8.0);
+    s.MotionMerge->SetMultiLevelFactor(16.0);
     stages.push_back(4);
     last = s.MotionMerge;
   }

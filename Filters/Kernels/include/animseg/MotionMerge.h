@@ -31,12 +31,13 @@
  * affine one. The two costs give different trees and neither's refined cuts win at every count,
  * so the Default preset builds both, refines one-stage, two-stage and multi-level cuts of each
  * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
- * several trees). Measured (scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments, 20
- * clusters per pose): horse-gallop 11.625 / 7.749 / 5.954 / 4.311 / 3.467 / 2.628, elephant-gallop
- * 7.438 / 5.017 / 3.780 / 3.128 / 2.521 / 2.028, below the bottom-up baseline made connected and
- * refined (11.625 / 8.115 / 5.959 / 4.506 / 3.610 / 2.671 and 7.440 / 5.105 / 3.814 / 3.179 /
- * 2.628 / 2.047) at every count (at 10 on the horse by 6e-5 only: all candidates and the
- * baseline reach nearly the same refined partition).
+ * several trees). Measured with `animseg segment --clusters 20` (multi-level factor 16;
+ * scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.749 /
+ * 5.954 / 4.289 / 3.387 / 2.663, elephant-gallop 7.438 / 5.019 / 3.780 / 3.103 / 2.586 / 2.030,
+ * below the bottom-up baseline made connected and refined (11.625 / 8.115 / 5.959 / 4.506 /
+ * 3.610 / 2.671 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
+ * horse by 1e-5 relative only (every candidate and the baseline reach nearly the same refined
+ * partition).
  *
  * Memory: 13·(#frames + 1) doubles per live segment (AffineFit.h), i.e. ~5 kB per segment for
  * 48 frames: negligible from an over-segmentation of a few thousand segments, ~210 MB when
@@ -138,10 +139,11 @@ struct MotionMergeRefineParameters
   /// segments, then refine, merge the refined segmentation (a new, small merge with the tree's
   /// cost) to max(N, ⌊L/2⌋), refine, ... until N segments are refined. Run only when L exceeds
   /// the two-stage count (otherwise it would repeat it); ≤ 1 disables it. Default 1 (off, the
-  /// behaviour before the option existed); the Default preset of vtkAnimSegSegmentation uses 8
-  /// (cut 8N, then 4N, 2N, N): the boundaries of every level are repaired before its merges are
-  /// decided; measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
-  /// segments 2.68 → 2.63 (scale-free E_RMS), where the refined bottom-up baseline gets 2.67.
+  /// behaviour before the option existed); the Default preset of vtkAnimSegSegmentation uses 16
+  /// (cut 16N, then 8N, 4N, 2N, N): the boundaries of every level are repaired before its merges
+  /// are decided; measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
+  /// segments 2.683 without it, 2.683 with 8, 2.663 with 16 (scale-free E_RMS), where the refined
+  /// bottom-up baseline gets 2.671.
   double MultiLevelFactor = 1.0;
   /// Keep whichever of the variants (one-stage = cut N, refine; two-stage; multi-level) has the
   /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
