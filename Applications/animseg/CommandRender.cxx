@@ -40,7 +40,7 @@ int RunRender(const Arguments& arguments)
   commandLine.AddOption("segments", "N...", "segment counts, one panel each (e.g. 10 18 40)",
     std::string(), true);
   commandLine.AddOption("method", "default|faithful", "segmentation method for --segments", "default");
-  commandLine.AddOption("clusters", "K", "clusters per pose for --segments", "10");
+  commandLine.AddOption("clusters", "K", "clusters per pose for --segments (0: by method)", "0");
   commandLine.AddOption("pose", "P", "pose shown at every resolution", "0");
   commandLine.AddOption("poses", "N", "without --segments: number of poses shown", "4");
   commandLine.AddOption("array", "NAME",

@@ -40,7 +40,7 @@ void AddSegmentationOptions(CommandLine& commandLine)
     "skinning error); faithful: the paper's method (angle feature, top-down clusters, "
     "p2p-cleaning with h)",
     "default");
-  commandLine.AddOption("clusters", "K", "clusters per pose", "10");
+  commandLine.AddOption("clusters", "K", "clusters per pose (0: 20 for the default method, 10 for faithful)", "0");
   commandLine.AddOption("segments", "N",
     "number of segments (exact for the default method; the nearest reachable count for faithful)",
     "18");
@@ -62,9 +62,9 @@ void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentatio
   const bool faithful = ParseChoice(commandLine, "method", { { "default", 0 }, { "faithful", 1 } });
   segmentation->SetMethod(faithful ? vtkAnimSegSegmentation::FAITHFUL : vtkAnimSegSegmentation::DEFAULT);
   const int clusters = commandLine.GetInt("clusters");
-  if (clusters < 1)
+  if (clusters < 0)
   {
-    throw UsageError("--clusters must be at least 1, got " + std::to_string(clusters));
+    throw UsageError("--clusters must be 0 (by method) or positive, got " + std::to_string(clusters));
   }
   segmentation->SetNumberOfClusters(clusters);
   const int segments = commandLine.GetInt("segments");
@@ -180,7 +180,7 @@ int RunSegment(const Arguments& arguments)
     JsonObject report;
     report.Set("input", commandLine.Positional("INPUT"));
     report.Set("method", commandLine.Get("method"));
-    report.Set("clusters", commandLine.GetInt("clusters"));
+    report.Set("clusters", segmentation->GetUsedNumberOfClusters());
     report.Set("requested_segments", segmentation->GetNumberOfSegments());
     report.Set("reached_segments", segmentation->GetReachedSegments());
     report.Set("over_segments", segmentation->GetNumberOfOverSegments());

@@ -142,7 +142,9 @@ int vtkAnimSegSegmentation::ExecuteSeries(
                                                          : s.Feature->GetDisplacementArrayName();
   s.Clustering->SetNumberOfThreads(threads);
   s.Clustering->SetFeatureArrayName(featureArray);
-  s.Clustering->SetNumberOfClusters(this->NumberOfClusters);
+  this->UsedNumberOfClusters =
+    this->NumberOfClusters > 0 ? this->NumberOfClusters : (faithful ? 10 : 20);
+  s.Clustering->SetNumberOfClusters(this->UsedNumberOfClusters);
   s.Clustering->SetMethod(this->ClusteringMethod);
   s.OverSegmentation->SetNumberOfThreads(threads);
   s.OverSegmentation->SetMode(faithful ? this->OverSegmentationMode

@@ -68,8 +68,14 @@ public:
   ///@}
 
   ///@{
-  /// Clusters per pose of the per-pose clustering. Default: 10 (the paper's elephant setting).
-  vtkSetClampMacro(NumberOfClusters, int, 1, VTK_INT_MAX);
+  /**
+   * Clusters per pose of the per-pose clustering; 0 (the default) chooses by method: 20 for
+   * Default (finer over-segmentation leaves for the motion merge; with 10 the fair bottom-up
+   * baseline wins at 40 segments on the shared animations, see Testing/Benchmarks/results) and
+   * 10 for Faithful (the paper's elephant setting). GetUsedNumberOfClusters() tells the value
+   * of the last execution.
+   */
+  vtkSetClampMacro(NumberOfClusters, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfClusters, int);
   ///@}
 
@@ -132,6 +138,8 @@ public:
   vtkGetMacro(ReachedSegments, int);
   /// h used by the Faithful method's cleaning in the last execution (-1 for the Default method).
   vtkGetMacro(UsedH, double);
+  /// Clusters per pose used in the last execution (NumberOfClusters, or the method's choice).
+  vtkGetMacro(UsedNumberOfClusters, int);
   /// Number of segments of the over-segmentation (-1 without the per-pose stage).
   vtkGetMacro(NumberOfOverSegments, int);
 
@@ -147,7 +155,8 @@ protected:
 
   int Method = DEFAULT;
   int Feature = FEATURE_BY_METHOD;
-  int NumberOfClusters = 10;
+  int NumberOfClusters = 0;
+  int UsedNumberOfClusters = 0;
   int ClusteringMethod = 0;
   int NumberOfSegments = 18;
   double H = 0.5;

@@ -20,7 +20,7 @@ def _choice(name, value, table):
     return table[value]
 
 
-def segment(series, rest=None, method="default", segments=18, clusters=10, h=None,
+def segment(series, rest=None, method="default", segments=18, clusters=0, h=None,
             mode="offline", feature="auto", clustering="topdown", pose_stage=True,
             refine_iterations=10, colors=True):
     """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).

@@ -5,7 +5,7 @@ from animseg.AnimSegSegmentation import vtkAnimSegSegmentation
 from animseg.series import _update
 
 
-def view(series, rest=None, segments=18, method="default", clusters=10, max_segments=60,
+def view(series, rest=None, segments=18, method="default", clusters=0, max_segments=60,
          screenshot=None):
     """Opens a render window on `series` segmented with `method`: a pose slider, a segment-count
     slider (only the last stages re-run), the count on screen, keys listed on 'h' or '?'.
