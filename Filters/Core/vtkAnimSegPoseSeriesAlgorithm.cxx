@@ -11,7 +11,31 @@
 
 #include "animseg/Threads.h"
 
+#include <algorithm>
 #include <sstream>
+
+namespace
+{
+/// The latest modification time of the series tree, its leaves (their points and cells
+/// included) and the rest pose.
+vtkMTimeType SeriesModificationTime(
+  vtkDataObject* input, const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+{
+  vtkMTimeType time = input ? input->GetMTime() : 0;
+  if (rest)
+  {
+    time = std::max(time, rest->GetMTime());
+  }
+  for (vtkPolyData* pose : poses)
+  {
+    if (pose)
+    {
+      time = std::max(time, pose->GetMTime());
+    }
+  }
+  return time;
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkAnimSegPoseSeriesAlgorithm::vtkAnimSegPoseSeriesAlgorithm()
@@ -113,15 +137,26 @@ int vtkAnimSegPoseSeriesAlgorithm::RequestData(
     }
   }
 
-  const std::string fault = vtkAnimSegPoseSeries::Validate(
-    input, rest, this->GetMinimumNumberOfPoses(), this->NeedsGeometry());
-  if (!fault.empty())
-  {
-    vtkErrorMacro(<< fault);
-    return 0;
-  }
-
   std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(input);
+  const int minimumPoses = this->GetMinimumNumberOfPoses();
+  const bool geometry = this->NeedsGeometry();
+  const vtkMTimeType time = SeriesModificationTime(input, poses, rest);
+  const ValidatedInput& last = this->LastValidated;
+  const bool validated = input && last.Input == input && last.Poses == poses && last.Rest == rest &&
+    last.Time == time && last.MinimumNumberOfPoses == minimumPoses &&
+    (last.Geometry || !geometry);
+  if (!validated)
+  {
+    this->LastValidated = ValidatedInput();
+    const std::string fault =
+      vtkAnimSegPoseSeries::Validate(input, rest, minimumPoses, geometry);
+    if (!fault.empty())
+    {
+      vtkErrorMacro(<< fault);
+      return 0;
+    }
+    this->LastValidated = { input, poses, rest, time, minimumPoses, geometry };
+  }
   if (this->GetNumberOfInputPorts() > 1 && !restFromPort)
   {
     if (this->RestPoseIndex >= static_cast<int>(poses.size()))

@@ -100,6 +100,20 @@ protected:
   int ExecutionCount = 0;
 
 private:
+  /// The last input that passed validation: re-executing on the same, unmodified input (a new
+  /// h, a new segment count) skips the checks, which cost milliseconds per 40k-vertex series.
+  /// Modification times only grow, so a changed or replaced object never matches.
+  struct ValidatedInput
+  {
+    const vtkDataObject* Input = nullptr;
+    std::vector<vtkPolyData*> Poses; ///< the leaves themselves (a nested block may be swapped)
+    const vtkPolyData* Rest = nullptr;
+    vtkMTimeType Time = 0;
+    int MinimumNumberOfPoses = 0;
+    bool Geometry = false;
+  };
+  ValidatedInput LastValidated;
+
   vtkAnimSegPoseSeriesAlgorithm(const vtkAnimSegPoseSeriesAlgorithm&) = delete;
   void operator=(const vtkAnimSegPoseSeriesAlgorithm&) = delete;
 };

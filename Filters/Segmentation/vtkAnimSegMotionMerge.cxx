@@ -19,6 +19,8 @@
 #include "animseg/Threads.h"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 
 vtkStandardNewMacro(vtkAnimSegMotionMerge);
 
@@ -33,6 +35,32 @@ struct vtkAnimSegMotionMerge::vtkInternals
   int MergeCost = 0;
   animseg::MotionMergeTree Tree;      ///< the affine-cost tree (the rigid one for RIGID)
   animseg::MotionMergeTree RigidTree; ///< AFFINE_AND_RIGID only
+
+  /// A refined result of the cached trees (RefineResult), remembered so that returning to a
+  /// count already visited (a viewer's slider going back and forth) costs a copy, not a
+  /// refinement. Cleared with the trees; the parameters that change the result are the key.
+  struct RefinedKey
+  {
+    int NumberOfSegments;
+    int Iterations;
+    double TwoStageFactor;
+    double MultiLevelFactor;
+    bool operator<(const RefinedKey& other) const
+    {
+      return std::tie(this->NumberOfSegments, this->Iterations, this->TwoStageFactor,
+               this->MultiLevelFactor) < std::tie(other.NumberOfSegments, other.Iterations,
+                                           other.TwoStageFactor, other.MultiLevelFactor);
+    }
+  };
+  struct RefinedResult
+  {
+    animseg::Labels Labels;
+    double Residual = 0.0;
+    bool UsedTwoStage = false;
+  };
+  std::map<RefinedKey, RefinedResult> Refined;
+  /// Bound on the remembered results (each holds #V labels).
+  static constexpr size_t MaximumRefinedResults = 64;
 };
 
 namespace
@@ -71,34 +99,6 @@ int vtkAnimSegMotionMerge::GetNumberOfInitialSegments() const
 int vtkAnimSegMotionMerge::GetMinimumNumberOfSegments() const
 {
   return this->Internals->Valid ? this->Internals->Tree.MinimumNumberOfSegments() : 0;
-}
-
-int vtkAnimSegMotionMerge::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  this->GeometryAlreadyValidated = false;
-  vtkInternals& cache = *this->Internals;
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  if (cache.Valid && input)
-  {
-    const std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(input);
-    vtkPolyData* rest = nullptr;
-    if (this->GetNumberOfInputConnections(1) > 0)
-    {
-      rest = vtkPolyData::GetData(inputVector[1], 0);
-    }
-    else if (this->RestPoseIndex < static_cast<int>(poses.size()))
-    {
-      rest = poses[static_cast<size_t>(this->RestPoseIndex)];
-    }
-    const bool allPoses = std::find(poses.begin(), poses.end(), nullptr) == poses.end();
-    this->GeometryAlreadyValidated = rest && allPoses &&
-      static_cast<int>(poses.size()) == cache.NumberOfPoses && cache.Rest == rest &&
-      cache.InputTime == SeriesTime(poses, rest);
-  }
-  const int ok = this->Superclass::RequestData(request, inputVector, outputVector);
-  this->GeometryAlreadyValidated = false;
-  return ok;
 }
 
 int vtkAnimSegMotionMerge::ExecuteSeries(
@@ -159,6 +159,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   if (!reuse)
   {
     cache.Valid = false;
+    cache.Refined.clear();
     animseg::Points restPoints;
     animseg::PoseList frames;
     convert(restPoints, frames);
@@ -195,7 +196,17 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   animseg::Labels labels;
   double residual = 0.0;
   int usedTwoStage = -1;
-  if (this->RefineResult)
+  const vtkInternals::RefinedKey key{ this->NumberOfSegments,
+    this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor };
+  const auto remembered = this->RefineResult ? cache.Refined.find(key) : cache.Refined.end();
+  if (remembered != cache.Refined.end())
+  {
+    labels = remembered->second.Labels;
+    residual = remembered->second.Residual;
+    usedTwoStage = remembered->second.UsedTwoStage ? 1 : 0;
+    ++this->RememberedResultCount;
+  }
+  else if (this->RefineResult)
   {
     animseg::Points restPoints;
     animseg::PoseList frames;
@@ -220,6 +231,11 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     }
     residual = result.Error;
     usedTwoStage = result.UsedTwoStage ? 1 : 0;
+    if (cache.Refined.size() >= vtkInternals::MaximumRefinedResults)
+    {
+      cache.Refined.clear();
+    }
+    cache.Refined[key] = { labels, residual, result.UsedTwoStage };
   }
   else
   {
@@ -276,4 +292,5 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
                                                  : "Affine")
      << "\n";
   os << indent << "TreeBuildCount: " << this->TreeBuildCount << "\n";
+  os << indent << "RememberedResultCount: " << this->RememberedResultCount << "\n";
 }

@@ -14,7 +14,9 @@
  * animseg/MotionMerge.h. The whole merge tree is kept: when only NumberOfSegments changes, the
  * filter re-targets by cutting the cached tree (O(#V)) without re-running the merges. The cache is
  * keyed on the modification times of the input series, its poses and the rest pose, the
- * StartFromVertices flag and the values of the initial segmentation.
+ * StartFromVertices flag and the values of the initial segmentation. With RefineResult, the
+ * refined results of the cached trees are remembered too (the last 64 counts and refinement
+ * settings), so that going back to a count already visited costs a copy, not a refinement.
  *
  * Output: the copied series with ONE integer array (SegmentArrayName, default "SegmentId"),
  * values 0..N−1 numbered in the order of first appearance by vertex index, shared by all poses;
@@ -135,6 +137,10 @@ public:
   int GetMinimumNumberOfSegments() const;
   /// How many times the merge tree was built (re-targeting does not build it).
   vtkGetMacro(TreeBuildCount, int);
+  /// How many executions returned a remembered refined result (RefineResult: the refined
+  /// labels of the last 64 parameter sets of the cached trees are kept, so going back to a
+  /// count already visited does not refine again).
+  vtkGetMacro(RememberedResultCount, int);
 
 protected:
   vtkAnimSegMotionMerge();
@@ -143,13 +149,6 @@ protected:
   int ExecuteSeries(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest,
     vtkMultiBlockDataSet* output) override;
 
-  /// Checks whether the cached tree will be reused (same input times), so that re-targeting
-  /// skips the coordinate checks (they passed when the tree was built and the coordinates have
-  /// not changed since), then runs the base class.
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  bool NeedsGeometry() override { return !this->GeometryAlreadyValidated; }
-  bool GeometryAlreadyValidated = false;
 
   int NumberOfSegments = 10;
   bool StartFromVertices = false;
@@ -161,6 +160,7 @@ protected:
   char* InputArrayName = nullptr;
   char* SegmentArrayName = nullptr;
   int TreeBuildCount = 0;
+  int RememberedResultCount = 0;
 
 private:
   vtkAnimSegMotionMerge(const vtkAnimSegMotionMerge&) = delete;

@@ -186,7 +186,7 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     s.MotionMerge->SetNumberOfSegments(this->NumberOfSegments);
     // The merge filter refines its cut itself (animseg::CutAndRefine: the better of "cut N,
     // refine" and "cut 2N, refine, merge to N, refine"), which beats refining after the merge.
-    s.MotionMerge->SetRefineResult(this->NumberOfRefinementIterations > 0);
+    s.MotionMerge->SetRefineResult(this->NumberOfRefinementIterations > 0 && !this->Preview);
     s.MotionMerge->SetMaximumNumberOfRefinementIterations(this->NumberOfRefinementIterations);
     // Both merge trees (affine cost and rigid cost), each cut and refined one-stage, two-stage
     // and multi-level (cut 16N, bounded by the over-segments, then refine and merge by halves);
@@ -278,4 +278,5 @@ void vtkAnimSegSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OverSegmentationMode: " << this->OverSegmentationMode << "\n";
   os << indent << "UsePoseStage: " << this->UsePoseStage << "\n";
   os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
+  os << indent << "Preview: " << this->Preview << "\n";
 }

@@ -127,6 +127,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Default method: return the motion merge tree's cut without the boundary refinement, a
+   * re-target of a few milliseconds instead of a refinement of seconds on a 40k-vertex mesh.
+   * This is what vtkAnimSegViewer shows while its resolution slider is dragged; the refined
+   * result follows when it is released. No effect on the Faithful method. Default: off.
+   */
+  vtkSetMacro(Preview, bool);
+  vtkGetMacro(Preview, bool);
+  vtkBooleanMacro(Preview, bool);
+  ///@}
+
+  ///@{
   /// Stages of the last execution, in pipeline order, and their wall time in seconds in that
   /// execution (0 when the stage did not need to run).
   int GetNumberOfStages();
@@ -163,6 +175,7 @@ protected:
   int OverSegmentationMode = 0;
   bool UsePoseStage = true;
   int NumberOfRefinementIterations = 10;
+  bool Preview = false;
   int ReachedSegments = 0;
   double UsedH = -1.0;
   int NumberOfOverSegments = -1;

@@ -375,7 +375,7 @@ int vtkAnimSegViewer::Initialize()
   in.Interactor->Initialize();
 
   // Sliders (re-made at each Initialize so that their ranges follow the input).
-  auto sliderCallback = [](vtkObject* caller, unsigned long, void* clientData, void*) {
+  auto sliderCallback = [](vtkObject* caller, unsigned long event, void* clientData, void*) {
     auto* viewer = static_cast<vtkAnimSegViewer*>(clientData);
     Internals& internal = *viewer->Internal;
     if (internal.InCallback)
@@ -398,7 +398,14 @@ int vtkAnimSegViewer::Initialize()
     {
       const double v =
         viewer->GetResolutionParameter() == NUMBER_OF_SEGMENTS ? std::round(value) : value;
-      if (v != viewer->GetResolution())
+      if (event == vtkCommand::InteractionEvent)
+      {
+        if (v != viewer->GetResolution())
+        {
+          viewer->PreviewResolution(v);
+        }
+      }
+      else if (v != viewer->GetResolution() || viewer->GetShowingPreview())
       {
         viewer->SetResolution(v);
       }
@@ -430,7 +437,8 @@ int vtkAnimSegViewer::Initialize()
     vtkNew<vtkCallbackCommand> resolutionCommand;
     resolutionCommand->SetCallback(sliderCallback);
     resolutionCommand->SetClientData(this);
-    // Re-cleaning while dragging would queue many updates: apply when the value settles.
+    // While dragging: the preview (instant); on release: the final result.
+    in.ResolutionSlider->AddObserver(vtkCommand::InteractionEvent, resolutionCommand);
     in.ResolutionSlider->AddObserver(vtkCommand::EndInteractionEvent, resolutionCommand);
     in.ResolutionSlider->EnabledOn();
     static_cast<vtkSliderRepresentation*>(in.ResolutionSlider->GetRepresentation())
@@ -549,6 +557,10 @@ void vtkAnimSegViewer::UpdateStatus()
     std::snprintf(buffer, sizeof(buffer), "    h = %.4g", this->Resolution);
     text += buffer;
   }
+  if (this->ShowingPreview)
+  {
+    text += "    [preview: release the slider to refine]";
+  }
   if (this->Playing)
   {
     text += "    [playing]";
@@ -636,6 +648,18 @@ void vtkAnimSegViewer::ApplyResolution(double value)
 //------------------------------------------------------------------------------
 int vtkAnimSegViewer::SetResolution(double value)
 {
+  return this->ChangeResolution(value, false);
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegViewer::PreviewResolution(double value)
+{
+  return this->ChangeResolution(value, true);
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegViewer::ChangeResolution(double value, bool preview)
+{
   const double start = Seconds();
   Internals& in = *this->Internal;
   if (this->ResolutionParameter == NUMBER_OF_SEGMENTS)
@@ -657,6 +681,13 @@ int vtkAnimSegViewer::SetResolution(double value)
     in.Colors->SetReferenceColoring(segments, colors);
   }
   this->ApplyResolution(value);
+  auto* pipeline = vtkAnimSegSegmentation::SafeDownCast(in.ResolutionAlgorithm);
+  this->ShowingPreview =
+    preview && pipeline && pipeline->GetMethod() == vtkAnimSegSegmentation::DEFAULT;
+  if (pipeline)
+  {
+    pipeline->SetPreview(this->ShowingPreview);
+  }
   this->InvokeEvent(ResolutionChangedEvent, &value);
   int ok = 1;
   if (in.Initialized)

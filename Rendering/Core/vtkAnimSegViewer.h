@@ -188,6 +188,19 @@ public:
   double GetResolution() { return this->Resolution; }
   ///@}
 
+  ///@{
+  /**
+   * What dragging the resolution slider does (SetResolution is what releasing it does): with a
+   * Default-method vtkAnimSegSegmentation as the resolution algorithm, its Preview is turned on,
+   * so the unrefined merge-tree cut shows at once (milliseconds) instead of the refinement
+   * (seconds on a 40k-vertex mesh); with any other algorithm the same as SetResolution, whose
+   * re-cleaning is already interactive. GetShowingPreview() tells whether the screen shows a
+   * preview that SetResolution would replace by the refined result.
+   */
+  int PreviewResolution(double value);
+  vtkGetMacro(ShowingPreview, bool);
+  ///@}
+
   /// Handles a key as the window would (key symbols as VTK names them: "Left", "Right", "Up",
   /// "Down", "space", "s", "h", "question", ...). Returns true when the viewer used it.
   bool HandleKey(const char* keySymbol);
@@ -267,6 +280,9 @@ protected:
   double LastRenderSeconds = 0.0;
 
 private:
+  int ChangeResolution(double value, bool preview);
+  bool ShowingPreview = false;
+
   vtkAnimSegViewer(const vtkAnimSegViewer&) = delete;
   void operator=(const vtkAnimSegViewer&) = delete;
 

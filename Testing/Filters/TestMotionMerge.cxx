@@ -261,6 +261,37 @@ TEST(MotionMergeFilter, RefineResultIsAtLeastAsGoodAsMergeThenRefinement)
   EXPECT_EQ(refined->GetTreeBuildCount(), 1);
 }
 
+TEST(MotionMergeFilter, RefinedResultsOfVisitedCountsAreRemembered)
+{
+  auto source = MakeSource(5, 0.2);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  merge->RefineResultOn();
+  merge->SetNumberOfSegments(6);
+  merge->Update();
+  const animseg::Labels first = PointLabels(merge->GetOutput(), 0, "SegmentId");
+  const double firstResidual = FieldDouble(merge->GetOutput(), "MotionMergeResidual");
+  merge->SetNumberOfSegments(9);
+  merge->Update();
+  EXPECT_EQ(merge->GetRememberedResultCount(), 0);
+  merge->SetNumberOfSegments(6);
+  merge->Update();
+  EXPECT_EQ(merge->GetRememberedResultCount(), 1) << "6 was refined before";
+  EXPECT_EQ(PointLabels(merge->GetOutput(), 0, "SegmentId"), first);
+  EXPECT_EQ(FieldDouble(merge->GetOutput(), "MotionMergeResidual"), firstResidual);
+  // Another refinement setting is another result; a new input forgets them all.
+  merge->SetMaximumNumberOfRefinementIterations(1);
+  merge->Update();
+  EXPECT_EQ(merge->GetRememberedResultCount(), 1);
+  source->SetSeed(11);
+  merge->SetMaximumNumberOfRefinementIterations(10);
+  merge->Update();
+  EXPECT_EQ(merge->GetRememberedResultCount(), 1) << "the input changed: refined again";
+  EXPECT_EQ(merge->GetTreeBuildCount(), 2);
+}
+
 // MergeCost AFFINE_AND_RIGID with the multi-level variant: never a higher error than the
 // affine tree alone, exact count and connected segments, both trees cached across re-targeting,
 // a change of MergeCost rebuilds them, and the same labels for 1 and 2 threads.

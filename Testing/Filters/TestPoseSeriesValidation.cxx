@@ -239,3 +239,28 @@ TEST(PoseSeriesValidation, AFilterFailsWithTheMessageAndLeavesNoOutput)
     << message;
   EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(feature->GetOutputDataObject(0)), 0);
 }
+
+// A stage re-executing on the same unmodified input skips the checks (they passed); any
+// modification of a pose, in place with Modified() or by replacing an object, is checked again.
+TEST(PoseSeriesValidation, ReExecutionOnAModifiedInputIsCheckedAgain)
+{
+  auto series = GoodSeries();
+  vtkNew<vtkAnimSegPoseFeature> feature;
+  feature->SetInputDataObject(series);
+  feature->Update();
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(feature->GetOutputDataObject(0)), 3);
+  feature->ComputeStretchOn(); // re-executes on the same input
+  feature->Update();
+  ASSERT_EQ(feature->GetExecutionCount(), 2);
+
+  vtkPoints* points = Pose(series, 2)->GetPoints();
+  points->SetPoint(5, std::nan(""), 0, 0);
+  points->Modified();
+  animseg_test::ErrorCatcher errors(feature);
+  feature->Modified();
+  feature->Update();
+  EXPECT_NE(errors.Message().find("pose 2: vertex 5 has a non-finite coordinate"),
+    std::string::npos)
+    << errors.Message();
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(feature->GetOutputDataObject(0)), 0);
+}

@@ -1,4 +1,5 @@
 #include "vtkAnimSegMotionMerge.h"
+#include "vtkAnimSegSegmentation.h"
 #include "vtkAnimSegSyntheticAnimationSource.h"
 #include "vtkAnimSegViewer.h"
 
@@ -122,11 +123,72 @@ TEST_F(ViewerTest, MovingTheSliderWidgetsChangesPoseAndResolution)
   EXPECT_EQ(this->Viewer->GetPose(), 3) << "rounded to a pose";
   static_cast<vtkSliderRepresentation*>(resolution->GetRepresentation())->SetValue(14.6);
   resolution->InvokeEvent(vtkCommand::InteractionEvent);
-  EXPECT_EQ(this->Viewer->GetResolution(), 10) << "applied when the drag ends";
+  EXPECT_EQ(this->Viewer->GetResolution(), 15) << "applied while dragging, rounded to a count";
+  EXPECT_EQ(this->Viewer->GetNumberOfSegments(), 15);
+  EXPECT_FALSE(this->Viewer->GetShowingPreview()) << "a motion merge has no preview";
+  const int executions = this->Merge->GetExecutionCount();
   resolution->InvokeEvent(vtkCommand::EndInteractionEvent);
   EXPECT_EQ(this->Viewer->GetResolution(), 15);
-  EXPECT_EQ(this->Viewer->GetNumberOfSegments(), 15);
+  EXPECT_EQ(this->Merge->GetExecutionCount(), executions) << "nothing left to do on release";
   EXPECT_GT(DifferentPixels(before, this->Viewer->GetImage()), 100);
+}
+
+TEST(Viewer, DraggingTheDefaultPipelinePreviewsAndReleasingRefines)
+{
+  vtkNew<vtkAnimSegSyntheticAnimationSource> source;
+  source->SetResolution(8);
+  source->SetNumberOfPoses(6);
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  segmentation->SetInputConnection(source->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(source->GetOutputPort(1));
+  segmentation->SetNumberOfClusters(8);
+  segmentation->SetNumberOfSegments(4);
+  vtkNew<vtkAnimSegViewer> viewer;
+  viewer->SetInputConnection(segmentation->GetOutputPort());
+  viewer->SetResolutionAlgorithm(segmentation);
+  viewer->SetResolutionParameterToNumberOfSegments();
+  viewer->SetResolutionRange(2, 12);
+  viewer->SetResolution(4);
+  viewer->OffScreenOn();
+  viewer->SetWindowSize(300, 300);
+  ASSERT_EQ(viewer->Initialize(), 1);
+  vtkSliderWidget* slider = viewer->GetResolutionSlider();
+  ASSERT_NE(slider, nullptr);
+  auto* representation = static_cast<vtkSliderRepresentation*>(slider->GetRepresentation());
+
+  representation->SetValue(7);
+  slider->InvokeEvent(vtkCommand::InteractionEvent);
+  EXPECT_TRUE(viewer->GetShowingPreview());
+  EXPECT_TRUE(segmentation->GetPreview());
+  EXPECT_EQ(viewer->GetNumberOfSegments(), 7) << "the preview has the count already";
+  EXPECT_NE(std::string(viewer->GetStatusText()).find("preview"), std::string::npos);
+
+  slider->InvokeEvent(vtkCommand::EndInteractionEvent);
+  EXPECT_FALSE(viewer->GetShowingPreview());
+  EXPECT_FALSE(segmentation->GetPreview());
+  EXPECT_EQ(viewer->GetNumberOfSegments(), 7);
+  EXPECT_EQ(std::string(viewer->GetStatusText()).find("preview"), std::string::npos);
+
+  // The released result is the pipeline's own refined result at that count.
+  vtkNew<vtkAnimSegSegmentation> reference;
+  reference->SetInputConnection(source->GetOutputPort(0));
+  reference->SetRestPoseConnection(source->GetOutputPort(1));
+  reference->SetNumberOfClusters(8);
+  reference->SetNumberOfSegments(7);
+  reference->Update();
+  vtkDataArray* expected = vtkAnimSegPoseSeries::GetPose(reference->GetOutputDataObject(0), 0)
+                             ->GetPointData()
+                             ->GetArray("SegmentId");
+  vtkDataArray* shown = vtkAnimSegPoseSeries::GetPose(segmentation->GetOutputDataObject(0), 0)
+                          ->GetPointData()
+                          ->GetArray("SegmentId");
+  ASSERT_NE(expected, nullptr);
+  ASSERT_NE(shown, nullptr);
+  ASSERT_EQ(expected->GetNumberOfTuples(), shown->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < expected->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(expected->GetTuple1(i), shown->GetTuple1(i)) << "point " << i;
+  }
 }
 
 TEST_F(ViewerTest, ColoursPersistAcrossResolutions)
