@@ -89,7 +89,8 @@ std::string CheckReplaceable(const fs::path& dir)
   return std::string();
 }
 
-std::string WritePolyData(vtkPolyData* pd, const fs::path& file, int compressionLevel)
+std::string WritePolyData(
+  vtkPolyData* pd, const fs::path& file, int compressor, int compressionLevel)
 {
   vtkNew<vtkXMLPolyDataWriter> writer;
   vtkNew<ErrorCollector> errors;
@@ -99,7 +100,18 @@ std::string WritePolyData(vtkPolyData* pd, const fs::path& file, int compression
   writer->SetFileName(file.string().c_str());
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
+  switch (compressor)
+  {
+    case vtkAnimSegSeriesWriter::NONE:
+      writer->SetCompressorTypeToNone();
+      break;
+    case vtkAnimSegSeriesWriter::ZLIB:
+      writer->SetCompressorTypeToZLib();
+      break;
+    default:
+      writer->SetCompressorTypeToLZ4();
+      break;
+  }
   writer->SetCompressionLevel(compressionLevel);
   writer->SetHeaderTypeToUInt64();
   const int ok = writer->Write();
@@ -132,6 +144,8 @@ void vtkAnimSegSeriesWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "SeriesName: " << this->SeriesName << "\n";
+  os << indent << "Compressor: "
+     << (this->Compressor == NONE ? "None" : this->Compressor == ZLIB ? "ZLib" : "LZ4") << "\n";
   os << indent << "CompressionLevel: " << this->CompressionLevel << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "TestingFailAfterFiles: " << this->TestingFailAfterFiles << "\n";
@@ -324,7 +338,7 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     }
     auto work = [&](size_t i) {
       errors[i - begin] = WritePolyData(
-        copies[i - begin], temporary / relativeFiles[i], this->CompressionLevel);
+        copies[i - begin], temporary / relativeFiles[i], this->Compressor, this->CompressionLevel);
     };
     std::vector<std::thread> pool;
     size_t last = end;
@@ -372,7 +386,7 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     vtkNew<vtkPolyData> restCopy;
     restCopy->DeepCopy(rest);
     const std::string error =
-      WritePolyData(restCopy, temporary / "rest.vtp", this->CompressionLevel);
+      WritePolyData(restCopy, temporary / "rest.vtp", this->Compressor, this->CompressionLevel);
     if (!error.empty())
     {
       return fail("cannot write the rest pose of series " + Quote(target.string()) + ": " + error);

@@ -61,10 +61,29 @@ public:
   vtkGetCharFromStdStringMacro(SeriesName);
   ///@}
 
+  enum Compressors
+  {
+    NONE = 0,
+    LZ4 = 1,
+    ZLIB = 2
+  };
+
   ///@{
-  /// zlib compression level of the .vtp files, 1 (fastest) to 9 (smallest). Default: 1: on the
-  /// elephant animation level 5 took about twice and level 9 about thirty times as long, for
-  /// files of about the same total size (46 MB).
+  /// Compression of the .vtp files' appended data. Default: LZ4. Measured on the 48 segmented
+  /// poses of the elephant animation (with PoseClusterId and SegmentId, 2 threads): zlib level 1
+  /// 1.93 s for 91 MB (more than half of a whole `animseg segment` run), LZ4 0.29 s for 124 MB,
+  /// NONE 0.21 s for 213 MB. VTK (since 8.0) and ParaView read all three.
+  vtkSetClampMacro(Compressor, int, NONE, ZLIB);
+  vtkGetMacro(Compressor, int);
+  void SetCompressorToNone() { this->SetCompressor(NONE); }
+  void SetCompressorToLZ4() { this->SetCompressor(LZ4); }
+  void SetCompressorToZLib() { this->SetCompressor(ZLIB); }
+  ///@}
+
+  ///@{
+  /// Compression level, 1 (fastest) to 9 (smallest), of the LZ4 and zlib compressors. Default:
+  /// 1: on the elephant animation zlib level 5 took about twice and level 9 about thirty times
+  /// as long as level 1, for files of about the same total size.
   vtkSetClampMacro(CompressionLevel, int, 1, 9);
   vtkGetMacro(CompressionLevel, int);
   ///@}
@@ -107,6 +126,7 @@ protected:
 
   std::string FileName;
   std::string SeriesName = "series";
+  int Compressor = LZ4;
   int CompressionLevel = 1;
   int NumberOfThreads = 0;
   int TestingFailAfterFiles = -1;

@@ -16,6 +16,7 @@
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSegmentation.h"
 #include "vtkAnimSegSequenceReader.h"
+#include "vtkAnimSegViewer.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -38,6 +39,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
@@ -170,6 +172,86 @@ Eigen::MatrixXd FeatureMatrix(const animseg::PoseFeatureValues& values, bool vec
     return Eigen::MatrixXd(values.RotationVector);
   }
   return Eigen::MatrixXd(values.RotationAngle);
+}
+
+/// The interactive viewer (off-screen, the window size of `animseg view`): what one change of
+/// the resolution slider or of the pose costs, pipeline update, colouring and render included.
+/// Needs an X display (run under xvfb-run); skipped with a message without one.
+template <typename Target>
+void BenchmarkViewer(const BenchmarkAnimation& a, Target target)
+{
+  const std::string& name = a.Name;
+  if (!std::getenv("DISPLAY"))
+  {
+    std::cout << "viewer: skipped (no X display; run under xvfb-run -a)\n";
+    return;
+  }
+  const int changes = 6;
+  for (const bool faithful : { true, false })
+  {
+    vtkNew<vtkAnimSegSegmentation> pipeline;
+    pipeline->SetInputData(a.Series);
+    pipeline->SetRestPoseData(a.RestPose);
+    if (faithful)
+    {
+      pipeline->SetMethodToFaithful();
+    }
+    pipeline->SetNumberOfSegments(18);
+    pipeline->Update();
+    vtkNew<vtkAnimSegViewer> viewer;
+    viewer->SetInputConnection(pipeline->GetOutputPort());
+    viewer->SetResolutionAlgorithm(pipeline);
+    viewer->SetResolutionParameterToNumberOfSegments();
+    viewer->SetResolutionRange(1, 60);
+    viewer->SetResolution(18);
+    viewer->OffScreenOn();
+    if (!viewer->Initialize())
+    {
+      std::cout << "viewer: skipped (the render window could not start)\n";
+      return;
+    }
+    // Slider steps as a user makes them: one count at a time, down from 18.
+    std::vector<double> total, upstream, colour, render;
+    for (int c = 0; c < changes; ++c)
+    {
+      const int count = 17 - c;
+      const int ok = faithful ? viewer->SetResolution(count) : viewer->PreviewResolution(count);
+      Check(ok ? animseg::Status::Ok() : animseg::Status::Error("the viewer update failed"),
+        "viewer");
+      total.push_back(viewer->GetLastChangeSeconds() * 1000.0);
+      upstream.push_back(viewer->GetLastUpstreamSeconds() * 1000.0);
+      colour.push_back(viewer->GetLastColorSeconds() * 1000.0);
+      render.push_back(viewer->GetLastRenderSeconds() * 1000.0);
+    }
+    const std::string what = faithful ? "viewer: slider step (faithful)"
+                                      : "viewer: slider drag step (default)";
+    const std::string how = faithful ? "re-cleaning" : "preview: merge-tree cut";
+    Add(name, what, how + ", median of " + std::to_string(changes), Median(total), "ms",
+      target(50), false, "#5");
+    Add(name, "  pipeline update", "median, in those steps", Median(upstream), "ms");
+    Add(name, "  colouring", "median, in those steps", Median(colour), "ms");
+    Add(name, "  render", "median, in those steps", Median(render), "ms");
+    if (!faithful)
+    {
+      Clock clock;
+      viewer->SetResolution(17 - changes + 1);
+      Add(name, "viewer: slider release (default)", "refinement of the previewed count",
+        clock.Ms(), "ms");
+      clock.Reset();
+      viewer->SetResolution(18); // refined when the viewer opened
+      Add(name, "viewer: back to a refined count", "remembered result (18)", clock.Ms(), "ms");
+    }
+    if (faithful)
+    {
+      std::vector<double> poses;
+      for (int p = 1; p <= changes; ++p)
+      {
+        viewer->SetPose(p);
+        poses.push_back(viewer->GetLastChangeSeconds() * 1000.0);
+      }
+      Add(name, "viewer: pose step", "median of " + std::to_string(changes), Median(poses), "ms");
+    }
+  }
 }
 
 void BenchmarkAnimationStages(const BenchmarkAnimation& a, const std::string& path)
@@ -437,7 +519,9 @@ void BenchmarkAnimationStages(const BenchmarkAnimation& a, const std::string& pa
     Clock clock;
     pipeline->Update();
     const double seconds = clock.Ms() / 1000.0;
-    Add(name, "whole Default pipeline (filter)", "48 poses, K=10, 18 segments, after reading",
+    Add(name, "whole Default pipeline (filter)",
+      std::to_string(k) + " poses, K=" + std::to_string(pipeline->GetUsedNumberOfClusters()) +
+        ", 18 segments, after reading",
       seconds, "s", target(1.0), false, "#7");
     for (int s = 0; s < pipeline->GetNumberOfStages(); ++s)
     {
@@ -451,6 +535,8 @@ void BenchmarkAnimationStages(const BenchmarkAnimation& a, const std::string& pa
       clock.Ms(), "ms");
     Add(name, "peak memory (VmHWM)", "whole process so far", animseg_cli::PeakMemoryMiB(), "MiB");
   }
+
+  BenchmarkViewer(a, target);
 
   // Evaluation: one E_RMS evaluation (rigid assignment, affine fit), 1 and 2 threads.
   for (int threads : { 1, 2 })

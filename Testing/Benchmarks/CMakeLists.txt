@@ -8,13 +8,13 @@ foreach(benchmark_source IN LISTS animseg_benchmarks)
   vtk_module_autoinit(TARGETS ${benchmark} MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO)
 endforeach()
 
-# AnimSegBenchmark --report shares the report of `animseg benchmark` (Applications/animseg/
+# AnimSegBenchmark times the viewer (AnimSeg::Rendering) and its --report shares the report of `animseg benchmark` (Applications/animseg/
 # CliBenchmarkReport.cxx), which draws its PNG plots with VTK's charts (off-screen; needs X).
 if(TARGET AnimSegBenchmark)
   target_sources(AnimSegBenchmark PRIVATE
     "${PROJECT_SOURCE_DIR}/Applications/animseg/CliBenchmarkReport.cxx")
   target_include_directories(AnimSegBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Applications/animseg")
-  target_link_libraries(AnimSegBenchmark PRIVATE VTK::ChartsCore VTK::ViewsContext2D
+  target_link_libraries(AnimSegBenchmark PRIVATE AnimSeg::Rendering VTK::ChartsCore VTK::ViewsContext2D
     VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingOpenGL2
     VTK::RenderingFreeType VTK::InteractionStyle VTK::IOImage)
   vtk_module_autoinit(TARGETS AnimSegBenchmark MODULES VTK::RenderingContextOpenGL2

@@ -263,7 +263,7 @@ TEST(SeriesWriter, LayoutAndRoundTrip)
     std::ifstream in(dir / "out/frames/series_0001.vtp", std::ios::binary);
     std::string head(400, '\0');
     in.read(&head[0], 400);
-    EXPECT_TRUE(Contains(head, "compressor=\"vtkZLibDataCompressor\"")) << head;
+    EXPECT_TRUE(Contains(head, "compressor=\"vtkLZ4DataCompressor\"")) << head;
     EXPECT_TRUE(Contains(head, "format=\"appended\"")) << head;
   }
 
@@ -301,6 +301,40 @@ TEST(SeriesWriter, LayoutAndRoundTrip)
         0.1 + 0.5 * k);
     }
     ExpectSamePose(rest, reader2->GetRestPoseOutput());
+  }
+}
+
+TEST(SeriesWriter, EveryCompressorRoundTrips)
+{
+  TempDir dir;
+  auto series = MakeSeries(2);
+  const std::pair<int, const char*> compressors[] = { { vtkAnimSegSeriesWriter::NONE, nullptr },
+    { vtkAnimSegSeriesWriter::LZ4, "vtkLZ4DataCompressor" },
+    { vtkAnimSegSeriesWriter::ZLIB, "vtkZLibDataCompressor" } };
+  for (const auto& [compressor, name] : compressors)
+  {
+    SCOPED_TRACE(compressor);
+    const std::string folder = dir / ("c" + std::to_string(compressor));
+    vtkNew<vtkAnimSegSeriesWriter> writer;
+    writer->SetInputData(series);
+    writer->SetCompressor(compressor);
+    writer->SetFileName(folder.c_str());
+    std::string errors;
+    ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+    std::ifstream in(folder + "/frames/series_0001.vtp", std::ios::binary);
+    std::string head(400, '\0');
+    in.read(&head[0], 400);
+    EXPECT_EQ(Contains(head, "compressor="), name != nullptr) << head;
+    if (name)
+    {
+      EXPECT_TRUE(Contains(head, name)) << head;
+    }
+    auto reader = ReadBack(folder);
+    for (int k = 0; k < 2; ++k)
+    {
+      ExpectSamePose(vtkAnimSegPoseSeries::GetPose(series, k),
+        vtkAnimSegPoseSeries::GetPose(reader->GetSeriesOutput(), k));
+    }
   }
 }
 
