@@ -120,6 +120,8 @@ private:
   std::vector<int> Local;   ///< vertex -> index in the cluster being split, else -1
   std::vector<double> X;    ///< projection per local index
   std::vector<char> Side;   ///< 0/1 per local index
+  std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
+  std::vector<double> Weight; ///< TwoMeans' scratch: the vertex weight per local index
   std::vector<int> Piece;   ///< piece per local index
   std::vector<int> Queue;
 };
@@ -147,10 +149,10 @@ void TopDownSplitter::Project(const std::vector<int>& members)
   }
   mean /= weight;
   Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
+  Eigen::VectorXd t(d); // allocated once: this loop runs over every vertex of the cluster
   for (int i = 0; i < m; ++i)
   {
-    const Eigen::VectorXd t =
-      Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean;
+    t = Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean;
     covariance.noalias() += this->P.W[members[i]] * t * t.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
@@ -203,51 +205,62 @@ void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
 
 void TopDownSplitter::TwoMeans(const std::vector<int>& members)
 {
+  // Each side's sums are accumulated in member order, as a plain loop over w[side] would, but
+  // in registers and over the weights gathered once (this is the inner loop of the top-down
+  // clustering).
   const int m = static_cast<int>(members.size());
+  this->Weight.resize(static_cast<size_t>(m));
   double weight = 0.0, sum = 0.0;
   for (int i = 0; i < m; ++i)
   {
-    weight += this->P.W[members[i]];
-    sum += this->P.W[members[i]] * this->X[i];
+    const double wi = this->P.W[members[i]];
+    this->Weight[i] = wi;
+    weight += wi;
+    sum += wi * this->X[i];
   }
-  double threshold = sum / weight;
+  const double threshold = sum / weight;
   this->Side.resize(static_cast<size_t>(m));
   for (int i = 0; i < m; ++i)
   {
     this->Side[i] = this->X[i] >= threshold ? 1 : 0;
   }
+  this->NextSide.resize(static_cast<size_t>(m));
   for (int it = 0; it < this->Iterations; ++it)
   {
-    double w[2] = { 0.0, 0.0 }, s[2] = { 0.0, 0.0 };
+    double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
     for (int i = 0; i < m; ++i)
     {
-      const double wi = this->P.W[members[i]];
-      w[this->Side[i]] += wi;
-      s[this->Side[i]] += wi * this->X[i];
+      const double wi = this->Weight[i];
+      if (this->Side[i])
+      {
+        w1 += wi;
+        s1 += wi * this->X[i];
+      }
+      else
+      {
+        w0 += wi;
+        s0 += wi * this->X[i];
+      }
     }
-    if (!(w[0] > 0.0) || !(w[1] > 0.0))
+    if (!(w0 > 0.0) || !(w1 > 0.0))
     {
       break;
     }
-    const double next = 0.5 * (s[0] / w[0] + s[1] / w[1]);
+    const double next = 0.5 * (s0 / w0 + s1 / w1);
+    int ones = 0;
     bool changed = false;
-    int count[2] = { 0, 0 };
     for (int i = 0; i < m; ++i)
     {
       const char side = this->X[i] >= next ? 1 : 0;
-      ++count[side];
+      ones += side;
+      changed = changed || side != this->Side[i];
+      this->NextSide[i] = side;
     }
-    if (count[0] == 0 || count[1] == 0)
+    if (ones == 0 || ones == m)
     {
       break; // cannot happen in exact arithmetic; keep the previous threshold
     }
-    for (int i = 0; i < m; ++i)
-    {
-      const char side = this->X[i] >= next ? 1 : 0;
-      changed = changed || side != this->Side[i];
-      this->Side[i] = side;
-    }
-    threshold = next;
+    this->Side.swap(this->NextSide);
     if (!changed)
     {
       break;
