@@ -31,6 +31,7 @@
 #include "animseg/P2PCleaning.h"
 #include "animseg/PoseClustering.h"
 #include "animseg/PoseFeatures.h"
+#include "animseg/RealTimeSegmentation.h"
 #include "animseg/SegmentGraph.h"
 #include "animseg/SkinningError.h"
 #include "animseg/Threads.h"
@@ -403,48 +404,45 @@ void BenchmarkAnimationStages(const BenchmarkAnimation& a, const std::string& pa
            << solution.NumberOfRuns << " runs)";
     Add(name, "solve target count (p2p)", config.str(), ms, "ms", target(50), false, "#4");
   }
-  // Real-time mode end to end: feature + clustering + incremental update, one pose at a time.
+  // Real-time mode end to end (animseg::RealTimeSegmentation): feature + clustering +
+  // incremental update, the current over-segmentation after every arrival. One pose at a time
+  // (all threads on that pose), and two poses in flight (one per thread, a latency of two poses).
   for (auto method : { animseg::PoseClusteringMethod::RegionGrowing,
          animseg::PoseClusteringMethod::TopDown })
   {
     for (bool vector : { false, true })
     {
-      animseg::PoseFeatureSelection selection;
-      selection.RotationAngle = !vector;
-      selection.RotationVector = vector;
-      animseg::PoseClusteringParameters parameters;
-      parameters.Method = method;
-      parameters.NumberOfClusters = 10;
-      animseg::OverSegmentationBuilder builder(adjacency);
-      animseg::PoseFeatureValues values;
-      animseg::Labels labels;
-      int clusters = 0, segments = 0;
-      Clock clock;
-      for (int p = 0; p < k; ++p)
+      for (const size_t inFlight : { size_t(1), size_t(2) })
       {
-        const animseg::Points& pose = a.Frames[static_cast<size_t>(p)];
-        Check(animseg::ComputePoseFeatures(featureRest, pose, selection, values, 0), "feature");
-        const Eigen::VectorXd w = animseg::VertexAreas(pose, a.Triangles);
-        if (vector)
+        animseg::PoseClusteringParameters parameters;
+        parameters.Method = method;
+        parameters.NumberOfClusters = 10;
+        animseg::RealTimeSegmentation stream;
+        Check(stream.Initialize(a.Rest, a.Triangles,
+                vector ? animseg::RealTimeFeature::RotationVector
+                       : animseg::RealTimeFeature::RotationAngle,
+                parameters),
+          "real-time setup");
+        int segments = 0;
+        Clock clock;
+        for (size_t p = 0; p < a.Frames.size(); p += inFlight)
         {
-          const Eigen::MatrixXd feature = values.RotationVector;
-          Check(animseg::ClusterPose(topology, feature, w, parameters, labels, clusters), "cluster");
+          const size_t end = std::min(a.Frames.size(), p + inFlight);
+          Check(inFlight == 1 ? stream.AddPose(a.Frames[p])
+                              : stream.AddPoses(animseg::PoseList(
+                                  a.Frames.begin() + static_cast<std::ptrdiff_t>(p),
+                                  a.Frames.begin() + static_cast<std::ptrdiff_t>(end))),
+            "real-time update");
+          segments = stream.NumberOfSegments();
         }
-        else
-        {
-          Check(animseg::ClusterPose(topology, values.RotationAngle, w, parameters, labels, clusters),
-            "cluster");
-        }
-        Check(builder.AddPose(labels, 0), "real-time update");
-        segments = builder.NumberOfSegments();
+        const double seconds = clock.Ms() / 1000.0;
+        const std::string methodName =
+          method == animseg::PoseClusteringMethod::TopDown ? "TopDown" : "RegionGrowing";
+        Add(name, inFlight == 1 ? "real-time mode end to end" : "real-time mode, 2 poses in flight",
+          methodName + ", " + (vector ? "vector" : "angle") + ", K=10, " +
+            std::to_string(segments) + " segs",
+          k / seconds, "poses/s", target(30), true, "#4");
       }
-      const double seconds = clock.Ms() / 1000.0;
-      const std::string methodName =
-        method == animseg::PoseClusteringMethod::TopDown ? "TopDown" : "RegionGrowing";
-      Add(name, "real-time mode end to end",
-        methodName + ", " + (vector ? "vector" : "angle") + ", K=10, " +
-          std::to_string(segments) + " segs",
-        k / seconds, "poses/s", target(30), true, "#4");
     }
   }
 

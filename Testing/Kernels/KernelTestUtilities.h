@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <cstdio>
 #include <string>
 #include <sys/stat.h>
 
@@ -87,6 +88,32 @@ inline bool ReadObj(const std::string& path, animseg::Points& points, animseg::T
   points = Eigen::Map<animseg::Points>(coords.data(), static_cast<Eigen::Index>(coords.size() / 3), 3);
   triangles =
     Eigen::Map<animseg::Triangles>(faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
+  return true;
+}
+
+/// Reads the shared horse-gallop animation: rest.obj (the rest pose, not a frame), its faces and
+/// the 48 frames 0001.obj .. 0048.obj. False when the data is absent or a file cannot be read.
+inline bool ReadHorseGallop(
+  animseg::Points& rest, animseg::Triangles& faces, animseg::PoseList& frames)
+{
+  const std::string dir = SharedDataDirectory();
+  if (dir.empty() || !ReadObj(dir + "/horse-gallop/rest.obj", rest, faces))
+  {
+    return false;
+  }
+  frames.clear();
+  for (int i = 1; i <= 48; ++i)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/horse-gallop/%04d.obj", i);
+    animseg::Points points;
+    animseg::Triangles triangles;
+    if (!ReadObj(dir + name, points, triangles))
+    {
+      return false;
+    }
+    frames.push_back(std::move(points));
+  }
   return true;
 }
 } // namespace animseg_test

@@ -248,27 +248,6 @@ TEST(GlobalSegmentation, DeterministicForAnyThreadCount)
   }
 }
 
-bool ReadHorse(Points& rest, Triangles& faces, PoseList& frames)
-{
-  const std::string dir = animseg_test::SharedDataDirectory();
-  if (dir.empty() || !animseg_test::ReadObj(dir + "/horse-gallop/rest.obj", rest, faces))
-  {
-    return false;
-  }
-  for (int i = 1; i <= 48; ++i)
-  {
-    char name[32];
-    std::snprintf(name, sizeof(name), "/horse-gallop/%04d.obj", i);
-    Points p;
-    Triangles t;
-    if (!animseg_test::ReadObj(dir + name, p, t))
-    {
-      return false;
-    }
-    frames.push_back(std::move(p));
-  }
-  return true;
-}
 
 // The reference figures (scale-free E_RMS, rigid assignment + affine fit, k-means on vertex
 // trajectories) were measured independently: horse-gallop 21.4 / 11.5 / 7.3 at 10 / 18 / 30
@@ -280,7 +259,7 @@ TEST(GlobalSegmentation, HorseKMeansReferenceFigures)
   Points rest;
   Triangles faces;
   PoseList frames;
-  if (!ReadHorse(rest, faces, frames))
+  if (!animseg_test::ReadHorseGallop(rest, faces, frames))
   {
     GTEST_SKIP() << "horse-gallop absent from the shared data folder";
   }

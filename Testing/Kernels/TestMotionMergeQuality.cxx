@@ -22,33 +22,6 @@ double Seconds(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
-
-bool ReadHorse(Points& rest, PoseList& frames, Triangles& faces)
-{
-  const std::string dir = animseg_test::SharedDataDirectory();
-  if (dir.empty())
-  {
-    return false;
-  }
-  Triangles restFaces;
-  if (!animseg_test::ReadObj(dir + "/horse-gallop/rest.obj", rest, restFaces))
-  {
-    return false;
-  }
-  frames.clear();
-  for (int f = 1; f <= 48; ++f)
-  {
-    char name[64];
-    std::snprintf(name, sizeof(name), "/horse-gallop/%04d.obj", f);
-    Points p;
-    if (!animseg_test::ReadObj(dir + name, p, faces))
-    {
-      return false;
-    }
-    frames.push_back(p);
-  }
-  return true;
-}
 } // namespace
 
 TEST(MotionMergeQuality, HorseGallopFromSingleVertices)
@@ -56,7 +29,7 @@ TEST(MotionMergeQuality, HorseGallopFromSingleVertices)
   Points rest;
   PoseList frames;
   Triangles faces;
-  if (!ReadHorse(rest, frames, faces))
+  if (!animseg_test::ReadHorseGallop(rest, faces, frames))
   {
     GTEST_SKIP() << "horse-gallop not found in ANIMSEG_SHARED_DATA";
   }
@@ -113,7 +86,7 @@ TEST(MotionMergeQuality, HorseGallopDefaultPipeline)
   Points rest;
   PoseList frames;
   Triangles faces;
-  if (!ReadHorse(rest, frames, faces))
+  if (!animseg_test::ReadHorseGallop(rest, faces, frames))
   {
     GTEST_SKIP() << "horse-gallop not found in ANIMSEG_SHARED_DATA";
   }

@@ -617,26 +617,12 @@ TEST(P2PCleaning, DeterministicAndClearErrors)
 
 TEST(P2PCleaning, HorseGallopRealData)
 {
-  const std::string dir = animseg_test::SharedDataDirectory();
-  if (dir.empty())
-  {
-    GTEST_SKIP() << "ANIMSEG_SHARED_DATA is not set or absent: no horse-gallop";
-  }
   Points rest;
   Triangles F;
-  if (!animseg_test::ReadObj(dir + "/horse-gallop/rest.obj", rest, F))
-  {
-    GTEST_SKIP() << "horse-gallop/rest.obj is missing";
-  }
   PoseList poses;
-  for (int i = 1; i <= 48; ++i)
+  if (!animseg_test::ReadHorseGallop(rest, F, poses))
   {
-    char name[32];
-    std::snprintf(name, sizeof(name), "/%04d.obj", i);
-    Points p;
-    Triangles t;
-    ASSERT_TRUE(animseg_test::ReadObj(dir + "/horse-gallop" + name, p, t)) << name;
-    poses.push_back(p);
+    GTEST_SKIP() << "ANIMSEG_SHARED_DATA is not set or horse-gallop is absent";
   }
   const int n = static_cast<int>(rest.rows());
   // The paper's configuration: rotation angle against the rest pose, top-down, 10 clusters.

@@ -792,20 +792,10 @@ Status CheckInputs(const PoseClusteringTopology& topology,
   {
     return Status::Error("the clustering topology is empty (PoseClusteringTopology::Build not run)");
   }
-  if (parameters.NumberOfClusters < 1)
+  const Status valid = CheckPoseClusteringParameters(parameters, n);
+  if (!valid)
   {
-    msg << "the number of clusters must be at least 1, got " << parameters.NumberOfClusters;
-    return Status::Error(msg.str());
-  }
-  if (parameters.NumberOfClusters > n)
-  {
-    msg << "more clusters (" << parameters.NumberOfClusters << ") than vertices (" << n << ")";
-    return Status::Error(msg.str());
-  }
-  if (parameters.NumberOfIterations < 1)
-  {
-    msg << "the number of iterations must be at least 1, got " << parameters.NumberOfIterations;
-    return Status::Error(msg.str());
+    return valid;
   }
   if (feature.rows() != n || feature.cols() < 1)
   {
@@ -844,6 +834,30 @@ Status CheckInputs(const PoseClusteringTopology& topology,
   return Status::Ok();
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+Status CheckPoseClusteringParameters(
+  const PoseClusteringParameters& parameters, int numberOfVertices)
+{
+  std::ostringstream msg;
+  if (parameters.NumberOfClusters < 1)
+  {
+    msg << "the number of clusters must be at least 1, got " << parameters.NumberOfClusters;
+    return Status::Error(msg.str());
+  }
+  if (parameters.NumberOfClusters > numberOfVertices)
+  {
+    msg << "more clusters (" << parameters.NumberOfClusters << ") than vertices ("
+        << numberOfVertices << ")";
+    return Status::Error(msg.str());
+  }
+  if (parameters.NumberOfIterations < 1)
+  {
+    msg << "the number of iterations must be at least 1, got " << parameters.NumberOfIterations;
+    return Status::Error(msg.str());
+  }
+  return Status::Ok();
+}
 
 //------------------------------------------------------------------------------
 Status ClusterPose(const PoseClusteringTopology& topology,

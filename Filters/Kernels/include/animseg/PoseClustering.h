@@ -94,6 +94,10 @@ private:
   int ComponentCount = 0;
 };
 
+/// The checks of ClusterPose on the parameters alone: K in [1, #V], iterations >= 1.
+Status CheckPoseClusteringParameters(
+  const PoseClusteringParameters& parameters, int numberOfVertices);
+
 /**
  * Clusters one pose.
  * @param[in]  topology  the mesh
