@@ -21,7 +21,9 @@
  *   viewer.GetResolution()). The event is fired for the known classes too.
  * Only what lies downstream of that parameter re-executes (the stages cache their inputs), so a
  * change re-cleans or re-targets and recolours; the time of the last change (pipeline update and
- * render) is GetLastChangeSeconds().
+ * render) is GetLastChangeSeconds(). While the resolution slider is dragged, a Default-method
+ * vtkAnimSegSegmentation shows its unrefined merge-tree cut (PreviewResolution, milliseconds);
+ * releasing the slider refines it (SetResolution; a count already refined once is remembered).
  *
  * On screen: the pose slider (bottom left), the resolution slider (bottom right, when a
  * resolution range is set: SetResolutionRange, min < max), a status line (top left: pose index
