@@ -1,6 +1,7 @@
 set(classes
   vtkAnimSegPoseSeries
-  vtkAnimSegPoseSeriesAlgorithm)
+  vtkAnimSegPoseSeriesAlgorithm
+  vtkAnimSegPoseSeriesToTimeSteps)
 vtk_module_add_module(AnimSeg::Core
   CLASSES ${classes}
   PRIVATE_HEADERS vtkAnimSegEigen.h)
