@@ -3,6 +3,7 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkDataObject.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -90,7 +91,7 @@ int vtkAnimSegPoseSeriesToTimeSteps::RequestInformation(
     vtkErrorMacro(<< "no input connection");
     return 0;
   }
-  if (!producer->Update(connection->GetIndex()))
+  if (!producer->GetExecutive()->Update(connection->GetIndex()))
   {
     vtkErrorMacro(<< "the input pose series failed to update");
     return 0;

@@ -132,6 +132,10 @@
         <SimpleIntInformationHelper/>
         <Documentation>Segments of the over-segmentation of the last execution (-1 without the per-pose stage).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ExecutionCount" command="GetExecutionCount" information_only="1" panel_visibility="never">
+        <SimpleIntInformationHelper/>
+        <Documentation>Number of completed executions (tests check that a time change does not re-run the filter).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
       </Hints>
@@ -294,6 +298,10 @@
         <TimeStepsInformationHelper/>
         <Documentation>The time steps (one per pose).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PoseIndex" command="GetPoseIndex" information_only="1" panel_visibility="never">
+        <SimpleIntInformationHelper/>
+        <Documentation>Index of the pose given by the last execution.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
       </Hints>
