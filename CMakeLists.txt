@@ -20,6 +20,16 @@ set(ANIMSEG_WHEEL_DIR "" CACHE PATH
   "Folder with a scikit-build-core wheel for the pip-install test (Utilities/setup.sh fills it)")
 set(ANIMSEG_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder of the real animations used by tests and benchmarks (tests skip where it is absent)")
+# The ParaView plugin (Plugins/ParaView) is a CMake project of its own, because ParaView carries
+# its own VTK whose imported targets have the same names (VTK::CommonCore, ...) as the system VTK
+# this project uses, and one CMake project cannot import both. With ANIMSEG_PARAVIEW_PLUGIN it is
+# built as an ExternalProject in <build>/paraview-plugin (the same module sources, compiled a
+# second time against ParaView's VTK) and Testing/ParaView runs its pvbatch test in this ctest.
+option(ANIMSEG_PARAVIEW_PLUGIN "Also build the ParaView plugin (Plugins/ParaView) and test it" OFF)
+set(ANIMSEG_PARAVIEW_DIR "" CACHE PATH
+  "ParaView_DIR for the plugin build (empty: CMake's own search; on Debian 12 Utilities/paraview-sdk.sh makes one)")
+set(ANIMSEG_PARAVIEW_PYTHONPATH "" CACHE PATH
+  "Where pvbatch finds ParaView's Python modules when python3-paraview is not installed (Utilities/paraview-sdk.sh)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -100,6 +110,24 @@ endif()
 add_subdirectory(Applications/animseg)
 if(SKBUILD)
   return()
+endif()
+if(ANIMSEG_PARAVIEW_PLUGIN)
+  include(ExternalProject)
+  set(animseg_paraview_args
+    "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+    "-DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}"
+    "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+  if(ANIMSEG_PARAVIEW_DIR)
+    list(APPEND animseg_paraview_args "-DParaView_DIR=${ANIMSEG_PARAVIEW_DIR}")
+  endif()
+  ExternalProject_Add(AnimSegParaViewPlugin
+    SOURCE_DIR "${PROJECT_SOURCE_DIR}/Plugins/ParaView"
+    BINARY_DIR "${CMAKE_BINARY_DIR}/paraview-plugin"
+    CMAKE_ARGS ${animseg_paraview_args}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON # the sources are this project's: let the plugin's own build decide what is stale
+    USES_TERMINAL_CONFIGURE ON
+    USES_TERMINAL_BUILD ON)
 endif()
 add_subdirectory(Examples/Cxx)
 add_subdirectory(Testing/Benchmarks)
