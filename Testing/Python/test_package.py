@@ -7,6 +7,7 @@ import pytest
 def test_exposes_the_filters():
     for name in [
         "vtkAnimSegPoseSeries",
+        "vtkAnimSegPoseSeriesToTimeSteps",
         "vtkAnimSegSequenceReader",
         "vtkAnimSegSeriesWriter",
         "vtkAnimSegSyntheticAnimationSource",
