@@ -66,7 +66,7 @@ def main():
     for name in ("AnimSegSegmentation", "AnimSegColorPropagation", "AnimSegSkinningError",
                  "AnimSegSeriesToTimeSteps", "AnimSegPoseFeature", "AnimSegPoseClustering",
                  "AnimSegOverSegmentation", "AnimSegCleaning", "AnimSegMotionMerge",
-                 "AnimSegSyntheticAnimation"):
+                 "AnimSegSyntheticAnimation", "AnimSegSequenceReader"):
         check(hasattr(pv, name), "the plugin provides " + name)
 
     reader = pv.PVDReader(FileName=pvd)
@@ -128,6 +128,16 @@ def main():
     error = pv.AnimSegSkinningError(Input=segmentation, RestPose=rest)
     error.UpdatePipeline()
     check("SkinningError" in error.PointData.keys(), "Skinning Error gives SkinningError")
+
+    # AnimSeg's own reader gives the series and its rest pose without Group Time Steps.
+    animation = pv.AnimSegSequenceReader(FileName=pvd)
+    animation.UpdatePipeline()
+    check(animation.GetDataInformation().GetNumberOfPoints() == 48 * 42321,
+          "AnimSeg Sequence Reader: 48 poses")
+    direct = pv.AnimSegSegmentation(Input=pv.OutputPort(animation, 0),
+                                    RestPose=pv.OutputPort(animation, 1), NumberOfSegments=6)
+    direct.UpdatePipeline()
+    check(segment_range(direct) == (0, 5), "the reader's series segments too: SegmentId 0..5")
 
     # The screenshot: pose 24 coloured by the segment colours (RGB, no lookup table).
     view = pv.CreateView("RenderView")

@@ -8,7 +8,8 @@
                   -> AnimSeg Series To Time Steps   (colour by SegmentColor, Map Scalars off)
 
   Defaults and ranges are those of the C++ classes (see their headers); a range domain with both a
-  min and a max shows as a slider.
+  min and a max shows as a slider. Filters whose output is a whole series show it as an outline by
+  default (every pose overlaid); Series To Time Steps shows one pose.
 -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
@@ -138,6 +139,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -187,6 +189,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -264,6 +267,7 @@
       <OutputPort name="PerSegment" index="3"/>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
         <View type="SpreadSheetView" port="1"/>
       </Hints>
     </SourceProxy>
@@ -370,6 +374,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -424,6 +429,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -467,6 +473,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -531,6 +538,7 @@
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -607,11 +615,61 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">
+    <SourceProxy name="AnimSegSequenceReader" class="vtkAnimSegSequenceReader"
+                 label="AnimSeg Sequence Reader">
+      <Documentation
+        short_help="Reads a mesh animation (a folder of frames or a .pvd) as one pose series, with its rest pose."
+        long_help="Output 0: the frames (a pose series, no Group Time Steps needed); output 1: the rest pose.">
+        Reads a folder of frame files (.obj, .ply, .stl, .vtp, .vtk, in natural numeric order) or
+        a .pvd collection as one pose series, each pose with its time value, and the rest pose:
+        RestPoseFileName, else the first frame with UseFirstFrameAsRest, else a file named
+        rest.ext beside the frames, else the first frame. The AnimSeg filters take output 0
+        directly; connect output 1 to their RestPose input.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The folder of frames or the .pvd file.</Documentation>
+        <Hints>
+          <AcceptAnyFile/>
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="RestPoseFileName" command="SetRestPoseFileName" number_of_elements="1" default_values="" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>A file to read as the rest pose (default empty: the rest.ext convention).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UseFirstFrameAsRest" command="SetUseFirstFrameAsRest" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the first frame read as the rest pose even when a rest.ext file exists (default off).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FirstFrame" command="SetFirstFrame" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>First frame to read (default 0).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastFrame" command="SetLastFrame" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>Last frame to read, inclusive (default -1: the last).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Stride" command="SetStride" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Read every Stride-th frame (default 1).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" command="SetTriangulatePolygons" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Split polygons into triangle fans, the same in every frame (default off).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Frames" index="0"/>
+      <OutputPort name="RestPose" index="1"/>
+      <Hints>
+        <ShowInMenu category="AnimSeg"/>
+        <Representation view="RenderView" type="Outline"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="AnimSegSyntheticAnimation" class="vtkAnimSegSyntheticAnimationSource"
                  label="AnimSeg Synthetic Animation">
       <Documentation
