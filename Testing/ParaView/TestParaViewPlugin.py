@@ -150,10 +150,12 @@ def main():
     display = pv.Show(series, view)
     pv.ColorBy(display, ("POINTS", "SegmentColor"))
     display.MapScalars = 0
+    pv.Render(view)  # the first render resets the camera: place it afterwards
     view.CameraPosition = [-2.0, 1.2, 2.6]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]
     view.ResetCamera()
-    view.GetActiveCamera().Dolly(1.8)
+    view.GetActiveCamera().Dolly(1.6)
     pv.Render(view)
     screenshot = os.path.join(output_dir, "ParaViewPluginElephant.png")
     pv.SaveScreenshot(screenshot, view, ImageResolution=[640, 400])
