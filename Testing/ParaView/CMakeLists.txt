@@ -32,3 +32,24 @@ else()
   set_tests_properties(ParaView.Plugin PROPERTIES ENVIRONMENT "${animseg_paraview_env}" TIMEOUT 600)
 endif()
 set_tests_properties(ParaView.Plugin PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
+
+# The GUI (paraview --script ... --exit) loads the plugin and runs a small chain; its exit code
+# does not reflect the script, so the test passes on the script's last line.
+find_program(ANIMSEG_PARAVIEW_GUI paraview)
+if(animseg_paraview_skip OR NOT ANIMSEG_PARAVIEW_GUI)
+  if(NOT animseg_paraview_skip)
+    set(animseg_paraview_skip "the paraview GUI executable was not found")
+  endif()
+  add_test(NAME ParaView.PluginGUI COMMAND "${CMAKE_COMMAND}" -E echo "SKIP: ${animseg_paraview_skip}")
+  set_tests_properties(ParaView.PluginGUI PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
+else()
+  animseg_xvfb_launcher(launcher)
+  add_test(NAME ParaView.PluginGUI
+    COMMAND ${launcher} "${ANIMSEG_PARAVIEW_GUI}"
+      "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewGUI.py" --exit
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(ParaView.PluginGUI PROPERTIES
+    ENVIRONMENT "${animseg_paraview_env}"
+    PASS_REGULAR_EXPRESSION "GUI-CHECK passed"
+    TIMEOUT 300)
+endif()

@@ -139,7 +139,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -189,7 +189,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -267,7 +267,7 @@
       <OutputPort name="PerSegment" index="3"/>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
         <View type="SpreadSheetView" port="1"/>
       </Hints>
     </SourceProxy>
@@ -374,7 +374,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -429,7 +429,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -473,7 +473,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -538,7 +538,7 @@
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
 
@@ -615,7 +615,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
@@ -667,7 +667,7 @@
       <OutputPort name="RestPose" index="1"/>
       <Hints>
         <ShowInMenu category="AnimSeg"/>
-        <Representation view="RenderView" type="Outline"/>
+        <RepresentationType view="RenderView" type="Outline"/>
       </Hints>
     </SourceProxy>
     <SourceProxy name="AnimSegSyntheticAnimation" class="vtkAnimSegSyntheticAnimationSource"
