@@ -6,8 +6,11 @@
 # This is a project of its own because ParaView carries its own VTK (9.2 for ParaView 5.11) whose
 # imported targets have the same names (VTK::CommonCore, ...) as the system VTK 9.1 that the main
 # build uses; one CMake project cannot hold both. Build it directly:
-#   cmake -S Plugins/ParaView -B build-paraview -G Ninja -DCMAKE_BUILD_TYPE=Release
+#   cmake -S Plugins/ParaView -B build-paraview -G Ninja -DCMAKE_BUILD_TYPE=Release \
+#     [-DParaView_DIR=$(Utilities/paraview-sdk.sh build-paraview/sdk | tail -n 1)]
 #   cmake --build build-paraview
+# (on Debian 12 with libvtk9-dev installed, paraview-dev's CMake package needs the files of
+# python3-paraview, which cannot be installed beside python3-vtk9: Utilities/paraview-sdk.sh)
 # or from the main build with -DANIMSEG_PARAVIEW_PLUGIN=ON (an ExternalProject in
 # <build>/paraview-plugin, whose tests the main build's ctest runs).
 # The plugin is <build>/lib/paraview-5.11/plugins/AnimSeg/AnimSeg.so.
