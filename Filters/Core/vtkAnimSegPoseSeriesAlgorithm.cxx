@@ -113,18 +113,11 @@ int vtkAnimSegPoseSeriesAlgorithm::FillInputPortInformation(int port, vtkInforma
 }
 
 //------------------------------------------------------------------------------
-int vtkAnimSegPoseSeriesAlgorithm::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkAnimSegPoseSeriesAlgorithm::PrepareInput(vtkInformationVector** inputVector,
+  std::vector<vtkPolyData*>& poses, vtkPolyData*& rest)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
-  if (!output)
-  {
-    vtkErrorMacro(<< "no output data object");
-    return 0;
-  }
-
-  vtkPolyData* rest = nullptr;
+  rest = nullptr;
   bool restFromPort = false;
   if (this->GetNumberOfInputPorts() > 1 && this->GetNumberOfInputConnections(1) > 0)
   {
@@ -137,7 +130,7 @@ int vtkAnimSegPoseSeriesAlgorithm::RequestData(
     }
   }
 
-  std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(input);
+  poses = vtkAnimSegPoseSeries::CollectPoses(input);
   const int minimumPoses = this->GetMinimumNumberOfPoses();
   const bool geometry = this->NeedsGeometry();
   const vtkMTimeType time = SeriesModificationTime(input, poses, rest);
@@ -166,6 +159,27 @@ int vtkAnimSegPoseSeriesAlgorithm::RequestData(
       return 0;
     }
     rest = poses[static_cast<size_t>(this->RestPoseIndex)];
+  }
+
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegPoseSeriesAlgorithm::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  if (!output)
+  {
+    vtkErrorMacro(<< "no output data object");
+    return 0;
+  }
+  std::vector<vtkPolyData*> poses;
+  vtkPolyData* rest = nullptr;
+  if (!this->PrepareInput(inputVector, poses, rest))
+  {
+    return 0;
   }
 
   vtkSmartPointer<vtkMultiBlockDataSet> copy;

@@ -88,6 +88,14 @@ protected:
   VTK_WRAPEXCLUDE virtual int ExecuteSeries(const std::vector<vtkPolyData*>& poses,
     vtkPolyData* rest, vtkMultiBlockDataSet* output) = 0;
 
+  /**
+   * Validates input port 0 (and the rest pose on port 1) and collects the poses and the rest pose
+   * as RequestData does; for subclasses whose output is not a pose series and that override
+   * RequestData. Returns 0 after vtkErrorMacro on a fault.
+   */
+  VTK_WRAPEXCLUDE int PrepareInput(
+    vtkInformationVector** inputVector, std::vector<vtkPolyData*>& poses, vtkPolyData*& rest);
+
   /// The thread count to hand to kernels (resolves 0 to the library default).
   int GetResolvedNumberOfThreads() const;
 
