@@ -71,11 +71,12 @@ endif()
 add_subdirectory(Filters/Kernels)
 
 # The VTK modules: Filters/Core (pose-series data model), Filters/Segmentation (the stages),
-# IO/Series (readers and writers).
+# IO/Series (readers and writers), IO/GLTF (the rig's glTF writer: the only module that needs
+# tinygltf, libtinygltf-dev).
 vtk_module_find_modules(animseg_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${animseg_module_files}
-  REQUEST_MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO AnimSeg::Rendering
+  REQUEST_MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO AnimSeg::IOGLTF AnimSeg::Rendering
   PROVIDES_MODULES animseg_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

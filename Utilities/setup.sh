@@ -8,6 +8,7 @@ build="${ANIMSEG_BUILD_DIR:-$here/build}"
 packages=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 libeigen3-dev libgtest-dev
+  libtinygltf-dev
   python3 python3-numpy python3-pytest python3-venv python3-pip
   xvfb xauth
 )

@@ -20,18 +20,6 @@ namespace
 using Matrix3 = Eigen::Matrix3d;
 using Vector3 = Eigen::Vector3d;
 
-/// The rotation R (det +1) maximising trace(R X^T), X = U S V^T: R = U diag(1, 1, det(U V^T)) V^T.
-Matrix3 KabschRotation(const Matrix3& x)
-{
-  Eigen::JacobiSVD<Matrix3> svd(x, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Matrix3 d = Matrix3::Identity();
-  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
-  {
-    d(2, 2) = -1.0;
-  }
-  return svd.matrixU() * d * svd.matrixV().transpose();
-}
-
 /// Fills the error figures of `result` from the #V by k squared reconstruction distances and the
 /// per-frame maxima (value, vertex).
 void FillErrors(const Eigen::MatrixXd& errorSquared, const std::vector<double>& frameMax,
@@ -312,6 +300,18 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
+// X = U S V^T: R = U diag(1, 1, det(U V^T)) V^T.
+Eigen::Matrix3d KabschRotation(const Eigen::Matrix3d& x)
+{
+  Eigen::JacobiSVD<Matrix3> svd(x, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3 d = Matrix3::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+  {
+    d(2, 2) = -1.0;
+  }
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
 double BoundingBoxDiagonal(const Points& rest)
 {
   if (rest.rows() == 0)
@@ -395,9 +395,6 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
     }
   }
   const int threads = ResolveThreadCount(options.NumberOfThreads);
-  const int k = static_cast<int>(frames.size());
-  const int maxInfluences = options.MaxInfluences;
-
   SkinningErrorResult rigid;
   Eigen::MatrixXd errorSquared;
   status = FitAndEvaluate(rest, frames, segments, options.Fit, threads, rigid, errorSquared);
@@ -405,7 +402,22 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
   {
     return status;
   }
-  const int numberOfSegments = rigid.NumberOfSegments;
+  FitSkinningWeights(rest, frames, segments, triangles, rigid.Transforms, options.MaxInfluences,
+    nullptr, threads, weights);
+  status =
+    EvaluateLinearBlendSkinning(rest, frames, segments, rigid.Transforms, weights, threads, result);
+  result.Transforms = std::move(rigid.Transforms);
+  return status;
+}
+
+void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels& segments,
+  const Triangles& triangles, const std::vector<Transform34>& bones, int maxInfluences,
+  const SkinningWeights* previous, int numberOfThreads, SkinningWeights& weights)
+{
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
 
   // Segment adjacency (sorted, unique) from the mesh edges.
   std::vector<std::vector<int>> neighbours(numberOfSegments);
@@ -427,9 +439,9 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
 
-  weights.Bones.setConstant(n, maxInfluences, -1);
-  weights.Weights.setZero(n, maxInfluences);
-  const auto& bones = rigid.Transforms;
+  SkinningWeights fitted;
+  fitted.Bones.setConstant(n, maxInfluences, -1);
+  fitted.Weights.setZero(n, maxInfluences);
 
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
   for (int v = 0; v < n; ++v)
@@ -445,8 +457,8 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
       static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
     if (m == 1)
     {
-      weights.Bones(v, 0) = own;
-      weights.Weights(v, 0) = 1.0;
+      fitted.Bones(v, 0) = own;
+      fitted.Weights(v, 0) = 1.0;
       continue;
     }
     // Predictions of every candidate bone over all frames: 3k by m.
@@ -483,24 +495,76 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
       const int start = allowed[ownIndex] ? ownIndex : order[0];
       w = SimplexLeastSquares(gRegular, h, allowed, start);
     }
-    // Never worse than the vertex's own bone alone.
-    const double blended = w.dot(g * w) - 2.0 * h.dot(w);
+    // Never worse than the vertex's own bone alone, nor than the previous weights.
+    double blended = w.dot(g * w) - 2.0 * h.dot(w);
     const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
     if (!(blended <= single))
     {
       w.setZero();
       w[ownIndex] = 1.0;
+      blended = single;
+    }
+    if (previous)
+    {
+      Eigen::VectorXd old = Eigen::VectorXd::Zero(m);
+      bool representable = true;
+      for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
+      {
+        const auto it =
+          std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
+        if (it == candidates.end() || *it != previous->Bones(v, i))
+        {
+          representable = false;
+          break;
+        }
+        old[it - candidates.begin()] = previous->Weights(v, i);
+      }
+      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+      {
+        w = old;
+      }
     }
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), byWeight);
     for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
     {
-      weights.Bones(v, i) = candidates[order[i]];
-      weights.Weights(v, i) = w[order[i]];
+      fitted.Bones(v, i) = candidates[order[i]];
+      fitted.Weights(v, i) = w[order[i]];
     }
   }
+  weights = std::move(fitted);
+}
 
-  // Direct residuals of the blended skin.
+Status EvaluateLinearBlendSkinning(const Points& rest, const PoseList& frames,
+  const Labels& segments, const std::vector<Transform34>& bones, const SkinningWeights& weights,
+  int numberOfThreads, SkinningErrorResult& result)
+{
+  Status status = ValidateSkinningInput(rest, frames, segments);
+  if (!status)
+  {
+    return status;
+  }
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  if (bones.size() % static_cast<size_t>(k) != 0)
+  {
+    return Status::Error("the bones hold " + std::to_string(bones.size()) +
+      " transforms, not a multiple of the " + std::to_string(k) + " frames");
+  }
+  const int numberOfBones = static_cast<int>(bones.size() / static_cast<size_t>(k));
+  if (weights.Bones.rows() != n || weights.Weights.rows() != n ||
+    weights.Bones.cols() != weights.Weights.cols())
+  {
+    return Status::Error("the skinning weights do not have one row per vertex");
+  }
+  const int influences = static_cast<int>(weights.Bones.cols());
+  if (weights.Bones.size() > 0 && weights.Bones.maxCoeff() >= numberOfBones)
+  {
+    return Status::Error("a skinning weight names bone " + std::to_string(weights.Bones.maxCoeff()) +
+      " but there are " + std::to_string(numberOfBones) + " bones");
+  }
+  const int threads = ResolveThreadCount(numberOfThreads);
+  Eigen::MatrixXd errorSquared(n, k);
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
@@ -512,7 +576,7 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
     {
       const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
       Vector3 reconstructed = Vector3::Zero();
-      for (int i = 0; i < maxInfluences && weights.Bones(v, i) >= 0; ++i)
+      for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
       {
         reconstructed += weights.Weights(v, i) *
           (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
@@ -528,9 +592,8 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
     frameMax[f] = std::sqrt(std::max(maxValue, 0.0));
     frameMaxVertex[f] = maxVertex;
   }
-  FillErrors(errorSquared, frameMax, frameMaxVertex, segments, numberOfSegments,
-    rigid.BoundingBoxDiagonal, threads, result);
-  result.Transforms = std::move(rigid.Transforms);
+  FillErrors(errorSquared, frameMax, frameMaxVertex, segments, segments.maxCoeff() + 1,
+    BoundingBoxDiagonal(rest), threads, result);
   return Status::Ok();
 }
 } // namespace animseg

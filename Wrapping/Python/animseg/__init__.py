@@ -13,6 +13,7 @@ one triangle mesh; the rest pose travels separately (port 1 of the readers and o
 
 from animseg.AnimSegCore import *  # noqa: F401,F403
 from animseg.AnimSegIO import *  # noqa: F401,F403
+from animseg.AnimSegIOGLTF import *  # noqa: F401,F403
 from animseg.AnimSegRendering import *  # noqa: F401,F403
 from animseg.AnimSegSegmentation import *  # noqa: F401,F403
 

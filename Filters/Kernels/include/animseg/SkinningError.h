@@ -128,6 +128,38 @@ struct SmoothSkinningOptions
 Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
   const Labels& segments, const Triangles& triangles, const SmoothSkinningOptions& options,
   SkinningErrorResult& result, SkinningWeights& weights);
+
+/// The rotation R (det R = +1) maximising trace(R X^T) for a 3 by 3 cross-covariance
+/// X = sum w (y - mean y)(x - mean x)^T: the Kabsch solution with the reflection check.
+Eigen::Matrix3d KabschRotation(const Eigen::Matrix3d& crossCovariance);
+
+/**
+ * The weight fit of ComputeSmoothSkinningError for given bones (e.g. bones refitted by an
+ * alternation, RigFit.h): per vertex, the candidates are the bones of its own segment and of the
+ * segments adjacent to it; the same active-set solve, influence limit and own-bone fallback.
+ * @param[in] rest, frames, segments  as ComputeSkinningError (validated by the caller)
+ * @param[in] triangles      #F by 3 (indices checked by the caller)
+ * @param[in] bones          (max segment id + 1) * k transforms, segment-major (bone = segment id)
+ * @param[in] maxInfluences  1..16
+ * @param[in] previous       optional weights over the same candidates: a vertex keeps them when
+ *                           they fit better under `bones` than the new solve (so that alternating
+ *                           bones and weights never increases the error), nullptr for none
+ * @param[out] weights       #V by maxInfluences
+ */
+void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels& segments,
+  const Triangles& triangles, const std::vector<Transform34>& bones, int maxInfluences,
+  const SkinningWeights* previous, int numberOfThreads, SkinningWeights& weights);
+
+/**
+ * The errors of the linear-blend skin a'_vf = sum_b w_vb T_bf [r_v; 1] (direct residuals; the
+ * figures of ComputeSmoothSkinningError). SegmentERMS and SegmentSize group the vertices by
+ * `segments`; result.Transforms is left untouched.
+ * @param[in] bones    B * k transforms, bone-major, B > every bone id in `weights`
+ * @param[in] weights  per-vertex bones (-1 = unused slot) and weights
+ */
+Status EvaluateLinearBlendSkinning(const Points& rest, const PoseList& frames,
+  const Labels& segments, const std::vector<Transform34>& bones, const SkinningWeights& weights,
+  int numberOfThreads, SkinningErrorResult& result);
 } // namespace animseg
 
 #endif

@@ -1,0 +1,379 @@
+#include "animseg/RigFit.h"
+
+#include "animseg/MeshTopology.h"
+#include "animseg/Threads.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <string>
+
+namespace animseg
+{
+namespace
+{
+using Vector3 = Eigen::Vector3d;
+
+/// Refits every bone's rigid transform, frame by frame, given the weights (see RigFit.h). Frames
+/// are independent, so the frame loop is parallel and each frame's bone order is fixed.
+void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeights& weights,
+  int numberOfBones, int threads, std::vector<Transform34>& bones)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const int influences = static_cast<int>(weights.Bones.cols());
+  // The vertices of each bone (CSR, vertex order) with their weight.
+  std::vector<int> offsets(numberOfBones + 1, 0);
+  for (int v = 0; v < n; ++v)
+  {
+    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+    {
+      ++offsets[weights.Bones(v, i) + 1];
+    }
+  }
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    offsets[b + 1] += offsets[b];
+  }
+  std::vector<int> members(offsets.back());
+  std::vector<double> memberWeight(offsets.back());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int v = 0; v < n; ++v)
+  {
+    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+    {
+      const int slot = fill[weights.Bones(v, i)]++;
+      members[slot] = v;
+      memberWeight[slot] = weights.Weights(v, i);
+    }
+  }
+
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int f = 0; f < k; ++f)
+  {
+    const Points& a = frames[f];
+    Points reconstructed = Points::Zero(n, 3);
+    for (int v = 0; v < n; ++v)
+    {
+      for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+      {
+        const Transform34& t = bones[static_cast<size_t>(weights.Bones(v, i)) * k + f];
+        reconstructed.row(v) += weights.Weights(v, i) *
+          (t.leftCols<3>() * rest.row(v).transpose() + t.col(3)).transpose();
+      }
+    }
+    for (int b = 0; b < numberOfBones; ++b)
+    {
+      const int begin = offsets[b], end = offsets[b + 1];
+      if (begin == end)
+      {
+        continue;
+      }
+      Transform34& t = bones[static_cast<size_t>(b) * k + f];
+      // min sum_v || w (R x + t) - q ||^2 = sum_v w^2 || R x + t - q / w ||^2.
+      double c = 0.0;
+      Vector3 sumX = Vector3::Zero(), sumY = Vector3::Zero();
+      for (int j = begin; j < end; ++j)
+      {
+        const int v = members[j];
+        const double w = memberWeight[j];
+        const Vector3 x = rest.row(v).transpose();
+        const Vector3 q = a.row(v).transpose() - reconstructed.row(v).transpose() +
+          w * (t.leftCols<3>() * x + t.col(3));
+        c += w * w;
+        sumX += w * w * x;
+        sumY += w * q;
+      }
+      if (!(c > 0.0))
+      {
+        continue;
+      }
+      const Vector3 meanX = sumX / c, meanY = sumY / c;
+      Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+      for (int j = begin; j < end; ++j)
+      {
+        const int v = members[j];
+        const double w = memberWeight[j];
+        const Vector3 x = rest.row(v).transpose();
+        const Vector3 q = a.row(v).transpose() - reconstructed.row(v).transpose() +
+          w * (t.leftCols<3>() * x + t.col(3));
+        cross += (w * q - w * w * meanY) * (x - meanX).transpose();
+      }
+      Transform34 refitted;
+      refitted.leftCols<3>() = KabschRotation(cross);
+      refitted.col(3) = meanY - refitted.leftCols<3>() * meanX;
+      for (int j = begin; j < end; ++j)
+      {
+        const int v = members[j];
+        const Vector3 x = rest.row(v).transpose();
+        reconstructed.row(v) += memberWeight[j] *
+          ((refitted.leftCols<3>() - t.leftCols<3>()) * x + refitted.col(3) - t.col(3)).transpose();
+      }
+      t = refitted;
+    }
+  }
+}
+
+/// Parents by a maximum spanning tree of the boundary lengths (see RigFit.h) and joints.
+void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels& bones,
+  int numberOfBones, int root, RigFitResult& result)
+{
+  const int n = static_cast<int>(rest.rows());
+  const auto edges = UniqueEdges(BuildVertexAdjacency(n, triangles));
+  // Boundary length of each adjacent pair (a < b), accumulated in edge order.
+  std::vector<std::vector<std::pair<int, double>>> boundary(numberOfBones);
+  auto addLength = [&](int a, int b, double length) {
+    auto& list = boundary[a];
+    auto it = std::find_if(list.begin(), list.end(), [b](const auto& e) { return e.first == b; });
+    if (it == list.end())
+    {
+      list.emplace_back(b, length);
+    }
+    else
+    {
+      it->second += length;
+    }
+  };
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  {
+    const int u = edges(e, 0), v = edges(e, 1);
+    const int a = bones[u], b = bones[v];
+    if (a != b)
+    {
+      const double length = (rest.row(u) - rest.row(v)).norm();
+      addLength(a, b, length);
+      addLength(b, a, length);
+    }
+  }
+
+  // Prim from the root; other pieces start at their largest bone and hang from the root.
+  Eigen::VectorXi size = Eigen::VectorXi::Zero(numberOfBones);
+  for (int v = 0; v < n; ++v)
+  {
+    ++size[bones[v]];
+  }
+  result.Parent.assign(numberOfBones, -1);
+  std::vector<char> inTree(numberOfBones, 0);
+  std::vector<double> best(numberOfBones, -1.0);
+  std::vector<int> bestParent(numberOfBones, -1);
+  std::vector<char> pieceTop(numberOfBones, 0);
+  int start = root;
+  for (int added = 0; added < numberOfBones; ++added)
+  {
+    int next = -1;
+    for (int b = 0; b < numberOfBones; ++b)
+    {
+      if (!inTree[b] && bestParent[b] >= 0 && (next < 0 || best[b] > best[next]))
+      {
+        next = b;
+      }
+    }
+    if (next < 0)
+    {
+      // A new piece (the first: the root's).
+      if (added > 0)
+      {
+        start = -1;
+        for (int b = 0; b < numberOfBones; ++b)
+        {
+          if (!inTree[b] && (start < 0 || size[b] > size[start]))
+          {
+            start = b;
+          }
+        }
+        result.Parent[start] = root;
+      }
+      pieceTop[start] = 1;
+      next = start;
+    }
+    else
+    {
+      result.Parent[next] = bestParent[next];
+    }
+    inTree[next] = 1;
+    for (const auto& [neighbour, length] : boundary[next])
+    {
+      if (!inTree[neighbour] &&
+        (length > best[neighbour] || (length == best[neighbour] && next < bestParent[neighbour])))
+      {
+        best[neighbour] = length;
+        bestParent[neighbour] = next;
+      }
+    }
+  }
+  result.Root = root;
+
+  // Joints: the centroid of the vertices on the edges shared with the parent (each vertex once).
+  std::vector<std::pair<int, int>> jointVertices; // (bone, vertex)
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  {
+    const int u = edges(e, 0), v = edges(e, 1);
+    const int a = bones[u], b = bones[v];
+    for (const int child : { a, b })
+    {
+      const int other = child == a ? b : a;
+      if (a != b && result.Parent[child] == other && !pieceTop[child])
+      {
+        jointVertices.emplace_back(child, u);
+        jointVertices.emplace_back(child, v);
+      }
+    }
+  }
+  std::sort(jointVertices.begin(), jointVertices.end());
+  jointVertices.erase(std::unique(jointVertices.begin(), jointVertices.end()), jointVertices.end());
+  result.Joints.setZero(numberOfBones, 3);
+  std::vector<int> count(numberOfBones, 0);
+  for (const auto& [bone, vertex] : jointVertices)
+  {
+    result.Joints.row(bone) += rest.row(vertex);
+    ++count[bone];
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (pieceTop[bones[v]])
+    {
+      result.Joints.row(bones[v]) += rest.row(v);
+      ++count[bones[v]];
+    }
+  }
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    result.Joints.row(b) /= static_cast<double>(std::max(count[b], 1));
+  }
+}
+} // namespace
+
+Status FitRig(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& segments, const RigFitOptions& options, RigFitResult& result)
+{
+  Status status = ValidateSkinningInput(rest, frames, segments);
+  if (!status)
+  {
+    return status;
+  }
+  if (frames.size() < 2)
+  {
+    return Status::Error("a rig needs at least 2 frames, the animation has " +
+      std::to_string(frames.size()));
+  }
+  if (options.MaxInfluences < 1 || options.MaxInfluences > 16)
+  {
+    return Status::Error("MaxInfluences must be in 1..16, got " +
+      std::to_string(options.MaxInfluences));
+  }
+  if (options.NumberOfIterations < 0)
+  {
+    return Status::Error("NumberOfIterations must be 0 or more, got " +
+      std::to_string(options.NumberOfIterations));
+  }
+  const int n = static_cast<int>(rest.rows());
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (triangles(t, c) < 0 || triangles(t, c) >= n)
+      {
+        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
+          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(n) + ")");
+      }
+    }
+  }
+
+  // Bones: the non-empty segment ids in increasing order.
+  const int numberOfIds = segments.maxCoeff() + 1;
+  std::vector<int> boneOfSegment(numberOfIds, -1);
+  for (int v = 0; v < n; ++v)
+  {
+    boneOfSegment[segments[v]] = 0;
+  }
+  result.BoneSegment.clear();
+  for (int s = 0; s < numberOfIds; ++s)
+  {
+    if (boneOfSegment[s] == 0)
+    {
+      boneOfSegment[s] = static_cast<int>(result.BoneSegment.size());
+      result.BoneSegment.push_back(s);
+    }
+  }
+  const int numberOfBones = static_cast<int>(result.BoneSegment.size());
+  if (options.NumberOfBones > 0 && options.NumberOfBones != numberOfBones)
+  {
+    return Status::Error(std::to_string(options.NumberOfBones) +
+      " bones requested but the segmentation has " + std::to_string(numberOfBones) +
+      " segments (one bone per segment)");
+  }
+  Labels bones(n);
+  Eigen::VectorXi size = Eigen::VectorXi::Zero(numberOfBones);
+  for (int v = 0; v < n; ++v)
+  {
+    bones[v] = boneOfSegment[segments[v]];
+    ++size[bones[v]];
+  }
+  int root = 0;
+  if (options.RootSegment >= 0)
+  {
+    if (options.RootSegment >= numberOfIds || boneOfSegment[options.RootSegment] < 0)
+    {
+      return Status::Error("the root segment " + std::to_string(options.RootSegment) +
+        " has no vertices");
+    }
+    root = boneOfSegment[options.RootSegment];
+  }
+  else
+  {
+    size.maxCoeff(&root); // the first of the largest
+  }
+  result.NumberOfBones = numberOfBones;
+  const int threads = ResolveThreadCount(options.NumberOfThreads);
+
+  // Initial fit: the segments' Kabsch bones and their weights.
+  SkinningErrorOptions rigidOptions;
+  rigidOptions.Fit = SkinningFit::Rigid;
+  rigidOptions.NumberOfThreads = threads;
+  SkinningErrorResult rigid;
+  status = ComputeSkinningError(rest, frames, bones, rigidOptions, rigid);
+  if (!status)
+  {
+    return status;
+  }
+  std::vector<Transform34> transforms = std::move(rigid.Transforms);
+  SkinningWeights weights;
+  FitSkinningWeights(
+    rest, frames, bones, triangles, transforms, options.MaxInfluences, nullptr, threads, weights);
+  status = EvaluateLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, result.Error);
+  if (!status)
+  {
+    return status;
+  }
+  result.Transforms = transforms;
+  result.Weights = weights;
+  result.IterationERMS.assign(1, result.Error.ERMS);
+  result.BestIteration = 0;
+
+  for (int iteration = 1; iteration <= options.NumberOfIterations; ++iteration)
+  {
+    RefitBones(rest, frames, weights, numberOfBones, threads, transforms);
+    SkinningWeights refitted;
+    FitSkinningWeights(rest, frames, bones, triangles, transforms, options.MaxInfluences,
+      &weights, threads, refitted);
+    weights = std::move(refitted);
+    SkinningErrorResult error;
+    status = EvaluateLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, error);
+    if (!status)
+    {
+      return status;
+    }
+    result.IterationERMS.push_back(error.ERMS);
+    if (error.ERMS < result.Error.ERMS)
+    {
+      result.Error = std::move(error);
+      result.Transforms = transforms;
+      result.Weights = weights;
+      result.BestIteration = iteration;
+    }
+  }
+  result.Error.Transforms = result.Transforms;
+  BuildHierarchy(rest, triangles, bones, numberOfBones, root, result);
+  return Status::Ok();
+}
+} // namespace animseg

@@ -1,0 +1,519 @@
+#include "vtkAnimSegGLTFRigWriter.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <Eigen/Geometry>
+#include <tiny_gltf.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <unistd.h>
+
+vtkStandardNewMacro(vtkAnimSegGLTFRigWriter);
+
+namespace
+{
+namespace fs = std::filesystem;
+
+std::string Quote(const std::string& s)
+{
+  return "'" + s + "'";
+}
+
+/// Appends typed arrays to the single buffer as 4-byte aligned views with accessors.
+class BufferBuilder
+{
+public:
+  explicit BufferBuilder(tinygltf::Model& model)
+    : Model(model)
+  {
+    this->Model.buffers.resize(1);
+  }
+
+  template <class T>
+  int AddAccessor(const std::vector<T>& values, int componentType, int type, size_t count,
+    int target, std::vector<double> minValues = {}, std::vector<double> maxValues = {})
+  {
+    auto& data = this->Model.buffers[0].data;
+    while (data.size() % 4 != 0)
+    {
+      data.push_back(0);
+    }
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = values.size() * sizeof(T);
+    view.target = target;
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+    data.insert(data.end(), bytes, bytes + view.byteLength);
+    this->Model.bufferViews.push_back(view);
+
+    tinygltf::Accessor accessor;
+    accessor.bufferView = static_cast<int>(this->Model.bufferViews.size()) - 1;
+    accessor.byteOffset = 0;
+    accessor.componentType = componentType;
+    accessor.type = type;
+    accessor.count = count;
+    accessor.minValues = std::move(minValues);
+    accessor.maxValues = std::move(maxValues);
+    this->Model.accessors.push_back(accessor);
+    return static_cast<int>(this->Model.accessors.size()) - 1;
+  }
+
+private:
+  tinygltf::Model& Model;
+};
+
+vtkDataArray* TableColumn(vtkTable* table, const char* name, std::string& error)
+{
+  vtkDataArray* column = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
+  if (!column && error.empty())
+  {
+    error = std::string("has no numeric column '") + name + "'";
+  }
+  return column;
+}
+
+/// A file name next to `target` that no other writer uses.
+fs::path TemporarySibling(const fs::path& target)
+{
+  static std::atomic<int> counter{ 0 };
+  return fs::path(target.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+    std::to_string(counter++));
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkAnimSegGLTFRigWriter::vtkAnimSegGLTFRigWriter()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+vtkAnimSegGLTFRigWriter::~vtkAnimSegGLTFRigWriter() = default;
+
+void vtkAnimSegGLTFRigWriter::SetRigConnection(vtkAlgorithm* rig)
+{
+  for (int port = 0; port < 3; ++port)
+  {
+    this->SetInputConnection(port, rig ? rig->GetOutputPort(port) : nullptr);
+  }
+}
+
+int vtkAnimSegGLTFRigWriter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkTable");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegGLTFRigWriter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* bones = vtkTable::GetData(inputVector[1], 0);
+  vtkTable* transforms = vtkTable::GetData(inputVector[2], 0);
+  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  const std::string error = this->WriteRig(mesh, bones, transforms);
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    if (this->GetErrorCode() == vtkErrorCode::NoError)
+    {
+      this->SetErrorCode(vtkErrorCode::UserError);
+    }
+    return 0;
+  }
+  this->WriteTime.Modified();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegGLTFRigWriter::WriteRig(
+  vtkPolyData* mesh, vtkTable* bones, vtkTable* transforms)
+{
+  if (this->FileName.empty())
+  {
+    return "no FileName given";
+  }
+  const std::string where = "cannot write rig " + Quote(this->FileName) + ": ";
+  if (!mesh || !bones || !transforms)
+  {
+    return where + "the rest mesh (port 0), bones (port 1) and transforms (port 2) are required";
+  }
+
+  // --- The mesh and its weights.
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  if (n == 0 || mesh->GetNumberOfPolys() == 0 || mesh->GetNumberOfCells() != mesh->GetNumberOfPolys())
+  {
+    return where + "the rest mesh must be a non-empty triangle mesh (polygons only)";
+  }
+  vtkDataArray* jointIndices = mesh->GetPointData()->GetArray("JointIndices");
+  vtkDataArray* jointWeights = mesh->GetPointData()->GetArray("JointWeights");
+  if (!jointIndices || !jointWeights || jointIndices->GetNumberOfComponents() != 4 ||
+    jointWeights->GetNumberOfComponents() != 4 || jointIndices->GetNumberOfTuples() != n ||
+    jointWeights->GetNumberOfTuples() != n)
+  {
+    return where + "the rest mesh needs 4-component point arrays 'JointIndices' and "
+                   "'JointWeights' (vtkAnimSegRigFit's output port 0)";
+  }
+  std::vector<std::uint32_t> indices;
+  indices.reserve(3 * static_cast<size_t>(mesh->GetNumberOfPolys()));
+  {
+    vtkCellArray* polys = mesh->GetPolys();
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
+    {
+      if (size != 3)
+      {
+        return where + "the rest mesh has a polygon with " + std::to_string(size) +
+          " points (triangles only)";
+      }
+      indices.insert(indices.end(), { static_cast<std::uint32_t>(ids[0]),
+                                      static_cast<std::uint32_t>(ids[1]),
+                                      static_cast<std::uint32_t>(ids[2]) });
+    }
+  }
+
+  // --- Bones and transforms.
+  const int numberOfBones = static_cast<int>(bones->GetNumberOfRows());
+  std::string columnError;
+  vtkDataArray* parentColumn = TableColumn(bones, "Parent", columnError);
+  vtkDataArray* jointColumns[3] = { TableColumn(bones, "JointX", columnError),
+    TableColumn(bones, "JointY", columnError), TableColumn(bones, "JointZ", columnError) };
+  if (!columnError.empty())
+  {
+    return where + "the bone table " + columnError;
+  }
+  if (numberOfBones < 1 || numberOfBones > 65535)
+  {
+    return where + "the bone table has " + std::to_string(numberOfBones) +
+      " bones (1..65535 fit JOINTS_0)";
+  }
+  std::vector<int> parent(numberOfBones);
+  std::vector<Eigen::Vector3d> joint(numberOfBones);
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    const double p = parentColumn->GetComponent(b, 0);
+    if (!(p >= -1.0 && p < numberOfBones) || p != std::floor(p))
+    {
+      return where + "bone " + std::to_string(b) + " has the parent " + std::to_string(p);
+    }
+    parent[b] = static_cast<int>(p);
+    for (int c = 0; c < 3; ++c)
+    {
+      joint[b][c] = jointColumns[c]->GetComponent(b, 0);
+    }
+  }
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    int steps = 0;
+    for (int c = b; c >= 0; c = parent[c])
+    {
+      if (++steps > numberOfBones)
+      {
+        return where + "the bone hierarchy has a cycle through bone " + std::to_string(b);
+      }
+    }
+  }
+  const vtkIdType rows = transforms->GetNumberOfRows();
+  if (rows < numberOfBones || rows % numberOfBones != 0)
+  {
+    return where + "the transform table has " + std::to_string(rows) +
+      " rows, not a positive multiple of the " + std::to_string(numberOfBones) + " bones";
+  }
+  const int k = static_cast<int>(rows / numberOfBones);
+  const char* valueNames[7] = { "QX", "QY", "QZ", "QW", "TX", "TY", "TZ" };
+  vtkDataArray* valueColumns[7];
+  for (int c = 0; c < 7; ++c)
+  {
+    valueColumns[c] = TableColumn(transforms, valueNames[c], columnError);
+  }
+  vtkDataArray* timeColumn = TableColumn(transforms, "Time", columnError);
+  if (!columnError.empty())
+  {
+    return where + "the transform table " + columnError;
+  }
+
+  // Frame times (seconds): see the class description.
+  std::vector<float> times(k);
+  bool increasing = true;
+  for (int f = 0; f < k; ++f)
+  {
+    const double t = timeColumn->GetComponent(f, 0);
+    times[f] = static_cast<float>(t);
+    increasing = increasing && std::isfinite(t) && (f == 0 || times[f] > times[f - 1]);
+  }
+  if (this->FramesPerSecond > 0.0 || !increasing)
+  {
+    const double rate = this->FramesPerSecond > 0.0 ? this->FramesPerSecond : 30.0;
+    for (int f = 0; f < k; ++f)
+    {
+      times[f] = static_cast<float>(f / rate);
+    }
+  }
+
+  // Joint world matrices J_b(f) = T_bf translate(j_b): rotation R_b, translation R_b j_b + t_b;
+  // the node's local TRS is its parent's inverse times that.
+  std::vector<std::vector<float>> rotations(numberOfBones), translations(numberOfBones);
+  std::vector<Eigen::Matrix3d> worldRotation(numberOfBones);
+  std::vector<Eigen::Vector3d> worldTranslation(numberOfBones);
+  for (int f = 0; f < k; ++f)
+  {
+    for (int b = 0; b < numberOfBones; ++b)
+    {
+      const vtkIdType row = static_cast<vtkIdType>(b) * k + f;
+      double v[7];
+      for (int c = 0; c < 7; ++c)
+      {
+        v[c] = valueColumns[c]->GetComponent(row, 0);
+        if (!std::isfinite(v[c]))
+        {
+          return where + "the transform of bone " + std::to_string(b) + " in frame " +
+            std::to_string(f) + " is not finite";
+        }
+      }
+      Eigen::Quaterniond q(v[3], v[0], v[1], v[2]);
+      if (!(q.norm() > 0.5))
+      {
+        return where + "the rotation of bone " + std::to_string(b) + " in frame " +
+          std::to_string(f) + " is not a unit quaternion";
+      }
+      worldRotation[b] = q.normalized().toRotationMatrix();
+      worldTranslation[b] = worldRotation[b] * joint[b] + Eigen::Vector3d(v[4], v[5], v[6]);
+    }
+    for (int b = 0; b < numberOfBones; ++b)
+    {
+      Eigen::Matrix3d localRotation = worldRotation[b];
+      Eigen::Vector3d localTranslation = worldTranslation[b];
+      if (parent[b] >= 0)
+      {
+        const Eigen::Matrix3d& rp = worldRotation[parent[b]];
+        localRotation = rp.transpose() * worldRotation[b];
+        localTranslation = rp.transpose() * (worldTranslation[b] - worldTranslation[parent[b]]);
+      }
+      Eigen::Quaterniond q(localRotation);
+      q.normalize();
+      auto& r = rotations[b];
+      // The sign nearest the previous frame's, so that interpolation takes the short way.
+      if (f > 0 && q.x() * r[r.size() - 4] + q.y() * r[r.size() - 3] + q.z() * r[r.size() - 2] +
+          q.w() * r[r.size() - 1] < 0.0)
+      {
+        q.coeffs() = -q.coeffs();
+      }
+      r.insert(r.end(), { static_cast<float>(q.x()), static_cast<float>(q.y()),
+                          static_cast<float>(q.z()), static_cast<float>(q.w()) });
+      translations[b].insert(translations[b].end(), { static_cast<float>(localTranslation.x()),
+                                                      static_cast<float>(localTranslation.y()),
+                                                      static_cast<float>(localTranslation.z()) });
+    }
+  }
+
+  // --- Vertex data.
+  std::vector<float> positions(3 * static_cast<size_t>(n)), normals(3 * static_cast<size_t>(n), 0.f);
+  std::vector<std::uint16_t> joints(4 * static_cast<size_t>(n), 0);
+  std::vector<float> weights(4 * static_cast<size_t>(n), 0.f);
+  std::vector<double> low(3, HUGE_VAL), high(3, -HUGE_VAL);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    double p[3];
+    mesh->GetPoint(v, p);
+    for (int c = 0; c < 3; ++c)
+    {
+      positions[3 * v + c] = static_cast<float>(p[c]);
+      low[c] = std::min(low[c], static_cast<double>(positions[3 * v + c]));
+      high[c] = std::max(high[c], static_cast<double>(positions[3 * v + c]));
+    }
+    float sum = 0.f;
+    for (int i = 0; i < 4; ++i)
+    {
+      const double bone = jointIndices->GetComponent(v, i);
+      const double w = jointWeights->GetComponent(v, i);
+      if (!(w >= 0.0) || !std::isfinite(w) || !(bone >= -1.0 && bone < numberOfBones))
+      {
+        return where + "point " + std::to_string(v) + " has the influence (bone " +
+          std::to_string(bone) + ", weight " + std::to_string(w) + ")";
+      }
+      if (bone >= 0.0 && w > 0.0)
+      {
+        joints[4 * v + i] = static_cast<std::uint16_t>(bone);
+        weights[4 * v + i] = static_cast<float>(w);
+        sum += weights[4 * v + i];
+      }
+    }
+    if (!(sum > 0.f))
+    {
+      return where + "point " + std::to_string(v) + " has no positive weight";
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      weights[4 * v + i] /= sum;
+    }
+  }
+  for (size_t t = 0; t < indices.size(); t += 3)
+  {
+    Eigen::Vector3f a(&positions[3 * indices[t]]), b(&positions[3 * indices[t + 1]]),
+      c(&positions[3 * indices[t + 2]]);
+    const Eigen::Vector3f areaNormal = (b - a).cross(c - a); // area-weighted
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        normals[3 * indices[t + j] + d] += areaNormal[d];
+      }
+    }
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    Eigen::Map<Eigen::Vector3f> normal(&normals[3 * v]);
+    const float length = normal.norm();
+    normal = length > 0.f ? Eigen::Vector3f(normal / length) : Eigen::Vector3f(0.f, 0.f, 1.f);
+  }
+
+  // --- The glTF model.
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "AnimSeg vtkAnimSegGLTFRigWriter";
+  BufferBuilder buffer(model);
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.attributes["POSITION"] = buffer.AddAccessor(positions, TINYGLTF_COMPONENT_TYPE_FLOAT,
+    TINYGLTF_TYPE_VEC3, n, TINYGLTF_TARGET_ARRAY_BUFFER, low, high);
+  primitive.attributes["NORMAL"] = buffer.AddAccessor(
+    normals, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.attributes["JOINTS_0"] = buffer.AddAccessor(joints,
+    TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, n, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.attributes["WEIGHTS_0"] = buffer.AddAccessor(
+    weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive.indices = buffer.AddAccessor(indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+    TINYGLTF_TYPE_SCALAR, indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  tinygltf::Mesh gltfMesh;
+  gltfMesh.name = "rest";
+  gltfMesh.primitives.push_back(primitive);
+  model.meshes.push_back(gltfMesh);
+
+  // Nodes 0..B-1: the joints; node B: the skinned mesh.
+  tinygltf::Skin skin;
+  skin.name = "rig";
+  std::vector<float> inverseBind;
+  tinygltf::Scene scene;
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    tinygltf::Node node;
+    node.name = "bone_" + std::to_string(b);
+    const Eigen::Vector3d local = parent[b] >= 0 ? Eigen::Vector3d(joint[b] - joint[parent[b]]) : joint[b];
+    node.translation = { local.x(), local.y(), local.z() };
+    for (int c = 0; c < numberOfBones; ++c)
+    {
+      if (parent[c] == b)
+      {
+        node.children.push_back(c);
+      }
+    }
+    model.nodes.push_back(node);
+    skin.joints.push_back(b);
+    if (parent[b] < 0)
+    {
+      scene.nodes.push_back(b);
+    }
+    const float ibm[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, static_cast<float>(-joint[b].x()),
+      static_cast<float>(-joint[b].y()), static_cast<float>(-joint[b].z()), 1 };
+    inverseBind.insert(inverseBind.end(), ibm, ibm + 16);
+  }
+  skin.skeleton = scene.nodes.size() == 1 ? scene.nodes[0] : -1;
+  skin.inverseBindMatrices = buffer.AddAccessor(inverseBind, TINYGLTF_COMPONENT_TYPE_FLOAT,
+    TINYGLTF_TYPE_MAT4, static_cast<size_t>(numberOfBones), 0);
+  model.skins.push_back(skin);
+  tinygltf::Node meshNode;
+  meshNode.name = "mesh";
+  meshNode.mesh = 0;
+  meshNode.skin = 0;
+  model.nodes.push_back(meshNode);
+  scene.nodes.push_back(numberOfBones);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+
+  tinygltf::Animation animation;
+  animation.name = "animation";
+  const int input = buffer.AddAccessor(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR,
+    times.size(), 0, { times.front() }, { times.back() });
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    for (const bool rotation : { true, false })
+    {
+      tinygltf::AnimationSampler sampler;
+      sampler.input = input;
+      sampler.output = rotation
+        ? buffer.AddAccessor(rotations[b], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, k, 0)
+        : buffer.AddAccessor(
+            translations[b], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, k, 0);
+      sampler.interpolation = "LINEAR";
+      animation.samplers.push_back(sampler);
+      tinygltf::AnimationChannel channel;
+      channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+      channel.target_node = b;
+      channel.target_path = rotation ? "rotation" : "translation";
+      animation.channels.push_back(channel);
+    }
+  }
+  model.animations.push_back(animation);
+  model.buffers[0].name = "rig";
+
+  // --- Write atomically.
+  const fs::path target(this->FileName);
+  const fs::path temporary = TemporarySibling(target);
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out)
+    {
+      return where + "cannot create a file in " +
+        Quote(target.has_parent_path() ? target.parent_path().string() : std::string(".")) +
+        ": " + std::strerror(errno);
+    }
+    tinygltf::TinyGLTF gltf;
+    const bool written = gltf.WriteGltfSceneToStream(&model, out, false, true);
+    out.flush();
+    if (!written || !out)
+    {
+      out.close();
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      return where + "writing the file failed (disk full?)";
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, target, ec);
+  if (ec)
+  {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    return where + ec.message();
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegGLTFRigWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "FramesPerSecond: " << this->FramesPerSecond << "\n";
+}
