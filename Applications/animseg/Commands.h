@@ -21,11 +21,15 @@ int RunEvaluate(const Arguments& arguments);
 int RunBenchmark(const Arguments& arguments);
 int RunRender(const Arguments& arguments);
 int RunView(const Arguments& arguments);
+int RunRig(const Arguments& arguments);
 
 class CommandLine;
 /// The segmentation options shared by segment and demo, and their application to the filter.
 void AddSegmentationOptions(CommandLine& commandLine);
 void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation);
+class JsonObject;
+/// The per-stage seconds of a run of the composite segmentation, for JSON reports.
+JsonObject StageTimes(vtkAnimSegSegmentation* segmentation);
 } // namespace animseg_cli
 
 #endif

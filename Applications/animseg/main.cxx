@@ -23,6 +23,7 @@ const std::map<std::string, Subcommand>& Subcommands()
     { "evaluate", { animseg_cli::RunEvaluate, "skinning error (E_RMS) of a segmentation" } },
     { "info", { animseg_cli::RunInfo, "describe and validate an animation" } },
     { "render", { animseg_cli::RunRender, "contact sheet of poses or resolutions, as PNG" } },
+    { "rig", { animseg_cli::RunRig, "segment, fit a skinning rig and write it as .glb" } },
     { "segment", { animseg_cli::RunSegment, "segment an animation and write the series" } },
     { "view", { animseg_cli::RunView, "interactive viewer with pose and resolution sliders" } },
   };

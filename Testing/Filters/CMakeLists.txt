@@ -1,4 +1,6 @@
 # One GoogleTest executable per filter test file (TestXxx.cxx), discovered by ctest.
+# tinygltf reads back the rig files of TestRigFit (its imported target is local to IO/GLTF).
+find_package(TinyGLTF REQUIRED)
 file(GLOB animseg_filter_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.cxx")
 foreach(test_source IN LISTS animseg_filter_tests)
   get_filename_component(test_name "${test_source}" NAME_WE)
@@ -11,3 +13,5 @@ foreach(test_source IN LISTS animseg_filter_tests)
   gtest_discover_tests(Filter${test_name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA}")
 endforeach()
+target_link_libraries(FilterTestRigFit PRIVATE AnimSeg::IOGLTF VTK::IOGeometry TinyGLTF::TinyGLTF
+  Eigen3::Eigen)
