@@ -5,7 +5,7 @@ import subprocess
 
 import pytest
 
-COMMANDS = ["benchmark", "demo", "evaluate", "info", "render", "segment", "view"]
+COMMANDS = ["benchmark", "demo", "evaluate", "info", "render", "rig", "segment", "view"]
 
 
 def run(executable, *args):

@@ -20,6 +20,8 @@ def test_exposes_the_filters():
         "vtkAnimSegSkinningError",
         "vtkAnimSegGlobalSegmentation",
         "vtkAnimSegSegmentation",
+        "vtkAnimSegRigFit",
+        "vtkAnimSegGLTFRigWriter",
     ]:
         assert hasattr(animseg, name), name
         getattr(animseg, name)()  # constructible

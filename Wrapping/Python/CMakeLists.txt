@@ -29,6 +29,7 @@ set(animseg_python_files
   animseg/__init__.py
   animseg/series.py
   animseg/pipeline.py
+  animseg/rig.py
   animseg/viewer.py)
 set(animseg_python_outputs)
 foreach(file IN LISTS animseg_python_files)

@@ -6,6 +6,7 @@ that take and return the VTK objects themselves:
 >>> import animseg
 >>> frames, rest = animseg.read("horse-gallop", with_rest=True)
 >>> animseg.write(frames, "out")
+>>> animseg.rig(frames, bones=10, rest=rest, output="rig.glb").GetERMS()
 
 An animation is a ``vtkMultiBlockDataSet`` whose leaves, in order, are ``vtkPolyData`` poses of
 one triangle mesh; the rest pose travels separately (port 1 of the readers and of the stages).
@@ -27,6 +28,7 @@ from animseg.series import (  # noqa: F401
     write,
 )
 from animseg.pipeline import segment  # noqa: F401
+from animseg.rig import rig  # noqa: F401
 from animseg.viewer import view  # noqa: F401
 
 __version__ = "0.1.0"

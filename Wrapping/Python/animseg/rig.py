@@ -1,0 +1,52 @@
+"""A skinning rig from an animation, written as glTF 2.0 binary (.glb)."""
+
+from animseg.AnimSegIOGLTF import vtkAnimSegGLTFRigWriter
+from animseg.AnimSegSegmentation import vtkAnimSegRigFit, vtkAnimSegSegmentation
+from animseg.series import _update
+
+
+def rig(series, bones, output=None, rest=None, influences=4, iterations=2, root=-1, fps=0.0,
+        segment_id=None):
+    """Fits a rig with one rigid bone per segment and returns the vtkAnimSegRigFit filter.
+
+    The animation is segmented into ``bones`` parts with the default pipeline
+    (vtkAnimSegSegmentation) unless ``segment_id`` names a point array of ``series`` that already
+    holds a segmentation. The filter's outputs are the rest mesh with ``JointIndices`` /
+    ``JointWeights`` (``GetRestMesh()``), the bones (``GetBoneTable()``) and the per-frame
+    transforms (``GetTransformTable()``); ``GetERMS()`` / ``GetScaleFreeERMS()`` give the fitted
+    skinning error. With ``output`` the rig is also written there as ``.glb`` (``fps`` 0: the
+    series' time values as seconds). ``rest`` is the rest pose (default: the first pose). The
+    input is not modified.
+    """
+    if int(bones) < 1:
+        raise ValueError(f"bones must be at least 1, got {bones}")
+    if not 1 <= int(influences) <= 4:
+        raise ValueError(f"influences must be in 1..4, got {influences}")
+    if int(iterations) < 0:
+        raise ValueError(f"iterations must be 0 or more, got {iterations}")
+    fit = vtkAnimSegRigFit()
+    if segment_id is None:
+        seg = vtkAnimSegSegmentation()
+        seg.SetInputDataObject(0, series)
+        if rest is not None:
+            seg.SetRestPoseData(rest)
+        seg.SetNumberOfSegments(int(bones))
+        _update(seg, "segmentation")
+        fit.SetInputDataObject(0, seg.GetOutputDataObject(0))
+    else:
+        fit.SetInputDataObject(0, series)
+        fit.SetSegmentArrayName(str(segment_id))
+    if rest is not None:
+        fit.SetRestPoseData(rest)
+    fit.SetNumberOfBones(int(bones))
+    fit.SetMaxInfluences(int(influences))
+    fit.SetNumberOfIterations(int(iterations))
+    fit.SetRootSegment(int(root))
+    _update(fit, "rig fit")
+    if output is not None:
+        writer = vtkAnimSegGLTFRigWriter()
+        writer.SetRigConnection(fit)
+        writer.SetFileName(str(output))
+        writer.SetFramesPerSecond(float(fps))
+        _update(writer, f"writing {output}")
+    return fit
