@@ -29,12 +29,15 @@ int RunRig(const Arguments& arguments)
   commandLine.AddOption("output", "FILE", ".glb file to write (replaced atomically)");
   commandLine.AddOption("influences", "K", "most bones per vertex, 1..4", "4");
   commandLine.AddOption(
-    "iterations", "K", "bone/weight alternations after the initial fit (never worse)", "2");
+    "iterations", "K", "bone/weight alternations after the initial fit (never worse)", "5");
   commandLine.AddOption("root", "S", "segment id of the root bone (-1: the largest segment)", "-1");
   commandLine.AddOption("fps", "F",
     "animation rate of the file (0: the series' time values in seconds; a frame folder's are "
     "the frame indices)",
     "0");
+  commandLine.AddOption("clusters", "K",
+    "segmentation: clusters per pose (0: the default pipeline's choice)", "0");
+  commandLine.AddOption("refine-iters", "N", "segmentation: boundary refinement rounds", "10");
   commandLine.AddOption("json", "FILE", "also write a machine-readable report of figures and times");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))
@@ -76,12 +79,25 @@ int RunRig(const Arguments& arguments)
     throw UsageError("--fps must be 0 or positive, got " + commandLine.Get("fps"));
   }
 
+  const int clusters = commandLine.GetInt("clusters");
+  if (clusters < 0)
+  {
+    throw UsageError("--clusters must be 0 or positive, got " + std::to_string(clusters));
+  }
+  const int refine = commandLine.GetInt("refine-iters");
+  if (refine < 0)
+  {
+    throw UsageError("--refine-iters must be 0 or more, got " + std::to_string(refine));
+  }
+
   auto reading = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   const double readSeconds = SecondsSince(reading);
 
   vtkNew<vtkAnimSegSegmentation> segmentation;
   segmentation->SetNumberOfSegments(bones);
+  segmentation->SetNumberOfClusters(clusters);
+  segmentation->SetNumberOfRefinementIterations(refine);
   segmentation->SetInputConnection(0, reader->GetOutputPort(0));
   segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
   const double segmentSeconds = RunStage(segmentation, "segmentation");

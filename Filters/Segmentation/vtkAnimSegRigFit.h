@@ -51,7 +51,8 @@ public:
   ///@}
 
   ///@{
-  /** Bone/weight alternations after the initial fit, 0..1000. Default 2. */
+  /** Bone/weight alternations after the initial fit, 0..1000. Default 5 (enough to beat rigid-bone
+   *  SSDR on the shared animations, see the README). */
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   ///@}
@@ -106,7 +107,7 @@ protected:
     vtkMultiBlockDataSet* output) override;
 
   int MaxInfluences = 4;
-  int NumberOfIterations = 2;
+  int NumberOfIterations = 5;
   int RootSegment = -1;
   int NumberOfBones = 0;
   char* SegmentArrayName = nullptr;

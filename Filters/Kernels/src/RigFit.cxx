@@ -48,6 +48,17 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
     }
   }
 
+  // Rest centroid of each bone's vertices (the reference point of the cross-covariances).
+  std::vector<Vector3> centres(numberOfBones, Vector3::Zero());
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    for (int j = offsets[b]; j < offsets[b + 1]; ++j)
+    {
+      centres[b] += rest.row(members[j]).transpose();
+    }
+    centres[b] /= std::max(offsets[b + 1] - offsets[b], 1);
+  }
+
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int f = 0; f < k; ++f)
   {
@@ -70,9 +81,13 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
         continue;
       }
       Transform34& t = bones[static_cast<size_t>(b) * k + f];
-      // min sum_v || w (R x + t) - q ||^2 = sum_v w^2 || R x + t - q / w ||^2.
+      // min sum_v || w (R x + t) - q ||^2 = sum_v w^2 || R x + t - q / w ||^2: weighted Kabsch
+      // with weights w^2 and targets q / w, in one pass with the rest coordinates taken relative
+      // to the bone's rest centroid (no cancellation in the cross-covariance).
+      const Vector3& centre = centres[b];
       double c = 0.0;
       Vector3 sumX = Vector3::Zero(), sumY = Vector3::Zero();
+      Eigen::Matrix3d sumYX = Eigen::Matrix3d::Zero();
       for (int j = begin; j < end; ++j)
       {
         const int v = members[j];
@@ -80,25 +95,19 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
         const Vector3 x = rest.row(v).transpose();
         const Vector3 q = a.row(v).transpose() - reconstructed.row(v).transpose() +
           w * (t.leftCols<3>() * x + t.col(3));
+        const Vector3 d = x - centre;
         c += w * w;
-        sumX += w * w * x;
+        sumX += w * w * d;
         sumY += w * q;
+        sumYX += (w * q) * d.transpose();
       }
       if (!(c > 0.0))
       {
         continue;
       }
-      const Vector3 meanX = sumX / c, meanY = sumY / c;
-      Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
-      for (int j = begin; j < end; ++j)
-      {
-        const int v = members[j];
-        const double w = memberWeight[j];
-        const Vector3 x = rest.row(v).transpose();
-        const Vector3 q = a.row(v).transpose() - reconstructed.row(v).transpose() +
-          w * (t.leftCols<3>() * x + t.col(3));
-        cross += (w * q - w * w * meanY) * (x - meanX).transpose();
-      }
+      const Vector3 meanD = sumX / c, meanY = sumY / c;
+      const Eigen::Matrix3d cross = sumYX - c * meanY * meanD.transpose();
+      const Vector3 meanX = centre + meanD;
       Transform34 refitted;
       refitted.leftCols<3>() = KabschRotation(cross);
       refitted.col(3) = meanY - refitted.leftCols<3>() * meanX;

@@ -5,7 +5,7 @@ from animseg.AnimSegSegmentation import vtkAnimSegRigFit, vtkAnimSegSegmentation
 from animseg.series import _update
 
 
-def rig(series, bones, output=None, rest=None, influences=4, iterations=2, root=-1, fps=0.0,
+def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=-1, fps=0.0,
         segment_id=None):
     """Fits a rig with one rigid bone per segment and returns the vtkAnimSegRigFit filter.
 

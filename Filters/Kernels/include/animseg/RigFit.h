@@ -36,7 +36,7 @@ namespace animseg
 struct RigFitOptions
 {
   int MaxInfluences = 4;      ///< 1..16
-  int NumberOfIterations = 2; ///< bone/weight alternations after the initial fit, >= 0
+  int NumberOfIterations = 5; ///< bone/weight alternations after the initial fit, >= 0
   int RootSegment = -1;       ///< segment id of the root bone; -1: the largest segment
   /// Expected number of bones (0: one per non-empty segment, whatever their number). An error
   /// when the segmentation has a different number of non-empty segments.
