@@ -1,5 +1,6 @@
 // Tests of animseg/RigFit.h: exact rigs of rigid parts, weight constraints, the alternations
 // never increasing the error, the hierarchy and joints, bad input, thread determinism.
+#include "ArticulatedTestMeshes.h"
 #include "KernelTestUtilities.h"
 
 #include "animseg/RigFit.h"
@@ -126,6 +127,51 @@ TEST(RigFit, HierarchyFollowsTheSkeletonAndJointsSitOnBoundaries)
         << "bone " << b << " hangs from " << p << ", not a skeleton neighbour";
     }
   }
+}
+
+TEST(RigFit, DisconnectedPiecesHangFromTheRoot)
+{
+  // Two separate grids: the left one in two segments (0: x < 3, 18 vertices; 1: x >= 3, 30), the
+  // right one whole (segment 2, 48), each piece moving rigidly.
+  Points rest;
+  Triangles triangles;
+  animseg_test::MakeTwoGrids(8, 6, rest, triangles);
+  const Eigen::Index half = rest.rows() / 2;
+  Labels segments(rest.rows());
+  for (Eigen::Index v = 0; v < rest.rows(); ++v)
+  {
+    segments[v] = v >= half ? 2 : (rest(v, 0) < 3.0 ? 0 : 1);
+  }
+  PoseList frames;
+  for (int f = 0; f < 3; ++f)
+  {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.2 * f, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    Points pose = animseg_test::RigidlyMoved(rest, r, Eigen::Vector3d(0.1 * f, 0.0, 0.0));
+    pose.bottomRows(half) = animseg_test::RigidlyMoved(rest, Eigen::Matrix3d::Identity(),
+      Eigen::Vector3d(0.0, 0.5 * f, 0.0)).bottomRows(half);
+    frames.push_back(pose);
+  }
+  RigFitResult rig;
+  ASSERT_TRUE(FitRig(rest, frames, triangles, segments, {}, rig).IsOk());
+  EXPECT_LT(rig.Error.ERMS, 1e-6);
+  ASSERT_EQ(rig.Root, 2) << "the whole right grid is the largest segment";
+  EXPECT_EQ(rig.Parent[2], -1);
+  EXPECT_EQ(rig.Parent[1], 2) << "the left piece's largest segment hangs from the root";
+  EXPECT_EQ(rig.Parent[0], 1);
+  // Joints: the piece tops at their centroids, bone 0 on the line between x = 2 and x = 3.
+  EXPECT_LT((rig.Joints.row(2) - rest.bottomRows(half).colwise().mean()).norm(), 1e-12);
+  Eigen::RowVector3d left = Eigen::RowVector3d::Zero();
+  int count = 0;
+  for (Eigen::Index v = 0; v < half; ++v)
+  {
+    if (segments[v] == 1)
+    {
+      left += rest.row(v);
+      ++count;
+    }
+  }
+  EXPECT_LT((rig.Joints.row(1) - left / count).norm(), 1e-12);
+  EXPECT_NEAR(rig.Joints(0, 0), 2.5, 1e-12);
 }
 
 TEST(RigFit, AlternationsNeverIncreaseTheErrorAndHelpOnBlendedJoints)
