@@ -328,6 +328,31 @@ TEST(GLTFRigWriter, RoundTripReproducesTheFittedAnimation)
     }
   }
   EXPECT_EQ(meshes, 1);
+  // VTK's own skinning of the file's animation, sampled at the frame times (the synthetic
+  // source's time values are the frame indices: 1 frame per second).
+  vtkNew<vtkGLTFReader> animated;
+  animated->SetFileName(file.c_str());
+  animated->UpdateInformation();
+  animated->SetFrameRate(1);
+  animated->EnableAnimation(0);
+  animated->ApplyDeformationsToGeometryOn();
+  animated->UpdateInformation();
+  double vtkLargest = 0.0;
+  for (int f = 0; f < k; f += 5)
+  {
+    animated->UpdateTimeStep(f);
+    it.TakeReference(animated->GetOutput()->NewTreeIterator());
+    it->InitTraversal();
+    auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    ASSERT_TRUE(pd && pd->GetNumberOfPoints() == n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      double p[3];
+      pd->GetPoint(v, p);
+      vtkLargest = std::max(vtkLargest, (Eigen::Vector3d(p) - FittedPoint(rig, v, f, k)).norm());
+    }
+  }
+  EXPECT_LT(vtkLargest, tolerance) << "vtkGLTFReader's skinning differs from the fitted skin";
   vtkNew<vtkGLTFDocumentLoader> document;
   ASSERT_TRUE(document->LoadModelMetaDataFromFile(file));
   ASSERT_EQ(document->GetInternalModel()->Skins.size(), 1u);
