@@ -1,6 +1,10 @@
 # Tests that render run under xvfb-run (Debian's VTK renders only through X). Each such test gets
 # its own starting display number: two `xvfb-run -a` started at the same moment by a parallel
 # ctest would otherwise both pick :99 and one of them fails with "bad X server connection".
+# Even so, a render test beside ParaView's pvbatch/GUI tests sometimes failed to connect to its
+# own server under load (seen twice in parallel ctest runs, never alone), so the tests under
+# xvfb-run also hold one lock (ANIMSEG_XVFB_LOCK) and run one at a time; the others run beside them.
+set(ANIMSEG_XVFB_LOCK animseg_x_server)
 find_program(ANIMSEG_XVFB_RUN xvfb-run)
 set_property(GLOBAL PROPERTY animseg_next_display 120)
 function(animseg_xvfb_launcher out_var)

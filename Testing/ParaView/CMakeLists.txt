@@ -29,7 +29,8 @@ else()
   if(ANIMSEG_PARAVIEW_PYTHONPATH)
     list(APPEND animseg_paraview_env "PYTHONPATH=${ANIMSEG_PARAVIEW_PYTHONPATH}")
   endif()
-  set_tests_properties(ParaView.Plugin PROPERTIES ENVIRONMENT "${animseg_paraview_env}" TIMEOUT 600)
+  set_tests_properties(ParaView.Plugin PROPERTIES ENVIRONMENT "${animseg_paraview_env}" TIMEOUT 600
+    RESOURCE_LOCK ${ANIMSEG_XVFB_LOCK})
 endif()
 set_tests_properties(ParaView.Plugin PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
 
@@ -51,5 +52,5 @@ else()
   set_tests_properties(ParaView.PluginGUI PROPERTIES
     ENVIRONMENT "${animseg_paraview_env}"
     PASS_REGULAR_EXPRESSION "GUI-CHECK passed"
-    TIMEOUT 300)
+    TIMEOUT 300 RESOURCE_LOCK ${ANIMSEG_XVFB_LOCK})
 endif()

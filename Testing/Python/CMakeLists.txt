@@ -8,6 +8,6 @@ foreach(test_file IN LISTS animseg_python_tests)
   add_test(NAME Python.${test_name}
     COMMAND ${launcher} "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-  set_tests_properties(Python.${test_name} PROPERTIES ENVIRONMENT
+  set_tests_properties(Python.${test_name} PROPERTIES RESOURCE_LOCK ${ANIMSEG_XVFB_LOCK} ENVIRONMENT
     "PYTHONPATH=${ANIMSEG_PYTHONPATH};ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA};ANIMSEG_EXECUTABLE=$<TARGET_FILE:animseg>;ANIMSEG_SOURCE_DIR=${PROJECT_SOURCE_DIR};ANIMSEG_BINARY_DIR=${CMAKE_BINARY_DIR};ANIMSEG_WHEEL_DIR=${ANIMSEG_WHEEL_DIR}")
 endforeach()

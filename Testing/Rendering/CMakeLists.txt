@@ -16,7 +16,7 @@ foreach(test_source IN LISTS animseg_rendering_tests)
     add_test(NAME Rendering${test_name} COMMAND ${launcher} $<TARGET_FILE:Rendering${test_name}>)
     set_tests_properties(Rendering${test_name} PROPERTIES
       ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA};ANIMSEG_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}"
-      TIMEOUT 300)
+      TIMEOUT 300 RESOURCE_LOCK ${ANIMSEG_XVFB_LOCK})
   else()
     message(STATUS "xvfb-run not found: Rendering${test_name} is built but not registered with ctest")
   endif()

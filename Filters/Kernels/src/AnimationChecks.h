@@ -34,6 +34,24 @@ inline Status CheckFrames(const Points& rest, const PoseList& frames)
   return Status::Ok();
 }
 
+/// Ok when every triangle's vertex indices are in [0, numberOfVertices); else the first bad one.
+inline Status CheckTriangleIndices(const Triangles& triangles, int numberOfVertices)
+{
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (triangles(t, c) < 0 || triangles(t, c) >= numberOfVertices)
+      {
+        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
+          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(numberOfVertices) +
+          ")");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
 /// Ok when every status of a per-pose loop is; else the first failure as "pose p: message".
 inline Status FirstPoseFailure(const std::vector<Status>& statuses)
 {

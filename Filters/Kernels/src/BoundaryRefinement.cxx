@@ -1,5 +1,6 @@
 #include "animseg/BoundaryRefinement.h"
 
+#include "AnimationChecks.h"
 #include "animseg/AffineFit.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
@@ -106,18 +107,7 @@ Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& t
         "vertex " + std::to_string(v) + " has a negative segment id " + std::to_string(labels[v]));
     }
   }
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(f, c) < 0 || triangles(f, c) >= n)
-      {
-        return Status::Error("triangle " + std::to_string(f) + " has vertex index " +
-          std::to_string(triangles(f, c)) + " outside [0, " + std::to_string(n) + ")");
-      }
-    }
-  }
-  return Status::Ok();
+  return CheckTriangleIndices(triangles, n);
 }
 } // namespace
 

@@ -1,5 +1,7 @@
 #include "animseg/DeformationGradient.h"
 
+#include "AnimationChecks.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
@@ -85,18 +87,10 @@ Status DeformationGradientRest::Build(const Points& rest, const Triangles& trian
       return Status::Error(msg.str());
     }
   }
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  const Status indices = CheckTriangleIndices(triangles, n);
+  if (!indices)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(f, c) < 0 || triangles(f, c) >= n)
-      {
-        std::ostringstream msg;
-        msg << "triangle " << f << " has vertex index " << triangles(f, c) << ", out of [0, " << n
-            << ")";
-        return Status::Error(msg.str());
-      }
-    }
+    return indices;
   }
   double diagonal2 = 0.0;
   if (n > 0)

@@ -241,18 +241,7 @@ std::vector<std::vector<int>> ClusterNeighbours(
 
 Status CheckTriangles(int n, const Triangles& triangles)
 {
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(t, c) < 0 || triangles(t, c) >= n)
-      {
-        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
-          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(n) + ")");
-      }
-    }
-  }
-  return Status::Ok();
+  return CheckTriangleIndices(triangles, n);
 }
 
 Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& triangles)

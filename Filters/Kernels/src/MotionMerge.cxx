@@ -1,5 +1,6 @@
 #include "animseg/MotionMerge.h"
 
+#include "AnimationChecks.h"
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
@@ -44,18 +45,7 @@ struct CandidateAfter
 
 Status CheckMesh(int n, const Triangles& triangles)
 {
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(f, c) < 0 || triangles(f, c) >= n)
-      {
-        return Status::Error("triangle " + std::to_string(f) + " has vertex index " +
-          std::to_string(triangles(f, c)) + " outside [0, " + std::to_string(n) + ")");
-      }
-    }
-  }
-  return Status::Ok();
+  return CheckTriangleIndices(triangles, n);
 }
 
 /// Additive sufficient statistics of the rigid (rotation + translation, det R = +1) fits from the

@@ -21,18 +21,10 @@ Status PoseClusteringTopology::Build(int numberOfVertices, const Triangles& tria
   {
     return Status::Error("the mesh has no vertices");
   }
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  const Status indices = CheckTriangleIndices(triangles, numberOfVertices);
+  if (!indices)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(f, c) < 0 || triangles(f, c) >= numberOfVertices)
-      {
-        std::ostringstream msg;
-        msg << "triangle " << f << " has vertex index " << triangles(f, c) << ", out of [0, "
-            << numberOfVertices << ")";
-        return Status::Error(msg.str());
-      }
-    }
+    return indices;
   }
   this->Adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
   this->ComponentCount = ConnectedComponents(this->Adjacency, this->Components);

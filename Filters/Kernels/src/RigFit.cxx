@@ -1,5 +1,6 @@
 #include "animseg/RigFit.h"
 
+#include "AnimationChecks.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
@@ -276,16 +277,10 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
       std::to_string(options.NumberOfIterations));
   }
   const int n = static_cast<int>(rest.rows());
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  const Status indices = CheckTriangleIndices(triangles, n);
+  if (!indices)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(t, c) < 0 || triangles(t, c) >= n)
-      {
-        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
-          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(n) + ")");
-      }
-    }
+    return indices;
   }
 
   // Bones: the non-empty segment ids in increasing order.

@@ -383,16 +383,10 @@ Status ComputeSmoothSkinningError(const Points& rest, const PoseList& frames,
       std::to_string(options.MaxInfluences));
   }
   const int n = static_cast<int>(rest.rows());
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  const Status indices = CheckTriangleIndices(triangles, n);
+  if (!indices)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (triangles(t, c) < 0 || triangles(t, c) >= n)
-      {
-        return Status::Error("triangle " + std::to_string(t) + " has vertex index " +
-          std::to_string(triangles(t, c)) + " outside [0, " + std::to_string(n) + ")");
-      }
-    }
+    return indices;
   }
   const int threads = ResolveThreadCount(options.NumberOfThreads);
   SkinningErrorResult rigid;
