@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <map>
+#include <thread>
 #include <tuple>
 
 vtkStandardNewMacro(vtkAnimSegMotionMerge);
@@ -167,15 +168,37 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     const int threads = this->GetResolvedNumberOfThreads();
     const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
     this->UpdateProgress(0.2);
-    animseg::Status status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
-      this->MergeCost == RIGID ? animseg::MotionMergeCost::Rigid : animseg::MotionMergeCost::Affine,
-      cache.Tree, threads);
+    animseg::Status status = animseg::Status::Ok();
     cache.RigidTree = animseg::MotionMergeTree();
-    if (status && this->MergeCost == AFFINE_AND_RIGID)
+    if (this->MergeCost == AFFINE_AND_RIGID && threads > 1)
     {
-      this->UpdateProgress(0.5);
+      // The two trees at once, half of the threads each: a tree's merges are sequential (only
+      // its merge costs run in parallel), and a tree is the same for any thread count.
+      animseg::Status rigidStatus = animseg::Status::Ok();
+      std::thread rigid([&]() {
+        rigidStatus = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
+          animseg::MotionMergeCost::Rigid, cache.RigidTree, threads / 2);
+      });
       status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
-        animseg::MotionMergeCost::Rigid, cache.RigidTree, threads);
+        animseg::MotionMergeCost::Affine, cache.Tree, threads - threads / 2);
+      rigid.join();
+      if (status)
+      {
+        status = rigidStatus;
+      }
+    }
+    else
+    {
+      status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
+        this->MergeCost == RIGID ? animseg::MotionMergeCost::Rigid
+                                 : animseg::MotionMergeCost::Affine,
+        cache.Tree, threads);
+      if (status && this->MergeCost == AFFINE_AND_RIGID)
+      {
+        this->UpdateProgress(0.5);
+        status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
+          animseg::MotionMergeCost::Rigid, cache.RigidTree, threads);
+      }
     }
     if (!status)
     {
