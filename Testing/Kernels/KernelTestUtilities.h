@@ -5,14 +5,15 @@
 #ifndef animseg_KernelTestUtilities_h
 #define animseg_KernelTestUtilities_h
 
+#include "animseg/SyntheticAnimation.h"
 #include "animseg/Types.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <cstdio>
 #include <string>
 #include <sys/stat.h>
 
@@ -89,6 +90,23 @@ inline bool ReadObj(const std::string& path, animseg::Points& points, animseg::T
   triangles =
     Eigen::Map<animseg::Triangles>(faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
   return true;
+}
+
+/// A small synthetic animation (12 poses, resolution 8) of `parts` rigid parts, with the given
+/// blend width near the joints and per-vertex noise.
+inline animseg::SyntheticAnimation MakeSyntheticAnimation(
+  animseg::SyntheticShape shape, int parts, double blend, double noise = 0.0)
+{
+  animseg::SyntheticAnimationParameters p;
+  p.Shape = shape;
+  p.NumberOfParts = parts;
+  p.NumberOfPoses = 12;
+  p.Resolution = 8;
+  p.BlendWidth = blend;
+  p.NoiseAmplitude = noise;
+  animseg::SyntheticAnimation a;
+  EXPECT_TRUE(animseg::GenerateSyntheticAnimation(p, a).IsOk());
+  return a;
 }
 
 /// Reads the shared horse-gallop animation: rest.obj (the rest pose, not a frame), its faces and

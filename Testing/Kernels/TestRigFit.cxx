@@ -14,20 +14,7 @@
 namespace
 {
 using namespace animseg;
-
-SyntheticAnimation MakeAnimation(SyntheticShape shape, int parts, double blend, double noise = 0.0)
-{
-  SyntheticAnimationParameters p;
-  p.Shape = shape;
-  p.NumberOfParts = parts;
-  p.NumberOfPoses = 12;
-  p.Resolution = 8;
-  p.BlendWidth = blend;
-  p.NoiseAmplitude = noise;
-  SyntheticAnimation a;
-  EXPECT_TRUE(GenerateSyntheticAnimation(p, a).IsOk());
-  return a;
-}
+using animseg_test::MakeSyntheticAnimation;
 
 void ExpectValidWeights(const RigFitResult& rig, int maxInfluences)
 {
@@ -59,7 +46,7 @@ TEST(RigFit, RigidPartsAtTheTrueBoneCountGiveZero)
   for (SyntheticShape shape : { SyntheticShape::Chain, SyntheticShape::Quadruped })
   {
     const int parts = shape == SyntheticShape::Chain ? 4 : 10;
-    const SyntheticAnimation a = MakeAnimation(shape, parts, 0.0);
+    const SyntheticAnimation a = MakeSyntheticAnimation(shape, parts, 0.0);
     RigFitOptions o;
     o.NumberOfBones = parts;
     RigFitResult rig;
@@ -79,7 +66,7 @@ TEST(RigFit, RigidPartsAtTheTrueBoneCountGiveZero)
 
 TEST(RigFit, HierarchyFollowsTheSkeletonAndJointsSitOnBoundaries)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Quadruped, 10, 0.0);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.0);
   RigFitResult rig;
   ASSERT_TRUE(FitRig(a.Rest, a.Poses, a.Faces, a.TruePartId, {}, rig).IsOk());
   // Root: the largest part; every other bone has a parent and the tree has no cycle.
@@ -176,7 +163,7 @@ TEST(RigFit, DisconnectedPiecesHangFromTheRoot)
 
 TEST(RigFit, AlternationsNeverIncreaseTheErrorAndHelpOnBlendedJoints)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Quadruped, 10, 0.3, 0.02);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.3, 0.02);
   RigFitOptions o;
   o.NumberOfIterations = 0;
   RigFitResult initial;
@@ -220,7 +207,7 @@ TEST(RigFit, AlternationsNeverIncreaseTheErrorAndHelpOnBlendedJoints)
 
 TEST(RigFit, NonCompactIdsAndBadInput)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Chain, 3, 0.0);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Chain, 3, 0.0);
   Labels sparse = a.TruePartId * 5 + Labels::Constant(a.TruePartId.size(), 2); // ids 2, 7, 12
   RigFitResult rig;
   ASSERT_TRUE(FitRig(a.Rest, a.Poses, a.Faces, sparse, {}, rig).IsOk());
@@ -254,7 +241,7 @@ TEST(RigFit, NonCompactIdsAndBadInput)
 
 TEST(RigFit, DeterministicForOneAndTwoThreads)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Quadruped, 10, 0.3, 0.05);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.3, 0.05);
   RigFitResult one, two;
   RigFitOptions o;
   o.NumberOfIterations = 3;

@@ -12,20 +12,7 @@
 namespace
 {
 using namespace animseg;
-
-SyntheticAnimation MakeAnimation(SyntheticShape shape, int parts, double blend, double noise = 0.0)
-{
-  SyntheticAnimationParameters p;
-  p.Shape = shape;
-  p.NumberOfParts = parts;
-  p.NumberOfPoses = 12;
-  p.Resolution = 8;
-  p.BlendWidth = blend;
-  p.NoiseAmplitude = noise;
-  SyntheticAnimation a;
-  EXPECT_TRUE(GenerateSyntheticAnimation(p, a).IsOk());
-  return a;
-}
+using animseg_test::MakeSyntheticAnimation;
 
 /// A rigid motion applied to all points.
 Points Move(const Points& p, const Eigen::Matrix3d& r, const Eigen::RowVector3d& t)
@@ -38,7 +25,8 @@ TEST(SkinningError, ExactRigidPartsGiveZero)
 {
   for (SyntheticShape shape : { SyntheticShape::Chain, SyntheticShape::Quadruped })
   {
-    const SyntheticAnimation a = MakeAnimation(shape, shape == SyntheticShape::Chain ? 4 : 10, 0.0);
+    const int parts = shape == SyntheticShape::Chain ? 4 : 10;
+    const SyntheticAnimation a = MakeSyntheticAnimation(shape, parts, 0.0);
     for (SkinningFit fit : { SkinningFit::Affine, SkinningFit::Rigid })
     {
       SkinningErrorOptions o;
@@ -126,7 +114,7 @@ TEST(SkinningError, HandComputedRigidAndDegenerateSegments)
 
 TEST(SkinningError, RejectsBadInput)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Chain, 3, 0.0);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Chain, 3, 0.0);
   SkinningErrorResult r;
   Labels shortLabels = a.TruePartId.head(a.Rest.rows() - 1);
   Status s = ComputeSkinningError(a.Rest, a.Poses, shortLabels, {}, r);
@@ -154,7 +142,7 @@ TEST(SkinningError, RejectsBadInput)
 
 TEST(SkinningError, RigidIsNeverBetterThanAffine)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Quadruped, 10, 0.15, 0.05);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.15, 0.05);
   // The true parts, and a deliberately wrong segmentation (slabs along x).
   Labels slabs(a.Rest.rows());
   const double x0 = a.Rest.col(0).minCoeff(), x1 = a.Rest.col(0).maxCoeff();
@@ -194,7 +182,7 @@ TEST(SkinningError, RigidIsNeverBetterThanAffine)
 
 TEST(SkinningError, NonCompactIdsAreEmptySegments)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Chain, 3, 0.0);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Chain, 3, 0.0);
   Labels spread = a.TruePartId * 3; // ids 0, 3, 6
   SkinningErrorResult r, compact;
   ASSERT_TRUE(ComputeSkinningError(a.Rest, a.Poses, spread, {}, r).IsOk());
@@ -208,7 +196,7 @@ TEST(SkinningError, NonCompactIdsAreEmptySegments)
 TEST(SkinningError, SmoothWeights)
 {
   // Blended joints: hard assignment cannot follow them, blended weights can.
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Quadruped, 10, 0.3);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.3);
   for (SkinningFit fit : { SkinningFit::Affine, SkinningFit::Rigid })
   {
     SkinningErrorOptions ho;
@@ -264,7 +252,7 @@ TEST(SkinningError, SmoothWeights)
 
 TEST(SkinningError, DeterministicForAnyThreadCount)
 {
-  const SyntheticAnimation a = MakeAnimation(SyntheticShape::Quadruped, 10, 0.15, 0.05);
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.15, 0.05);
   for (SkinningFit fit : { SkinningFit::Affine, SkinningFit::Rigid })
   {
     SkinningErrorResult r1, r2, s1, s2;
