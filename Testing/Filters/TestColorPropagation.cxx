@@ -374,18 +374,21 @@ TEST(ColorPropagationFilter, ReferenceColoringCarriesColoursAcrossResolutions)
   EXPECT_EQ(filter->GetExecutive()->Update(), 1);
 }
 
-TEST(ColorPropagationFilter, HorsePipelineAt10_18_40Segments)
+namespace
+{
+/// The real pipeline (default method) on every 4th frame of a shared animation, re-targeted to
+/// 10, 18 and 40 segments; each result coloured with the previous one as reference: no two
+/// adjacent segments alike, at most 12 colours, most colours kept from one count to the next.
+void ExpectPipelineColoursAt10_18_40Segments(const std::string& animation)
 {
   const std::string dir = animseg_test::SharedDataDirectory();
   struct stat info;
-  if (dir.empty() || stat((dir + "/horse-gallop/0001.obj").c_str(), &info) != 0)
+  if (dir.empty() || stat((dir + "/" + animation).c_str(), &info) != 0)
   {
-    GTEST_SKIP() << "horse-gallop not found (ANIMSEG_SHARED_DATA)";
+    GTEST_SKIP() << animation << " not found (ANIMSEG_SHARED_DATA)";
   }
-  // The real pipeline (default method) on every 4th frame, re-targeted to 10, 18 and 40
-  // segments; each result coloured with the previous one as reference.
   vtkNew<vtkAnimSegSequenceReader> reader;
-  reader->SetFileName((dir + "/horse-gallop").c_str());
+  reader->SetFileName((dir + "/" + animation).c_str());
   reader->SetStride(4);
   vtkNew<vtkAnimSegSegmentation> segmentation;
   segmentation->SetInputConnection(reader->GetOutputPort(0));
@@ -418,13 +421,25 @@ TEST(ColorPropagationFilter, HorsePipelineAt10_18_40Segments)
     if (previousColors.size() == colors.size())
     {
       const double kept = (previousColors.array() == colors.array()).cast<double>().mean();
-      std::printf("horse %d segments: %.0f%% of the vertices keep their colour\n", k, 100 * kept);
+      std::printf("%s %d segments: %.0f%% of the vertices keep their colour\n", animation.c_str(),
+        k, 100 * kept);
       EXPECT_GT(kept, 0.5) << "refining keeps most colours";
     }
     previousColors = colors;
     colours->SetReferenceColoring(pose->GetPointData()->GetArray("SegmentId"),
       pose->GetPointData()->GetArray("SegmentColorIndex"));
   }
+}
+} // namespace
+
+TEST(ColorPropagationFilter, HorsePipelineAt10_18_40Segments)
+{
+  ExpectPipelineColoursAt10_18_40Segments("horse-gallop");
+}
+
+TEST(ColorPropagationFilter, ElephantPipelineAt10_18_40Segments)
+{
+  ExpectPipelineColoursAt10_18_40Segments("elephant-gallop");
 }
 
 TEST(ColorPropagationFilter, HorseVariableModeIsPropagatedPoseToPose)
