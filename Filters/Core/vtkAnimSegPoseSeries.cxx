@@ -278,6 +278,21 @@ std::vector<vtkPolyData*> vtkAnimSegPoseSeries::CollectPoses(vtkDataObject* seri
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkAnimSegPoseSeries::GetModificationTime(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+{
+  vtkMTimeType time = rest ? rest->GetMTime() : 0;
+  for (vtkPolyData* pose : poses)
+  {
+    if (pose)
+    {
+      time = std::max(time, pose->GetMTime());
+    }
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
 int vtkAnimSegPoseSeries::GetNumberOfPoses(vtkDataObject* series)
 {
   return static_cast<int>(CollectLeaves(series).size());

@@ -49,6 +49,12 @@ public:
   /// The leaf `index` as vtkPolyData, or nullptr when it is missing or not a vtkPolyData.
   static vtkPolyData* GetPose(vtkDataObject* series, int index);
 
+  /// The latest modification time of the poses (their points, cells and arrays included) and of
+  /// `rest` (may be null); null poses are skipped (C++ only). Caches compare it: modification
+  /// times only grow, so a changed or replaced pose gives a later time.
+  VTK_WRAPEXCLUDE static vtkMTimeType GetModificationTime(
+    const std::vector<vtkPolyData*>& poses, vtkPolyData* rest);
+
   ///@{
   /**
    * Checks a pose series and returns "" when it is valid, else one message naming the first

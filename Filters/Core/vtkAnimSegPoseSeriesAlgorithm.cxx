@@ -14,29 +14,6 @@
 #include <algorithm>
 #include <sstream>
 
-namespace
-{
-/// The latest modification time of the series tree, its leaves (their points and cells
-/// included) and the rest pose.
-vtkMTimeType SeriesModificationTime(
-  vtkDataObject* input, const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
-{
-  vtkMTimeType time = input ? input->GetMTime() : 0;
-  if (rest)
-  {
-    time = std::max(time, rest->GetMTime());
-  }
-  for (vtkPolyData* pose : poses)
-  {
-    if (pose)
-    {
-      time = std::max(time, pose->GetMTime());
-    }
-  }
-  return time;
-}
-} // namespace
-
 //------------------------------------------------------------------------------
 vtkAnimSegPoseSeriesAlgorithm::vtkAnimSegPoseSeriesAlgorithm()
 {
@@ -133,7 +110,9 @@ int vtkAnimSegPoseSeriesAlgorithm::PrepareInput(vtkInformationVector** inputVect
   poses = vtkAnimSegPoseSeries::CollectPoses(input);
   const int minimumPoses = this->GetMinimumNumberOfPoses();
   const bool geometry = this->NeedsGeometry();
-  const vtkMTimeType time = SeriesModificationTime(input, poses, rest);
+  // The tree's own time too: a block set or removed at its top level modifies only the tree.
+  const vtkMTimeType time = std::max(
+    input ? input->GetMTime() : 0, vtkAnimSegPoseSeries::GetModificationTime(poses, rest));
   const ValidatedInput& last = this->LastValidated;
   const bool validated = input && last.Input == input && last.Poses == poses && last.Rest == rest &&
     last.Time == time && last.MinimumNumberOfPoses == minimumPoses &&

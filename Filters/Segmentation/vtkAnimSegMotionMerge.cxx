@@ -64,19 +64,6 @@ struct vtkAnimSegMotionMerge::vtkInternals
   static constexpr size_t MaximumRefinedResults = 64;
 };
 
-namespace
-{
-/// The largest modification time of the series' poses and the rest pose.
-vtkMTimeType SeriesTime(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
-{
-  vtkMTimeType t = rest ? rest->GetMTime() : 0;
-  for (vtkPolyData* pose : poses)
-  {
-    t = std::max(t, pose->GetMTime());
-  }
-  return t;
-}
-} // namespace
 
 vtkAnimSegMotionMerge::vtkAnimSegMotionMerge()
   : Internals(new vtkInternals)
@@ -140,7 +127,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   }
 
   vtkInternals& cache = *this->Internals;
-  const vtkMTimeType inputTime = SeriesTime(poses, rest);
+  const vtkMTimeType inputTime = vtkAnimSegPoseSeries::GetModificationTime(poses, rest);
   auto convert = [&](animseg::Points& restPoints, animseg::PoseList& frames) {
     restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
     frames.resize(poses.size());
