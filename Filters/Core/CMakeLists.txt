@@ -1,6 +1,7 @@
 set(classes
   vtkAnimSegPoseSeries
   vtkAnimSegPoseSeriesAlgorithm
+  vtkAnimSegPoseStreaming
   vtkAnimSegPoseSeriesToTimeSteps)
 vtk_module_add_module(AnimSeg::Core
   CLASSES ${classes}

@@ -2,6 +2,7 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegPoseStreaming.h"
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
@@ -10,7 +11,6 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include <algorithm>
 
 vtkStandardNewMacro(vtkAnimSegPoseSeriesToTimeSteps);
 
@@ -104,10 +104,7 @@ int vtkAnimSegPoseSeriesToTimeSteps::RequestInformation(
     return 0;
   }
   this->TimeValues = PoseTimes(vtkAnimSegPoseSeries::CollectPoses(input));
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->TimeValues.data(),
-    static_cast<int>(this->TimeValues.size()));
-  const double range[2] = { this->TimeValues.front(), this->TimeValues.back() };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  vtkAnimSegPoseStreaming::AdvertisePoses(outInfo, this->TimeValues);
   return 1;
 }
 
@@ -140,9 +137,7 @@ int vtkAnimSegPoseSeriesToTimeSteps::RequestData(
   int index = this->DefaultPoseIndex;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    const auto after = std::upper_bound(times.begin(), times.end(), t);
-    index = after == times.begin() ? 0 : static_cast<int>(after - times.begin()) - 1;
+    index = vtkAnimSegPoseStreaming::GetRequestedPose(outInfo, times);
   }
   else if (index >= static_cast<int>(poses.size()))
   {
