@@ -2,6 +2,7 @@
 
 #include "AnimSegIOUtilities.h"
 #include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegPoseStreaming.h"
 
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
@@ -365,6 +366,34 @@ void ShareCells(vtkPolyData* pose, vtkPolyData* reference)
   }
 }
 
+/// True for a mesh with points but no cells at all: a frame written without its connectivity
+/// (vtkAnimSegSeriesWriter with WriteFrameCells off), which takes the rest pose's.
+bool HasPointsOnly(vtkPolyData* mesh)
+{
+  return mesh->GetNumberOfPoints() > 0 && mesh->GetNumberOfCells() == 0;
+}
+
+/// Gives a frame without cells the cell arrays of `rest` (shared, not copied).
+void TakeCellsOf(vtkPolyData* pose, vtkPolyData* rest)
+{
+  pose->SetPolys(rest->GetPolys());
+  pose->SetVerts(rest->GetVerts());
+  pose->SetLines(rest->GetLines());
+  pose->SetStrips(rest->GetStrips());
+}
+
+/// Makes `pose` block `block` of `output`: its time and file in its field data, its file's name
+/// as the block name.
+void SetPoseBlock(vtkMultiBlockDataSet* output, unsigned int block, vtkPolyData* pose,
+  const std::string& file, double time)
+{
+  vtkAnimSegPoseSeries::SetPoseTime(pose, time);
+  vtkAnimSegPoseSeries::SetPoseFileName(pose, file);
+  output->SetBlock(block, pose);
+  output->GetMetaData(block)->Set(
+    vtkCompositeDataSet::NAME(), fs::path(file).filename().string().c_str());
+}
+
 /// Reads a .pvd: the pose files (part 0 of each timestep) ordered by timestep, and their times.
 std::string ReadPVD(
   const std::string& pvdFile, std::vector<std::string>& files, std::vector<double>& times)
@@ -553,6 +582,7 @@ void vtkAnimSegSequenceReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Stride: " << this->Stride << "\n";
   os << indent << "TriangulatePolygons: " << this->TriangulatePolygons << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "StreamPoses: " << this->StreamPoses << "\n";
   os << indent << "RestPoseSource: " << this->RestPoseSource << "\n";
 }
 
@@ -967,9 +997,93 @@ bool vtkAnimSegSequenceReader::SelectFrames()
 
 //------------------------------------------------------------------------------
 int vtkAnimSegSequenceReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  return this->SelectFrames() ? 1 : 0;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (!this->SelectFrames())
+  {
+    return 0;
+  }
+  if (this->StreamPoses)
+  {
+    vtkAnimSegPoseStreaming::AdvertisePoses(outInfo, this->SelectedTimes);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegSequenceReader::RestFileToRead() const
+{
+  if (!this->RestPoseFileName.empty())
+  {
+    return this->RestPoseFileName;
+  }
+  return this->UseFirstFrameAsRest ? std::string() : this->ConventionRestFile;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegSequenceReader::RequestStreamedPose(
+  vtkInformation* outInfo, vtkMultiBlockDataSet* output, vtkPolyData* restOutput)
+{
+  const std::string restFile = this->RestFileToRead();
+  const int index = vtkAnimSegPoseStreaming::GetRequestedPose(outInfo, this->SelectedTimes);
+  const std::string& frameFile = this->SelectedFiles[static_cast<size_t>(index)];
+
+  // The rest pose is read once per configuration, not once per pose.
+  const std::string restKey = restFile.empty() ? "first frame " + this->SelectedFiles.front() : restFile;
+  if (!this->StreamedRest || this->StreamedRestKey != restKey ||
+    this->StreamedRestTime < this->GetMTime())
+  {
+    vtkNew<vtkPolyData> rest;
+    const std::string error = ReadMeshFile(
+      restFile.empty() ? this->SelectedFiles.front() : restFile, rest, this->TriangulatePolygons);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    if (restFile.empty() && HasPointsOnly(rest))
+    {
+      vtkErrorMacro(<< "frame " << Quote(this->SelectedFiles.front())
+                    << " has no cells and there is no rest file to take them from");
+      return 0;
+    }
+    vtkAnimSegPoseSeries::SetPoseFileName(rest, restFile.empty() ? this->SelectedFiles.front() : restFile);
+    this->StreamedRest = rest;
+    this->StreamedRestKey = restKey;
+    this->StreamedRestTime = this->GetMTime();
+  }
+  this->RestPoseSource = restFile.empty() ? "first frame" : restFile;
+
+  vtkNew<vtkPolyData> pose;
+  const std::string error = ReadMeshFile(frameFile, pose, this->TriangulatePolygons);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (HasPointsOnly(pose))
+  {
+    if (restFile.empty())
+    {
+      vtkErrorMacro(<< "frame " << Quote(frameFile)
+                    << " has no cells and there is no rest file to take them from");
+      return 0;
+    }
+    TakeCellsOf(pose, this->StreamedRest);
+  }
+  ShareCells(pose, this->StreamedRest);
+  output->Initialize();
+  output->SetNumberOfBlocks(1);
+  SetPoseBlock(output, 0, pose, frameFile, this->SelectedTimes[static_cast<size_t>(index)]);
+  output->GetInformation()->Set(
+    vtkDataObject::DATA_TIME_STEP(), this->SelectedTimes[static_cast<size_t>(index)]);
+
+  restOutput->ShallowCopy(this->StreamedRest);
+  restOutput->GetFieldData()->RemoveArray(vtkAnimSegPoseSeries::TimeArrayName());
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -989,16 +1103,14 @@ int vtkAnimSegSequenceReader::RequestData(
     return 0;
   }
 
+  if (this->StreamPoses)
+  {
+    return this->RequestStreamedPose(outputVector->GetInformationObject(0), output, restOutput);
+  }
+  this->StreamedRest = nullptr;
+
   // Jobs: every selected frame, then the rest file when there is one to read.
-  std::string restFile;
-  if (!this->RestPoseFileName.empty())
-  {
-    restFile = this->RestPoseFileName;
-  }
-  else if (!this->UseFirstFrameAsRest)
-  {
-    restFile = this->ConventionRestFile;
-  }
+  const std::string restFile = this->RestFileToRead();
   std::vector<std::string> jobs = this->SelectedFiles;
   if (!restFile.empty())
   {
@@ -1063,17 +1175,25 @@ int vtkAnimSegSequenceReader::RequestData(
   }
 
   const size_t numberOfFrames = this->SelectedFiles.size();
+  for (size_t i = 0; i < numberOfFrames; ++i)
+  {
+    if (HasPointsOnly(meshes[i]))
+    {
+      if (restFile.empty())
+      {
+        vtkErrorMacro(<< "frame " << Quote(this->SelectedFiles[i])
+                      << " has no cells and there is no rest file to take them from");
+        return 0;
+      }
+      TakeCellsOf(meshes[i], meshes[count - 1]);
+    }
+  }
   output->Initialize();
   output->SetNumberOfBlocks(static_cast<unsigned int>(numberOfFrames));
   for (size_t i = 0; i < numberOfFrames; ++i)
   {
-    vtkPolyData* pose = meshes[i];
-    vtkAnimSegPoseSeries::SetPoseTime(pose, this->SelectedTimes[i]);
-    vtkAnimSegPoseSeries::SetPoseFileName(pose, this->SelectedFiles[i]);
-    const auto block = static_cast<unsigned int>(i);
-    output->SetBlock(block, pose);
-    output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(),
-      fs::path(this->SelectedFiles[i]).filename().string().c_str());
+    SetPoseBlock(output, static_cast<unsigned int>(i), meshes[i], this->SelectedFiles[i],
+      this->SelectedTimes[i]);
   }
 
   vtkNew<vtkPolyData> rest;

@@ -48,8 +48,17 @@
  * vtkCellArray objects (and the rest pose too), which saves memory and makes structural validation
  * O(1) per pose.
  *
+ * A frame file without any cell (points and arrays only, as vtkAnimSegSeriesWriter writes them
+ * with WriteFrameCells off) takes the rest file's cells; without a rest file that is an error.
+ *
  * Frames are read in parallel, one reader object per file, with NumberOfThreads threads; the
  * result does not depend on the thread count.
+ *
+ * Streaming (StreamPoses on, see vtkAnimSegPoseStreaming): the reader advertises one time step
+ * per selected frame on port 0 and each update reads only the frame requested by
+ * UPDATE_TIME_STEP, giving a series of that one pose (the first frame when no time is
+ * requested); the rest pose is read once and kept while the reader is unchanged. Memory is then
+ * that of one frame and the rest pose, whatever the number of frames.
  *
  * Errors (a missing path, an empty folder or .pvd, a folder of mixed formats, a malformed .pvd,
  * a missing, unreadable or malformed frame or rest file, a frame range out of bounds) are reported
@@ -60,6 +69,7 @@
 
 #include "AnimSegIOModule.h"
 #include "vtkMultiBlockDataSetAlgorithm.h"
+#include "vtkSmartPointer.h"
 #include "vtkWrappingHints.h"
 
 #include <string>
@@ -132,6 +142,14 @@ public:
   ///@}
 
   ///@{
+  /// Read one pose per request instead of the whole series (see the class description).
+  /// Default: off.
+  vtkSetMacro(StreamPoses, bool);
+  vtkGetMacro(StreamPoses, bool);
+  vtkBooleanMacro(StreamPoses, bool);
+  ///@}
+
+  ///@{
   /// The outputs after an update: the pose series (port 0) and the rest pose (port 1).
   vtkMultiBlockDataSet* GetSeriesOutput();
   vtkPolyData* GetRestPoseOutput();
@@ -185,6 +203,11 @@ protected:
 
   /// Lists and selects the frames into SelectedFiles/SelectedTimes/RestFile; false on error.
   bool SelectFrames();
+  /// The rest file to read after SelectFrames(), "" when the rest pose is the first frame.
+  std::string RestFileToRead() const;
+  /// RequestData in streaming mode: the requested frame and the (kept) rest pose.
+  int RequestStreamedPose(
+    vtkInformation* outInfo, vtkMultiBlockDataSet* output, vtkPolyData* restOutput);
 
   std::string FileName;
   std::string RestPoseFileName;
@@ -194,11 +217,16 @@ protected:
   int Stride = 1;
   bool TriangulatePolygons = false;
   int NumberOfThreads = 0;
+  bool StreamPoses = false;
 
   std::vector<std::string> SelectedFiles;
   std::vector<double> SelectedTimes;
   std::string ConventionRestFile;
   std::string RestPoseSource;
+  // The rest pose kept between streamed requests, what it was read from and when.
+  vtkSmartPointer<vtkPolyData> StreamedRest;
+  std::string StreamedRestKey;
+  vtkMTimeType StreamedRestTime = 0;
 
 private:
   vtkAnimSegSequenceReader(const vtkAnimSegSequenceReader&) = delete;

@@ -2,6 +2,7 @@
 // exact OBJ vertex order, .pvd collections, the rest-pose convention, frame range and stride,
 // errors naming the file, thread-count independence, and the real animations.
 #include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegPoseStreaming.h"
 #include "vtkAnimSegSequenceReader.h"
 
 #include "vtkCellArray.h"
@@ -160,6 +161,22 @@ void WriteVTP(const std::string& path, int k)
     text += " " + std::to_string(3 * c);
   }
   text += "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  WriteText(path, text);
+}
+
+/// The points of the octahedron of frame k as an ASCII VTK XML PolyData file without cells (as
+/// the series writer writes frames with WriteFrameCells off).
+void WritePointsOnlyVTP(const std::string& path, int k)
+{
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+                     "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\"6\">\n"
+                     "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                     "format=\"ascii\">";
+  for (const auto& p : OctahedronPoints(k))
+  {
+    text += " " + Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]);
+  }
+  text += "</DataArray>\n</Points>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   WriteText(path, text);
 }
 
@@ -573,6 +590,84 @@ TEST(SequenceReader, FrameRangeAndStride)
   reader->SetLastFrame(4);
   EXPECT_FALSE(RunAlgorithm(reader, &errors));
   EXPECT_TRUE(Contains(errors, "LastFrame 4")) << errors;
+}
+
+TEST(SequenceReader, StreamedPosesEqualTheWholeSeries)
+{
+  TempDir dir;
+  for (int k = 0; k < 6; ++k)
+  {
+    WriteVTP(dir / ("f" + std::to_string(k) + ".vtp"), k);
+  }
+  WriteVTP(dir / "rest.vtp", 100);
+  vtkNew<vtkAnimSegSequenceReader> whole, streamed;
+  whole->SetFileName(dir.str().c_str());
+  whole->SetStride(2);
+  ASSERT_TRUE(RunAlgorithm(whole));
+  streamed->SetFileName(dir.str().c_str());
+  streamed->SetStride(2);
+  streamed->StreamPosesOn();
+  streamed->UpdateInformation();
+  const std::vector<double> times = vtkAnimSegPoseStreaming::GetPoseTimes(
+    streamed->GetOutputInformation(0));
+  ASSERT_EQ(times, (std::vector<double>{ 0.0, 2.0, 4.0 }));
+  // Without a requested time: the first pose.
+  ASSERT_TRUE(RunAlgorithm(streamed));
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(streamed->GetSeriesOutput()), 1);
+  for (int i = 2; i >= 0; --i)
+  {
+    ASSERT_TRUE(streamed->UpdateTimeStep(times[i]));
+    vtkMultiBlockDataSet* series = streamed->GetSeriesOutput();
+    ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(series), 1);
+    vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(series, 0);
+    ExpectPointsEqual(pose, OctahedronPoints(2 * i));
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(pose, -1), times[i]);
+    EXPECT_EQ(BlockName(series, 0), BlockName(whole->GetSeriesOutput(), i));
+    EXPECT_EQ(Connectivity(pose), Connectivity(vtkAnimSegPoseSeries::GetPose(whole->GetSeriesOutput(), i)));
+    // The pose shares the rest pose's cells, so structural validation is O(1).
+    EXPECT_EQ(pose->GetPolys(), streamed->GetRestPoseOutput()->GetPolys());
+    ExpectPointsEqual(streamed->GetRestPoseOutput(), OctahedronPoints(100));
+    EXPECT_EQ(std::string(streamed->GetRestPoseSource()), (dir / "rest.vtp"));
+  }
+  // Between two times: the last pose at or before it.
+  ASSERT_TRUE(streamed->UpdateTimeStep(3.5));
+  ExpectPointsEqual(vtkAnimSegPoseSeries::GetPose(streamed->GetSeriesOutput(), 0), OctahedronPoints(2));
+}
+
+TEST(SequenceReader, FramesWithoutCellsTakeTheRestPoseCells)
+{
+  TempDir dir;
+  for (int k = 0; k < 3; ++k)
+  {
+    WritePointsOnlyVTP(dir / ("f" + std::to_string(k) + ".vtp"), k);
+  }
+  WriteVTP(dir / "rest.vtp", 100);
+  for (const bool stream : { false, true })
+  {
+    vtkNew<vtkAnimSegSequenceReader> reader;
+    reader->SetFileName(dir.str().c_str());
+    reader->SetStreamPoses(stream);
+    std::string errors;
+    ASSERT_TRUE(RunAlgorithm(reader, &errors)) << errors;
+    vtkPolyData* rest = reader->GetRestPoseOutput();
+    vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(reader->GetSeriesOutput(), 0);
+    ASSERT_EQ(pose->GetNumberOfPolys(), 8);
+    EXPECT_EQ(pose->GetPolys(), rest->GetPolys());
+    ExpectPointsEqual(pose, OctahedronPoints(0));
+    EXPECT_EQ(vtkAnimSegPoseSeries::Validate(reader->GetSeriesOutput(), rest), "");
+  }
+  // Without a rest file there are no cells to take.
+  fs::remove(dir / "rest.vtp");
+  for (const bool stream : { false, true })
+  {
+    vtkNew<vtkAnimSegSequenceReader> reader;
+    reader->SetFileName(dir.str().c_str());
+    reader->SetStreamPoses(stream);
+    std::string errors;
+    EXPECT_FALSE(RunAlgorithm(reader, &errors));
+    EXPECT_TRUE(Contains(errors, "has no cells and there is no rest file")) << errors;
+    EXPECT_TRUE(Contains(errors, "f0.vtp")) << errors;
+  }
 }
 
 TEST(SequenceReader, ThreadCountDoesNotChangeTheResult)
