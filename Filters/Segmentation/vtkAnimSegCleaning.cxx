@@ -194,36 +194,23 @@ int vtkAnimSegCleaning::ExecuteSeries(
   }
   const animseg::SegmentGraph& graph = this->Internals->Graph;
   this->NumberOfInputSegments = graph.NumberOfSegments;
-  double h = this->H;
-  this->TargetReached = 1;
-  if (this->TargetNumberOfSegments > 0)
-  {
-    animseg::TargetSolution solution;
-    animseg::Status s =
-      animseg::SolveTargetNumberOfSegments(
-      graph, this->TargetNumberOfSegments, solution, &this->Internals->Critical,
-      this->GetResolvedNumberOfThreads());
-    if (!s)
-    {
-      vtkErrorMacro(<< s.Message());
-      return 0;
-    }
-    h = solution.H;
-    this->TargetReached = solution.Exact ? 1 : 0;
-    if (!solution.Exact)
-    {
-      vtkWarningMacro(<< "no value of h gives exactly " << this->TargetNumberOfSegments
-                      << " segments (the over-segmentation has " << graph.NumberOfSegments
-                      << "); using the nearest reachable count, " << solution.Reached
-                      << " segments at h = " << solution.H);
-    }
-  }
   animseg::CleaningResult result;
-  animseg::Status s = animseg::CleanSegmentGraph(graph, h, result);
+  animseg::TargetSolution solution;
+  animseg::Status s = animseg::CleanToTarget(graph, this->TargetNumberOfSegments, this->H, result,
+    solution, &this->Internals->Critical, this->GetResolvedNumberOfThreads());
   if (!s)
   {
     vtkErrorMacro(<< s.Message());
     return 0;
+  }
+  const double h = solution.H;
+  this->TargetReached = solution.Exact ? 1 : 0;
+  if (!solution.Exact)
+  {
+    vtkWarningMacro(<< "no value of h gives exactly " << this->TargetNumberOfSegments
+                    << " segments (the over-segmentation has " << graph.NumberOfSegments
+                    << "); using the nearest reachable count, " << solution.Reached
+                    << " segments at h = " << solution.H);
   }
   this->ReachedSegments = result.NumberOfSegments;
   this->UsedH = h;

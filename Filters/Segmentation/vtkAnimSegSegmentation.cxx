@@ -142,8 +142,9 @@ int vtkAnimSegSegmentation::ExecuteSeries(
                                                          : s.Feature->GetDisplacementArrayName();
   s.Clustering->SetNumberOfThreads(threads);
   s.Clustering->SetFeatureArrayName(featureArray);
-  this->UsedNumberOfClusters =
-    this->NumberOfClusters > 0 ? this->NumberOfClusters : (faithful ? 10 : 20);
+  this->UsedNumberOfClusters = this->NumberOfClusters > 0
+    ? this->NumberOfClusters
+    : DefaultNumberOfClusters(faithful ? FAITHFUL : DEFAULT);
   s.Clustering->SetNumberOfClusters(this->UsedNumberOfClusters);
   s.Clustering->SetMethod(this->ClusteringMethod);
   s.OverSegmentation->SetNumberOfThreads(threads);
@@ -182,19 +183,8 @@ int vtkAnimSegSegmentation::ExecuteSeries(
       s.MotionMerge->SetInputConnection(0, s.Input->GetOutputPort());
     }
     s.MotionMerge->SetStartFromVertices(!this->UsePoseStage);
-    s.MotionMerge->SetNumberOfThreads(threads);
-    s.MotionMerge->SetNumberOfSegments(this->NumberOfSegments);
-    // The merge filter refines its cut itself (animseg::CutAndRefine: the better of "cut N,
-    // refine" and "cut 2N, refine, merge to N, refine"), which beats refining after the merge.
-    s.MotionMerge->SetRefineResult(this->NumberOfRefinementIterations > 0 && !this->Preview);
-    s.MotionMerge->SetMaximumNumberOfRefinementIterations(this->NumberOfRefinementIterations);
-    // Both merge trees (affine cost and rigid cost), each cut and refined one-stage, two-stage
-    // and multi-level (cut 16N, bounded by the over-segments, then refine and merge by halves);
-    // the lowest affine error is kept (exact errors, so never worse than any one candidate).
-    // Measured: this is what beats the refined bottom-up baseline at the fine counts
-    // (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; with 8N 2.683).
-    s.MotionMerge->SetMergeCostToAffineAndRigid();
-    s.MotionMerge->SetMultiLevelFactor(16.0);
+    ConfigureDefaultMotionMerge(s.MotionMerge, this->NumberOfSegments,
+      this->NumberOfRefinementIterations, !this->Preview, threads);
     stages.push_back(4);
     last = s.MotionMerge;
   }
@@ -238,6 +228,32 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     this->UsedH = -1.0;
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegSegmentation::DefaultNumberOfClusters(int method)
+{
+  // The paper's setting for its method; the Default preset's measured best (PAPER-NOTES.md).
+  return method == FAITHFUL ? 10 : 20;
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge,
+  int numberOfSegments, int refinementIterations, bool refine, int numberOfThreads)
+{
+  merge->SetNumberOfThreads(numberOfThreads);
+  merge->SetNumberOfSegments(numberOfSegments);
+  // The merge filter refines its cut itself (animseg::CutAndRefine: the better of "cut N,
+  // refine" and "cut 2N, refine, merge to N, refine"), which beats refining after the merge.
+  merge->SetRefineResult(refine && refinementIterations > 0);
+  merge->SetMaximumNumberOfRefinementIterations(refinementIterations);
+  // Both merge trees (affine cost and rigid cost), each cut and refined one-stage, two-stage
+  // and multi-level (cut 16N, bounded by the over-segments, then refine and merge by halves);
+  // the lowest affine error is kept (exact errors, so never worse than any one candidate).
+  // Measured: this is what beats the refined bottom-up baseline at the fine counts
+  // (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; with 8N 2.683).
+  merge->SetMergeCostToAffineAndRigid();
+  merge->SetMultiLevelFactor(16.0);
 }
 
 //------------------------------------------------------------------------------

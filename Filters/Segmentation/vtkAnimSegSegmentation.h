@@ -31,6 +31,8 @@
 
 #include <memory>
 
+class vtkAnimSegMotionMerge;
+
 class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegSegmentation : public vtkAnimSegPoseSeriesAlgorithm
 {
 public:
@@ -144,6 +146,17 @@ public:
   int GetNumberOfStages();
   const char* GetStageName(int stage);
   double GetStageSeconds(int stage);
+
+  /// The clusters per pose a method uses when NumberOfClusters is 0: 10 for FAITHFUL (the
+  /// paper's), 20 for DEFAULT.
+  static int DefaultNumberOfClusters(int method);
+
+  /// Sets up `merge` as the Default method's last stage: `numberOfSegments`, both merge costs,
+  /// the two-stage and multi-level (16N) refinement candidates, `refinementIterations` rounds
+  /// (no refinement when `refine` is false or the rounds are 0). Shared with
+  /// vtkAnimSegStreamedSegmentation so that both run the same method.
+  static void ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge, int numberOfSegments,
+    int refinementIterations, bool refine, int numberOfThreads);
   ///@}
 
   /// Segments of the last result (for Variable mode: of the last pose).

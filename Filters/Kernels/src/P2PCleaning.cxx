@@ -638,4 +638,24 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
   finish(chosen);
   return Status::Ok();
 }
+Status CleanToTarget(const SegmentGraph& graph, int target, double h, CleaningResult& result,
+  TargetSolution& solution, std::vector<CriticalValue>* criticalCache, int numberOfThreads)
+{
+  solution = TargetSolution();
+  if (target > 0)
+  {
+    Status status =
+      SolveTargetNumberOfSegments(graph, target, solution, criticalCache, numberOfThreads);
+    if (!status)
+    {
+      return status;
+    }
+  }
+  else
+  {
+    solution.H = h;
+    solution.Exact = true;
+  }
+  return CleanSegmentGraph(graph, solution.H, result);
+}
 } // namespace animseg

@@ -91,6 +91,8 @@ public:
   int NumberOfPoses() const { return static_cast<int>(this->Poses.size()); }
   int NumberOfVertices() const { return this->Adjacency.NumberOfVertices(); }
   const Labels& PoseLabels(int index) const { return this->Poses[static_cast<size_t>(index)]; }
+  /// The labels of every pose, in order (e.g. for BuildSegmentGraph).
+  const std::vector<Labels>& AllPoseLabels() const { return this->Poses; }
 
   /// The current over-segmentation (#V ids numbered by smallest vertex); computed lazily.
   const Labels& Segments();

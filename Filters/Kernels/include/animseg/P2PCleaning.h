@@ -141,6 +141,17 @@ struct TargetSolution
  */
 Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
   std::vector<CriticalValue>* criticalCache = nullptr, int numberOfThreads = 0);
+
+/**
+ * The cleaning step of a segmentation with its two parameters: with `target` > 0 the h found by
+ * SolveTargetNumberOfSegments (the nearest reachable count when no h gives the target exactly,
+ * see solution.Exact), else `h`; then one cleaning run with that h (labels computed). Both the
+ * in-memory and the streamed segmentation filters clean this way.
+ * @param[out] solution  the target search (solution.H is the h used; Exact is true without target)
+ */
+Status CleanToTarget(const SegmentGraph& graph, int target, double h, CleaningResult& result,
+  TargetSolution& solution, std::vector<CriticalValue>* criticalCache = nullptr,
+  int numberOfThreads = 0);
 } // namespace animseg
 
 #endif

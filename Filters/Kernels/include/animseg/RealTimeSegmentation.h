@@ -62,6 +62,8 @@ public:
   int NumberOfPoses() const { return this->Builder.NumberOfPoses(); }
   /// The per-pose cluster labels of pose `index` (kept; the coordinates are not).
   const Labels& PoseClusters(int index) const { return this->Builder.PoseLabels(index); }
+  /// The per-pose cluster labels of every pose so far, in order.
+  const std::vector<Labels>& AllPoseClusters() const { return this->Builder.AllPoseLabels(); }
   /// The over-segmentation of the poses so far (#V ids numbered by smallest vertex).
   const Labels& Segments() { return this->Builder.Segments(); }
   int NumberOfSegments() { return this->Builder.NumberOfSegments(); }

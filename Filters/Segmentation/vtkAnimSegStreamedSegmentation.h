@@ -1,0 +1,151 @@
+/**
+ * @class   vtkAnimSegStreamedSegmentation
+ * @brief   The segmentation of an animation that is read one pose at a time: memory of the
+ *          per-pose stages independent of the number of poses.
+ *
+ * Input port 0: a streaming producer of the poses (vtkAnimSegSequenceReader or
+ * vtkAnimSegSyntheticAnimationSource with StreamPoses on, or a pose-series filter after one; see
+ * vtkAnimSegPoseStreaming). Input port 1: the rest pose (e.g. the reader's port 1).
+ * Output: the rest pose (its points, cells and arrays shared) with the integer point array
+ * SegmentId and, in its field data, NumberOfSegments, NumberOfOverSegments, NumberOfPoses and,
+ * for the Faithful method, UsedH.
+ *
+ * One execution requests every pose in turn (vtkStreamingDemandDrivenPipeline's
+ * CONTINUE_EXECUTING, as vtkTemporalStatistics does). Each pose goes through the per-pose stages
+ * of animseg::RealTimeSegmentation — its feature (rotation angle for Faithful, rotation vector
+ * for Default), its clustering and the over-segmentation update, NumberOfThreads poses at a time
+ * (one per thread) — and is then dropped; what is kept is the over-segmentation and each pose's
+ * cluster labels (4 bytes per vertex per pose).
+ * - Method FAITHFUL: the p2p-cleaning of the paper on the segment graph of those labels
+ *   (animseg::CleanToTarget with NumberOfSegments, or H when NumberOfSegments is 0).
+ * - Method DEFAULT: the motion merge and boundary refinement need every pose's coordinates, so
+ *   the poses are kept as read (their points only, shared) and vtkAnimSegMotionMerge runs on them
+ *   configured as vtkAnimSegSegmentation's Default method does: memory then grows with the number
+ *   of poses as for the in-memory run (a statistics-only second pass is not done yet).
+ * The SegmentId is identical to that of vtkAnimSegSegmentation with the same settings on the
+ * whole series (OverSegmentationMode offline; the feature chosen by the method).
+ *
+ * Progress events report the poses done; GetNumberOfPosesDone() and the per-phase seconds
+ * (GetPoseStageSeconds: reading excluded, GetFinalStageSeconds) are kept after an execution.
+ * Errors (no time steps on the input, a pose that is not of the rest pose's mesh, a bad pose)
+ * name the pose and its file and end the execution.
+ */
+#ifndef vtkAnimSegStreamedSegmentation_h
+#define vtkAnimSegStreamedSegmentation_h
+
+#include "AnimSegSegmentationModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
+
+class vtkAlgorithmOutput;
+
+class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegStreamedSegmentation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkAnimSegStreamedSegmentation* New();
+  vtkTypeMacro(vtkAnimSegStreamedSegmentation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// vtkAnimSegSegmentation::DEFAULT (0, the default) or FAITHFUL (1).
+  vtkSetClampMacro(Method, int, 0, 1);
+  vtkGetMacro(Method, int);
+  void SetMethodToDefault() { this->SetMethod(0); }
+  void SetMethodToFaithful() { this->SetMethod(1); }
+  ///@}
+
+  ///@{
+  /// Clusters per pose; 0 (the default): vtkAnimSegSegmentation::DefaultNumberOfClusters.
+  vtkSetClampMacro(NumberOfClusters, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfClusters, int);
+  ///@}
+
+  ///@{
+  /// Per-pose clustering: 0 top-down (the default), 1 region growing.
+  vtkSetClampMacro(ClusteringMethod, int, 0, 1);
+  vtkGetMacro(ClusteringMethod, int);
+  ///@}
+
+  ///@{
+  /// Segments wanted (exact for Default; the nearest reachable count for Faithful). 0 with
+  /// Faithful: clean with H instead. Default 18.
+  vtkSetClampMacro(NumberOfSegments, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSegments, int);
+  ///@}
+
+  ///@{
+  /// Faithful method: the p2p-cleaning parameter when NumberOfSegments is 0. Default 0.1.
+  vtkSetClampMacro(H, double, 0.0, 1.0);
+  vtkGetMacro(H, double);
+  ///@}
+
+  ///@{
+  /// Default method: boundary refinement rounds. Default 10.
+  vtkSetClampMacro(NumberOfRefinementIterations, int, 0, 100000);
+  vtkGetMacro(NumberOfRefinementIterations, int);
+  ///@}
+
+  ///@{
+  /// Threads (0: the library default); also the number of poses computed at once.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /// Connects the rest pose (input port 1).
+  void SetRestPoseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// After an execution: segments reached, over-segments, poses done, the h used (Faithful; -1
+  /// for Default), the seconds of the per-pose stages (reading not included) and of the final
+  /// stage (cleaning, or motion merge and refinement).
+  vtkGetMacro(ReachedSegments, int);
+  vtkGetMacro(NumberOfOverSegments, int);
+  vtkGetMacro(NumberOfPosesDone, int);
+  vtkGetMacro(UsedH, double);
+  vtkGetMacro(PoseStageSeconds, double);
+  vtkGetMacro(FinalStageSeconds, double);
+  ///@}
+
+protected:
+  vtkAnimSegStreamedSegmentation();
+  ~vtkAnimSegStreamedSegmentation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method = 0;
+  int NumberOfClusters = 0;
+  int ClusteringMethod = 0;
+  int NumberOfSegments = 18;
+  double H = 0.1;
+  int NumberOfRefinementIterations = 10;
+  int NumberOfThreads = 0;
+
+  int ReachedSegments = 0;
+  int NumberOfOverSegments = 0;
+  int NumberOfPosesDone = 0;
+  double UsedH = -1.0;
+  double PoseStageSeconds = 0.0;
+  double FinalStageSeconds = 0.0;
+
+private:
+  vtkAnimSegStreamedSegmentation(const vtkAnimSegStreamedSegmentation&) = delete;
+  void operator=(const vtkAnimSegStreamedSegmentation&) = delete;
+
+  /// Starts a new execution (first pose): the stream on the rest pose's mesh.
+  bool Begin(vtkPolyData* rest);
+  /// Adds the waiting poses to the stream; false (error reported) when one is bad.
+  bool FlushPoses();
+  /// The last stage once every pose is in; fills `output`.
+  bool Finish(vtkPolyData* rest, vtkPolyData* output);
+  /// Ends an execution (success or not): the loop state is reset.
+  void EndLoop(vtkInformation* request);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,190 @@
+// vtkAnimSegStreamedSegmentation: the segmentation of a series read one pose at a time equals the
+// in-memory segmentation of the whole series, for both methods.
+#include "FilterTestUtilities.h"
+#include "SeriesTestUtilities.h"
+
+#include "vtkAnimSegEigen.h"
+#include "vtkAnimSegSegmentation.h"
+#include "vtkAnimSegSequenceReader.h"
+#include "vtkAnimSegSeriesWriter.h"
+#include "vtkAnimSegStreamedSegmentation.h"
+#include "vtkAnimSegSyntheticAnimationSource.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace
+{
+namespace fs = std::filesystem;
+using animseg_test::MessageCollector;
+using animseg_test::TempDir;
+
+struct Settings
+{
+  int Method = vtkAnimSegSegmentation::DEFAULT;
+  int Segments = 10;
+  int Threads = 2;
+};
+
+/// SegmentId of the in-memory segmentation of the whole series at `path`.
+animseg::Labels InMemory(const std::string& path, const Settings& settings)
+{
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  segmentation->SetInputConnection(0, reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  segmentation->SetMethod(settings.Method);
+  segmentation->SetNumberOfSegments(settings.Segments);
+  segmentation->SetNumberOfThreads(settings.Threads);
+  segmentation->Update();
+  vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(segmentation->GetOutputDataObject(0), 0);
+  vtkDataArray* array = pose ? pose->GetPointData()->GetArray("SegmentId") : nullptr;
+  return array ? vtkAnimSegEigen::ToLabels(array) : animseg::Labels();
+}
+
+/// SegmentId of the streamed segmentation of the series at `path`, and the filter's messages.
+animseg::Labels Streamed(const std::string& path, const Settings& settings,
+  std::string* messages = nullptr, bool stream = true, int* posesDone = nullptr)
+{
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetStreamPoses(stream);
+  vtkNew<vtkAnimSegStreamedSegmentation> segmentation;
+  segmentation->SetInputConnection(0, reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  segmentation->SetMethod(settings.Method);
+  segmentation->SetNumberOfSegments(settings.Segments);
+  segmentation->SetNumberOfThreads(settings.Threads);
+  vtkNew<MessageCollector> collector;
+  segmentation->AddObserver(vtkCommand::ErrorEvent, collector);
+  segmentation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collector);
+  segmentation->Update();
+  if (messages)
+  {
+    *messages = collector->Text;
+  }
+  if (posesDone)
+  {
+    *posesDone = segmentation->GetNumberOfPosesDone();
+  }
+  vtkDataArray* array = segmentation->GetOutput()->GetPointData()->GetArray("SegmentId");
+  return array ? vtkAnimSegEigen::ToLabels(array) : animseg::Labels();
+}
+
+/// The synthetic animation written as a series with its rest pose.
+void WriteSynthetic(const std::string& folder, int poses)
+{
+  vtkNew<vtkAnimSegSyntheticAnimationSource> source;
+  source->SetNumberOfPoses(poses);
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputConnection(0, source->GetOutputPort(0));
+  writer->SetInputConnection(1, source->GetOutputPort(1));
+  writer->SetFileName(folder.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+}
+
+std::string SharedAnimation(const std::string& name)
+{
+  const char* env = std::getenv("ANIMSEG_SHARED_DATA");
+  const std::string path = std::string(env ? env : "") + "/" + name;
+  return (env && *env && fs::exists(path)) ? path : std::string();
+}
+} // namespace
+
+TEST(StreamedSegmentation, EqualsTheInMemorySegmentationForBothMethods)
+{
+  TempDir dir("animseg-streamed-");
+  WriteSynthetic(dir / "series", 12);
+  for (const int method : { vtkAnimSegSegmentation::DEFAULT, vtkAnimSegSegmentation::FAITHFUL })
+  {
+    for (const int threads : { 1, 2 })
+    {
+      Settings settings;
+      settings.Method = method;
+      settings.Threads = threads;
+      const animseg::Labels expected = InMemory(dir / "series", settings);
+      ASSERT_GT(expected.size(), 0);
+      int done = 0;
+      std::string messages;
+      const animseg::Labels streamed = Streamed(dir / "series", settings, &messages, true, &done);
+      EXPECT_EQ(messages, "");
+      EXPECT_EQ(done, 12);
+      ASSERT_EQ(streamed.size(), expected.size()) << "method " << method;
+      EXPECT_TRUE(streamed == expected) << "method " << method << ", " << threads << " threads";
+    }
+  }
+}
+
+TEST(StreamedSegmentation, ReportsTheCountsInTheOutput)
+{
+  TempDir dir("animseg-streamed-");
+  WriteSynthetic(dir / "series", 6);
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName((dir / "series").c_str());
+  reader->StreamPosesOn();
+  vtkNew<vtkAnimSegStreamedSegmentation> segmentation;
+  segmentation->SetInputConnection(0, reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  segmentation->SetMethodToFaithful();
+  segmentation->SetNumberOfSegments(0);
+  segmentation->SetH(0.05);
+  segmentation->Update();
+  vtkPolyData* output = segmentation->GetOutput();
+  ASSERT_NE(output->GetPointData()->GetArray("SegmentId"), nullptr);
+  EXPECT_EQ(output->GetNumberOfPoints(), reader->GetRestPoseOutput()->GetNumberOfPoints());
+  EXPECT_EQ(segmentation->GetUsedH(), 0.05);
+  EXPECT_GT(segmentation->GetReachedSegments(), 1);
+  EXPECT_GE(segmentation->GetNumberOfOverSegments(), segmentation->GetReachedSegments());
+  EXPECT_EQ(output->GetFieldData()->GetArray("NumberOfPoses")->GetTuple1(0), 6.0);
+  EXPECT_EQ(output->GetFieldData()->GetArray("NumberOfSegments")->GetTuple1(0),
+    segmentation->GetReachedSegments());
+  // The caller's rest pose is not modified.
+  EXPECT_EQ(reader->GetRestPoseOutput()->GetPointData()->GetArray("SegmentId"), nullptr);
+  // A second update of the unchanged pipeline does not execute again.
+  const vtkMTimeType before = output->GetMTime();
+  segmentation->Update();
+  EXPECT_EQ(segmentation->GetOutput()->GetMTime(), before);
+}
+
+TEST(StreamedSegmentation, AnInputThatDoesNotStreamIsAnError)
+{
+  TempDir dir("animseg-streamed-");
+  WriteSynthetic(dir / "series", 4);
+  std::string messages;
+  const animseg::Labels labels = Streamed(dir / "series", Settings(), &messages, false);
+  EXPECT_EQ(labels.size(), 0);
+  EXPECT_NE(messages.find("does not stream its poses"), std::string::npos) << messages;
+}
+
+TEST(StreamedSegmentation, SharedAnimationsEqualTheInMemoryRun)
+{
+  bool any = false;
+  for (const std::string name : { "horse-gallop", "elephant-gallop/elephant-gallop.pvd" })
+  {
+    const std::string path = SharedAnimation(name);
+    if (path.empty())
+    {
+      continue;
+    }
+    any = true;
+    for (const int method : { vtkAnimSegSegmentation::DEFAULT, vtkAnimSegSegmentation::FAITHFUL })
+    {
+      Settings settings;
+      settings.Method = method;
+      settings.Segments = 18;
+      const animseg::Labels expected = InMemory(path, settings);
+      const animseg::Labels streamed = Streamed(path, settings);
+      ASSERT_EQ(streamed.size(), expected.size()) << name;
+      EXPECT_TRUE(streamed == expected) << name << ", method " << method;
+    }
+  }
+  if (!any)
+  {
+    GTEST_SKIP() << "shared data absent (ANIMSEG_SHARED_DATA)";
+  }
+}
