@@ -5,7 +5,7 @@ add_executable(animseg main.cxx ${animseg_command_sources} ${animseg_cli_support
 target_link_libraries(animseg PRIVATE
   AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO AnimSeg::IOGLTF AnimSeg::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
-  VTK::FiltersCore)
+  VTK::FiltersCore VTK::IOXML)
 vtk_module_autoinit(TARGETS animseg MODULES AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO
   AnimSeg::IOGLTF AnimSeg::Rendering)
 # animseg benchmark (CliBenchmarkReport.cxx) draws its PNG plots with VTK's charts, off-screen.

@@ -16,7 +16,7 @@ void AddInputArguments(CommandLine& commandLine)
     "first-frame-rest", "", "use the first frame as the rest pose even where a rest file exists");
 }
 
-vtkSmartPointer<vtkAnimSegSequenceReader> OpenAnimation(const CommandLine& commandLine)
+vtkSmartPointer<vtkAnimSegSequenceReader> OpenAnimation(const CommandLine& commandLine, bool stream)
 {
   auto reader = vtkSmartPointer<vtkAnimSegSequenceReader>::New();
   reader->SetFileName(commandLine.Positional("INPUT").c_str());
@@ -29,7 +29,8 @@ vtkSmartPointer<vtkAnimSegSequenceReader> OpenAnimation(const CommandLine& comma
     reader->SetRestPoseFileName(commandLine.Get("rest").c_str());
   }
   reader->SetUseFirstFrameAsRest(commandLine.Has("first-frame-rest"));
-  RunStage(reader, "reading");
+  reader->SetStreamPoses(stream);
+  RunStage(reader, stream ? "reading first pose" : "reading");
   Progress(std::string("rest pose: ") + reader->GetRestPoseSource());
   return reader;
 }

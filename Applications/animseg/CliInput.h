@@ -17,8 +17,10 @@ namespace animseg_cli
 void AddInputArguments(CommandLine& commandLine);
 
 /// Creates the reader for the parsed arguments and runs it ("reading" stage); throws UsageError
-/// naming the file when it fails.
-vtkSmartPointer<vtkAnimSegSequenceReader> OpenAnimation(const CommandLine& commandLine);
+/// naming the file when it fails. With `stream` the reader streams its poses (StreamPoses) and
+/// only the first pose and the rest pose are read here.
+vtkSmartPointer<vtkAnimSegSequenceReader> OpenAnimation(
+  const CommandLine& commandLine, bool stream = false);
 } // namespace animseg_cli
 
 #endif

@@ -6,10 +6,21 @@
 #include "vtkAnimSegSegmentation.h"
 #include "vtkAnimSegSequenceReader.h"
 #include "vtkAnimSegSeriesWriter.h"
+#include "vtkAnimSegStreamedSegmentation.h"
+#include "vtkCommand.h"
 #include "vtkNew.h"
+#include "vtkXMLPolyDataWriter.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
 
 namespace animseg_cli
 {
@@ -126,13 +137,140 @@ JsonObject StageTimes(vtkAnimSegSegmentation* segmentation)
   return times;
 }
 
+/// Prints the progress of a long streamed run: the poses done, every 10 % or 30 s.
+class PoseProgress : public vtkCommand
+{
+public:
+  static PoseProgress* New() { return new PoseProgress; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    // The filter reports pose i of K as i / (K + 1), the last stage as the rest.
+    const double fraction = *static_cast<double*>(data);
+    const long done = std::min<long>(this->Poses, std::lround(fraction * (this->Poses + 1)));
+    const double seconds = SecondsSince(this->Start);
+    if (done == this->Printed ||
+      (done < this->Poses && fraction < this->NextFraction && seconds < this->NextSeconds))
+    {
+      return;
+    }
+    this->Printed = done;
+    this->NextFraction = fraction + 0.1;
+    this->NextSeconds = seconds + 30.0;
+    std::ostringstream line;
+    line << "  poses " << done << "/" << this->Poses << ", " << std::fixed
+         << std::setprecision(1) << seconds << " s";
+    Progress(line.str());
+  }
+  int Poses = 0;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+
+private:
+  double NextFraction = 0.1;
+  double NextSeconds = 30.0;
+  long Printed = -1;
+};
+
+/// `animseg segment --stream`: the poses are read one at a time (vtkAnimSegStreamedSegmentation);
+/// the result is the rest pose with its SegmentId, written as DIR/segmentation.vtp.
+int RunStreamedSegment(const CommandLine& commandLine)
+{
+  if (commandLine.Has("mode") && commandLine.Get("mode") != "offline")
+  {
+    throw UsageError("--stream makes the offline over-segmentation; leave out --mode");
+  }
+  if (commandLine.Has("feature") && commandLine.Get("feature") != "auto")
+  {
+    throw UsageError("--stream uses the method's own feature; leave out --feature");
+  }
+  if (commandLine.Has("no-pose-stage"))
+  {
+    throw UsageError("--stream needs the pose stage; leave out --no-pose-stage");
+  }
+  // The settings are validated and resolved as for the in-memory run.
+  vtkNew<vtkAnimSegSegmentation> settings;
+  ConfigureSegmentation(commandLine, settings);
+  vtkNew<vtkAnimSegStreamedSegmentation> segmentation;
+  segmentation->SetMethod(settings->GetMethod());
+  segmentation->SetNumberOfClusters(settings->GetNumberOfClusters());
+  segmentation->SetClusteringMethod(settings->GetClusteringMethod());
+  segmentation->SetNumberOfSegments(settings->GetNumberOfSegments());
+  segmentation->SetH(settings->GetH());
+  segmentation->SetNumberOfRefinementIterations(settings->GetNumberOfRefinementIterations());
+
+  vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine, true);
+  vtkNew<PoseProgress> progress;
+  progress->Poses = reader->GetNumberOfSelectedFrames();
+  segmentation->AddObserver(vtkCommand::ProgressEvent, progress);
+  segmentation->SetInputConnection(0, reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  Progress("streaming " + std::to_string(progress->Poses) + " poses");
+  const double segmentSeconds = RunStage(segmentation, "streamed segmentation");
+  Progress("  per-pose stages: " + std::to_string(segmentation->GetPoseStageSeconds()) + " s");
+  Progress(std::string("  ") + (settings->GetMethod() == vtkAnimSegSegmentation::FAITHFUL
+      ? "cleaning: " : "motion merge: ") + std::to_string(segmentation->GetFinalStageSeconds()) + " s");
+
+  const fs::path folder = commandLine.Get("output");
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  const fs::path file = folder / "segmentation.vtp";
+  const fs::path partial = folder / ".segmentation.vtp.partial";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputConnection(segmentation->GetOutputPort());
+  writer->SetFileName(partial.string().c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToLZ4();
+  const auto writeStart = std::chrono::steady_clock::now();
+  const bool written = writer->Write() == 1;
+  const double writeSeconds = SecondsSince(writeStart);
+  if (written)
+  {
+    fs::rename(partial, file, ec);
+  }
+  if (!written || ec)
+  {
+    fs::remove(partial, ec);
+    throw UsageError("cannot write " + file.string());
+  }
+  std::cout << "segments:        " << segmentation->GetReachedSegments() << "\n";
+  std::cout << "over-segments:   " << segmentation->GetNumberOfOverSegments() << "\n";
+  if (segmentation->GetUsedH() >= 0.0)
+  {
+    std::cout << "used h:          " << segmentation->GetUsedH() << "\n";
+  }
+  Progress("writing " + file.string() + ": " + std::to_string(writeSeconds) + " s");
+  std::cout << "poses:           " << segmentation->GetNumberOfPosesDone() << "\n";
+  std::cout << "written:         " << file.string() << "\n";
+  if (commandLine.Has("json"))
+  {
+    JsonObject report;
+    report.Set("input", commandLine.Positional("INPUT"));
+    report.Set("method", commandLine.Get("method"));
+    report.Set("streamed", 1);
+    report.Set("poses", segmentation->GetNumberOfPosesDone());
+    report.Set("requested_segments", segmentation->GetNumberOfSegments());
+    report.Set("reached_segments", segmentation->GetReachedSegments());
+    report.Set("over_segments", segmentation->GetNumberOfOverSegments());
+    report.Set("used_h", segmentation->GetUsedH());
+    report.Set("pose_stage_seconds", segmentation->GetPoseStageSeconds());
+    report.Set("final_stage_seconds", segmentation->GetFinalStageSeconds());
+    report.Set("segmentation_seconds", segmentSeconds);
+    report.Set("write_seconds", writeSeconds);
+    report.Write(commandLine.Get("json"));
+  }
+  return 0;
+}
+
 int RunSegment(const Arguments& arguments)
 {
   CommandLine commandLine("segment",
     "Segments an animation into near-rigid parts and writes DIR/series.pvd with one .vtp per "
-    "pose carrying PoseClusterId (per pose) and SegmentId, plus DIR/rest.vtp.");
+    "pose carrying PoseClusterId (per pose) and SegmentId, plus DIR/rest.vtp. With --stream, "
+    "reads one pose at a time and writes DIR/segmentation.vtp (the rest pose with SegmentId).");
   AddInputArguments(commandLine);
   commandLine.AddOption("output", "DIR", "folder to write (replaced atomically)");
+  commandLine.AddOption("stream", "",
+    "read the poses one at a time (animations larger than memory): the faithful method keeps "
+    "4 bytes per vertex per pose; the default method still keeps every pose for its motion merge");
   AddSegmentationOptions(commandLine);
   commandLine.AddOption("json", "FILE", "also write a machine-readable report of counts and times");
   AddCommonOptions(commandLine);
@@ -144,6 +282,10 @@ int RunSegment(const Arguments& arguments)
   if (!commandLine.Has("output"))
   {
     throw UsageError("--output DIR is required (see animseg segment --help)");
+  }
+  if (commandLine.Has("stream"))
+  {
+    return RunStreamedSegment(commandLine);
   }
   vtkNew<vtkAnimSegSegmentation> segmentation;
   ConfigureSegmentation(commandLine, segmentation);

@@ -147,3 +147,33 @@ def test_evaluate_scores_a_segmentation(animseg_executable, demo_output, tmp_pat
     assert scored.returncode == 0, scored.stderr
     assert "connected:             yes" in scored.stdout
     assert "E_RMS affine" in scored.stdout
+
+
+def _segment_ids(vtp):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(str(vtp))
+    reader.Update()
+    return vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("SegmentId")).tolist()
+
+
+@pytest.mark.parametrize("method", ["default", "faithful"])
+def test_streamed_segment_equals_the_in_memory_run(animseg_executable, demo_output, tmp_path,
+                                                   method):
+    out, _ = demo_output
+    whole = run(animseg_executable, "segment", out, "--method", method, "--segments", "8",
+                "--output", tmp_path / "whole", "--quiet")
+    assert whole.returncode == 0, whole.stderr
+    report = tmp_path / "streamed.json"
+    streamed = run(animseg_executable, "segment", out, "--method", method, "--segments", "8",
+                   "--stream", "--output", tmp_path / "streamed", "--json", report)
+    assert streamed.returncode == 0, streamed.stderr
+    assert "poses 12/12" in streamed.stderr
+    data = json.loads(report.read_text())
+    assert data["streamed"] == 1 and data["poses"] == 12
+    first_pose = sorted((tmp_path / "whole" / "frames").glob("*.vtp"))[0]
+    assert _segment_ids(tmp_path / "streamed" / "segmentation.vtp") == _segment_ids(first_pose)
+    bad = run(animseg_executable, "segment", out, "--stream", "--mode", "variable",
+              "--method", "faithful", "--output", tmp_path / "bad", "--quiet")
+    assert bad.returncode == 2 and "--stream" in bad.stderr
