@@ -56,3 +56,17 @@ def test_view_renders_off_screen(tmp_path, synthetic):
     assert viewer.GetNumberOfSegments() == parts
     viewer.SetResolution(parts + 3)
     assert viewer.GetNumberOfSegments() == parts + 3
+
+
+@pytest.mark.parametrize("method", ["default", "faithful"])
+def test_streamed_segmentation_equals_the_in_memory_one(synthetic, tmp_path, method):
+    frames, rest, parts = synthetic
+    animseg.write(frames, tmp_path / "series", rest=rest)
+    whole = animseg.segment(frames, rest, method=method, segments=parts, colors=False)
+    streamed = animseg.segment_streamed(tmp_path / "series", method=method, segments=parts)
+    array = streamed.GetPointData().GetArray("SegmentId")
+    assert [int(array.GetValue(i)) for i in range(array.GetNumberOfTuples())] == _labels(whole)
+    with pytest.raises(ValueError, match="faithful"):
+        animseg.segment_streamed(tmp_path / "series", h=0.2)
+    with pytest.raises(animseg.AnimSegError, match="reading"):
+        animseg.segment_streamed(tmp_path / "missing")

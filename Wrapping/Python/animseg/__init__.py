@@ -19,6 +19,7 @@ from animseg.AnimSegRendering import *  # noqa: F401,F403
 from animseg.AnimSegSegmentation import *  # noqa: F401,F403
 
 from animseg.series import (  # noqa: F401
+    AnimSegError,
     get_number_of_threads,
     number_of_poses,
     poses,
@@ -27,7 +28,7 @@ from animseg.series import (  # noqa: F401
     validate,
     write,
 )
-from animseg.pipeline import segment  # noqa: F401
+from animseg.pipeline import segment, segment_streamed  # noqa: F401
 from animseg.rig import rig  # noqa: F401
 from animseg.viewer import view  # noqa: F401
 

@@ -1,6 +1,11 @@
 """The whole pipeline in one call, with the product's two presets."""
 
-from animseg.AnimSegSegmentation import vtkAnimSegColorPropagation, vtkAnimSegSegmentation
+from animseg.AnimSegIO import vtkAnimSegSequenceReader
+from animseg.AnimSegSegmentation import (
+    vtkAnimSegColorPropagation,
+    vtkAnimSegSegmentation,
+    vtkAnimSegStreamedSegmentation,
+)
 from animseg.series import _update
 
 _MODES = {"offline": 0, "realtime": 1, "variable": 2}
@@ -62,3 +67,42 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
         last = painter
     _update(last, "segmentation")
     return last.GetOutputDataObject(0)
+
+
+def segment_streamed(path, rest=None, method="default", segments=18, clusters=0, h=None,
+                     clustering="topdown", refine_iterations=10):
+    """Segments the animation at ``path`` (a folder of frames or a .pvd) reading one pose at a
+    time, and returns the rest pose (``vtkPolyData``) with ``SegmentId``.
+
+    The result equals ``segment`` on the whole series with the same settings. The faithful
+    method keeps 4 bytes per vertex per pose, whatever the size of the poses; the default method
+    still keeps every pose for its motion merge. ``rest`` names a rest-pose file (default: the
+    ``rest.<ext>`` file beside the frames, else the first frame).
+    """
+    if method not in ("default", "faithful"):
+        raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
+    reader = vtkAnimSegSequenceReader()
+    reader.SetFileName(str(path))
+    if rest is not None:
+        reader.SetRestPoseFileName(str(rest))
+    reader.StreamPosesOn()
+    _update(reader, f"reading {path}")  # the first pose and the rest pose only
+    seg = vtkAnimSegStreamedSegmentation()
+    seg.SetInputConnection(0, reader.GetOutputPort(0))
+    seg.SetRestPoseConnection(reader.GetOutputPort(1))
+    if method == "faithful":
+        seg.SetMethodToFaithful()
+    elif h is not None:
+        raise ValueError("h is a parameter of the faithful method")
+    seg.SetNumberOfClusters(int(clusters))
+    if h is not None:
+        if not 0.0 <= h <= 1.0:
+            raise ValueError(f"h must be in [0, 1], got {h}")
+        seg.SetH(float(h))
+        seg.SetNumberOfSegments(0)
+    else:
+        seg.SetNumberOfSegments(int(segments))
+    seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
+    seg.SetNumberOfRefinementIterations(int(refine_iterations))
+    _update(seg, "streamed segmentation")
+    return seg.GetOutputDataObject(0)
