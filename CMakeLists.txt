@@ -44,7 +44,7 @@ if(NOT ANIMSEG_BUILD_VTK)
 endif()
 
 set(animseg_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem ParallelCore
   FiltersCore FiltersGeneral FiltersSources
   IOCore IOGeometry IOLegacy IOPLY IOXML
   InteractionStyle InteractionWidgets RenderingAnnotation RenderingCore RenderingFreeType
@@ -53,7 +53,10 @@ set(animseg_vtk_components
 if(ANIMSEG_WRAP_PYTHON)
   list(APPEND animseg_vtk_components Python WrappingPythonCore)
 endif()
-find_package(VTK 9.1 REQUIRED COMPONENTS ${animseg_vtk_components})
+# ParallelMPI (Debian's VTK has it, over OpenMPI): `mpirun animseg segment` shares the poses
+# among the processes; without it the command line runs in one process.
+find_package(VTK 9.1 REQUIRED COMPONENTS ${animseg_vtk_components}
+  OPTIONAL_COMPONENTS ParallelMPI)
 
 if(ANIMSEG_WRAP_PYTHON)
   find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module)

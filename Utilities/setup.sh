@@ -9,6 +9,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 libeigen3-dev libgtest-dev
   libtinygltf-dev
+  openmpi-bin libopenmpi-dev python3-mpi4py
   python3 python3-numpy python3-pytest python3-venv python3-pip
   xvfb xauth
 )

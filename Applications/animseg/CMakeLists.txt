@@ -14,6 +14,10 @@ target_link_libraries(animseg PRIVATE VTK::ChartsCore VTK::ViewsContext2D
   VTK::InteractionStyle VTK::IOImage)
 vtk_module_autoinit(TARGETS animseg MODULES VTK::RenderingContextOpenGL2 VTK::RenderingOpenGL2
   VTK::RenderingFreeType VTK::InteractionStyle)
+if(TARGET VTK::ParallelMPI)
+  target_link_libraries(animseg PRIVATE VTK::ParallelMPI)
+  target_compile_definitions(animseg PRIVATE ANIMSEG_WITH_MPI)
+endif()
 if(NOT SKBUILD)
   install(TARGETS animseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()

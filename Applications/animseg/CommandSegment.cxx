@@ -1,5 +1,6 @@
 // animseg segment: the whole pipeline on an animation, written as a .pvd series.
 #include "CliInput.h"
+#include "CliParallel.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -197,18 +198,30 @@ int RunStreamedSegment(const CommandLine& commandLine)
   segmentation->SetH(settings->GetH());
   segmentation->SetNumberOfRefinementIterations(settings->GetNumberOfRefinementIterations());
 
+  // Under mpirun every process reads its share of the poses; process 0 reports and writes.
+  const int processes = NumberOfProcesses();
+  const bool reporting = ProcessRank() == 0;
+  if (!reporting)
+  {
+    SetQuiet(true);
+  }
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine, true);
   vtkNew<PoseProgress> progress;
   progress->Poses = reader->GetNumberOfSelectedFrames();
   segmentation->AddObserver(vtkCommand::ProgressEvent, progress);
   segmentation->SetInputConnection(0, reader->GetOutputPort(0));
   segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
-  Progress("streaming " + std::to_string(progress->Poses) + " poses");
+  Progress("streaming " + std::to_string(progress->Poses) + " poses" +
+    (processes > 1 ? " over " + std::to_string(processes) + " processes" : std::string()));
   const double segmentSeconds = RunStage(segmentation, "streamed segmentation");
   Progress("  per-pose stages: " + std::to_string(segmentation->GetPoseStageSeconds()) + " s");
   Progress(std::string("  ") + (settings->GetMethod() == vtkAnimSegSegmentation::FAITHFUL
       ? "cleaning: " : "motion merge: ") + std::to_string(segmentation->GetFinalStageSeconds()) + " s");
 
+  if (!reporting)
+  {
+    return 0;
+  }
   const fs::path folder = commandLine.Get("output");
   std::error_code ec;
   fs::create_directories(folder, ec);
@@ -246,6 +259,7 @@ int RunStreamedSegment(const CommandLine& commandLine)
     report.Set("input", commandLine.Positional("INPUT"));
     report.Set("method", commandLine.Get("method"));
     report.Set("streamed", 1);
+    report.Set("processes", processes);
     report.Set("poses", segmentation->GetNumberOfPosesDone());
     report.Set("requested_segments", segmentation->GetNumberOfSegments());
     report.Set("reached_segments", segmentation->GetReachedSegments());
@@ -283,7 +297,7 @@ int RunSegment(const Arguments& arguments)
   {
     throw UsageError("--output DIR is required (see animseg segment --help)");
   }
-  if (commandLine.Has("stream"))
+  if (commandLine.Has("stream") || NumberOfProcesses() > 1)
   {
     return RunStreamedSegment(commandLine);
   }

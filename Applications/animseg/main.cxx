@@ -1,4 +1,5 @@
 // animseg: the command-line front end of the AnimSeg filters.
+#include "CliParallel.h"
 #include "CliSupport.h"
 #include "CommandLine.h"
 #include "Commands.h"
@@ -45,6 +46,7 @@ void PrintUsage(std::ostream& out)
 
 int main(int argc, char* argv[])
 {
+  const animseg_cli::ParallelSession parallel(&argc, &argv);
   if (argc < 2)
   {
     PrintUsage(std::cerr);
@@ -65,6 +67,11 @@ int main(int argc, char* argv[])
   const animseg_cli::Arguments arguments(argv + 2, argv + argc);
   try
   {
+    if (animseg_cli::NumberOfProcesses() > 1 && name != "segment")
+    {
+      throw animseg_cli::UsageError("only 'segment' runs on several processes (mpirun); run '" +
+        name + "' in one process");
+    }
     return found->second.Run(arguments);
   }
   catch (const animseg_cli::UsageError& error)

@@ -12,8 +12,12 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkCommunicator.h"
+#include "vtkDoubleArray.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -22,6 +26,7 @@
 #include "vtkTrivialProducer.h"
 
 #include "animseg/MeshTopology.h"
+#include "animseg/OverSegmentation.h"
 #include "animseg/P2PCleaning.h"
 #include "animseg/RealTimeSegmentation.h"
 #include "animseg/SegmentGraph.h"
@@ -40,6 +45,11 @@ double SecondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// Message tags between the processes of one execution (messages between two processes arrive in
+/// the order they were sent, so one tag per kind is enough).
+constexpr int OverSegmentationTag = 7301;
+constexpr int PoseTag = 7302;
+
 void AddFieldValue(vtkFieldData* fd, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> array;
@@ -52,15 +62,31 @@ void AddFieldValue(vtkFieldData* fd, const char* name, double value)
 
 struct vtkAnimSegStreamedSegmentation::vtkInternals
 {
+  vtkSmartPointer<vtkMultiProcessController> Controller;
+  int Ranks = 1;              ///< processes sharing the poses
+  int Rank = 0;               ///< this process
   std::vector<double> Times;  ///< the input's poses
-  int NextPose = 0;           ///< the pose the next update requests (0: no loop under way)
+  std::vector<int> OwnPoses;  ///< the poses this process reads (all of them with one process)
+  int NextOwn = 0;            ///< index into OwnPoses of the next request (0: no loop under way)
   int Threads = 1;
   animseg::RealTimeSegmentation Stream;
   // Poses read but not yet added (up to Threads of them), with their descriptions for errors.
   animseg::PoseList Waiting;
   std::vector<std::string> WaitingNames;
-  // Default method: the poses as read (points and field data shared), for the motion merge.
+  // Default method: the poses as read (points and field data shared), for the motion merge; on
+  // process 0 after GatherPoses, every pose in order.
   std::vector<vtkSmartPointer<vtkPolyData>> Kept;
+  // Faithful method with several processes: on process 0 after GatherPoses, every pose's labels.
+  std::vector<animseg::Labels> GatheredClusters;
+  animseg::Labels OverSegments; ///< of all poses (process 0 with several processes)
+  animseg::Labels Result;       ///< the segmentation
+
+  /// The pose the next update requests (a process without poses reads pose 0 and ignores it).
+  double RequestedTime() const
+  {
+    const size_t own = this->OwnPoses.empty() ? 0 : this->NextOwn;
+    return this->Times[this->OwnPoses.empty() ? 0 : static_cast<size_t>(this->OwnPoses[own])];
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -69,6 +95,23 @@ vtkAnimSegStreamedSegmentation::vtkAnimSegStreamedSegmentation()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
+  this->Internals->Controller = vtkMultiProcessController::GetGlobalController();
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegStreamedSegmentation::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Internals->Controller != controller)
+  {
+    this->Internals->Controller = controller;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMultiProcessController* vtkAnimSegStreamedSegmentation::GetController()
+{
+  return this->Internals->Controller;
 }
 
 //------------------------------------------------------------------------------
@@ -99,12 +142,24 @@ int vtkAnimSegStreamedSegmentation::RequestInformation(
 int vtkAnimSegStreamedSegmentation::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  const vtkInternals& in = *this->Internals;
-  if (!in.Times.empty())
+  vtkInternals& in = *this->Internals;
+  if (in.Times.empty())
   {
-    vtkAnimSegPoseStreaming::RequestPose(
-      inputVector[0]->GetInformationObject(0), in.Times[static_cast<size_t>(in.NextPose)]);
+    return 1;
   }
+  if (in.NextOwn == 0)
+  {
+    // A new execution: this process's share of the poses.
+    vtkMultiProcessController* controller = in.Controller;
+    in.Ranks = controller ? std::max(1, controller->GetNumberOfProcesses()) : 1;
+    in.Rank = controller ? controller->GetLocalProcessId() : 0;
+    in.OwnPoses.clear();
+    for (int p = in.Rank; p < static_cast<int>(in.Times.size()); p += in.Ranks)
+    {
+      in.OwnPoses.push_back(p);
+    }
+  }
+  vtkAnimSegPoseStreaming::RequestPose(inputVector[0]->GetInformationObject(0), in.RequestedTime());
   vtkAnimSegPoseStreaming::RequestWholeSeries(inputVector[1]->GetInformationObject(0));
   return 1;
 }
@@ -158,13 +213,12 @@ bool vtkAnimSegStreamedSegmentation::FlushPoses()
     return true;
   }
   const auto start = std::chrono::steady_clock::now();
-  const int first = in.Stream.NumberOfPoses();
   animseg::Status status = in.Stream.AddPoses(in.Waiting, in.Threads);
   this->PoseStageSeconds += SecondsSince(start);
   if (!status)
   {
-    vtkErrorMacro(<< "the poses from " << first << " on (" << in.WaitingNames.front()
-                  << "...): " << status.Message());
+    vtkErrorMacro(<< "the poses " << in.WaitingNames.front() << " .. " << in.WaitingNames.back()
+                  << ": " << status.Message());
     return false;
   }
   in.Waiting.clear();
@@ -174,22 +228,196 @@ bool vtkAnimSegStreamedSegmentation::FlushPoses()
 }
 
 //------------------------------------------------------------------------------
+bool vtkAnimSegStreamedSegmentation::AgreeOnSuccess(bool succeeded)
+{
+  vtkInternals& in = *this->Internals;
+  if (in.Ranks < 2)
+  {
+    return succeeded;
+  }
+  const int mine = succeeded ? 1 : 0;
+  int all = 0;
+  in.Controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  return all == 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegStreamedSegmentation::ReduceOverSegmentation()
+{
+  vtkInternals& in = *this->Internals;
+  vtkMultiProcessController* controller = in.Controller;
+  in.OverSegments = in.Stream.Segments();
+  const vtkIdType n = in.OverSegments.size();
+  const animseg::VertexAdjacency& adjacency = in.Stream.Adjacency();
+  // Binary tree: at distance d, process r (r mod 2d == d) sends to r - d, which combines.
+  for (int distance = 1; distance < in.Ranks; distance *= 2)
+  {
+    if (in.Rank % (2 * distance) == distance)
+    {
+      controller->Send(in.OverSegments.data(), n, in.Rank - distance, OverSegmentationTag);
+      return;
+    }
+    if (in.Rank % (2 * distance) == 0 && in.Rank + distance < in.Ranks)
+    {
+      animseg::Labels theirs(n);
+      controller->Receive(theirs.data(), n, in.Rank + distance, OverSegmentationTag);
+      animseg::Labels combined;
+      int count = 0;
+      animseg::CombineSegmentations(adjacency, in.OverSegments, theirs, combined, count, in.Threads);
+      in.OverSegments.swap(combined);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegStreamedSegmentation::GatherPoses(vtkPolyData* rest)
+{
+  vtkInternals& in = *this->Internals;
+  vtkMultiProcessController* controller = in.Controller;
+  const bool faithful = this->Method == vtkAnimSegSegmentation::FAITHFUL;
+  const vtkIdType n = rest->GetNumberOfPoints();
+  const int count = static_cast<int>(in.Times.size());
+  std::vector<vtkSmartPointer<vtkPolyData>> ordered;
+  in.GatheredClusters.clear();
+  for (int p = 0; p < count; ++p)
+  {
+    const int owner = p % in.Ranks;
+    const size_t local = static_cast<size_t>(p / in.Ranks); // its index among the owner's poses
+    if (in.Rank == 0)
+    {
+      if (faithful)
+      {
+        animseg::Labels labels(n);
+        if (owner == 0)
+        {
+          labels = in.Stream.AllPoseClusters()[local];
+        }
+        else
+        {
+          controller->Receive(labels.data(), n, owner, PoseTag);
+        }
+        in.GatheredClusters.push_back(std::move(labels));
+      }
+      else if (owner == 0)
+      {
+        ordered.push_back(in.Kept[local]);
+      }
+      else
+      {
+        // The coordinates as the owner converted them (exact for float and double files).
+        vtkNew<vtkDoubleArray> coordinates;
+        coordinates->SetNumberOfComponents(3);
+        coordinates->SetNumberOfTuples(n);
+        controller->Receive(coordinates->GetPointer(0), 3 * n, owner, PoseTag);
+        vtkNew<vtkPoints> points;
+        points->SetData(coordinates);
+        vtkNew<vtkPolyData> pose;
+        pose->ShallowCopy(rest);
+        pose->GetPointData()->Initialize();
+        pose->SetPoints(points);
+        ordered.push_back(pose.GetPointer());
+      }
+    }
+    else if (in.Rank == owner)
+    {
+      if (faithful)
+      {
+        controller->Send(in.Stream.AllPoseClusters()[local].data(), n, 0, PoseTag);
+      }
+      else
+      {
+        const animseg::Points coordinates = vtkAnimSegEigen::ToPoints(in.Kept[local]->GetPoints());
+        controller->Send(coordinates.data(), 3 * n, 0, PoseTag);
+      }
+    }
+  }
+  in.Kept.swap(ordered);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegStreamedSegmentation::BroadcastResult()
+{
+  vtkInternals& in = *this->Internals;
+  double counts[3] = { static_cast<double>(this->ReachedSegments),
+    static_cast<double>(this->NumberOfOverSegments), this->UsedH };
+  in.Controller->Broadcast(counts, 3, 0);
+  this->ReachedSegments = static_cast<int>(counts[0]);
+  this->NumberOfOverSegments = static_cast<int>(counts[1]);
+  this->UsedH = counts[2];
+  in.Result.resize(in.Stream.Segments().size());
+  in.Controller->Broadcast(in.Result.data(), in.Result.size(), 0);
+}
+
+//------------------------------------------------------------------------------
 bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* output)
 {
   vtkInternals& in = *this->Internals;
   const auto start = std::chrono::steady_clock::now();
-  const animseg::Labels& segments = in.Stream.Segments();
-  this->NumberOfOverSegments = in.Stream.NumberOfSegments();
-  vtkSmartPointer<vtkIntArray> segmentIds;
+  const bool parallel = in.Ranks > 1;
+  if (parallel)
+  {
+    this->ReduceOverSegmentation();
+    this->GatherPoses(rest);
+    int poses = this->NumberOfPosesDone;
+    in.Controller->AllReduce(&poses, &this->NumberOfPosesDone, 1, vtkCommunicator::SUM_OP);
+  }
+  else
+  {
+    in.OverSegments = in.Stream.Segments();
+  }
+  bool succeeded = true;
+  if (in.Rank == 0)
+  {
+    succeeded = this->SegmentOnThisProcess(rest);
+  }
+  if (parallel)
+  {
+    int ok = succeeded ? 1 : 0;
+    in.Controller->Broadcast(&ok, 1, 0);
+    if (!ok)
+    {
+      if (in.Rank != 0)
+      {
+        vtkErrorMacro(<< "the last stage failed on process 0");
+      }
+      return false;
+    }
+    this->BroadcastResult();
+  }
+  else if (!succeeded)
+  {
+    return false;
+  }
+  output->ShallowCopy(rest);
+  output->GetPointData()->RemoveArray("SegmentId");
+  output->GetPointData()->AddArray(vtkAnimSegEigen::ToIntArray(in.Result, "SegmentId"));
+  vtkFieldData* fd = output->GetFieldData();
+  AddFieldValue(fd, "NumberOfSegments", this->ReachedSegments);
+  AddFieldValue(fd, "NumberOfOverSegments", this->NumberOfOverSegments);
+  AddFieldValue(fd, "NumberOfPoses", this->NumberOfPosesDone);
+  if (this->UsedH >= 0.0)
+  {
+    AddFieldValue(fd, "UsedH", this->UsedH);
+  }
+  this->FinalStageSeconds = SecondsSince(start);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess(vtkPolyData* rest)
+{
+  vtkInternals& in = *this->Internals;
+  const animseg::Labels& segments = in.OverSegments;
+  this->NumberOfOverSegments = segments.size() == 0 ? 0 : segments.maxCoeff() + 1;
   if (this->Method == vtkAnimSegSegmentation::FAITHFUL)
   {
     const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
     const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(rest);
-    const animseg::VertexAdjacency adjacency =
-      animseg::BuildVertexAdjacency(static_cast<int>(restPoints.rows()), triangles);
     animseg::SegmentGraph graph;
-    animseg::Status status = animseg::BuildSegmentGraph(adjacency, in.Stream.AllPoseClusters(),
-      segments, animseg::VertexAreas(restPoints, triangles), graph, in.Threads);
+    animseg::Status status = animseg::BuildSegmentGraph(in.Stream.Adjacency(),
+      in.Ranks > 1 ? in.GatheredClusters : in.Stream.AllPoseClusters(), segments,
+      animseg::VertexAreas(restPoints, triangles), graph, in.Threads);
+    in.GatheredClusters.clear();
     animseg::CleaningResult result;
     animseg::TargetSolution solution;
     if (status)
@@ -211,52 +439,38 @@ bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* outp
     }
     this->UsedH = solution.H;
     this->ReachedSegments = result.NumberOfSegments;
-    segmentIds = vtkAnimSegEigen::ToIntArray(result.VertexLabels, "SegmentId");
+    in.Result = result.VertexLabels;
+    return true;
   }
-  else
+  // The kept poses with the over-segmentation, through the Default method's merge stage.
+  vtkNew<vtkMultiBlockDataSet> series;
+  series->SetNumberOfBlocks(static_cast<unsigned int>(in.Kept.size()));
+  auto overSegments = vtkAnimSegEigen::ToIntArray(segments, "SegmentId");
+  for (size_t i = 0; i < in.Kept.size(); ++i)
   {
-    // The kept poses with the over-segmentation, through the Default method's merge stage.
-    vtkNew<vtkMultiBlockDataSet> series;
-    series->SetNumberOfBlocks(static_cast<unsigned int>(in.Kept.size()));
-    auto overSegments = vtkAnimSegEigen::ToIntArray(segments, "SegmentId");
-    for (size_t i = 0; i < in.Kept.size(); ++i)
-    {
-      in.Kept[i]->GetPointData()->AddArray(overSegments);
-      series->SetBlock(static_cast<unsigned int>(i), in.Kept[i]);
-    }
-    vtkNew<vtkTrivialProducer> poses, restProducer;
-    poses->SetOutput(series);
-    restProducer->SetOutput(rest);
-    vtkNew<vtkAnimSegMotionMerge> merge;
-    merge->SetInputConnection(0, poses->GetOutputPort());
-    merge->SetRestPoseConnection(restProducer->GetOutputPort());
-    vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(
-      merge, this->NumberOfSegments, this->NumberOfRefinementIterations, true, in.Threads);
-    merge->Update();
-    vtkPolyData* merged = vtkAnimSegPoseSeries::GetPose(merge->GetOutputDataObject(0), 0);
-    vtkDataArray* labels = merged ? merged->GetPointData()->GetArray("SegmentId") : nullptr;
-    in.Kept.clear();
-    if (!labels)
-    {
-      vtkErrorMacro(<< "the motion merge failed (see its error above)");
-      return false;
-    }
-    segmentIds = vtkIntArray::SafeDownCast(labels);
-    this->UsedH = -1.0;
-    this->ReachedSegments = this->NumberOfSegments;
+    in.Kept[i]->GetPointData()->AddArray(overSegments);
+    series->SetBlock(static_cast<unsigned int>(i), in.Kept[i]);
   }
-  output->ShallowCopy(rest);
-  output->GetPointData()->RemoveArray("SegmentId");
-  output->GetPointData()->AddArray(segmentIds);
-  vtkFieldData* fd = output->GetFieldData();
-  AddFieldValue(fd, "NumberOfSegments", this->ReachedSegments);
-  AddFieldValue(fd, "NumberOfOverSegments", this->NumberOfOverSegments);
-  AddFieldValue(fd, "NumberOfPoses", this->NumberOfPosesDone);
-  if (this->UsedH >= 0.0)
+  vtkNew<vtkTrivialProducer> poses, restProducer;
+  poses->SetOutput(series);
+  restProducer->SetOutput(rest);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(0, poses->GetOutputPort());
+  merge->SetRestPoseConnection(restProducer->GetOutputPort());
+  vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(
+    merge, this->NumberOfSegments, this->NumberOfRefinementIterations, true, in.Threads);
+  merge->Update();
+  vtkPolyData* merged = vtkAnimSegPoseSeries::GetPose(merge->GetOutputDataObject(0), 0);
+  vtkDataArray* labels = merged ? merged->GetPointData()->GetArray("SegmentId") : nullptr;
+  in.Kept.clear();
+  if (!labels)
   {
-    AddFieldValue(fd, "UsedH", this->UsedH);
+    vtkErrorMacro(<< "the motion merge failed (see its error above)");
+    return false;
   }
-  this->FinalStageSeconds = SecondsSince(start);
+  in.Result = vtkAnimSegEigen::ToLabels(labels);
+  this->UsedH = -1.0;
+  this->ReachedSegments = this->NumberOfSegments;
   return true;
 }
 
@@ -265,10 +479,41 @@ void vtkAnimSegStreamedSegmentation::EndLoop(vtkInformation* request)
 {
   vtkInternals& in = *this->Internals;
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-  in.NextPose = 0;
+  in.NextOwn = 0;
   in.Waiting.clear();
   in.WaitingNames.clear();
   in.Kept.clear();
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, vtkPolyData* rest, int index)
+{
+  vtkInternals& in = *this->Internals;
+  const int count = static_cast<int>(in.Times.size());
+  if (vtkAnimSegPoseSeries::GetNumberOfPoses(input) != 1)
+  {
+    vtkErrorMacro(<< "pose " << index << ": the input gave "
+                  << vtkAnimSegPoseSeries::GetNumberOfPoses(input)
+                  << " poses for one requested time (is it a streaming producer?)");
+    return false;
+  }
+  vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(input, 0);
+  const std::string fault = vtkAnimSegPoseSeries::Validate(input, rest, 1, false);
+  if (!fault.empty())
+  {
+    vtkErrorMacro(<< "pose " << index << " of " << count << ": " << fault);
+    return false;
+  }
+  in.Waiting.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+  in.WaitingNames.push_back(vtkAnimSegPoseSeries::DescribePose(pose, index));
+  if (this->Method != vtkAnimSegSegmentation::FAITHFUL)
+  {
+    vtkNew<vtkPolyData> kept;
+    kept->ShallowCopy(pose);
+    kept->GetPointData()->Initialize();
+    in.Kept.push_back(kept.GetPointer());
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -285,52 +530,43 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
                      "in the reader or source");
     return 0;
   }
-  const int count = static_cast<int>(in.Times.size());
-  if (in.NextPose == 0 && !this->Begin(rest))
-  {
+  // Any failure ends this process's loop; with several processes all of them then fail at the
+  // agreement that follows the loop.
+  auto fail = [&]() {
+    this->AgreeOnSuccess(false);
     this->EndLoop(request);
     return 0;
-  }
-
-  // The pose of this update: one pose, of the rest pose's mesh.
-  const int index = in.NextPose;
-  if (vtkAnimSegPoseSeries::GetNumberOfPoses(input) != 1)
+  };
+  if (in.NextOwn == 0 && !this->Begin(rest))
   {
-    vtkErrorMacro(<< "pose " << index << ": the input gave "
-                  << vtkAnimSegPoseSeries::GetNumberOfPoses(input)
-                  << " poses for one requested time (is it a streaming producer?)");
-    this->EndLoop(request);
-    return 0;
+    return fail();
   }
-  vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(input, 0);
-  const std::string fault = vtkAnimSegPoseSeries::Validate(input, rest, 1, false);
-  if (!fault.empty())
+  const int own = static_cast<int>(in.OwnPoses.size());
+  const bool last = own == 0 || in.NextOwn + 1 == own;
+  if (own > 0)
   {
-    vtkErrorMacro(<< "pose " << index << " of " << count << ": " << fault);
-    this->EndLoop(request);
-    return 0;
+    const int index = in.OwnPoses[static_cast<size_t>(in.NextOwn)];
+    if (!this->TakePose(input, rest, index))
+    {
+      return fail();
+    }
+    if ((static_cast<int>(in.Waiting.size()) >= in.Threads || last) && !this->FlushPoses())
+    {
+      return fail();
+    }
+    this->UpdateProgress(static_cast<double>(in.NextOwn + 1) / static_cast<double>(own + 1));
   }
-  in.Waiting.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
-  in.WaitingNames.push_back(vtkAnimSegPoseSeries::DescribePose(pose, index));
-  if (this->Method != vtkAnimSegSegmentation::FAITHFUL)
-  {
-    vtkNew<vtkPolyData> kept;
-    kept->ShallowCopy(pose);
-    kept->GetPointData()->Initialize();
-    in.Kept.push_back(kept.GetPointer());
-  }
-  const bool last = index + 1 == count;
-  if ((static_cast<int>(in.Waiting.size()) >= in.Threads || last) && !this->FlushPoses())
-  {
-    this->EndLoop(request);
-    return 0;
-  }
-  this->UpdateProgress(static_cast<double>(index + 1) / static_cast<double>(count + 1));
   if (!last)
   {
-    in.NextPose = index + 1;
+    ++in.NextOwn;
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
     return 1;
+  }
+  if (!this->AgreeOnSuccess(true))
+  {
+    vtkErrorMacro(<< "another process failed (see its message)");
+    this->EndLoop(request);
+    return 0;
   }
   const bool finished = this->Finish(rest, output);
   this->EndLoop(request);

@@ -25,6 +25,15 @@
  * The SegmentId is identical to that of vtkAnimSegSegmentation with the same settings on the
  * whole series (OverSegmentationMode offline; the feature chosen by the method).
  *
+ * Many processes (Controller with several processes, e.g. a vtkMPIController under mpirun): the
+ * poses are dealt round robin (pose i to process i mod R); each process reads and computes only
+ * its own, then the partial over-segmentations are reduced to process 0 by
+ * animseg::CombineSegmentations (label intersection and connected components, an associative
+ * operation) in a binary tree; process 0 gathers what the last stage needs (each pose's cluster
+ * labels for Faithful, each pose's coordinates for Default), runs it and broadcasts the result:
+ * every process's output is the segmentation, identical to the single-process one. A failure on
+ * any process fails the execution on all of them (one agreement at the end of the loop).
+ *
  * Progress events report the poses done; GetNumberOfPosesDone() and the per-phase seconds
  * (GetPoseStageSeconds: reading excluded, GetFinalStageSeconds) are kept after an execution.
  * Errors (no time steps on the input, a pose that is not of the rest pose's mesh, a bad pose)
@@ -39,6 +48,7 @@
 #include <memory>
 
 class vtkAlgorithmOutput;
+class vtkMultiProcessController;
 
 class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegStreamedSegmentation : public vtkPolyDataAlgorithm
 {
@@ -92,6 +102,14 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /// The processes that share the poses; default: the global controller
+  /// (vtkMultiProcessController::GetGlobalController(), none outside MPI). Null or one process:
+  /// everything here.
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
+
   /// Connects the rest pose (input port 1).
   void SetRestPoseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -139,10 +157,25 @@ private:
   bool Begin(vtkPolyData* rest);
   /// Adds the waiting poses to the stream; false (error reported) when one is bad.
   bool FlushPoses();
-  /// The last stage once every pose is in; fills `output`.
+  /// Checks the pose of this update (pose `index`) and queues it.
+  bool TakePose(vtkDataObject* input, vtkPolyData* rest, int index);
+  /// The last stage once every pose is in (collective with several processes); fills `output`.
   bool Finish(vtkPolyData* rest, vtkPolyData* output);
+  /// The last stage itself, from the over-segmentation of all poses (process 0).
+  bool SegmentOnThisProcess(vtkPolyData* rest);
   /// Ends an execution (success or not): the loop state is reset.
   void EndLoop(vtkInformation* request);
+  /// Whether every process succeeded so far (a collective call with several processes).
+  bool AgreeOnSuccess(bool succeeded);
+  /// Several processes: the over-segmentation of all poses on process 0 (reduction tree), into
+  /// the internal over-segmentation.
+  void ReduceOverSegmentation();
+  /// Several processes: on process 0, the cluster labels (Faithful) or coordinates (Default) of
+  /// every pose, in pose order, from their processes.
+  void GatherPoses(vtkPolyData* rest);
+  /// Several processes: process 0's result (the internal labels and the counts) to every
+  /// process.
+  void BroadcastResult();
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

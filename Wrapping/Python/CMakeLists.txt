@@ -28,6 +28,7 @@ vtk_module_wrap_python(
 set(animseg_python_files
   animseg/__init__.py
   animseg/series.py
+  animseg/parallel.py
   animseg/pipeline.py
   animseg/rig.py
   animseg/viewer.py)

@@ -28,6 +28,7 @@ from animseg.series import (  # noqa: F401
     validate,
     write,
 )
+from animseg.parallel import mpi_controller  # noqa: F401
 from animseg.pipeline import segment, segment_streamed  # noqa: F401
 from animseg.rig import rig  # noqa: F401
 from animseg.viewer import view  # noqa: F401

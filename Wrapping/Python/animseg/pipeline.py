@@ -70,14 +70,16 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
 
 
 def segment_streamed(path, rest=None, method="default", segments=18, clusters=0, h=None,
-                     clustering="topdown", refine_iterations=10):
+                     clustering="topdown", refine_iterations=10, controller=None):
     """Segments the animation at ``path`` (a folder of frames or a .pvd) reading one pose at a
     time, and returns the rest pose (``vtkPolyData``) with ``SegmentId``.
 
     The result equals ``segment`` on the whole series with the same settings. The faithful
     method keeps 4 bytes per vertex per pose, whatever the size of the poses; the default method
     still keeps every pose for its motion merge. ``rest`` names a rest-pose file (default: the
-    ``rest.<ext>`` file beside the frames, else the first frame).
+    ``rest.<ext>`` file beside the frames, else the first frame). Under mpirun the poses are
+    shared among the processes of ``controller`` (default: VTK's global controller, see
+    ``animseg.mpi_controller``); every process returns the same result.
     """
     if method not in ("default", "faithful"):
         raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
@@ -88,6 +90,8 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     reader.StreamPosesOn()
     _update(reader, f"reading {path}")  # the first pose and the rest pose only
     seg = vtkAnimSegStreamedSegmentation()
+    if controller is not None:
+        seg.SetController(controller)
     seg.SetInputConnection(0, reader.GetOutputPort(0))
     seg.SetRestPoseConnection(reader.GetOutputPort(1))
     if method == "faithful":

@@ -64,6 +64,8 @@ public:
   const Labels& PoseClusters(int index) const { return this->Builder.PoseLabels(index); }
   /// The per-pose cluster labels of every pose so far, in order.
   const std::vector<Labels>& AllPoseClusters() const { return this->Builder.AllPoseLabels(); }
+  /// The vertex adjacency of the mesh (built by Initialize).
+  const VertexAdjacency& Adjacency() const { return this->Topology.GetAdjacency(); }
   /// The over-segmentation of the poses so far (#V ids numbered by smallest vertex).
   const Labels& Segments() { return this->Builder.Segments(); }
   int NumberOfSegments() { return this->Builder.NumberOfSegments(); }
