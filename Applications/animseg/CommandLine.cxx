@@ -1,5 +1,7 @@
 #include "CommandLine.h"
 
+#include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -11,6 +13,20 @@ namespace
 bool IsOptionWord(const std::string& word)
 {
   return word.size() > 2 && word[0] == '-' && word[1] == '-';
+}
+
+/// `text` as an int; false when it is not a whole integer in the int range.
+bool ParseInt(const std::string& text, int& value)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long parsed = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || parsed < INT_MIN || parsed > INT_MAX)
+  {
+    return false;
+  }
+  value = static_cast<int>(parsed);
+  return true;
 }
 } // namespace
 
@@ -150,14 +166,13 @@ std::vector<std::string> CommandLine::GetAll(const std::string& name) const
 int CommandLine::GetInt(const std::string& name) const
 {
   const std::string text = this->Get(name);
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0')
+  int value = 0;
+  if (!ParseInt(text, value))
   {
     throw UsageError(
       "animseg " + this->Command + ": --" + name + " needs an integer, got '" + text + "'");
   }
-  return static_cast<int>(value);
+  return value;
 }
 
 double CommandLine::GetDouble(const std::string& name) const
@@ -178,16 +193,31 @@ std::vector<int> CommandLine::GetInts(const std::string& name) const
   std::vector<int> values;
   for (const std::string& text : this->GetAll(name))
   {
-    char* end = nullptr;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0')
+    int value = 0;
+    if (!ParseInt(text, value))
     {
       throw UsageError(
         "animseg " + this->Command + ": --" + name + " needs integers, got '" + text + "'");
     }
-    values.push_back(static_cast<int>(value));
+    values.push_back(value);
   }
   return values;
+}
+
+int CommandLine::GetChoice(const std::string& name, const std::map<std::string, int>& choices) const
+{
+  const std::string value = this->Get(name);
+  auto found = choices.find(value);
+  if (found == choices.end())
+  {
+    std::string allowed;
+    for (const auto& choice : choices)
+    {
+      allowed += (allowed.empty() ? "" : ", ") + choice.first;
+    }
+    throw UsageError("--" + name + " must be one of " + allowed + ", got '" + value + "'");
+  }
+  return found->second;
 }
 
 std::string CommandLine::Positional(const std::string& name) const

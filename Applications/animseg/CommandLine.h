@@ -39,9 +39,13 @@ public:
   bool Has(const std::string& name) const;
   std::string Get(const std::string& name) const;
   std::vector<std::string> GetAll(const std::string& name) const;
+  /// An int option; a value that is not an integer or out of the int range is a UsageError.
   int GetInt(const std::string& name) const;
   double GetDouble(const std::string& name) const;
   std::vector<int> GetInts(const std::string& name) const;
+  /// The value of `name` among `choices` (word -> value); another word is a UsageError listing
+  /// the allowed ones.
+  int GetChoice(const std::string& name, const std::map<std::string, int>& choices) const;
   std::string Positional(const std::string& name) const;
 
   std::string Help() const;

@@ -18,33 +18,12 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace animseg_cli
 {
-namespace
-{
-int ParseChoice(const CommandLine& commandLine, const std::string& option,
-  const std::map<std::string, int>& choices)
-{
-  const std::string value = commandLine.Get(option);
-  auto found = choices.find(value);
-  if (found == choices.end())
-  {
-    std::string allowed;
-    for (const auto& choice : choices)
-    {
-      allowed += (allowed.empty() ? "" : ", ") + choice.first;
-    }
-    throw UsageError("--" + option + " must be one of " + allowed + ", got '" + value + "'");
-  }
-  return found->second;
-}
-} // namespace
-
 void AddSegmentationOptions(CommandLine& commandLine)
 {
   commandLine.AddOption("method", "default|faithful",
@@ -71,7 +50,7 @@ void AddSegmentationOptions(CommandLine& commandLine)
 
 void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation)
 {
-  const bool faithful = ParseChoice(commandLine, "method", { { "default", 0 }, { "faithful", 1 } });
+  const bool faithful = commandLine.GetChoice("method", { { "default", 0 }, { "faithful", 1 } });
   segmentation->SetMethod(faithful ? vtkAnimSegSegmentation::FAITHFUL : vtkAnimSegSegmentation::DEFAULT);
   const int clusters = commandLine.GetInt("clusters");
   if (clusters < 0)
@@ -104,21 +83,21 @@ void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentatio
     segmentation->SetNumberOfSegments(0);
   }
   const int mode =
-    ParseChoice(commandLine, "mode", { { "offline", 0 }, { "realtime", 1 }, { "variable", 2 } });
+    commandLine.GetChoice("mode", { { "offline", 0 }, { "realtime", 1 }, { "variable", 2 } });
   if (mode == 2 && !faithful)
   {
     throw UsageError("--mode variable needs --method faithful (the default method makes one "
                      "segmentation for all poses)");
   }
   segmentation->SetOverSegmentationMode(mode);
-  segmentation->SetFeature(ParseChoice(commandLine, "feature",
+  segmentation->SetFeature(commandLine.GetChoice("feature",
     { { "auto", vtkAnimSegSegmentation::FEATURE_BY_METHOD },
       { "angle", vtkAnimSegSegmentation::ROTATION_ANGLE },
       { "vector", vtkAnimSegSegmentation::ROTATION_VECTOR },
       { "stretch", vtkAnimSegSegmentation::STRETCH },
       { "displacement", vtkAnimSegSegmentation::DISPLACEMENT } }));
   segmentation->SetClusteringMethod(
-    ParseChoice(commandLine, "clustering", { { "topdown", 0 }, { "region", 1 } }));
+    commandLine.GetChoice("clustering", { { "topdown", 0 }, { "region", 1 } }));
   segmentation->SetUsePoseStage(!commandLine.Has("no-pose-stage"));
   const int refine = commandLine.GetInt("refine-iters");
   if (refine < 0)

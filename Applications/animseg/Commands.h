@@ -22,6 +22,7 @@ int RunBenchmark(const Arguments& arguments);
 int RunRender(const Arguments& arguments);
 int RunView(const Arguments& arguments);
 int RunRig(const Arguments& arguments);
+int RunSynth(const Arguments& arguments);
 
 class CommandLine;
 /// The segmentation options shared by segment and demo, and their application to the filter.

@@ -26,6 +26,7 @@ const std::map<std::string, Subcommand>& Subcommands()
     { "render", { animseg_cli::RunRender, "contact sheet of poses or resolutions, as PNG" } },
     { "rig", { animseg_cli::RunRig, "segment, fit a skinning rig and write it as .glb" } },
     { "segment", { animseg_cli::RunSegment, "segment an animation and write the series" } },
+    { "synth", { animseg_cli::RunSynth, "write a large synthetic animation, one pose at a time" } },
     { "view", { animseg_cli::RunView, "interactive viewer with pose and resolution sliders" } },
   };
   return commands;

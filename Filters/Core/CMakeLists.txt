@@ -2,6 +2,7 @@ set(classes
   vtkAnimSegPoseSeries
   vtkAnimSegPoseSeriesAlgorithm
   vtkAnimSegPoseStreaming
+  vtkAnimSegPoseStreamingExecutive
   vtkAnimSegPoseSeriesToTimeSteps)
 vtk_module_add_module(AnimSeg::Core
   CLASSES ${classes}

@@ -20,6 +20,13 @@
  * Every pose and the rest pose have double-precision points, share one triangle cell array and
  * one int point array named TruePartIdArrayName (the ground-truth part, 0..NumberOfParts-1).
  *
+ * Streaming (StreamPoses on, vtkAnimSegPoseStreaming): port 0 advertises one time step per frame
+ * (times 0..NumberOfPoses-1, those of the whole series) and an update makes a series of the one
+ * frame requested, bit-identical to that block of the whole series (points, arrays, name, time).
+ * The rig (mesh, rest pose, parts, blend weights) is made once and kept while the properties do
+ * not change, so memory is O(#V) however many frames are streamed; the rest pose (port 1) is not
+ * regenerated when only the requested frame changes.
+ *
  * Failures (a property out of range for the shape) are reported with vtkErrorMacro and make
  * RequestData return 0.
  */
@@ -28,6 +35,8 @@
 
 #include "AnimSegSegmentationModule.h"
 #include "vtkMultiBlockDataSetAlgorithm.h"
+
+#include <memory>
 
 class vtkAlgorithmOutput;
 class vtkPolyData;
@@ -130,6 +139,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Stream the frames one at a time (see the class description). Default off: port 0 holds
+   * every frame and reports no time steps.
+   */
+  vtkSetMacro(StreamPoses, bool);
+  vtkGetMacro(StreamPoses, bool);
+  vtkBooleanMacro(StreamPoses, bool);
+  ///@}
+
+  ///@{
   /// The rest pose (output port 1).
   vtkPolyData* GetRestPoseOutput();
   vtkAlgorithmOutput* GetRestPoseOutputPort() { return this->GetOutputPort(1); }
@@ -140,6 +159,10 @@ protected:
   ~vtkAnimSegSyntheticAnimationSource() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
@@ -152,8 +175,17 @@ protected:
   unsigned int Seed = 1;
   char* TruePartIdArrayName = nullptr;
   int NumberOfThreads = 0;
+  bool StreamPoses = false;
 
 private:
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+
+  /// Makes the rig and its VTK arrays unless they are current; false (error reported) on failure.
+  bool UpdateRig();
+  /// True when output port 1 holds the rest pose of the current properties.
+  bool RestPoseIsCurrent(vtkInformationVector* outputVector);
+
   vtkAnimSegSyntheticAnimationSource(const vtkAnimSegSyntheticAnimationSource&) = delete;
   void operator=(const vtkAnimSegSyntheticAnimationSource&) = delete;
 };

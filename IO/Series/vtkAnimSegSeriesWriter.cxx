@@ -2,18 +2,24 @@
 
 #include "AnimSegIOUtilities.h"
 #include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegPoseStreaming.h"
+#include "vtkAnimSegPoseStreamingExecutive.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCommand.h"
 #include "vtkDataObjectTree.h"
 #include "vtkErrorCode.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include "animseg/Threads.h"
@@ -129,10 +135,282 @@ std::string FormatTime(double t)
   std::snprintf(buffer, sizeof(buffer), "%.17g", t);
   return buffer;
 }
+
+/// A copy of `points` with coordinates of `type` (VTK_FLOAT, VTK_DOUBLE), rounded to nearest
+/// where narrower. vtkPoints::DeepCopy converts into the receiver's type and drops cached ranges.
+vtkSmartPointer<vtkPoints> CopyPoints(vtkPoints* points, int type)
+{
+  auto copy = vtkSmartPointer<vtkPoints>::New();
+  copy->SetDataType(type);
+  copy->DeepCopy(points);
+  return copy;
+}
+
+/// The private copy of a pose that is written: always a copy, also with one thread, since the
+/// XML writer's output depends on cached state of shared arrays (e.g. the information keys a
+/// previous write left) and a copy has none. Without `withCells` only the points, point data
+/// and field data are copied; `precision` is vtkAnimSegSeriesWriter::PointPrecision.
+vtkSmartPointer<vtkPolyData> CopyForWriting(vtkPolyData* pose, bool withCells, int precision)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  vtkPoints* points = pose->GetPoints();
+  const int type = !points ? VTK_VOID
+    : precision == vtkAnimSegSeriesWriter::FLOAT ? VTK_FLOAT
+    : precision == vtkAnimSegSeriesWriter::DOUBLE ? VTK_DOUBLE
+                                                   : points->GetDataType();
+  if (withCells)
+  {
+    copy->DeepCopy(pose);
+    if (points && type != points->GetDataType())
+    {
+      copy->SetPoints(CopyPoints(points, type));
+    }
+    return copy;
+  }
+  if (points)
+  {
+    copy->SetPoints(CopyPoints(points, type));
+  }
+  copy->GetPointData()->DeepCopy(pose->GetPointData());
+  copy->GetFieldData()->DeepCopy(pose->GetFieldData());
+  return copy;
+}
+
+/// "" when FileName and SeriesName are usable, else the error.
+std::string CheckNames(const std::string& fileName, const std::string& name)
+{
+  if (fileName.empty())
+  {
+    return "no FileName (target folder) given";
+  }
+  if (name.empty() || name[0] == '.' || name.find_first_of("/\\<>&\"'") != std::string::npos)
+  {
+    return "SeriesName " + Quote(name) +
+      " is not a plain file name (no '/', '\\', '<', '>', '&', quotes, no leading '.')";
+  }
+  return std::string();
+}
+
+/// With WriteFrameCells off the rest pose carries the frames' triangles: "" when `rest` has those
+/// of `series`, else the error (`context` names the poses checked).
+std::string CheckRestCarriesCells(vtkDataObject* series, vtkPolyData* rest, const std::string& context)
+{
+  if (!rest)
+  {
+    return "WriteFrameCells is off, so a rest pose (input port 1) is needed: it carries the "
+           "triangles of the frames";
+  }
+  const std::string fault = vtkAnimSegPoseSeries::Validate(series, rest, 1, false);
+  if (!fault.empty())
+  {
+    return "WriteFrameCells is off, so the rest pose must have the triangles of the frames (" +
+      context + "): " + fault;
+  }
+  return std::string();
+}
+
+/**
+ * A series folder being written (class description, "Atomicity"): the checked target DIR, the
+ * temporary sibling folder the files go to, and the swap into place. Unless committed, the
+ * temporary folder is removed when the object goes away.
+ */
+class StagedSeries
+{
+public:
+  StagedSeries() = default;
+  StagedSeries(const StagedSeries&) = delete;
+  StagedSeries& operator=(const StagedSeries&) = delete;
+  ~StagedSeries() { this->Abort(); }
+
+  /// Checks the target folder `fileName` and its parent (nothing is created); "" or the error.
+  std::string CheckTarget(const std::string& fileName)
+  {
+    std::error_code ec;
+    fs::path target = fs::absolute(fs::path(fileName), ec).lexically_normal();
+    if (target.filename().empty())
+    {
+      target = target.parent_path(); // "out/" -> "out"
+    }
+    const fs::path parent = target.parent_path();
+    if (target.filename().empty() || target.filename() == "." || target.filename() == ".." ||
+      parent.empty())
+    {
+      return "cannot write a series to " + Quote(fileName) + ": not a usable folder name";
+    }
+    if (!fs::exists(parent, ec))
+    {
+      return "cannot write series " + Quote(fileName) + ": the parent folder " +
+        Quote(parent.string()) + " does not exist";
+    }
+    if (!fs::is_directory(parent, ec))
+    {
+      return "cannot write series " + Quote(fileName) + ": " + Quote(parent.string()) +
+        " is not a folder";
+    }
+    this->Replacing = fs::exists(target, ec);
+    if (this->Replacing)
+    {
+      if (!fs::is_directory(target, ec))
+      {
+        return Quote(target.string()) + " exists and is not a folder; not replacing it";
+      }
+      const std::string notReplaceable = CheckReplaceable(target);
+      if (!notReplaceable.empty())
+      {
+        return notReplaceable;
+      }
+    }
+    this->Target = target;
+    return std::string();
+  }
+
+  /// Creates the temporary folder (and its frames/) for `poses` poses of series `name`.
+  std::string Create(const std::string& name, size_t poses)
+  {
+    this->Name = name;
+    this->Digits = 4;
+    for (size_t n = poses - 1; n >= 10000; n /= 10)
+    {
+      ++this->Digits;
+    }
+    std::error_code ec;
+    const fs::path temporary = UniqueSibling(this->Target, "tmp");
+    if (!fs::create_directory(temporary, ec) || ec)
+    {
+      return "cannot write series " + Quote(this->Target.string()) +
+        ": cannot create a folder in " + Quote(this->Target.parent_path().string()) +
+        (ec ? ": " + ec.message() : std::string());
+    }
+    this->Temporary = temporary;
+    if (!fs::create_directory(temporary / "frames", ec) || ec)
+    {
+      return "cannot create " + Quote((temporary / "frames").string()) +
+        (ec ? ": " + ec.message() : std::string());
+    }
+    return std::string();
+  }
+
+  /// Name of frame `index` relative to DIR: "frames/NAME_0003.vtp".
+  std::string FrameFile(size_t index) const
+  {
+    char number[32];
+    std::snprintf(number, sizeof(number), "%0*zu", this->Digits, index);
+    return "frames/" + this->Name + "_" + number + ".vtp";
+  }
+
+  /// Where `relative` (a name relative to DIR) is written now.
+  fs::path Staged(const std::string& relative) const { return this->Temporary / relative; }
+
+  const fs::path& GetTarget() const { return this->Target; }
+  fs::path CollectionFile() const { return this->Target / (this->Name + ".pvd"); }
+
+  /// Writes the .pvd (one DataSet per frame, at `times`) and moves the folder into place; "" or
+  /// the error. `warning` receives a message when the earlier DIR could not be deleted.
+  std::string Commit(const std::vector<double>& times, std::string& warning)
+  {
+    const fs::path pvd = this->Staged(this->Name + ".pvd");
+    std::ofstream out(pvd, std::ios::binary | std::ios::trunc);
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "  <Collection>\n";
+    for (size_t i = 0; i < times.size(); ++i)
+    {
+      out << "    <DataSet timestep=\"" << FormatTime(times[i]) << "\" group=\"\" part=\"0\" file=\""
+          << this->FrameFile(i) << "\"/>\n";
+    }
+    out << "  </Collection>\n</VTKFile>\n";
+    out.close();
+    if (!out)
+    {
+      return "cannot write " + Quote(pvd.string());
+    }
+
+    std::error_code ec;
+    const fs::path& target = this->Target;
+    if (this->Replacing)
+    {
+      const fs::path old = UniqueSibling(target, "old");
+      fs::rename(target, old, ec);
+      if (ec)
+      {
+        return "cannot replace " + Quote(target.string()) + ": renaming it aside failed: " +
+          ec.message();
+      }
+      fs::rename(this->Temporary, target, ec);
+      if (ec)
+      {
+        std::error_code back;
+        fs::rename(old, target, back);
+        return "cannot move the new series into " + Quote(target.string()) + ": " +
+          ec.message() + (back ? "; the earlier series is kept as " + Quote(old.string()) : "");
+      }
+      this->Temporary.clear();
+      std::error_code removeEc;
+      fs::remove_all(old, removeEc);
+      if (removeEc)
+      {
+        warning = "wrote " + Quote(target.string()) + " but could not delete the earlier" +
+          " series moved to " + Quote(old.string()) + ": " + removeEc.message();
+      }
+      return std::string();
+    }
+    fs::rename(this->Temporary, target, ec);
+    if (ec)
+    {
+      return "cannot move the new series into " + Quote(target.string()) + ": " + ec.message();
+    }
+    this->Temporary.clear();
+    return std::string();
+  }
+
+  /// Removes the temporary folder, if any (nothing else was touched).
+  void Abort()
+  {
+    if (!this->Temporary.empty())
+    {
+      std::error_code ignored;
+      fs::remove_all(this->Temporary, ignored);
+      this->Temporary.clear();
+    }
+  }
+
+private:
+  fs::path Target, Temporary;
+  std::string Name;
+  int Digits = 4;
+  bool Replacing = false;
+};
 } // namespace
+
+/// The write in progress (for a stream, across updates) and the file count of the testing hook.
+struct vtkAnimSegSeriesWriter::vtkInternals
+{
+  std::unique_ptr<StagedSeries> Staged;
+  int FilesWritten = 0;
+  std::vector<double> StreamTimes; ///< the input's time steps while streaming, else empty
+  int NextPose = 0;                ///< the pose the current update of a stream brings
+  std::vector<double> PoseTimes;   ///< the streamed poses' own times, in order
+
+  /// Starts a write (an unfinished earlier one is abandoned).
+  StagedSeries& Begin()
+  {
+    this->Staged.reset(new StagedSeries);
+    this->FilesWritten = 0;
+    this->PoseTimes.clear();
+    return *this->Staged;
+  }
+  /// Ends the write; an uncommitted one's temporary folder is removed.
+  void End()
+  {
+    this->Staged.reset();
+    this->NextPose = 0;
+    this->PoseTimes.clear();
+  }
+};
 
 //------------------------------------------------------------------------------
 vtkAnimSegSeriesWriter::vtkAnimSegSeriesWriter()
+  : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -148,6 +426,11 @@ void vtkAnimSegSeriesWriter::PrintSelf(ostream& os, vtkIndent indent)
      << (this->Compressor == NONE ? "None" : this->Compressor == ZLIB ? "ZLib" : "LZ4") << "\n";
   os << indent << "CompressionLevel: " << this->CompressionLevel << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "WriteFrameCells: " << (this->WriteFrameCells ? "On" : "Off") << "\n";
+  os << indent << "PointPrecision: "
+     << (this->PointPrecision == FLOAT ? "Float"
+                                       : this->PointPrecision == DOUBLE ? "Double" : "Keep")
+     << "\n";
   os << indent << "TestingFailAfterFiles: " << this->TestingFailAfterFiles << "\n";
 }
 
@@ -173,21 +456,99 @@ int vtkAnimSegSeriesWriter::FillInputPortInformation(int port, vtkInformation* i
   return 1;
 }
 
+vtkExecutive* vtkAnimSegSeriesWriter::CreateDefaultExecutive()
+{
+  return vtkAnimSegPoseStreamingExecutive::New();
+}
+
 //------------------------------------------------------------------------------
-int vtkAnimSegSeriesWriter::RequestData(
+int vtkAnimSegSeriesWriter::Write()
+{
+  this->Internals->End(); // a stream an earlier update left unfinished
+  this->WrittenCollection.clear();
+  this->SetErrorCode(vtkErrorCode::NoError);
+  const int ok = this->Superclass::Write();
+  if (ok && this->WrittenCollection.empty())
+  {
+    // The input failed to update (it reported why), so RequestData did not run or a stream
+    // ended before its last pose.
+    vtkInternals& stream = *this->Internals;
+    const std::string what = stream.Staged
+      ? "pose " + std::to_string(stream.NextPose) + " of " +
+        std::to_string(stream.StreamTimes.size())
+      : std::string("the series");
+    stream.End();
+    vtkErrorMacro(<< "nothing was written to " << Quote(this->FileName)
+                  << ": the input failed to produce " << what);
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return 0;
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkAnimSegSeriesWriter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+  {
+    return this->RequestUpdateExtent(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegSeriesWriter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (!inInfo)
+  {
+    return 1;
+  }
+  vtkInternals& stream = *this->Internals;
+  if (stream.NextPose == 0)
+  {
+    // A new write: stream when the input advertises its poses as time steps.
+    stream.StreamTimes = vtkAnimSegPoseStreaming::GetPoseTimes(inInfo);
+  }
+  if (stream.StreamTimes.empty())
+  {
+    vtkAnimSegPoseStreaming::RequestWholeSeries(inInfo);
+  }
+  else
+  {
+    vtkAnimSegPoseStreaming::RequestPose(
+      inInfo, stream.StreamTimes[static_cast<size_t>(stream.NextPose)]);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegSeriesWriter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector*)
+{
   this->SetErrorCode(vtkErrorCode::NoError);
-  this->WrittenCollection.clear();
   vtkDataObject* series = vtkDataObject::GetData(inputVector[0], 0);
   vtkPolyData* rest = inputVector[1]->GetNumberOfInformationObjects() > 0
     ? vtkPolyData::GetData(inputVector[1], 0)
     : nullptr;
-  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
-  const std::string error = this->WriteSeries(series, rest);
-  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  vtkInternals& stream = *this->Internals;
+  const bool streaming = !stream.StreamTimes.empty();
+  if (!streaming || stream.NextPose == 0)
+  {
+    this->WrittenCollection.clear();
+    this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  }
+  bool last = true;
+  const std::string error = streaming
+    ? this->WriteStreamedPose(series, rest, stream.NextPose, last)
+    : this->WriteSeries(series, rest);
   if (!error.empty())
   {
+    stream.End();
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    this->InvokeEvent(vtkCommand::EndEvent, nullptr);
     vtkErrorMacro(<< error);
     if (this->GetErrorCode() == vtkErrorCode::NoError)
     {
@@ -195,6 +556,14 @@ int vtkAnimSegSeriesWriter::RequestData(
     }
     return 0;
   }
+  if (!last)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  stream.End();
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
   this->WriteTime.Modified();
   return 1;
 }
@@ -202,16 +571,10 @@ int vtkAnimSegSeriesWriter::RequestData(
 //------------------------------------------------------------------------------
 std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyData* rest)
 {
-  // --- Check the request.
-  if (this->FileName.empty())
+  const std::string badNames = CheckNames(this->FileName, this->SeriesName);
+  if (!badNames.empty())
   {
-    return "no FileName (target folder) given";
-  }
-  const std::string& name = this->SeriesName;
-  if (name.empty() || name[0] == '.' || name.find_first_of("/\\<>&\"'") != std::string::npos)
-  {
-    return "SeriesName " + Quote(name) +
-      " is not a plain file name (no '/', '\\', '<', '>', '&', quotes, no leading '.')";
+    return badNames;
   }
   if (!series)
   {
@@ -229,98 +592,23 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
       return "pose " + std::to_string(i) + " is not a vtkPolyData; cannot write it";
     }
   }
-
-  std::error_code ec;
-  fs::path target = fs::absolute(fs::path(this->FileName), ec).lexically_normal();
-  if (target.filename().empty())
+  StagedSeries& staged = this->Internals->Begin();
+  std::string error = staged.CheckTarget(this->FileName);
+  if (error.empty() && !this->WriteFrameCells)
   {
-    target = target.parent_path(); // "out/" -> "out"
+    error = CheckRestCarriesCells(series, rest, "every pose");
   }
-  const fs::path parent = target.parent_path();
-  if (target.filename().empty() || target.filename() == "." || target.filename() == ".." ||
-    parent.empty())
+  if (error.empty())
   {
-    return "cannot write a series to " + Quote(this->FileName) + ": not a usable folder name";
+    error = staged.Create(this->SeriesName, poses.size());
   }
-  if (!fs::exists(parent, ec))
+  if (!error.empty())
   {
-    return "cannot write series " + Quote(this->FileName) + ": the parent folder " +
-      Quote(parent.string()) + " does not exist";
+    return error;
   }
-  if (!fs::is_directory(parent, ec))
-  {
-    return "cannot write series " + Quote(this->FileName) + ": " + Quote(parent.string()) +
-      " is not a folder";
-  }
-  const bool replacing = fs::exists(target, ec);
-  if (replacing)
-  {
-    if (!fs::is_directory(target, ec))
-    {
-      return Quote(target.string()) + " exists and is not a folder; not replacing it";
-    }
-    const std::string notReplaceable = CheckReplaceable(target);
-    if (!notReplaceable.empty())
-    {
-      return notReplaceable;
-    }
-  }
-
-  // Times: the poses' own when strictly increasing, else the indices.
-  std::vector<double> times(poses.size());
-  bool increasing = true;
-  for (size_t i = 0; i < poses.size(); ++i)
-  {
-    times[i] = vtkAnimSegPoseSeries::GetPoseTime(poses[i], static_cast<double>(i));
-    increasing = increasing && (i == 0 || times[i] > times[i - 1]);
-  }
-  if (!increasing)
-  {
-    vtkWarningMacro(<< "the pose times of the series written to " << Quote(this->FileName)
-                    << " are not strictly increasing; writing the pose indices as timesteps");
-    for (size_t i = 0; i < poses.size(); ++i)
-    {
-      times[i] = static_cast<double>(i);
-    }
-  }
-
-  // --- Write everything into a temporary sibling folder.
-  const fs::path temporary = UniqueSibling(target, "tmp");
-  if (!fs::create_directory(temporary, ec) || ec)
-  {
-    return "cannot write series " + Quote(target.string()) + ": cannot create a folder in " +
-      Quote(parent.string()) + (ec ? ": " + ec.message() : std::string());
-  }
-  auto fail = [&](const std::string& message) {
-    std::error_code ignored;
-    fs::remove_all(temporary, ignored);
-    return message;
-  };
-  if (!fs::create_directory(temporary / "frames", ec) || ec)
-  {
-    return fail("cannot create " + Quote((temporary / "frames").string()) +
-      (ec ? ": " + ec.message() : std::string()));
-  }
-
-  int written = 0;
-  auto simulatedFailure = [&]() {
-    return this->TestingFailAfterFiles >= 0 && written >= this->TestingFailAfterFiles;
-  };
-  int digits = 4;
-  for (size_t n = poses.size() - 1; n >= 10000; n /= 10)
-  {
-    ++digits;
-  }
-  std::vector<std::string> relativeFiles(poses.size());
-  for (size_t i = 0; i < poses.size(); ++i)
-  {
-    char index[32];
-    std::snprintf(index, sizeof(index), "%0*zu", digits, i);
-    relativeFiles[i] = "frames/" + name + "_" + index + ".vtp";
-  }
-  // Poses are written in parallel chunks of `threads`. Each worker writes a private deep copy
-  // made on this thread, so that no VTK object (poses may share arrays and cell arrays) is
-  // touched by two threads at once; the files do not depend on the thread count.
+  // Poses are written in parallel chunks of `threads`. Each worker writes a private copy made on
+  // this thread, so that no VTK object (poses may share arrays and cell arrays) is touched by
+  // two threads at once; the files do not depend on the thread count.
   const size_t threads = static_cast<size_t>(
     std::max(1, std::min(animseg::ResolveThreadCount(this->NumberOfThreads),
                   static_cast<int>(poses.size()))));
@@ -331,14 +619,11 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     std::vector<std::string> errors(end - begin);
     for (size_t i = begin; i < end; ++i)
     {
-      // Always a copy, also with one thread: the XML writer's output depends on cached state
-      // of shared arrays (e.g. the information keys a previous write left), a copy has none.
-      copies[i - begin] = vtkSmartPointer<vtkPolyData>::New();
-      copies[i - begin]->DeepCopy(poses[i]);
+      copies[i - begin] = CopyForWriting(poses[i], this->WriteFrameCells, this->PointPrecision);
     }
     auto work = [&](size_t i) {
-      errors[i - begin] = WritePolyData(
-        copies[i - begin], temporary / relativeFiles[i], this->Compressor, this->CompressionLevel);
+      errors[i - begin] = WritePolyData(copies[i - begin], staged.Staged(staged.FrameFile(i)),
+        this->Compressor, this->CompressionLevel);
     };
     std::vector<std::thread> pool;
     size_t last = end;
@@ -366,94 +651,149 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     {
       if (!errors[i - begin].empty())
       {
-        return fail("cannot write " + vtkAnimSegPoseSeries::DescribePose(poses[i], int(i)) +
-          " of series " + Quote(target.string()) + ": " + errors[i - begin]);
+        return "cannot write " + vtkAnimSegPoseSeries::DescribePose(poses[i], int(i)) +
+          " of series " + Quote(staged.GetTarget().string()) + ": " + errors[i - begin];
       }
-      ++written;
+      ++this->Internals->FilesWritten;
     }
     if (last < end)
     {
-      return fail("simulated failure (testing hook) before writing pose " + std::to_string(last));
+      return "simulated failure (testing hook) before writing pose " + std::to_string(last);
     }
     this->UpdateProgress(0.95 * static_cast<double>(end) / static_cast<double>(poses.size()));
+  }
+  std::vector<double> times(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i)
+  {
+    times[i] = vtkAnimSegPoseSeries::GetPoseTime(poses[i], static_cast<double>(i));
+  }
+  return this->FinishSeries(times, rest);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegSeriesWriter::WriteStreamedPose(
+  vtkDataObject* series, vtkPolyData* rest, int index, bool& last)
+{
+  vtkInternals& stream = *this->Internals;
+  const size_t count = stream.StreamTimes.size();
+  const std::string which = "streamed pose " + std::to_string(index) + " of " + std::to_string(count);
+  if (index == 0)
+  {
+    std::string error = CheckNames(this->FileName, this->SeriesName);
+    StagedSeries& started = stream.Begin();
+    if (error.empty())
+    {
+      error = started.CheckTarget(this->FileName);
+    }
+    if (error.empty() && !this->WriteFrameCells && !rest)
+    {
+      error = CheckRestCarriesCells(series, rest, which);
+    }
+    if (error.empty())
+    {
+      error = started.Create(this->SeriesName, count);
+    }
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  StagedSeries& staged = *stream.Staged;
+  const std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(series);
+  if (poses.size() != 1 || !poses[0])
+  {
+    return which + ": the input should bring a series of one vtkPolyData pose per update, not " +
+      (poses.size() == 1 ? std::string("a leaf of another type")
+                         : std::to_string(poses.size()) + " leaves");
+  }
+  vtkPolyData* pose = poses[0];
+  if (!this->WriteFrameCells)
+  {
+    const std::string error = CheckRestCarriesCells(series, rest, which);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  if (this->TestingFailAfterFiles >= 0 && stream.FilesWritten >= this->TestingFailAfterFiles)
+  {
+    return "simulated failure (testing hook) before writing pose " + std::to_string(index);
+  }
+  const std::string error = WritePolyData(CopyForWriting(pose, this->WriteFrameCells,
+                                            this->PointPrecision),
+    staged.Staged(staged.FrameFile(static_cast<size_t>(index))), this->Compressor,
+    this->CompressionLevel);
+  if (!error.empty())
+  {
+    return "cannot write " + vtkAnimSegPoseSeries::DescribePose(pose, index) + " of series " +
+      Quote(staged.GetTarget().string()) + ": " + error;
+  }
+  ++stream.FilesWritten;
+  stream.PoseTimes.push_back(vtkAnimSegPoseSeries::GetPoseTime(pose, static_cast<double>(index)));
+  this->UpdateProgress(0.95 * static_cast<double>(index + 1) / static_cast<double>(count));
+  last = static_cast<size_t>(index) + 1 == count;
+  if (!last)
+  {
+    stream.NextPose = index + 1;
+    return std::string();
+  }
+  return this->FinishSeries(stream.PoseTimes, rest);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegSeriesWriter::FinishSeries(std::vector<double> times, vtkPolyData* rest)
+{
+  StagedSeries& staged = *this->Internals->Staged;
+  int& written = this->Internals->FilesWritten;
+  auto simulatedFailure = [&]() {
+    return this->TestingFailAfterFiles >= 0 && written >= this->TestingFailAfterFiles;
+  };
+  // Times: the poses' own when strictly increasing, else the indices.
+  bool increasing = true;
+  for (size_t i = 1; i < times.size() && increasing; ++i)
+  {
+    increasing = times[i] > times[i - 1];
+  }
+  if (!increasing)
+  {
+    vtkWarningMacro(<< "the pose times of the series written to " << Quote(this->FileName)
+                    << " are not strictly increasing; writing the pose indices as timesteps");
+    for (size_t i = 0; i < times.size(); ++i)
+    {
+      times[i] = static_cast<double>(i);
+    }
   }
   if (rest)
   {
     if (simulatedFailure())
     {
-      return fail("simulated failure (testing hook) before writing the rest pose");
+      return "simulated failure (testing hook) before writing the rest pose";
     }
-    vtkNew<vtkPolyData> restCopy;
-    restCopy->DeepCopy(rest);
     const std::string error =
-      WritePolyData(restCopy, temporary / "rest.vtp", this->Compressor, this->CompressionLevel);
+      WritePolyData(CopyForWriting(rest, /*withCells*/ true, this->PointPrecision),
+        staged.Staged("rest.vtp"), this->Compressor, this->CompressionLevel);
     if (!error.empty())
     {
-      return fail("cannot write the rest pose of series " + Quote(target.string()) + ": " + error);
+      return "cannot write the rest pose of series " + Quote(staged.GetTarget().string()) + ": " +
+        error;
     }
     ++written;
   }
   if (simulatedFailure())
   {
-    return fail("simulated failure (testing hook) before writing the .pvd file");
+    return "simulated failure (testing hook) before writing the .pvd file";
   }
+  std::string warning;
+  const std::string error = staged.Commit(times, warning);
+  if (!error.empty())
   {
-    const fs::path pvd = temporary / (name + ".pvd");
-    std::ofstream out(pvd, std::ios::binary | std::ios::trunc);
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <Collection>\n";
-    for (size_t i = 0; i < poses.size(); ++i)
-    {
-      out << "    <DataSet timestep=\"" << FormatTime(times[i]) << "\" group=\"\" part=\"0\" file=\""
-          << relativeFiles[i] << "\"/>\n";
-    }
-    out << "  </Collection>\n</VTKFile>\n";
-    out.close();
-    if (!out)
-    {
-      return fail("cannot write " + Quote(pvd.string()));
-    }
-    ++written;
+    return error;
   }
-
-  // --- Swap the complete folder in.
-  if (replacing)
+  if (!warning.empty())
   {
-    const fs::path old = UniqueSibling(target, "old");
-    fs::rename(target, old, ec);
-    if (ec)
-    {
-      return fail("cannot replace " + Quote(target.string()) + ": renaming it aside failed: " +
-        ec.message());
-    }
-    fs::rename(temporary, target, ec);
-    if (ec)
-    {
-      std::error_code back;
-      fs::rename(old, target, back);
-      return fail("cannot move the new series into " + Quote(target.string()) + ": " +
-        ec.message() + (back ? "; the earlier series is kept as " + Quote(old.string()) : ""));
-    }
-    std::error_code removeEc;
-    fs::remove_all(old, removeEc);
-    if (removeEc)
-    {
-      vtkWarningMacro(<< "wrote " << Quote(target.string()) << " but could not delete the earlier"
-                      << " series moved to " << Quote(old.string()) << ": "
-                      << removeEc.message());
-    }
+    vtkWarningMacro(<< warning);
   }
-  else
-  {
-    fs::rename(temporary, target, ec);
-    if (ec)
-    {
-      return fail("cannot move the new series into " + Quote(target.string()) + ": " +
-        ec.message());
-    }
-  }
-  this->WrittenCollection = (target / (name + ".pvd")).string();
+  this->WrittenCollection = staged.CollectionFile().string();
   this->UpdateProgress(1.0);
   return std::string();
 }

@@ -13,8 +13,9 @@
  * DIR/frames/NAME_0000.vtp ...    one file per pose, in series order (4 digits or more)
  * DIR/rest.vtp                    the rest pose, only when port 1 has one
  * ```
- * Each .vtp is binary, zlib-compressed, appended (raw) data, with every point, cell and field
- * array of the pose. The timestep of pose i is vtkAnimSegPoseSeries::GetPoseTime(pose, i); when
+ * Each .vtp is binary, compressed (Compressor), appended (raw) data, with every point, cell and
+ * field array of the pose; with WriteFrameCells off the frames hold no cells (the rest pose
+ * carries them), and PointPrecision may convert the points. The timestep of pose i is vtkAnimSegPoseSeries::GetPoseTime(pose, i); when
  * those times are not strictly increasing the indices 0,1,2.. are written instead (with a
  * warning), so that the series' order survives any .pvd reader. Times are written with 17
  * significant digits, so they read back exactly. vtkAnimSegSequenceReader reads DIR (or
@@ -28,7 +29,17 @@
  * earlier DIR untouched (renamed back if needed). To avoid deleting unrelated data, an existing
  * DIR is replaced only when it is empty or looks like this writer's output (nothing but `.pvd`
  * files, `rest.vtp` and a `frames` folder); otherwise the write fails. The parent of DIR must
- * exist. Every failure is a vtkErrorMacro naming the path, and Write() returns 0.
+ * exist. Every failure is a vtkErrorMacro naming the path, and Write() returns 0 (also when the
+ * input failed to update, so that nothing was written).
+ *
+ * Streaming: when the input advertises time steps (a streaming producer, see
+ * vtkAnimSegPoseStreaming, e.g. vtkAnimSegSyntheticAnimationSource with StreamPoses on), Write()
+ * asks for the poses one at a time (CONTINUE_EXECUTING), writes each pose's file as it arrives
+ * and the .pvd at the end, so that memory does not grow with the number of poses; each update
+ * must bring a series of one pose. The files are the same as for the whole series in memory, and
+ * so are the atomicity guarantees: a pose the input fails to produce, like any other failure,
+ * removes the temporary folder and leaves DIR untouched. NumberOfThreads does not apply (one pose
+ * is written at a time).
  */
 #ifndef vtkAnimSegSeriesWriter_h
 #define vtkAnimSegSeriesWriter_h
@@ -36,7 +47,9 @@
 #include "AnimSegIOModule.h"
 #include "vtkWriter.h"
 
+#include <memory>
 #include <string>
+#include <vector>
 
 class vtkAlgorithmOutput;
 class vtkPolyData;
@@ -97,6 +110,38 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether the frames' files hold the cells. Default on. Off: the frames are written with
+   * their points, point data and field data only, and the rest pose, required then on port 1
+   * with the same triangles as the poses (else the write fails), carries the triangles in
+   * DIR/rest.vtp. For large animations the cells are most of the size: a million vertices have
+   * two million triangles, 24 bytes each per frame against 12 bytes per vertex of float32 points.
+   */
+  vtkSetMacro(WriteFrameCells, bool);
+  vtkGetMacro(WriteFrameCells, bool);
+  vtkBooleanMacro(WriteFrameCells, bool);
+  ///@}
+
+  enum PointPrecisions
+  {
+    KEEP = 0,  ///< each pose's own point type
+    FLOAT = 1, ///< float32
+    DOUBLE = 2 ///< float64
+  };
+
+  ///@{
+  /// Precision of the points written (frames and rest pose). Default KEEP. FLOAT halves the
+  /// size of double-precision points but rounds every coordinate to the nearest float32 (about
+  /// 7 significant digits), so the files no longer read back bit-identical; DOUBLE widens
+  /// float32 points exactly.
+  vtkSetClampMacro(PointPrecision, int, KEEP, DOUBLE);
+  vtkGetMacro(PointPrecision, int);
+  void SetPointPrecisionToKeep() { this->SetPointPrecision(KEEP); }
+  void SetPointPrecisionToFloat() { this->SetPointPrecision(FLOAT); }
+  void SetPointPrecisionToDouble() { this->SetPointPrecision(DOUBLE); }
+  ///@}
+
+  ///@{
   /// The rest pose to write as DIR/rest.vtp (input port 1, optional).
   void SetRestPoseData(vtkPolyData* rest);
   void SetRestPoseConnection(vtkAlgorithmOutput* output);
@@ -112,27 +157,46 @@ public:
   /// The .pvd path that a successful write made (DIR/NAME.pvd), "" before.
   const char* GetWrittenCollectionFileName() { return this->WrittenCollection.c_str(); }
 
+  /// Writes the series (see the class description); 1 on success.
+  int Write() override;
+
 protected:
   vtkAnimSegSeriesWriter();
   ~vtkAnimSegSeriesWriter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  vtkExecutive* CreateDefaultExecutive() override;
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   void WriteData() override {}
 
-  /// Writes the whole series; "" on success, else the error message.
+  /// Writes a whole series held in memory; "" on success, else the error message.
   std::string WriteSeries(vtkDataObject* series, vtkPolyData* rest);
+  /// Writes the streamed pose `index` (a one-pose series); after the last (`last` set) the rest
+  /// pose and the .pvd. "" on success, else the error message.
+  std::string WriteStreamedPose(vtkDataObject* pose, vtkPolyData* rest, int index, bool& last);
+  /// Writes the rest pose (when given) and the .pvd of the write in progress, then moves the
+  /// folder into place; "" or the error.
+  std::string FinishSeries(std::vector<double> times, vtkPolyData* rest);
 
   std::string FileName;
   std::string SeriesName = "series";
   int Compressor = LZ4;
   int CompressionLevel = 1;
   int NumberOfThreads = 0;
+  bool WriteFrameCells = true;
+  int PointPrecision = KEEP;
   int TestingFailAfterFiles = -1;
   std::string WrittenCollection;
 
 private:
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+
   vtkAnimSegSeriesWriter(const vtkAnimSegSeriesWriter&) = delete;
   void operator=(const vtkAnimSegSeriesWriter&) = delete;
 };

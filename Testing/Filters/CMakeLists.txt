@@ -15,3 +15,4 @@ foreach(test_source IN LISTS animseg_filter_tests)
 endforeach()
 target_link_libraries(FilterTestRigFit PRIVATE AnimSeg::IOGLTF VTK::IOGeometry TinyGLTF::TinyGLTF
   Eigen3::Eigen)
+target_link_libraries(FilterTestSeriesWriter PRIVATE VTK::IOXML)

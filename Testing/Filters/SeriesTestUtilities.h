@@ -1,15 +1,24 @@
 /**
  * Helpers shared by the reader and writer tests (TestSequenceReader, TestSeriesWriter): a
- * temporary folder removed with its contents, an observer that collects message text, and the
- * cell connectivity of a polydata.
+ * temporary folder removed with its contents, an observer that collects message text, the cell
+ * connectivity of a polydata, and a streaming producer of an in-memory series.
  */
 #ifndef SeriesTestUtilities_h
 #define SeriesTestUtilities_h
 
+#include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegPoseStreaming.h"
+
 #include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockDataSetAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <filesystem>
 #include <random>
@@ -75,6 +84,65 @@ inline std::vector<vtkIdType> Connectivity(vtkPolyData* pd)
   }
   return ids;
 }
+/// A streaming producer (vtkAnimSegPoseStreaming) of the poses of `Series`: it advertises one
+/// time step per pose (its time value, else its index) and each update outputs a series of the
+/// requested pose alone (a shallow copy). FailAtPose >= 0 makes the update of that pose fail;
+/// WholeSeriesPerUpdate makes every update bring the whole series instead (a faulty producer).
+class PoseStreamer : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static PoseStreamer* New()
+  {
+    auto* result = new PoseStreamer;
+    result->InitializeObjectBase();
+    return result;
+  }
+  vtkTypeMacro(PoseStreamer, vtkMultiBlockDataSetAlgorithm);
+
+  vtkSmartPointer<vtkDataObject> Series;
+  int FailAtPose = -1;
+  bool WholeSeriesPerUpdate = false;
+  std::vector<int> PosesMade; ///< the pose of each execution, in order
+
+protected:
+  PoseStreamer() { this->SetNumberOfInputPorts(0); }
+
+  std::vector<double> Times()
+  {
+    std::vector<double> times;
+    for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(this->Series))
+    {
+      times.push_back(vtkAnimSegPoseSeries::GetPoseTime(pose, static_cast<double>(times.size())));
+    }
+    return times;
+  }
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    vtkAnimSegPoseStreaming::AdvertisePoses(out->GetInformationObject(0), this->Times());
+    return 1;
+  }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    const std::vector<double> times = this->Times();
+    const int index = vtkAnimSegPoseStreaming::GetRequestedPose(out->GetInformationObject(0), times);
+    this->PosesMade.push_back(index);
+    if (index == this->FailAtPose)
+    {
+      vtkErrorMacro(<< "cannot make pose " << index << " (testing)");
+      return 0;
+    }
+    vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(out, 0);
+    const int count = this->WholeSeriesPerUpdate ? static_cast<int>(times.size()) : 1;
+    for (int k = 0; k < count; ++k)
+    {
+      vtkNew<vtkPolyData> pose;
+      pose->ShallowCopy(vtkAnimSegPoseSeries::GetPose(this->Series, count == 1 ? index : k));
+      output->SetBlock(static_cast<unsigned int>(k), pose);
+    }
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), times[static_cast<size_t>(index)]);
+    return 1;
+  }
+};
 } // namespace animseg_test
 
 #endif

@@ -3,7 +3,9 @@
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSequenceReader.h"
 #include "vtkAnimSegSeriesWriter.h"
+#include "vtkAnimSegSyntheticAnimationSource.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -23,6 +25,7 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
 
@@ -32,6 +35,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -230,6 +234,35 @@ bool Contains(const std::string& text, const std::string& part)
   return text.find(part) != std::string::npos;
 }
 
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// Every file under `dir`: its path relative to `dir` and its bytes.
+std::map<std::string, std::string> FolderFiles(const fs::path& dir)
+{
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+  {
+    if (entry.is_regular_file())
+    {
+      files[fs::relative(entry.path(), dir).string()] = Slurp(entry.path().string());
+    }
+  }
+  return files;
+}
+
+/// A .vtp file read with VTK's own reader.
+vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
 vtkSmartPointer<vtkAnimSegSequenceReader> ReadBack(const std::string& path)
 {
   auto reader = vtkSmartPointer<vtkAnimSegSequenceReader>::New();
@@ -351,16 +384,12 @@ TEST(SeriesWriter, FilesDoNotDependOnTheThreadCount)
     std::string errors;
     ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
   }
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
   for (const std::string file : { "series.pvd", "frames/series_0000.vtp", "frames/series_0004.vtp" })
   {
-    const std::string one = slurp(dir / ("t1/" + file));
+    const std::string one = Slurp(dir / ("t1/" + file));
     EXPECT_FALSE(one.empty()) << file;
-    EXPECT_TRUE(one == slurp(dir / ("t2/" + file))) << file << " differs for 2 threads";
-    EXPECT_TRUE(one == slurp(dir / ("t3/" + file))) << file << " differs for 3 threads";
+    EXPECT_TRUE(one == Slurp(dir / ("t2/" + file))) << file << " differs for 2 threads";
+    EXPECT_TRUE(one == Slurp(dir / ("t3/" + file))) << file << " differs for 3 threads";
   }
 }
 
@@ -594,4 +623,305 @@ TEST(SeriesWriter, RealHorseRoundTrip)
   }
   EXPECT_EQ(std::string(second->GetRestPoseSource()), dir / "horse/rest.vtp");
   ExpectSamePose(first->GetRestPoseOutput(), second->GetRestPoseOutput());
+}
+
+//------------------------------------------------------------------------------
+// Streaming: the poses come one per update from a streaming producer.
+using animseg_test::PoseStreamer;
+
+TEST(SeriesWriter, StreamedWriteMakesTheSameFiles)
+{
+  TempDir dir;
+  auto series = MakeSeries(5);
+  auto rest = MakeRest();
+  vtkNew<vtkAnimSegSeriesWriter> memory;
+  memory->SetInputData(series);
+  memory->SetRestPoseData(rest);
+  memory->SetFileName((dir / "memory").c_str());
+  std::string errors;
+  ASSERT_TRUE(RunAlgorithm(memory, &errors)) << errors;
+
+  vtkNew<PoseStreamer> streamer;
+  streamer->Series = series;
+  vtkNew<vtkAnimSegSeriesWriter> streamed;
+  streamed->SetInputConnection(streamer->GetOutputPort());
+  streamed->SetRestPoseData(rest);
+  streamed->SetFileName((dir / "streamed").c_str());
+  ASSERT_TRUE(RunAlgorithm(streamed, &errors)) << errors;
+  EXPECT_EQ(streamer->PosesMade, (std::vector<int>{ 0, 1, 2, 3, 4 })); // one pose per update
+  EXPECT_EQ(std::string(streamed->GetWrittenCollectionFileName()), dir / "streamed/series.pvd");
+  const auto files = FolderFiles(dir.Path / "memory");
+  EXPECT_EQ(files.size(), 7u); // 5 frames, rest.vtp, series.pvd
+  EXPECT_TRUE(files == FolderFiles(dir.Path / "streamed"));
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "memory", "streamed" }));
+
+  // A second write streams again and replaces the first.
+  ASSERT_TRUE(RunAlgorithm(streamed, &errors)) << errors;
+  EXPECT_EQ(streamer->PosesMade.size(), 10u);
+  EXPECT_TRUE(files == FolderFiles(dir.Path / "streamed"));
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "memory", "streamed" }));
+}
+
+TEST(SeriesWriter, StreamedSyntheticAnimationReadsBackAsTheWholeSeries)
+{
+  TempDir dir;
+  auto makeSource = [](bool stream) {
+    auto source = vtkSmartPointer<vtkAnimSegSyntheticAnimationSource>::New();
+    source->SetNumberOfPoses(6);
+    source->SetResolution(8);
+    source->SetNoiseAmplitude(0.01);
+    source->SetStreamPoses(stream);
+    return source;
+  };
+  auto whole = makeSource(false);
+  auto streamedSource = makeSource(true);
+  int executions = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&executions);
+  counter->SetCallback([](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+  streamedSource->AddObserver(vtkCommand::EndEvent, counter);
+  std::string errors;
+  for (auto* source : { whole.Get(), streamedSource.Get() })
+  {
+    vtkNew<vtkAnimSegSeriesWriter> writer;
+    writer->SetInputConnection(source->GetOutputPort(0));
+    writer->SetRestPoseConnection(source->GetRestPoseOutputPort());
+    writer->SetFileName((dir / (source == whole ? "memory" : "streamed")).c_str());
+    writer->SetSeriesName("synthetic");
+    ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  }
+  EXPECT_EQ(executions, 6); // one per pose, the rest pose made with the first
+  EXPECT_TRUE(FolderFiles(dir.Path / "memory") == FolderFiles(dir.Path / "streamed"));
+
+  auto reader = ReadBack(dir / "streamed/synthetic.pvd");
+  vtkMultiBlockDataSet* back = reader->GetSeriesOutput();
+  ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(back), 6);
+  for (int k = 0; k < 6; ++k)
+  {
+    vtkPolyData* original = vtkAnimSegPoseSeries::GetPose(whole->GetOutput(), k);
+    ExpectSamePose(original, vtkAnimSegPoseSeries::GetPose(back, k));
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(vtkAnimSegPoseSeries::GetPose(back, k), -1), k);
+  }
+  ExpectSamePose(whole->GetRestPoseOutput(), reader->GetRestPoseOutput());
+}
+
+TEST(SeriesWriter, FramesWithoutCellsLeaveTheTrianglesToTheRestPose)
+{
+  TempDir dir;
+  auto series = MakeSeries(3);
+  auto rest = MakeRest();
+  vtkNew<PoseStreamer> streamer;
+  streamer->Series = series;
+  std::string errors;
+  for (const std::string mode : { "memory", "streamed" })
+  {
+    vtkNew<vtkAnimSegSeriesWriter> writer;
+    if (mode == "memory")
+    {
+      writer->SetInputData(series);
+    }
+    else
+    {
+      writer->SetInputConnection(streamer->GetOutputPort());
+    }
+    writer->SetRestPoseData(rest);
+    writer->WriteFrameCellsOff();
+    writer->SetFileName((dir / mode).c_str());
+    ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  }
+  EXPECT_TRUE(FolderFiles(dir.Path / "memory") == FolderFiles(dir.Path / "streamed"));
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkPolyData* original = vtkAnimSegPoseSeries::GetPose(series, k);
+    char name[64];
+    std::snprintf(name, sizeof(name), "streamed/frames/series_%04d.vtp", k);
+    auto frame = ReadVTP(dir / name);
+    ASSERT_EQ(frame->GetNumberOfPoints(), 12);
+    EXPECT_EQ(frame->GetNumberOfCells(), 0);
+    EXPECT_EQ(frame->GetPoints()->GetDataType(), VTK_DOUBLE);
+    for (vtkIdType v = 0; v < 12; ++v)
+    {
+      double p[3], q[3];
+      original->GetPoint(v, p);
+      frame->GetPoint(v, q);
+      ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "vertex " << v;
+    }
+    ExpectSameArrays(original->GetPointData(), frame->GetPointData(), {});
+    ExpectSameArrays(original->GetFieldData(), frame->GetFieldData(), {});
+  }
+  auto restBack = ReadVTP(dir / "streamed/rest.vtp");
+  EXPECT_EQ(Connectivity(restBack), Connectivity(vtkAnimSegPoseSeries::GetPose(series, 0)));
+  EXPECT_EQ(restBack->GetNumberOfPolys(), 12);
+
+  // Without a rest pose, or with one of other triangles, nothing is written.
+  auto otherRest = MakeRest();
+  vtkNew<vtkCellArray> fewer;
+  const vtkIdType triangle[3] = { 0, 1, 5 };
+  fewer->InsertNextCell(3, triangle);
+  otherRest->SetPolys(fewer);
+  for (const std::string mode : { "memory", "streamed" })
+  {
+    for (vtkPolyData* badRest : { static_cast<vtkPolyData*>(nullptr), otherRest.Get() })
+    {
+      SCOPED_TRACE(mode + (badRest ? " other triangles" : " no rest pose"));
+      vtkNew<vtkAnimSegSeriesWriter> writer;
+      if (mode == "memory")
+      {
+        writer->SetInputData(series);
+      }
+      else
+      {
+        writer->SetInputConnection(streamer->GetOutputPort());
+      }
+      writer->SetRestPoseData(badRest);
+      writer->WriteFrameCellsOff();
+      writer->SetFileName((dir / "bad").c_str());
+      EXPECT_FALSE(RunAlgorithm(writer, &errors));
+      EXPECT_TRUE(Contains(errors, "WriteFrameCells is off")) << errors;
+      EXPECT_TRUE(Contains(errors, badRest ? "rest pose" : "rest pose (input port 1) is needed"))
+        << errors;
+      EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "memory", "streamed" }));
+    }
+  }
+}
+
+TEST(SeriesWriter, PointPrecision)
+{
+  TempDir dir;
+  auto series = MakeSeries(2); // double points
+  auto rest = MakeRest();
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(series);
+  writer->SetRestPoseData(rest);
+  writer->SetPointPrecisionToFloat();
+  writer->SetFileName((dir / "float").c_str());
+  std::string errors;
+  ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
+  auto expectFloatOf = [](vtkPolyData* original, vtkPolyData* written) {
+    ASSERT_EQ(written->GetPoints()->GetDataType(), VTK_FLOAT);
+    ASSERT_EQ(written->GetNumberOfPoints(), original->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < original->GetNumberOfPoints(); ++v)
+    {
+      double p[3], q[3];
+      original->GetPoint(v, p);
+      written->GetPoint(v, q);
+      for (int c = 0; c < 3; ++c)
+      {
+        ASSERT_EQ(q[c], static_cast<double>(static_cast<float>(p[c]))) << "vertex " << v;
+      }
+    }
+    EXPECT_EQ(Connectivity(written), Connectivity(original));
+  };
+  expectFloatOf(vtkAnimSegPoseSeries::GetPose(series, 1), ReadVTP(dir / "float/frames/series_0001.vtp"));
+  expectFloatOf(rest, ReadVTP(dir / "float/rest.vtp"));
+  // The caller's data keeps its precision.
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetPose(series, 1)->GetPoints()->GetDataType(), VTK_DOUBLE);
+
+  // DOUBLE widens float32 points exactly; KEEP keeps them.
+  auto reader = ReadBack(dir / "float");
+  for (int precision : { vtkAnimSegSeriesWriter::DOUBLE, vtkAnimSegSeriesWriter::KEEP })
+  {
+    vtkNew<vtkAnimSegSeriesWriter> again;
+    again->SetInputData(reader->GetSeriesOutput());
+    again->SetPointPrecision(precision);
+    again->SetFileName((dir / ("p" + std::to_string(precision))).c_str());
+    ASSERT_TRUE(RunAlgorithm(again, &errors)) << errors;
+    auto frame = ReadVTP(dir / ("p" + std::to_string(precision) + "/frames/series_0001.vtp"));
+    EXPECT_EQ(frame->GetPoints()->GetDataType(),
+      precision == vtkAnimSegSeriesWriter::DOUBLE ? VTK_DOUBLE : VTK_FLOAT);
+    for (vtkIdType v = 0; v < 12; ++v)
+    {
+      double p[3], q[3];
+      vtkAnimSegPoseSeries::GetPose(reader->GetSeriesOutput(), 1)->GetPoint(v, p);
+      frame->GetPoint(v, q);
+      ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "vertex " << v;
+    }
+  }
+}
+
+TEST(SeriesWriter, FailedStreamedWriteKeepsTheEarlierResult)
+{
+  TempDir dir;
+  auto earlier = MakeSeries(4);
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetFileName((dir / "out").c_str());
+  writer->SetInputData(earlier);
+  ASSERT_TRUE(RunAlgorithm(writer));
+  const auto before = FolderFiles(dir.Path / "out");
+
+  vtkNew<PoseStreamer> streamer;
+  streamer->Series = MakeSeries(5);
+  std::string errors;
+  auto expectEarlierIntact = [&]() {
+    EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
+    EXPECT_TRUE(FolderFiles(dir.Path / "out") == before);
+  };
+  // The testing hook after each possible number of files (poses, rest, .pvd).
+  for (int failAfter = 0; failAfter <= 6; ++failAfter)
+  {
+    SCOPED_TRACE(failAfter);
+    vtkNew<vtkAnimSegSeriesWriter> failing;
+    failing->SetFileName((dir / "out").c_str());
+    failing->SetInputConnection(streamer->GetOutputPort());
+    failing->SetRestPoseData(MakeRest());
+    failing->SetTestingFailAfterFiles(failAfter);
+    EXPECT_FALSE(RunAlgorithm(failing, &errors));
+    EXPECT_TRUE(Contains(errors, "simulated failure")) << errors;
+    EXPECT_EQ(std::string(failing->GetWrittenCollectionFileName()), "");
+    expectEarlierIntact();
+  }
+
+  // The input failing at pose 2 ends the write there (no endless loop), and reports it.
+  vtkNew<animseg_test::MessageCollector> quiet;
+  streamer->AddObserver(vtkCommand::ErrorEvent, quiet);
+  streamer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  streamer->FailAtPose = 2;
+  streamer->PosesMade.clear();
+  streamer->Modified();
+  vtkNew<vtkAnimSegSeriesWriter> broken;
+  broken->SetFileName((dir / "out").c_str());
+  broken->SetInputConnection(streamer->GetOutputPort());
+  EXPECT_FALSE(RunAlgorithm(broken, &errors));
+  EXPECT_TRUE(Contains(errors, "failed to produce pose 2 of 5")) << errors;
+  EXPECT_EQ(streamer->PosesMade, (std::vector<int>{ 0, 1, 2 }));
+  expectEarlierIntact();
+  // ... also at the first pose, and for a new folder.
+  streamer->FailAtPose = 0;
+  streamer->Modified();
+  broken->SetFileName((dir / "new").c_str());
+  EXPECT_FALSE(RunAlgorithm(broken, &errors));
+  EXPECT_TRUE(Contains(errors, "nothing was written")) << errors;
+  expectEarlierIntact();
+  // After a failure the writer streams again from the first pose.
+  streamer->FailAtPose = -1;
+  streamer->PosesMade.clear();
+  streamer->Modified();
+  ASSERT_TRUE(RunAlgorithm(broken, &errors)) << errors;
+  EXPECT_EQ(streamer->PosesMade, (std::vector<int>{ 0, 1, 2, 3, 4 }));
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "new", "out" }));
+
+  // An input that brings more than one pose per update is refused.
+  streamer->WholeSeriesPerUpdate = true;
+  streamer->Modified();
+  broken->SetFileName((dir / "other").c_str());
+  EXPECT_FALSE(RunAlgorithm(broken, &errors));
+  EXPECT_TRUE(Contains(errors, "one vtkPolyData pose per update, not 5 leaves")) << errors;
+  EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "new", "out" }));
+}
+
+TEST(SeriesWriter, AnInputThatFailsWritesNothing)
+{
+  TempDir dir;
+  vtkNew<vtkAnimSegSequenceReader> missing;
+  missing->SetFileName((dir / "no-such-animation").c_str());
+  vtkNew<animseg_test::MessageCollector> quiet;
+  missing->AddObserver(vtkCommand::ErrorEvent, quiet);
+  missing->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputConnection(missing->GetOutputPort());
+  writer->SetFileName((dir / "out").c_str());
+  std::string errors;
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "nothing was written") && Contains(errors, "the series")) << errors;
+  EXPECT_TRUE(Entries(dir.Path).empty());
 }

@@ -1,14 +1,18 @@
 #include "vtkAnimSegSyntheticAnimationSource.h"
 
+#include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
+#include "vtkAnimSegPoseStreaming.h"
 
 #include "FilterTestUtilities.h"
+#include "SeriesTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
@@ -26,11 +30,14 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
 /// Collects the error messages an algorithm reports.
 using ErrorCatcher = animseg_test::ErrorTextCatcher;
+using animseg_test::Connectivity;
 
 std::string BlockName(vtkMultiBlockDataSet* series, unsigned int block)
 {
@@ -193,4 +200,141 @@ TEST(SyntheticAnimationSource, RejectsPartsOutOfRangeForTheShape)
   source->SetTruePartIdArrayName("");
   source->Update();
   EXPECT_NE(errors.Text.find("TruePartIdArrayName"), std::string::npos) << errors.Text;
+}
+
+namespace
+{
+/// The times that `source` advertises on port 0 (empty when it does not stream).
+std::vector<double> AdvertisedTimes(vtkAnimSegSyntheticAnimationSource* source)
+{
+  source->UpdateInformation();
+  return vtkAnimSegPoseStreaming::GetPoseTimes(source->GetOutputInformation(0));
+}
+
+/// Counts the executions of an algorithm.
+struct ExecutionCounter
+{
+  int Count = 0;
+  vtkNew<vtkCallbackCommand> Callback;
+  explicit ExecutionCounter(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* clientData, void*) { ++static_cast<ExecutionCounter*>(clientData)->Count; });
+    object->AddObserver(vtkCommand::EndEvent, this->Callback);
+  }
+};
+} // namespace
+
+TEST(SyntheticAnimationSource, StreamedPosesEqualTheWholeSeries)
+{
+  for (int shape : { vtkAnimSegSyntheticAnimationSource::QUADRUPED,
+         vtkAnimSegSyntheticAnimationSource::CHAIN })
+  {
+    SCOPED_TRACE(shape);
+    auto configure = [shape](vtkAnimSegSyntheticAnimationSource* source) {
+      source->SetShape(shape);
+      source->SetNumberOfPoses(7);
+      source->SetResolution(12);
+      source->SetNoiseAmplitude(0.05);
+      source->SetSeed(5);
+    };
+    vtkNew<vtkAnimSegSyntheticAnimationSource> whole;
+    configure(whole);
+    whole->Update();
+    EXPECT_TRUE(AdvertisedTimes(whole).empty()); // off: no time steps
+    vtkMultiBlockDataSet* series = whole->GetOutput();
+
+    vtkNew<vtkAnimSegSyntheticAnimationSource> streamed;
+    configure(streamed);
+    streamed->StreamPosesOn();
+    EXPECT_EQ(AdvertisedTimes(streamed), (std::vector<double>{ 0, 1, 2, 3, 4, 5, 6 }));
+    // Pose 6 first, then in order, then requests between and beyond the time steps.
+    const std::vector<std::pair<double, int>> requests = { { 6.0, 6 }, { 0.0, 0 }, { 1.0, 1 },
+      { 2.0, 2 }, { 3.0, 3 }, { 4.0, 4 }, { 5.0, 5 }, { 2.5, 2 }, { -1.0, 0 }, { 99.0, 6 } };
+    for (const auto& [time, expected] : requests)
+    {
+      SCOPED_TRACE(time);
+      ASSERT_TRUE(streamed->UpdateTimeStep(time));
+      vtkMultiBlockDataSet* one = streamed->GetOutput();
+      ASSERT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(one), 1);
+      EXPECT_EQ(BlockName(one, 0), BlockName(series, static_cast<unsigned int>(expected)));
+      EXPECT_EQ(one->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), expected);
+      vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(one, 0);
+      vtkPolyData* reference = vtkAnimSegPoseSeries::GetPose(series, expected);
+      EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(pose, -1.0),
+        vtkAnimSegPoseSeries::GetPoseTime(reference, -2.0));
+      EXPECT_TRUE(SamePoints(pose->GetPoints(), vtkAnimSegEigen::ToPoints(reference->GetPoints())));
+      auto* ids = vtkIntArray::SafeDownCast(pose->GetPointData()->GetArray("TruePartId"));
+      auto* referenceIds = vtkIntArray::SafeDownCast(reference->GetPointData()->GetArray("TruePartId"));
+      ASSERT_TRUE(ids && referenceIds);
+      ASSERT_EQ(ids->GetNumberOfValues(), referenceIds->GetNumberOfValues());
+      EXPECT_EQ(std::memcmp(ids->GetPointer(0), referenceIds->GetPointer(0),
+                  sizeof(int) * ids->GetNumberOfValues()),
+        0);
+      EXPECT_EQ(Connectivity(pose), Connectivity(reference));
+      // The pose shares the rest pose's cells and part array, as the whole series' poses do.
+      EXPECT_EQ(pose->GetPolys(), streamed->GetRestPoseOutput()->GetPolys());
+      EXPECT_EQ(ids, streamed->GetRestPoseOutput()->GetPointData()->GetArray("TruePartId"));
+    }
+    EXPECT_TRUE(SamePoints(streamed->GetRestPoseOutput()->GetPoints(),
+      vtkAnimSegEigen::ToPoints(whole->GetRestPoseOutput()->GetPoints())));
+    EXPECT_EQ(Connectivity(streamed->GetRestPoseOutput()), Connectivity(whole->GetRestPoseOutput()));
+  }
+}
+
+TEST(SyntheticAnimationSource, StreamingKeepsTheRestPoseAndTheRig)
+{
+  vtkNew<vtkAnimSegSyntheticAnimationSource> source;
+  source->SetNumberOfPoses(5);
+  source->StreamPosesOn();
+  ExecutionCounter executions(source);
+  source->UpdateTimeStep(0.0);
+  source->GetExecutive()->Update(1);
+  vtkPolyData* rest = source->GetRestPoseOutput();
+  const vtkMTimeType restTime = rest->GetMTime();
+  vtkCellArray* cells = rest->GetPolys();
+  ASSERT_EQ(executions.Count, 1);
+
+  // Another pose: one execution, the rest pose untouched (same object, same time), same cells.
+  for (double t : { 3.0, 1.0, 4.0 })
+  {
+    source->UpdateTimeStep(t);
+    source->GetExecutive()->Update(1);
+    EXPECT_EQ(source->GetRestPoseOutput(), rest);
+    EXPECT_EQ(rest->GetMTime(), restTime);
+    EXPECT_EQ(rest->GetPolys(), cells);
+    EXPECT_EQ(vtkAnimSegPoseSeries::GetPose(source->GetOutput(), 0)->GetPolys(), cells);
+  }
+  EXPECT_EQ(executions.Count, 4);
+  source->UpdateTimeStep(4.0); // already there
+  EXPECT_EQ(executions.Count, 4);
+
+  // A property change remakes the rig and the rest pose; the new pose equals the whole series'.
+  source->SetSeed(9);
+  source->UpdateTimeStep(2.0);
+  source->GetExecutive()->Update(1);
+  EXPECT_EQ(executions.Count, 5);
+  EXPECT_GT(rest->GetMTime(), restTime);
+  vtkNew<vtkAnimSegSyntheticAnimationSource> whole;
+  whole->SetNumberOfPoses(5);
+  whole->SetSeed(9);
+  whole->Update();
+  EXPECT_TRUE(SamePoints(vtkAnimSegPoseSeries::GetPose(source->GetOutput(), 0)->GetPoints(),
+    vtkAnimSegEigen::ToPoints(vtkAnimSegPoseSeries::GetPose(whole->GetOutput(), 2)->GetPoints())));
+
+  // Back to the whole series: no time steps, every frame.
+  source->StreamPosesOff();
+  EXPECT_TRUE(AdvertisedTimes(source).empty());
+  source->Update();
+  EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(source->GetOutput()), 5);
+  EXPECT_EQ(vtkAnimSegPoseSeries::Validate(source->GetOutput(), source->GetRestPoseOutput(), 5, true), "");
+
+  // A bad property is reported when the time steps are asked for.
+  source->StreamPosesOn();
+  source->SetNumberOfParts(30);
+  ErrorCatcher errors(source);
+  ErrorCatcher executiveErrors(source->GetExecutive());
+  source->UpdateInformation();
+  EXPECT_NE(errors.Text.find("NumberOfParts 30"), std::string::npos) << errors.Text;
 }

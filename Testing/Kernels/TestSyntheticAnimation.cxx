@@ -451,3 +451,63 @@ TEST(SyntheticAnimation, RejectsBadParameters)
   PartTransforms transforms;
   EXPECT_FALSE(ComputeSyntheticPartTransforms(empty, 0, transforms).IsOk());
 }
+
+TEST(SyntheticAnimation, ResolutionForAVertexCountIsTheNearest)
+{
+  auto vertexCount = [](SyntheticAnimationParameters p, int resolution) {
+    p.Resolution = resolution;
+    SyntheticAnimation rig;
+    EXPECT_TRUE(GenerateSyntheticRig(p, rig));
+    return static_cast<std::int64_t>(rig.Rest.rows());
+  };
+  struct Case
+  {
+    SyntheticShape Shape;
+    int Parts;
+    std::int64_t Target;
+  };
+  for (const Case& c : { Case{ SyntheticShape::Quadruped, 10, 2978 },
+         Case{ SyntheticShape::Quadruped, 10, 20000 }, Case{ SyntheticShape::Quadruped, 24, 50000 },
+         Case{ SyntheticShape::Quadruped, 6, 770 }, Case{ SyntheticShape::Chain, 10, 3000 },
+         Case{ SyntheticShape::Chain, 2, 40000 }, Case{ SyntheticShape::Chain, 64, 100000 } })
+  {
+    SCOPED_TRACE(std::to_string(c.Parts) + " parts, target " + std::to_string(c.Target));
+    SyntheticAnimationParameters p = Params(c.Shape, c.Parts, 16);
+    int resolution = -1;
+    ASSERT_TRUE(SyntheticResolutionForVertexCount(p, c.Target, resolution));
+    const bool quadruped = c.Shape == SyntheticShape::Quadruped;
+    EXPECT_TRUE(quadruped ? resolution % 4 == 0 && resolution >= 8 : resolution >= 6);
+    const std::int64_t gap = std::llabs(vertexCount(p, resolution) - c.Target);
+    // No resolution is nearer (the counts grow with the resolution: checking up to where they
+    // pass twice the target covers all).
+    for (int r = quadruped ? 8 : 6; r <= 1024; r += quadruped ? 4 : 1)
+    {
+      const std::int64_t count = vertexCount(p, r);
+      EXPECT_GE(std::llabs(count - c.Target), gap) << "resolution " << r << " is nearer";
+      if (count > 2 * c.Target)
+      {
+        break;
+      }
+    }
+  }
+  // The default quadruped's own count gives its own resolution.
+  int resolution = 0;
+  ASSERT_TRUE(SyntheticResolutionForVertexCount(SyntheticAnimationParameters(), 2978, resolution));
+  EXPECT_EQ(resolution, 16);
+
+  // Out of reach, and bad parameters.
+  Status status = SyntheticResolutionForVertexCount(SyntheticAnimationParameters(), 500, resolution);
+  EXPECT_NE(status.Message().find("below the smallest quadruped with 10 parts (738 vertices"),
+    std::string::npos)
+    << status.Message();
+  status = SyntheticResolutionForVertexCount(SyntheticAnimationParameters(), 0, resolution);
+  EXPECT_FALSE(status.IsOk());
+  status = SyntheticResolutionForVertexCount(SyntheticAnimationParameters(), 100000000, resolution);
+  EXPECT_NE(status.Message().find("beyond the largest quadruped with 10 parts (about 12"),
+    std::string::npos)
+    << status.Message();
+  SyntheticAnimationParameters bad;
+  bad.NumberOfParts = 30;
+  status = SyntheticResolutionForVertexCount(bad, 5000, resolution);
+  EXPECT_NE(status.Message().find("NumberOfParts 30"), std::string::npos) << status.Message();
+}

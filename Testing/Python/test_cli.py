@@ -5,7 +5,7 @@ import subprocess
 
 import pytest
 
-COMMANDS = ["benchmark", "demo", "evaluate", "info", "render", "rig", "segment", "view"]
+COMMANDS = ["benchmark", "demo", "evaluate", "info", "render", "rig", "segment", "synth", "view"]
 
 
 def run(executable, *args):
@@ -79,6 +79,17 @@ def test_segment_writes_the_series_and_a_json_report(animseg_executable, demo_ou
     (["info"], "missing INPUT"),
     (["info", "IN", "--bogus"], "unknown option --bogus"),
     (["demo", "--threads", "-1"], "--threads"),
+    (["synth", "--poses", "2", "--output", "x"], "--vertices N, --poses K and --output DIR are required"),
+    (["synth", "--vertices", "5000", "--poses", "0", "--output", "x"], "NumberOfPoses 0"),
+    (["synth", "--vertices", "10", "--poses", "2", "--output", "x"], "below the smallest quadruped"),
+    (["synth", "--vertices", "1e6", "--poses", "2", "--output", "x"], "--vertices needs an integer"),
+    (["synth", "--vertices", "99999999999", "--poses", "2", "--output", "x"], "--vertices needs an integer"),
+    (["synth", "--vertices", "900000000", "--poses", "2", "--output", "x"], "beyond the largest"),
+    (["synth", "--vertices", "5000", "--poses", "2", "--output", "x", "--shape", "cube"], "--shape must be one of"),
+    (["synth", "--vertices", "5000", "--poses", "2", "--output", "x", "--parts", "70", "--shape", "chain"], "NumberOfParts 70"),
+    (["synth", "--vertices", "5000", "--poses", "2", "--output", "x", "--noise", "2"], "NoiseAmplitude 2"),
+    (["synth", "--vertices", "5000", "--poses", "2", "--output", "x", "--compressor", "zip"], "--compressor must be one of"),
+    (["synth", "--vertices", "5000", "--poses", "2", "--output", "/nonexistent/x"], "does not exist"),
 ])
 def test_bad_input_gives_one_message_and_exit_code_2(animseg_executable, demo_output, arguments,
                                                        message):
@@ -177,3 +188,34 @@ def test_streamed_segment_equals_the_in_memory_run(animseg_executable, demo_outp
     bad = run(animseg_executable, "segment", out, "--stream", "--mode", "variable",
               "--method", "faithful", "--output", tmp_path / "bad", "--quiet")
     assert bad.returncode == 2 and "--stream" in bad.stderr
+
+
+def test_synth_streams_a_series_with_the_triangles_in_the_rest_pose(animseg_executable, tmp_path):
+    import vtk
+    out = tmp_path / "synth"
+    result = run(animseg_executable, "synth", "--vertices", "6000", "--poses", "4", "--output", out,
+                 "--shape", "chain", "--parts", "5", "--noise", "0.01", "--seed", "3",
+                 "--compressor", "zlib", "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == ""
+    figures = dict(line.split(":", 1) for line in result.stdout.splitlines())
+    vertices, triangles = int(figures["vertices"]), int(figures["triangles"])
+    assert abs(vertices - 6000) < 600 and triangles == 2 * vertices - 4
+    assert int(figures["poses"]) == 4
+    assert "6 files" in figures["written"] and "series.pvd" in figures["written"]
+    frames = sorted((out / "frames").iterdir())
+    assert [f.name for f in frames] == [f"series_000{k}.vtp" for k in range(4)]
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(str(out / "rest.vtp"))
+    reader.Update()
+    assert reader.GetOutput().GetNumberOfPoints() == vertices
+    assert reader.GetOutput().GetNumberOfPolys() == triangles
+    for frame in frames:
+        reader.SetFileName(str(frame))
+        reader.Update()
+        pose = reader.GetOutput()
+        assert pose.GetNumberOfPoints() == vertices and pose.GetNumberOfCells() == 0
+        assert pose.GetPoints().GetDataType() == vtk.VTK_FLOAT
+        parts = pose.GetPointData().GetArray("TruePartId")
+        assert parts is not None and parts.GetRange() == (0.0, 4.0)
+    assert 'timestep="3"' in (out / "series.pvd").read_text()

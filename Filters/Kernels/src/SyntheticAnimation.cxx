@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace animseg
@@ -686,6 +687,76 @@ Status GenerateSyntheticRig(const SyntheticAnimationParameters& parameters,
   {
     animation.Times[f] = static_cast<double>(f);
   }
+  return Status::Ok();
+}
+
+Status SyntheticResolutionForVertexCount(const SyntheticAnimationParameters& parameters,
+  std::int64_t targetVertices, int& resolution)
+{
+  const bool quadruped = parameters.Shape == SyntheticShape::Quadruped;
+  const int step = quadruped ? 4 : 1, lowest = quadruped ? 8 : 6, highest = 1024;
+  SyntheticAnimationParameters p = parameters;
+  p.Resolution = lowest;
+  Status status = ValidateParameters(p);
+  if (!status)
+  {
+    return status;
+  }
+  auto vertexCount = [&p](int r) {
+    p.Resolution = r;
+    SyntheticAnimation rig;
+    GenerateSyntheticRig(p, rig); // valid: only the resolution differs from the checked p
+    return static_cast<std::int64_t>(rig.Rest.rows());
+  };
+  std::ostringstream what;
+  what << (quadruped ? "quadruped" : "chain") << " with " << p.NumberOfParts << " parts";
+  const std::int64_t smallest = vertexCount(lowest);
+  if (targetVertices < smallest)
+  {
+    std::ostringstream msg;
+    msg << "synthetic animation: " << targetVertices << " vertices is below the smallest "
+        << what.str() << " (" << smallest << " vertices, Resolution " << lowest << ")";
+    return Status::Error(msg.str());
+  }
+  // #V is about c Resolution^2: estimate c at a small probe, then walk to the nearest count.
+  const int probe = 64;
+  const double perSquare = static_cast<double>(vertexCount(probe)) / (probe * probe);
+  const double estimate = std::sqrt(static_cast<double>(targetVertices) / perSquare);
+  if (estimate > highest + step)
+  {
+    std::ostringstream msg;
+    msg << "synthetic animation: " << targetVertices << " vertices is beyond the largest "
+        << what.str() << " (about " << std::llround(perSquare * highest * highest)
+        << " vertices, Resolution " << highest << ")";
+    return Status::Error(msg.str());
+  }
+  int r = lowest + step * static_cast<int>(std::lround((estimate - lowest) / step));
+  r = std::min(highest, std::max(lowest, r));
+  std::int64_t count = vertexCount(r);
+  const int direction = count < targetVertices ? step : -step;
+  while (count != targetVertices)
+  {
+    const int next = r + direction;
+    if (next < lowest || next > highest)
+    {
+      break;
+    }
+    const std::int64_t nextCount = vertexCount(next);
+    const bool crossed = direction > 0 ? nextCount >= targetVertices : nextCount <= targetVertices;
+    if (crossed)
+    {
+      const std::int64_t nextGap = std::llabs(nextCount - targetVertices);
+      const std::int64_t gap = std::llabs(count - targetVertices);
+      if (nextGap < gap || (nextGap == gap && nextCount < count))
+      {
+        r = next;
+      }
+      break;
+    }
+    r = next;
+    count = nextCount;
+  }
+  resolution = r;
   return Status::Ok();
 }
 

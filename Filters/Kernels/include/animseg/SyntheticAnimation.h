@@ -122,6 +122,16 @@ Status GenerateSyntheticRig(const SyntheticAnimationParameters& parameters,
 Status GenerateSyntheticFrame(const SyntheticAnimation& rig, int frame, Points& pose,
   int numberOfThreads = 0);
 
+/// The Resolution whose mesh, with the other parameters as given, has the vertex count nearest
+/// to `targetVertices` (the smaller count on a tie): for the quadruped a multiple of 4 in
+/// [8, 1024] (its mesh changes only there), for the chain any value in [6, 1024]. Counts are
+/// exact (rigs are built near the target, O(targetVertices) time and memory); #V grows as
+/// Resolution^2, so the search starts from a small probe's estimate. An error when the target is
+/// below the smallest mesh's count or beyond the largest's (the largest is estimated, not built).
+/// @param[out] resolution  the chosen Resolution
+Status SyntheticResolutionForVertexCount(const SyntheticAnimationParameters& parameters,
+  std::int64_t targetVertices, int& resolution);
+
 /// The world transform of every part at `frame` (forward kinematics down the tree), the ground
 /// truth of the rigid motion: a vertex with BlendWeight 0 is at R rest + t (+ noise).
 Status ComputeSyntheticPartTransforms(const SyntheticAnimation& rig, int frame,
