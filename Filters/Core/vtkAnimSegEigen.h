@@ -16,6 +16,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include "animseg/Trajectories.h"
 #include "animseg/Types.h"
 
 namespace vtkAnimSegEigen
@@ -60,6 +61,51 @@ inline animseg::PoseList ToPoseList(const std::vector<vtkPolyData*>& poses, int 
     frames[i] = ToPoints(poses[i]->GetPoints());
   }
   return frames;
+}
+
+/// Stores the points of one pose as frame `frame` of `trajectories`: float32 and float64 points
+/// directly, other point types converted to double.
+inline animseg::Status SetTrajectoryFrame(
+  animseg::Trajectories& trajectories, int frame, vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkDataArray* data = points->GetData();
+  if (auto* f = vtkFloatArray::SafeDownCast(data))
+  {
+    return trajectories.SetFrame(frame, f->GetPointer(0), n);
+  }
+  if (auto* d = vtkDoubleArray::SafeDownCast(data))
+  {
+    return trajectories.SetFrame(frame, d->GetPointer(0), n);
+  }
+  const animseg::Points converted = ToPoints(points);
+  return trajectories.SetFrame(frame, converted.data(), n);
+}
+
+/// The precision that holds every pose's points exactly: Single when they are all float32.
+inline animseg::Trajectories::Precision ExactPrecision(const std::vector<vtkPolyData*>& poses)
+{
+  for (vtkPolyData* pose : poses)
+  {
+    if (!vtkFloatArray::SafeDownCast(pose->GetPoints()->GetData()))
+    {
+      return animseg::Trajectories::Precision::Double;
+    }
+  }
+  return animseg::Trajectories::Precision::Single;
+}
+
+/// The trajectories of `poses` from the rest pose `rest`, in ExactPrecision(poses).
+inline animseg::Status ToTrajectories(
+  vtkPolyData* rest, const std::vector<vtkPolyData*>& poses, animseg::Trajectories& trajectories)
+{
+  animseg::Status status = trajectories.Reset(
+    ToPoints(rest->GetPoints()), static_cast<int>(poses.size()), ExactPrecision(poses));
+  for (size_t i = 0; status && i < poses.size(); ++i)
+  {
+    status = SetTrajectoryFrame(trajectories, static_cast<int>(i), poses[i]->GetPoints());
+  }
+  return status;
 }
 
 /// #F by 3 triangle indices of a polydata whose cells are all triangles (validated before).

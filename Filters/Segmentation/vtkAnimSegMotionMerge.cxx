@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <map>
-#include <thread>
 #include <tuple>
 
 vtkStandardNewMacro(vtkAnimSegMotionMerge);
@@ -128,16 +127,17 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
 
   vtkInternals& cache = *this->Internals;
   const vtkMTimeType inputTime = vtkAnimSegPoseSeries::GetModificationTime(poses, rest);
-  auto convert = [&](animseg::Points& restPoints, animseg::PoseList& frames) {
-    restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
-    frames.resize(poses.size());
-    const int count = static_cast<int>(poses.size());
-    const int threads = this->GetResolvedNumberOfThreads();
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (int i = 0; i < count; ++i)
+  // The trajectories, stored once per execution (in the points' own precision) when needed.
+  animseg::Trajectories trajectories;
+  bool stored = false;
+  auto storeTrajectories = [&]() {
+    if (stored)
     {
-      frames[i] = vtkAnimSegEigen::ToPoints(poses[i]->GetPoints());
+      return animseg::Status::Ok();
     }
+    const animseg::Status status = vtkAnimSegEigen::ToTrajectories(rest, poses, trajectories);
+    stored = static_cast<bool>(status);
+    return status;
   };
   const bool reuse = cache.Valid && cache.InputTime == inputTime &&
     cache.FromVertices == this->StartFromVertices &&
@@ -148,44 +148,30 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   {
     cache.Valid = false;
     cache.Refined.clear();
-    animseg::Points restPoints;
-    animseg::PoseList frames;
-    convert(restPoints, frames);
     const int count = static_cast<int>(poses.size());
     const int threads = this->GetResolvedNumberOfThreads();
     const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
-    this->UpdateProgress(0.2);
-    animseg::Status status = animseg::Status::Ok();
-    cache.RigidTree = animseg::MotionMergeTree();
-    if (this->MergeCost == AFFINE_AND_RIGID && threads > 1)
+    std::vector<animseg::MotionMergeCost> costs;
+    if (this->MergeCost != RIGID)
     {
-      // The two trees at once, half of the threads each: a tree's merges are sequential (only
-      // its merge costs run in parallel), and a tree is the same for any thread count.
-      animseg::Status rigidStatus = animseg::Status::Ok();
-      std::thread rigid([&]() {
-        rigidStatus = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
-          animseg::MotionMergeCost::Rigid, cache.RigidTree, threads / 2);
-      });
-      status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
-        animseg::MotionMergeCost::Affine, cache.Tree, threads - threads / 2);
-      rigid.join();
-      if (status)
-      {
-        status = rigidStatus;
-      }
+      costs.push_back(animseg::MotionMergeCost::Affine);
     }
-    else
+    if (this->MergeCost != AFFINE)
     {
-      status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
-        this->MergeCost == RIGID ? animseg::MotionMergeCost::Rigid
-                                 : animseg::MotionMergeCost::Affine,
-        cache.Tree, threads);
-      if (status && this->MergeCost == AFFINE_AND_RIGID)
-      {
-        this->UpdateProgress(0.5);
-        status = animseg::BuildMotionMergeTree(restPoints, frames, triangles, initial,
-          animseg::MotionMergeCost::Rigid, cache.RigidTree, threads);
-      }
+      costs.push_back(animseg::MotionMergeCost::Rigid);
+    }
+    animseg::Status status = storeTrajectories();
+    this->UpdateProgress(0.2);
+    std::vector<animseg::MotionMergeTree> trees;
+    if (status)
+    {
+      status = animseg::BuildMotionMergeTrees(
+        trajectories, triangles, initial, costs, trees, threads);
+    }
+    if (status)
+    {
+      cache.Tree = std::move(trees.front());
+      cache.RigidTree = costs.size() > 1 ? std::move(trees.back()) : animseg::MotionMergeTree();
     }
     if (!status)
     {
@@ -218,9 +204,12 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   }
   else if (this->RefineResult)
   {
-    animseg::Points restPoints;
-    animseg::PoseList frames;
-    convert(restPoints, frames);
+    animseg::Status status = storeTrajectories();
+    if (!status)
+    {
+      vtkErrorMacro(<< status.Message());
+      return 0;
+    }
     animseg::MotionMergeRefineParameters parameters;
     parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
     parameters.TwoStageFactor = this->TwoStageFactor;
@@ -231,9 +220,8 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
       trees.push_back(&cache.RigidTree);
     }
     animseg::MotionMergeRefineResult result;
-    const animseg::Status status = animseg::CutAndRefine(trees, restPoints, frames,
-      vtkAnimSegEigen::ToTriangles(poses[0]), this->NumberOfSegments, parameters, labels, result,
-      this->GetResolvedNumberOfThreads());
+    status = animseg::CutAndRefine(trees, trajectories, vtkAnimSegEigen::ToTriangles(poses[0]),
+      this->NumberOfSegments, parameters, labels, result, this->GetResolvedNumberOfThreads());
     if (!status)
     {
       vtkErrorMacro(<< status.Message());

@@ -13,6 +13,8 @@
 #include "vtkPolyData.h"
 #include "vtkTrivialProducer.h"
 
+#include "animseg/MotionMerge.h"
+
 #include <chrono>
 #include <string>
 #include <vector>
@@ -246,14 +248,16 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
   // The merge filter refines its cut itself (animseg::CutAndRefine: the better of "cut N,
   // refine" and "cut 2N, refine, merge to N, refine"), which beats refining after the merge.
   merge->SetRefineResult(refine && refinementIterations > 0);
-  merge->SetMaximumNumberOfRefinementIterations(refinementIterations);
-  // Both merge trees (affine cost and rigid cost), each cut and refined one-stage, two-stage
-  // and multi-level (cut 16N, bounded by the over-segments, then refine and merge by halves);
-  // the lowest affine error is kept (exact errors, so never worse than any one candidate).
-  // Measured: this is what beats the refined bottom-up baseline at the fine counts
-  // (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; with 8N 2.683).
-  merge->SetMergeCostToAffineAndRigid();
-  merge->SetMultiLevelFactor(16.0);
+  // The preset's trees and variants (animseg::DefaultPresetMotionMerge, which the streamed
+  // segmentation runs: the two must agree).
+  const animseg::MotionMergeRefineParameters preset =
+    animseg::DefaultPresetRefineParameters(refinementIterations);
+  merge->SetMaximumNumberOfRefinementIterations(preset.RefinementIterations);
+  merge->SetTwoStageFactor(preset.TwoStageFactor);
+  merge->SetMultiLevelFactor(preset.MultiLevelFactor);
+  const bool bothCosts = animseg::DefaultPresetMergeCosts().size() == 2;
+  merge->SetMergeCost(bothCosts ? vtkAnimSegMotionMerge::AFFINE_AND_RIGID
+                                : vtkAnimSegMotionMerge::AFFINE);
 }
 
 //------------------------------------------------------------------------------

@@ -1,7 +1,6 @@
 #include "vtkAnimSegStreamedSegmentation.h"
 
 #include "vtkAnimSegEigen.h"
-#include "vtkAnimSegMotionMerge.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegPoseStreaming.h"
 #include "vtkAnimSegSegmentation.h"
@@ -23,9 +22,9 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTrivialProducer.h"
 
 #include "animseg/MeshTopology.h"
+#include "animseg/MotionMerge.h"
 #include "animseg/OverSegmentation.h"
 #include "animseg/P2PCleaning.h"
 #include "animseg/RealTimeSegmentation.h"
@@ -73,9 +72,11 @@ struct vtkAnimSegStreamedSegmentation::vtkInternals
   // Poses read but not yet added (up to Threads of them), with their descriptions for errors.
   animseg::PoseList Waiting;
   std::vector<std::string> WaitingNames;
-  // Default method: the poses as read (points and field data shared), for the motion merge; on
-  // process 0 after GatherPoses, every pose in order.
-  std::vector<vtkSmartPointer<vtkPolyData>> Kept;
+  // Default method: the trajectories of this process's poses for the motion merge, in the
+  // points' own precision (float32 files stay float32); process 0 holds every pose (its own as
+  // they are read, the others' after GatherPoses), another process its own ones in order.
+  animseg::Trajectories Motion;
+  bool HaveMotion = false;
   // Faithful method with several processes: on process 0 after GatherPoses, every pose's labels.
   std::vector<animseg::Labels> GatheredClusters;
   animseg::Labels OverSegments; ///< of all poses (process 0 with several processes)
@@ -194,10 +195,13 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
     vtkErrorMacro(<< "rest pose: " << status.Message());
     return false;
   }
+  // Only the p2p-cleaning reads each pose's clusters; the motion merge reads the trajectories.
+  in.Stream.SetKeepPoseClusters(faithful);
   in.Threads = animseg::ResolveThreadCount(this->NumberOfThreads);
   in.Waiting.clear();
   in.WaitingNames.clear();
-  in.Kept.clear();
+  in.Motion = animseg::Trajectories();
+  in.HaveMotion = false;
   this->NumberOfPosesDone = 0;
   this->PoseStageSeconds = 0.0;
   this->FinalStageSeconds = 0.0;
@@ -277,61 +281,72 @@ void vtkAnimSegStreamedSegmentation::GatherPoses(vtkPolyData* rest)
   const bool faithful = this->Method == vtkAnimSegSegmentation::FAITHFUL;
   const vtkIdType n = rest->GetNumberOfPoints();
   const int count = static_cast<int>(in.Times.size());
-  std::vector<vtkSmartPointer<vtkPolyData>> ordered;
   in.GatheredClusters.clear();
+  std::vector<float> single;
+  std::vector<double> coordinates;
   for (int p = 0; p < count; ++p)
   {
     const int owner = p % in.Ranks;
-    const size_t local = static_cast<size_t>(p / in.Ranks); // its index among the owner's poses
-    if (in.Rank == 0)
+    const int local = p / in.Ranks; // its index among the owner's poses
+    if (in.Rank == 0 && faithful)
     {
-      if (faithful)
+      animseg::Labels labels(n);
+      if (owner == 0)
       {
-        animseg::Labels labels(n);
-        if (owner == 0)
-        {
-          labels = in.Stream.AllPoseClusters()[local];
-        }
-        else
-        {
-          controller->Receive(labels.data(), n, owner, PoseTag);
-        }
-        in.GatheredClusters.push_back(std::move(labels));
-      }
-      else if (owner == 0)
-      {
-        ordered.push_back(in.Kept[local]);
+        labels = in.Stream.AllPoseClusters()[static_cast<size_t>(local)];
       }
       else
       {
-        // The coordinates as the owner converted them (exact for float and double files).
-        vtkNew<vtkDoubleArray> coordinates;
-        coordinates->SetNumberOfComponents(3);
-        coordinates->SetNumberOfTuples(n);
-        controller->Receive(coordinates->GetPointer(0), 3 * n, owner, PoseTag);
-        vtkNew<vtkPoints> points;
-        points->SetData(coordinates);
-        vtkNew<vtkPolyData> pose;
-        pose->ShallowCopy(rest);
-        pose->GetPointData()->Initialize();
-        pose->SetPoints(points);
-        ordered.push_back(pose.GetPointer());
+        controller->Receive(labels.data(), n, owner, PoseTag);
+      }
+      in.GatheredClusters.push_back(std::move(labels));
+    }
+    else if (in.Rank == 0 && owner != 0)
+    {
+      // The coordinates in the owner's precision (exact for float and double files).
+      int isSingle = 0;
+      controller->Receive(&isSingle, 1, owner, PoseTag);
+      if (isSingle)
+      {
+        single.resize(static_cast<size_t>(3 * n));
+        controller->Receive(single.data(), 3 * n, owner, PoseTag);
+        in.Motion.SetFrame(p, single.data(), n);
+      }
+      else
+      {
+        coordinates.resize(static_cast<size_t>(3 * n));
+        controller->Receive(coordinates.data(), 3 * n, owner, PoseTag);
+        in.Motion.SetFrame(p, coordinates.data(), n);
       }
     }
-    else if (in.Rank == owner)
+    else if (in.Rank == owner && in.Rank != 0)
     {
       if (faithful)
       {
-        controller->Send(in.Stream.AllPoseClusters()[local].data(), n, 0, PoseTag);
+        controller->Send(
+          in.Stream.AllPoseClusters()[static_cast<size_t>(local)].data(), n, 0, PoseTag);
+        continue;
+      }
+      int isSingle = in.Motion.GetPrecision() == animseg::Trajectories::Precision::Single;
+      controller->Send(&isSingle, 1, 0, PoseTag);
+      if (isSingle)
+      {
+        single.resize(static_cast<size_t>(3 * n));
+        in.Motion.GetFrame(local, single.data());
+        controller->Send(single.data(), 3 * n, 0, PoseTag);
       }
       else
       {
-        const animseg::Points coordinates = vtkAnimSegEigen::ToPoints(in.Kept[local]->GetPoints());
+        coordinates.resize(static_cast<size_t>(3 * n));
+        in.Motion.GetFrame(local, coordinates.data());
         controller->Send(coordinates.data(), 3 * n, 0, PoseTag);
       }
     }
   }
-  in.Kept.swap(ordered);
+  if (in.Rank != 0)
+  {
+    in.Motion = animseg::Trajectories(); // sent: process 0 holds them now
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -442,33 +457,19 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess(vtkPolyData* rest)
     in.Result = result.VertexLabels;
     return true;
   }
-  // The kept poses with the over-segmentation, through the Default method's merge stage.
-  vtkNew<vtkMultiBlockDataSet> series;
-  series->SetNumberOfBlocks(static_cast<unsigned int>(in.Kept.size()));
-  auto overSegments = vtkAnimSegEigen::ToIntArray(segments, "SegmentId");
-  for (size_t i = 0; i < in.Kept.size(); ++i)
+  // The Default method's merge stage (the one vtkAnimSegSegmentation's pipeline runs).
+  animseg::Labels labels;
+  const animseg::Status status = animseg::DefaultPresetMotionMerge(in.Motion,
+    vtkAnimSegEigen::ToTriangles(rest), segments, this->NumberOfSegments,
+    this->NumberOfRefinementIterations, labels, in.Threads);
+  in.Motion = animseg::Trajectories();
+  in.HaveMotion = false;
+  if (!status)
   {
-    in.Kept[i]->GetPointData()->AddArray(overSegments);
-    series->SetBlock(static_cast<unsigned int>(i), in.Kept[i]);
-  }
-  vtkNew<vtkTrivialProducer> poses, restProducer;
-  poses->SetOutput(series);
-  restProducer->SetOutput(rest);
-  vtkNew<vtkAnimSegMotionMerge> merge;
-  merge->SetInputConnection(0, poses->GetOutputPort());
-  merge->SetRestPoseConnection(restProducer->GetOutputPort());
-  vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(
-    merge, this->NumberOfSegments, this->NumberOfRefinementIterations, true, in.Threads);
-  merge->Update();
-  vtkPolyData* merged = vtkAnimSegPoseSeries::GetPose(merge->GetOutputDataObject(0), 0);
-  vtkDataArray* labels = merged ? merged->GetPointData()->GetArray("SegmentId") : nullptr;
-  in.Kept.clear();
-  if (!labels)
-  {
-    vtkErrorMacro(<< "the motion merge failed (see its error above)");
+    vtkErrorMacro(<< "motion merge: " << status.Message());
     return false;
   }
-  in.Result = vtkAnimSegEigen::ToLabels(labels);
+  in.Result = labels;
   this->UsedH = -1.0;
   this->ReachedSegments = this->NumberOfSegments;
   return true;
@@ -482,7 +483,8 @@ void vtkAnimSegStreamedSegmentation::EndLoop(vtkInformation* request)
   in.NextOwn = 0;
   in.Waiting.clear();
   in.WaitingNames.clear();
-  in.Kept.clear();
+  in.Motion = animseg::Trajectories();
+  in.HaveMotion = false;
 }
 
 //------------------------------------------------------------------------------
@@ -508,10 +510,25 @@ bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, vtkPolyData*
   in.WaitingNames.push_back(vtkAnimSegPoseSeries::DescribePose(pose, index));
   if (this->Method != vtkAnimSegSegmentation::FAITHFUL)
   {
-    vtkNew<vtkPolyData> kept;
-    kept->ShallowCopy(pose);
-    kept->GetPointData()->Initialize();
-    in.Kept.push_back(kept.GetPointer());
+    // Process 0 stores every pose at its index, another process its own ones in order.
+    animseg::Status status = animseg::Status::Ok();
+    if (!in.HaveMotion)
+    {
+      const int frames = in.Rank == 0 ? count : static_cast<int>(in.OwnPoses.size());
+      status = in.Motion.Reset(vtkAnimSegEigen::ToPoints(rest->GetPoints()), frames,
+        vtkAnimSegEigen::ExactPrecision({ pose }));
+      in.HaveMotion = static_cast<bool>(status);
+    }
+    if (status)
+    {
+      status = vtkAnimSegEigen::SetTrajectoryFrame(
+        in.Motion, in.Rank == 0 ? index : in.NextOwn, pose->GetPoints());
+    }
+    if (!status)
+    {
+      vtkErrorMacro(<< "pose " << index << " of " << count << ": " << status.Message());
+      return false;
+    }
   }
   return true;
 }

@@ -14,14 +14,17 @@
  * CONTINUE_EXECUTING, as vtkTemporalStatistics does). Each pose goes through the per-pose stages
  * of animseg::RealTimeSegmentation — its feature (rotation angle for Faithful, rotation vector
  * for Default), its clustering and the over-segmentation update, NumberOfThreads poses at a time
- * (one per thread) — and is then dropped; what is kept is the over-segmentation and each pose's
- * cluster labels (4 bytes per vertex per pose).
- * - Method FAITHFUL: the p2p-cleaning of the paper on the segment graph of those labels
- *   (animseg::CleanToTarget with NumberOfSegments, or H when NumberOfSegments is 0).
- * - Method DEFAULT: the motion merge and boundary refinement need every pose's coordinates, so
- *   the poses are kept as read (their points only, shared) and vtkAnimSegMotionMerge runs on them
- *   configured as vtkAnimSegSegmentation's Default method does: memory then grows with the number
- *   of poses as for the in-memory run (a statistics-only second pass is not done yet).
+ * (one per thread) — and is then dropped. What is kept depends on the method:
+ * - Method FAITHFUL: each pose's cluster labels (4 bytes per vertex per pose), for the
+ *   p2p-cleaning of the paper on their segment graph (animseg::CleanToTarget with
+ *   NumberOfSegments, or H when NumberOfSegments is 0).
+ * - Method DEFAULT: the motion merge and the boundary refinement read every vertex's trajectory
+ *   (the refinement moves single vertices anywhere along the segment boundaries, so it needs
+ *   their positions in every pose), so each pose's points are stored in an
+ *   animseg::Trajectories in their own precision: 12 bytes per vertex per pose for float32
+ *   files (6 GB for a million vertices and 500 poses), 24 for double; the per-pose labels are
+ *   not kept. Then animseg::DefaultPresetMotionMerge, the merge stage of
+ *   vtkAnimSegSegmentation's Default method.
  * The SegmentId is identical to that of vtkAnimSegSegmentation with the same settings on the
  * whole series (OverSegmentationMode offline; the feature chosen by the method).
  *

@@ -1,6 +1,7 @@
 #include "animseg/AffineFit.h"
 
 #include "animseg/Threads.h"
+#include "animseg/Trajectories.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -60,14 +61,62 @@ void AffineFitStatistics::Clear()
   std::fill(this->Data.begin(), this->Data.end(), 0.0);
 }
 
+namespace
+{
+/// Vertex `vertex`'s positions in every frame, frame after frame (#frames × 3).
+std::vector<double> GatherTrajectory(int vertex, const PoseList& frames)
+{
+  std::vector<double> positions(3 * frames.size());
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    positions[3 * f + 0] = frames[f](vertex, 0);
+    positions[3 * f + 1] = frames[f](vertex, 1);
+    positions[3 * f + 2] = frames[f](vertex, 2);
+  }
+  return positions;
+}
+} // namespace
+
 void AffineFitStatistics::AddVertex(
   int vertex, const Points& rest, const PoseList& frames, double weight)
+{
+  if (static_cast<int>(frames.size()) >= this->Frames)
+  {
+    this->AddTrajectory(rest.row(vertex).transpose(), GatherTrajectory(vertex, frames).data(), weight);
+  }
+}
+
+void AffineFitStatistics::RemoveVertex(
+  int vertex, const Points& rest, const PoseList& frames, double weight)
+{
+  if (static_cast<int>(frames.size()) >= this->Frames)
+  {
+    this->RemoveTrajectory(
+      rest.row(vertex).transpose(), GatherTrajectory(vertex, frames).data(), weight);
+  }
+}
+
+void AffineFitStatistics::AddVertex(
+  int vertex, const Trajectories& trajectories, std::vector<double>& scratch, double weight)
+{
+  this->AddTrajectory(
+    trajectories.RestPosition(vertex), trajectories.Of(vertex, scratch), weight);
+}
+
+void AffineFitStatistics::RemoveVertex(
+  int vertex, const Trajectories& trajectories, std::vector<double>& scratch, double weight)
+{
+  this->RemoveTrajectory(
+    trajectories.RestPosition(vertex), trajectories.Of(vertex, scratch), weight);
+}
+
+void AffineFitStatistics::AddTrajectory(
+  const Eigen::Vector3d& x, const double* positions, double weight)
 {
   if (!(weight > 0.0))
   {
     return;
   }
-  const Eigen::Vector3d x = rest.row(vertex).transpose();
   const double total = this->W + weight;
   const double c = weight * this->W / total;
   const Eigen::Vector3d dx = x - this->MeanX;
@@ -75,7 +124,7 @@ void AffineFitStatistics::AddVertex(
   for (int f = 0; f < this->Frames; ++f)
   {
     double* d = this->Data.data() + Stride * f;
-    const Eigen::Vector3d y = frames[f].row(vertex).transpose();
+    const Eigen::Map<const Eigen::Vector3d> y(positions + 3 * f);
     const Eigen::Vector3d dy = y - Eigen::Map<const Eigen::Vector3d>(d);
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
     sxy.noalias() += c * dx * dy.transpose();
@@ -86,8 +135,8 @@ void AffineFitStatistics::AddVertex(
   this->W = total;
 }
 
-void AffineFitStatistics::RemoveVertex(
-  int vertex, const Points& rest, const PoseList& frames, double weight)
+void AffineFitStatistics::RemoveTrajectory(
+  const Eigen::Vector3d& x, const double* positions, double weight)
 {
   if (!(weight > 0.0))
   {
@@ -99,16 +148,16 @@ void AffineFitStatistics::RemoveVertex(
     this->Clear();
     return;
   }
-  // Inverse of AddVertex: with δ = x − x̄ (x̄ the mean with the vertex),
+  // Inverse of AddTrajectory: with δ = x − x̄ (x̄ the mean with the vertex),
   // S' = S − (w W / W') δ δᵀ and x̄' = x̄ − (w / W') δ.
   const double c = weight * this->W / remaining;
-  const Eigen::Vector3d dx = rest.row(vertex).transpose() - this->MeanX;
+  const Eigen::Vector3d dx = x - this->MeanX;
   this->Sxx.noalias() -= c * dx * dx.transpose();
   for (int f = 0; f < this->Frames; ++f)
   {
     double* d = this->Data.data() + Stride * f;
-    const Eigen::Vector3d dy =
-      frames[f].row(vertex).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
+    const Eigen::Map<const Eigen::Vector3d> y(positions + 3 * f);
+    const Eigen::Vector3d dy = y - Eigen::Map<const Eigen::Vector3d>(d);
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
     sxy.noalias() -= c * dx * dy.transpose();
     d[12] = std::max(0.0, d[12] - c * dy.squaredNorm());
@@ -116,33 +165,6 @@ void AffineFitStatistics::RemoveVertex(
   }
   this->MeanX -= (weight / remaining) * dx;
   this->W = remaining;
-}
-
-void AffineFitStatistics::AddTrajectory(const Eigen::Vector3d& x,
-  const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>& positions,
-  double weight)
-{
-  if (!(weight > 0.0))
-  {
-    return;
-  }
-  const double total = this->W + weight;
-  const double c = weight * this->W / total;
-  const Eigen::Vector3d dx = x - this->MeanX;
-  this->Sxx.noalias() += c * dx * dx.transpose();
-  const int frames = std::min<int>(this->Frames, static_cast<int>(positions.rows()));
-  for (int f = 0; f < frames; ++f)
-  {
-    double* d = this->Data.data() + Stride * f;
-    const Eigen::Vector3d y = positions.row(f).transpose();
-    const Eigen::Vector3d dy = y - Eigen::Map<const Eigen::Vector3d>(d);
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
-    sxy.noalias() += c * dx * dy.transpose();
-    d[12] += c * dy.squaredNorm();
-    Eigen::Map<Eigen::Vector3d>(d) += (weight / total) * dy;
-  }
-  this->MeanX += (weight / total) * dx;
-  this->W = total;
 }
 
 void AffineFitStatistics::Merge(const AffineFitStatistics& other)
@@ -333,10 +355,22 @@ Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& 
   int numberOfThreads)
 {
   Status status = CheckTrajectories(rest, frames);
+  Trajectories trajectories;
+  if (status)
+  {
+    status = trajectories.Assign(rest, frames, numberOfThreads);
+  }
   if (!status)
   {
     return status;
   }
+  return ComputeSegments(trajectories, labels, numberOfSegments, statistics, numberOfThreads);
+}
+
+Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, const Labels& labels,
+  int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads)
+{
+  const Points& rest = trajectories.RestPose();
   const int n = static_cast<int>(rest.rows());
   if (labels.size() != n)
   {
@@ -355,11 +389,11 @@ Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& 
         std::to_string(labels[v]) + " outside [0, " + std::to_string(numberOfSegments) + ")");
     }
   }
-  const int k = static_cast<int>(frames.size());
+  const int k = trajectories.NumberOfFrames();
   const int threads = ResolveThreadCount(numberOfThreads);
   statistics.assign(static_cast<size_t>(numberOfSegments), AffineFitStatistics(k));
 
-  // Pass 1: weights and means (sums in vertex order, then divided).
+  // Weights and means (sums in vertex order, then divided).
   std::vector<Eigen::Vector3d> sumX(static_cast<size_t>(numberOfSegments), Eigen::Vector3d::Zero());
   for (int v = 0; v < n; ++v)
   {
@@ -374,58 +408,55 @@ Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& 
       statistics[s].MeanX = sumX[s] / w;
     }
   }
-  // Sxx: centred products in vertex order; the centred rest positions are kept for the frames.
-  Points centred(n, 3);
+  // Sxx: centred products in vertex order.
   for (int v = 0; v < n; ++v)
   {
     AffineFitStatistics& s = statistics[labels[v]];
     const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
-    centred.row(v) = dx.transpose();
     s.Sxx.noalias() += dx * dx.transpose();
   }
-  // Per frame: mean, then centred cross products and squared norms (each frame independently).
-  // Each frame accumulates into a compact buffer of all segments (13 doubles each), so that the
-  // scattered per-vertex updates stay in cache, and is then copied to the segments.
-#pragma omp parallel num_threads(threads)
+  // Per frame: mean, then centred cross products and squared norms, every sum in vertex order
+  // (identical for any thread count). Frames go in tiles, one tile per task, so that each vertex
+  // reads a contiguous piece of its trajectory and each tile writes its own frames' entries.
+  const int tile = 8;
+  const int tiles = (k + tile - 1) / tile;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int t = 0; t < tiles; ++t)
   {
-    std::vector<double> buffer(static_cast<size_t>(Stride) * numberOfSegments);
-#pragma omp for schedule(static)
-    for (int f = 0; f < k; ++f)
+    const int first = t * tile, last = std::min(k, first + tile);
+    for (int v = 0; v < n; ++v)
     {
-      std::fill(buffer.begin(), buffer.end(), 0.0);
-      const Points& y = frames[f];
-      for (int v = 0; v < n; ++v)
+      double* data = statistics[labels[v]].Data.data();
+      for (int f = first; f < last; ++f)
       {
-        double* d = buffer.data() + Stride * labels[v];
-        d[0] += y(v, 0);
-        d[1] += y(v, 1);
-        d[2] += y(v, 2);
+        Eigen::Map<Eigen::Vector3d>(data + Stride * f) += trajectories.Position(v, f);
       }
-      for (int s = 0; s < numberOfSegments; ++s)
+    }
+    for (int s = 0; s < numberOfSegments; ++s)
+    {
+      const double w = statistics[s].W;
+      if (w > 0.0)
       {
-        const double w = statistics[s].W;
-        if (w > 0.0)
+        for (int f = first; f < last; ++f)
         {
-          double* d = buffer.data() + Stride * s;
+          double* d = statistics[s].Data.data() + Stride * f;
           d[0] /= w;
           d[1] /= w;
           d[2] /= w;
         }
       }
-      for (int v = 0; v < n; ++v)
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      AffineFitStatistics& s = statistics[labels[v]];
+      const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
+      for (int f = first; f < last; ++f)
       {
-        const int s = labels[v];
-        double* d = buffer.data() + Stride * s;
-        const Eigen::Vector3d dx = centred.row(v).transpose();
-        const Eigen::Vector3d dy = y.row(v).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
+        double* d = s.Data.data() + Stride * f;
+        const Eigen::Vector3d dy = trajectories.Position(v, f) - Eigen::Map<const Eigen::Vector3d>(d);
         Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
         sxy.noalias() += dx * dy.transpose();
         d[12] += dy.squaredNorm();
-      }
-      for (int s = 0; s < numberOfSegments; ++s)
-      {
-        std::copy(buffer.data() + Stride * s, buffer.data() + Stride * (s + 1),
-          statistics[s].Data.data() + Stride * f);
       }
     }
   }
@@ -435,13 +466,19 @@ Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& 
 double VertexResidual(
   int vertex, const Points& rest, const PoseList& frames, const AffineTransforms& transforms)
 {
-  const Eigen::Vector3d x = rest.row(vertex).transpose();
+  const std::vector<double> positions = GatherTrajectory(vertex, frames);
+  return VertexResidual(rest.row(vertex).transpose(), positions.data(),
+    std::min(frames.size(), transforms.size()), transforms);
+}
+
+double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms)
+{
   double total = 0.0;
-  const size_t k = std::min(frames.size(), transforms.size());
-  for (size_t f = 0; f < k; ++f)
+  for (size_t f = 0; f < numberOfFrames; ++f)
   {
-    const Eigen::Vector3d r = frames[f].row(vertex).transpose() -
-      transforms[f].leftCols<3>() * x - transforms[f].col(3);
+    const Eigen::Map<const Eigen::Vector3d> y(trajectory + 3 * f);
+    const Eigen::Vector3d r = y - transforms[f].leftCols<3>() * x - transforms[f].col(3);
     total += r.squaredNorm();
   }
   return total;

@@ -4,6 +4,7 @@
 #include "animseg/AffineFit.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
+#include "animseg/Trajectories.h"
 
 #include <algorithm>
 #include <limits>
@@ -85,15 +86,8 @@ bool IsManifoldRing(int v, const VertexAdjacency& adjacency, const VertexTriangl
   return components == 1;
 }
 
-Status CheckInput(const Points& rest, const PoseList& frames, const Triangles& triangles,
-  const Labels& labels)
+Status CheckInput(int n, const Triangles& triangles, const Labels& labels)
 {
-  Status status = CheckTrajectories(rest, frames);
-  if (!status)
-  {
-    return status;
-  }
-  const int n = static_cast<int>(rest.rows());
   if (labels.size() != n)
   {
     return Status::Error("the segmentation has " + std::to_string(labels.size()) +
@@ -127,9 +121,28 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
   BoundaryRefinementResult& result, int numberOfThreads)
 {
+  Status status = CheckTrajectories(rest, frames);
+  Trajectories trajectories;
+  if (status)
+  {
+    status = trajectories.Assign(rest, frames, numberOfThreads);
+  }
+  if (!status)
+  {
+    return status;
+  }
+  return RefineBoundaries(
+    trajectories, triangles, labels, parameters, refined, result, numberOfThreads);
+}
+
+Status RefineBoundaries(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads)
+{
   const int maximumIterations = parameters.MaximumIterations;
   const int maximumPassesPerRound = parameters.MaximumPassesPerRound;
-  Status status = CheckInput(rest, frames, triangles, labels);
+  const int n = trajectories.NumberOfVertices();
+  Status status = CheckInput(n, triangles, labels);
   if (!status)
   {
     return status;
@@ -139,8 +152,8 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
     return Status::Error("the maximum number of iterations must be non-negative, got " +
       std::to_string(maximumIterations));
   }
-  const int n = static_cast<int>(rest.rows());
   const int threads = ResolveThreadCount(numberOfThreads);
+  const size_t frames = static_cast<size_t>(trajectories.NumberOfFrames());
   // Work on compact ids 0..S−1 (any non-negative input ids, however large), mapped back at the end.
   Labels current = labels;
   const int segments = CompactLabels(current);
@@ -168,6 +181,7 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   std::vector<int> candidates, worklist, nextWorklist;
   std::vector<char> blocked(static_cast<size_t>(n), 0);
   std::vector<char> listed(static_cast<size_t>(n), 0);
+  std::vector<double> moveScratch;
 
   // Sets target[v] (−1: no move) and gain[v] for vertex v under the current transforms.
   auto evaluate = [&](int v) {
@@ -208,7 +222,15 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
     {
       return; // the same-segment neighbours are not one arc
     }
-    const double own = VertexResidual(v, rest, frames, transforms[s]);
+    // The trajectory is read once for all the candidate segments.
+    thread_local std::vector<double> scratch;
+    const double* y = trajectories.Of(v, scratch);
+    const Eigen::Vector3d x = trajectories.RestPosition(v);
+    auto residual = [&](int segment) {
+      const AffineTransforms& fit = transforms[segment];
+      return VertexResidual(x, y, std::min(frames, fit.size()), fit);
+    };
+    const double own = residual(s);
     double bestResidual = own;
     int best = -1;
     // Distinct other labels of the ring, ascending (ties go to the smaller id).
@@ -229,7 +251,7 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
         break;
       }
       lastTried = t;
-      const double r = VertexResidual(v, rest, frames, transforms[t]);
+      const double r = residual(t);
       if (r < bestResidual)
       {
         bestResidual = r;
@@ -246,7 +268,7 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   // The statistics are computed once, then updated by the moves (exact downdate/update), so a
   // pass costs O(vertices near the last moves * frames) and a refit only touches the segments
   // that changed.
-  status = AffineFitStatistics::ComputeSegments(rest, frames, current, segments, stats, threads);
+  status = AffineFitStatistics::ComputeSegments(trajectories, current, segments, stats, threads);
   if (!status)
   {
     return status;
@@ -326,8 +348,8 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
           blocked[*it] = 1;
         }
         const int from = current[v], to = target[v];
-        stats[from].RemoveVertex(v, rest, frames);
-        stats[to].AddVertex(v, rest, frames);
+        stats[from].RemoveVertex(v, trajectories, moveScratch);
+        stats[to].AddVertex(v, trajectories, moveScratch);
         dirty[from] = dirty[to] = 1;
         current[v] = to;
         roundGain += gain[v];

@@ -5,6 +5,7 @@
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
+#include "animseg/Trajectories.h"
 
 #include <Eigen/Dense>
 
@@ -14,6 +15,7 @@
 #include <numeric>
 #include <queue>
 #include <string>
+#include <thread>
 
 namespace animseg
 {
@@ -43,6 +45,14 @@ struct CandidateAfter
   }
 };
 
+/// The trajectories of an in-memory animation, checked (the PoseList overloads' first step).
+Status StoreTrajectories(
+  const Points& rest, const PoseList& frames, Trajectories& trajectories, int numberOfThreads)
+{
+  Status status = CheckTrajectories(rest, frames);
+  return status ? trajectories.Assign(rest, frames, numberOfThreads) : status;
+}
+
 Status CheckMesh(int n, const Triangles& triangles)
 {
   return CheckTriangleIndices(triangles, n);
@@ -56,22 +66,34 @@ Status CheckMesh(int n, const Triangles& triangles)
 class RigidStatistics
 {
 public:
-  RigidStatistics(const Points& rest, const PoseList& frames, const Labels& leaf, int leaves)
-    : Frames(static_cast<int>(frames.size()))
-    , Stride(6 + 12 * static_cast<int>(frames.size()))
-    , Data(static_cast<size_t>(leaves) * (6 + 12 * frames.size()), 0.0)
+  RigidStatistics(const Trajectories& trajectories, const Labels& leaf, int leaves, int threads)
+    : Frames(trajectories.NumberOfFrames())
+    , Stride(6 + 12 * trajectories.NumberOfFrames())
+    , Data(static_cast<size_t>(leaves) * (6 + 12 * static_cast<size_t>(trajectories.NumberOfFrames())), 0.0)
   {
+    const Points& rest = trajectories.RestPose();
     const int n = static_cast<int>(rest.rows());
     const Eigen::RowVector3d restCentre = rest.colwise().mean();
     std::vector<Eigen::RowVector3d> frameCentre(static_cast<size_t>(this->Frames));
-    for (int f = 0; f < this->Frames; ++f)
+#pragma omp parallel num_threads(threads)
     {
-      frameCentre[f] = frames[f].colwise().mean();
+      Points frame(n, 3);
+#pragma omp for schedule(static)
+      for (int f = 0; f < this->Frames; ++f)
+      {
+        for (int v = 0; v < n; ++v)
+        {
+          frame.row(v) = trajectories.Position(v, f).transpose();
+        }
+        frameCentre[f] = frame.colwise().mean();
+      }
     }
     // Sequential over vertices (fixed order: identical for any thread count).
+    std::vector<double> scratch;
     for (int v = 0; v < n; ++v)
     {
       double* d = this->Stats(leaf[v]);
+      const double* y = trajectories.Of(v, scratch);
       const Eigen::RowVector3d r = rest.row(v) - restCentre;
       d[0] += 1.0;
       d[1] += r[0];
@@ -80,7 +102,8 @@ public:
       d[4] += r.squaredNorm();
       for (int f = 0; f < this->Frames; ++f)
       {
-        const Eigen::RowVector3d a = frames[f].row(v) - frameCentre[f];
+        const Eigen::RowVector3d a =
+          Eigen::Map<const Eigen::RowVector3d>(y + 3 * f) - frameCentre[f];
         double* e = d + 6 + 12 * f;
         d[5] += a.squaredNorm();
         for (int i = 0; i < 3; ++i)
@@ -245,12 +268,20 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
 Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
 {
-  Status status = CheckTrajectories(rest, frames);
+  Trajectories trajectories;
+  Status status = StoreTrajectories(rest, frames, trajectories, numberOfThreads);
   if (!status)
   {
     return status;
   }
-  const int n = static_cast<int>(rest.rows());
+  return BuildMotionMergeTree(trajectories, triangles, initial, cost, tree, numberOfThreads);
+}
+
+Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
+{
+  const int n = trajectories.NumberOfVertices();
+  Status status = Status::Ok();
   if (initial.size() != n)
   {
     return Status::Error("the initial segmentation has " + std::to_string(initial.size()) +
@@ -274,7 +305,7 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
   Labels leaf = initial;
   const int leaves = CompactLabels(leaf);
   std::vector<AffineFitStatistics> stats;
-  status = AffineFitStatistics::ComputeSegments(rest, frames, leaf, leaves, stats, threads);
+  status = AffineFitStatistics::ComputeSegments(trajectories, leaf, leaves, stats, threads);
   if (!status)
   {
     return status;
@@ -316,7 +347,7 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
   std::vector<double> rigidResidual;
   if (rigid)
   {
-    rigidStats = std::make_unique<RigidStatistics>(rest, frames, leaf, leaves);
+    rigidStats = std::make_unique<RigidStatistics>(trajectories, leaf, leaves, threads);
     rigidResidual.assign(static_cast<size_t>(maxNodes), 0.0);
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int s = 0; s < leaves; ++s)
@@ -423,15 +454,67 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
   return Status::Ok();
 }
 
+Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, const std::vector<MotionMergeCost>& costs,
+  std::vector<MotionMergeTree>& trees, int numberOfThreads)
+{
+  if (costs.empty())
+  {
+    return Status::Error("BuildMotionMergeTrees needs at least one merge cost");
+  }
+  const int count = static_cast<int>(costs.size());
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const int concurrent = std::max(1, std::min(threads, count));
+  trees.assign(costs.size(), MotionMergeTree());
+  std::vector<Status> statuses(costs.size(), Status::Ok());
+  // Rounds of `concurrent` trees, each tree on its own system thread (so that its own OpenMP
+  // loops get their share of the threads; nested OpenMP regions would run on one thread).
+  for (int first = 0; first < count; first += concurrent)
+  {
+    const int last = std::min(count, first + concurrent);
+    auto build = [&](int t) {
+      const int share = threads / concurrent + (t - first < threads % concurrent ? 1 : 0);
+      statuses[t] = BuildMotionMergeTree(
+        trajectories, triangles, initial, costs[t], trees[t], std::max(1, share));
+    };
+    std::vector<std::thread> others;
+    for (int t = first + 1; t < last; ++t)
+    {
+      others.emplace_back(build, t);
+    }
+    build(first);
+    for (std::thread& other : others)
+    {
+      other.join();
+    }
+  }
+  for (const Status& status : statuses)
+  {
+    if (!status)
+    {
+      return status;
+    }
+  }
+  return Status::Ok();
+}
+
 Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseList& frames,
   const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
   Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
 {
+  return CutAndRefine(std::vector<const MotionMergeTree*>{ &tree }, rest, frames, triangles,
+    numberOfSegments, parameters, labels, result, numberOfThreads);
+}
+
+Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectories,
+  const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
+{
   result = MotionMergeRefineResult();
-  if (tree.NumberOfVertices() != rest.rows())
+  if (tree.NumberOfVertices() != trajectories.NumberOfVertices())
   {
     return Status::Error("the merge tree has " + std::to_string(tree.NumberOfVertices()) +
-      " vertices but the mesh has " + std::to_string(rest.rows()));
+      " vertices but the mesh has " + std::to_string(trajectories.NumberOfVertices()));
   }
   Labels cut;
   Status status = tree.Cut(numberOfSegments, cut);
@@ -457,7 +540,7 @@ Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseL
     {
       BoundaryRefinementResult refined;
       Status s =
-        RefineBoundaries(rest, frames, triangles, current, refine, out, refined, numberOfThreads);
+        RefineBoundaries(trajectories, triangles, current, refine, out, refined, numberOfThreads);
       if (!s)
       {
         return s;
@@ -468,7 +551,7 @@ Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseL
         return Status::Ok();
       }
       count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
-      s = MotionMerge(rest, frames, triangles, out, count, tree.Cost, current, numberOfThreads);
+      s = MotionMerge(trajectories, triangles, out, count, tree.Cost, current, numberOfThreads);
       if (!s)
       {
         return s;
@@ -539,6 +622,22 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Poin
   int numberOfThreads)
 {
   result = MotionMergeRefineResult();
+  Trajectories trajectories;
+  Status status = StoreTrajectories(rest, frames, trajectories, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  return CutAndRefine(trees, trajectories, triangles, numberOfSegments, parameters, labels,
+    result, numberOfThreads);
+}
+
+Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
+  const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads)
+{
+  result = MotionMergeRefineResult();
   if (trees.empty())
   {
     return Status::Error("CutAndRefine needs at least one merge tree");
@@ -563,7 +662,7 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Poin
 #pragma omp parallel for num_threads(outer) schedule(static, 1)
   for (int t = 0; t < count; ++t)
   {
-    statuses[t] = CutAndRefine(*trees[t], rest, frames, triangles, numberOfSegments, parameters,
+    statuses[t] = CutAndRefine(*trees[t], trajectories, triangles, numberOfSegments, parameters,
       candidates[t], results[t], inner);
   }
   for (int t = 0; t < count; ++t)
@@ -587,6 +686,46 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Poin
   return Status::Ok();
 }
 
+std::vector<MotionMergeCost> DefaultPresetMergeCosts()
+{
+  return { MotionMergeCost::Affine, MotionMergeCost::Rigid };
+}
+
+MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations)
+{
+  MotionMergeRefineParameters parameters;
+  parameters.RefinementIterations = refinementIterations;
+  parameters.TwoStageFactor = 2.0;
+  parameters.MultiLevelFactor = 16.0;
+  parameters.KeepBetter = true;
+  return parameters;
+}
+
+Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
+  int numberOfThreads)
+{
+  std::vector<MotionMergeTree> trees;
+  Status status = BuildMotionMergeTrees(
+    trajectories, triangles, initial, DefaultPresetMergeCosts(), trees, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  if (refinementIterations <= 0)
+  {
+    return trees.front().Cut(numberOfSegments, labels);
+  }
+  std::vector<const MotionMergeTree*> candidates;
+  for (const MotionMergeTree& tree : trees)
+  {
+    candidates.push_back(&tree);
+  }
+  MotionMergeRefineResult result;
+  return CutAndRefine(candidates, trajectories, triangles, numberOfSegments,
+    DefaultPresetRefineParameters(refinementIterations), labels, result, numberOfThreads);
+}
+
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, Labels& labels, int numberOfThreads)
 {
@@ -598,6 +737,20 @@ Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& 
   const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
   int numberOfThreads)
 {
+  Trajectories trajectories;
+  Status status = StoreTrajectories(rest, frames, trajectories, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  return MotionMerge(
+    trajectories, triangles, initial, numberOfSegments, cost, labels, numberOfThreads);
+}
+
+Status MotionMerge(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
+  int numberOfThreads)
+{
   if (numberOfSegments < 1)
   {
     return Status::Error("the number of segments must be at least 1, got " +
@@ -605,7 +758,7 @@ Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& 
   }
   MotionMergeTree tree;
   Status status =
-    BuildMotionMergeTree(rest, frames, triangles, initial, cost, tree, numberOfThreads);
+    BuildMotionMergeTree(trajectories, triangles, initial, cost, tree, numberOfThreads);
   if (!status)
   {
     return status;

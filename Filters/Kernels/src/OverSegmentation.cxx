@@ -251,12 +251,32 @@ void OverSegmentationBuilder::Initialize(const VertexAdjacency& adjacency)
   AllEdges(this->Adjacency, this->EdgeU, this->EdgeV);
   this->CutCount.assign(this->EdgeU.size(), 0);
   this->Poses.clear();
+  this->PoseCount = 0;
   this->UpToDate = false;
 }
 
 Status OverSegmentationBuilder::CheckLabels(const Labels& labels) const
 {
-  return CheckLabeling(labels, this->NumberOfVertices(), "pose", this->Poses.size());
+  return CheckLabeling(
+    labels, this->NumberOfVertices(), "pose", static_cast<size_t>(this->PoseCount));
+}
+
+Status OverSegmentationBuilder::CheckPoseKept(const char* operation, int index) const
+{
+  std::ostringstream msg;
+  if (!this->KeepPoseLabels)
+  {
+    msg << "cannot " << operation << " pose " << index
+        << ": the builder does not keep the poses' labels (KeepPoseLabels off)";
+    return Status::Error(msg.str());
+  }
+  if (index < 0 || index >= this->NumberOfPoses())
+  {
+    msg << "cannot " << operation << " pose " << index << ": the builder has "
+        << this->NumberOfPoses() << " poses";
+    return Status::Error(msg.str());
+  }
+  return Status::Ok();
 }
 
 void OverSegmentationBuilder::Accumulate(const Labels& labels, int sign, int numberOfThreads)
@@ -283,20 +303,40 @@ Status OverSegmentationBuilder::AddPose(const Labels& labels, int numberOfThread
     return s;
   }
   this->Accumulate(labels, +1, numberOfThreads);
-  this->Poses.push_back(labels);
+  if (this->KeepPoseLabels)
+  {
+    this->Poses.push_back(labels);
+  }
+  ++this->PoseCount;
+  return Status::Ok();
+}
+
+Status OverSegmentationBuilder::AddPoses(const std::vector<Labels>& labelings, int numberOfThreads)
+{
+  for (size_t p = 0; p < labelings.size(); ++p)
+  {
+    const Status s = CheckLabeling(labelings[p], this->NumberOfVertices(), "pose",
+      static_cast<size_t>(this->PoseCount) + p);
+    if (!s)
+    {
+      return s;
+    }
+  }
+  for (const Labels& labels : labelings)
+  {
+    this->AddPose(labels, numberOfThreads);
+  }
   return Status::Ok();
 }
 
 Status OverSegmentationBuilder::ReplacePose(int index, const Labels& labels, int numberOfThreads)
 {
-  if (index < 0 || index >= this->NumberOfPoses())
+  Status s = this->CheckPoseKept("replace", index);
+  if (!s)
   {
-    std::ostringstream msg;
-    msg << "cannot replace pose " << index << ": the builder has " << this->NumberOfPoses()
-        << " poses";
-    return Status::Error(msg.str());
+    return s;
   }
-  Status s = CheckLabeling(labels, this->NumberOfVertices(), "pose", static_cast<size_t>(index));
+  s = CheckLabeling(labels, this->NumberOfVertices(), "pose", static_cast<size_t>(index));
   if (!s)
   {
     return s;
@@ -309,15 +349,14 @@ Status OverSegmentationBuilder::ReplacePose(int index, const Labels& labels, int
 
 Status OverSegmentationBuilder::RemovePose(int index, int numberOfThreads)
 {
-  if (index < 0 || index >= this->NumberOfPoses())
+  const Status s = this->CheckPoseKept("remove", index);
+  if (!s)
   {
-    std::ostringstream msg;
-    msg << "cannot remove pose " << index << ": the builder has " << this->NumberOfPoses()
-        << " poses";
-    return Status::Error(msg.str());
+    return s;
   }
   this->Accumulate(this->Poses[static_cast<size_t>(index)], -1, numberOfThreads);
   this->Poses.erase(this->Poses.begin() + index);
+  --this->PoseCount;
   return Status::Ok();
 }
 

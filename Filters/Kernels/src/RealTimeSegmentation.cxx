@@ -100,19 +100,7 @@ Status RealTimeSegmentation::AddPoses(const PoseList& poses, int numberOfThreads
   {
     return status;
   }
-  for (int p = 0; p < count; ++p)
-  {
-    const Status added = this->Builder.AddPose(clusters[p], numberOfThreads);
-    if (!added)
-    {
-      // Unreachable for labels the clustering made; undo the earlier ones: all or none.
-      for (int q = 0; q < p; ++q)
-      {
-        this->Builder.RemovePose(this->Builder.NumberOfPoses() - 1, numberOfThreads);
-      }
-      return added;
-    }
-  }
-  return Status::Ok();
+  // Unreachable failure for labels the clustering made; all or none either way.
+  return this->Builder.AddPoses(clusters, numberOfThreads);
 }
 } // namespace animseg

@@ -38,6 +38,8 @@
 
 namespace animseg
 {
+class Trajectories;
+
 /// One 3x4 affine transform per frame: y ≈ T.leftCols<3>() * x + T.col(3).
 using AffineTransforms = std::vector<Eigen::Matrix<double, 3, 4>>;
 
@@ -59,19 +61,25 @@ public:
 
   /// Adds vertex `vertex` of the animation (rest row and the row of every frame) with weight w>0.
   /// @param[in] rest    #V by 3 rest coordinates
-  /// @param[in] frames  #frames poses, each #V by 3 (the frame count must match)
+  /// @param[in] frames  #frames poses, each #V by 3 (at least NumberOfFrames() of them)
   void AddVertex(int vertex, const Points& rest, const PoseList& frames, double weight = 1.0);
-
-  /// Adds one trajectory: rest position `x` and `positions` (#frames by 3, row f = frame f).
-  void AddTrajectory(const Eigen::Vector3d& x,
-    const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>& positions,
+  /// The same from stored trajectories (`scratch`: see Trajectories::Of).
+  void AddVertex(int vertex, const Trajectories& trajectories, std::vector<double>& scratch,
     double weight = 1.0);
+
+  /// Adds one trajectory: rest position `x` and `positions` (NumberOfFrames() × 3 doubles,
+  /// frame after frame).
+  void AddTrajectory(const Eigen::Vector3d& x, const double* positions, double weight = 1.0);
 
   /// Removes vertex `vertex` (added before with the same weight): the exact inverse of
   /// AddVertex (Welford downdate; removing the last vertex empties the set). Used by the
   /// boundary refinement to move single vertices; accurate while the set stays much larger than
   /// the removed part.
   void RemoveVertex(int vertex, const Points& rest, const PoseList& frames, double weight = 1.0);
+  void RemoveVertex(int vertex, const Trajectories& trajectories, std::vector<double>& scratch,
+    double weight = 1.0);
+  /// The inverse of AddTrajectory.
+  void RemoveTrajectory(const Eigen::Vector3d& x, const double* positions, double weight = 1.0);
 
   /// this ← this ∪ other (the sets are assumed disjoint; the frame counts must match).
   void Merge(const AffineFitStatistics& other);
@@ -105,6 +113,9 @@ public:
   /// @param[out] statistics  numberOfSegments entries (segments without vertices are empty)
   static Status ComputeSegments(const Points& rest, const PoseList& frames, const Labels& labels,
     int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads = 0);
+  /// The same from stored trajectories (same results, parallel over tiles of frames).
+  static Status ComputeSegments(const Trajectories& trajectories, const Labels& labels,
+    int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads = 0);
 
 private:
   // Per frame f, Data[13 f + 0..2] = ȳ_f, [3..11] = Sxy_f (row-major 3x3: row i = rest coord i),
@@ -125,6 +136,10 @@ Status CheckTrajectories(const Points& rest, const PoseList& frames);
 /// Σ_f ‖y_{v,f} − T_f x̃_v‖² of vertex `vertex` under the given per-frame transforms.
 double VertexResidual(
   int vertex, const Points& rest, const PoseList& frames, const AffineTransforms& transforms);
+/// The same for one trajectory: rest position `x` and `trajectory` (the positions frame after
+/// frame, e.g. Trajectories::Of), over the first `numberOfFrames` transforms.
+double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms);
 } // namespace animseg
 
 #endif

@@ -45,6 +45,8 @@
 
 namespace animseg
 {
+class Trajectories;
+
 /// What a refinement did.
 struct BoundaryRefinementResult
 {
@@ -88,6 +90,11 @@ std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& tr
 /// @param[out] refined   #V refined segment ids (same id set as `labels`)
 /// @param[out] result    rounds, moves, errors
 Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads = 0);
+
+/// The same from stored trajectories (identical results; the PoseList overload stores them).
+Status RefineBoundaries(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
   BoundaryRefinementResult& result, int numberOfThreads = 0);
 

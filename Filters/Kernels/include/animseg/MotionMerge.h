@@ -53,6 +53,8 @@
 
 namespace animseg
 {
+class Trajectories;
+
 /// What a merge of the tree minimises (the increase of the summed per-segment fit residual).
 enum class MotionMergeCost
 {
@@ -100,8 +102,8 @@ public:
 
 private:
   int Leaves = 0;
-  friend Status BuildMotionMergeTree(const Points&, const PoseList&, const Triangles&,
-    const Labels&, MotionMergeCost, MotionMergeTree&, int);
+  friend Status BuildMotionMergeTree(const Trajectories&, const Triangles&, const Labels&,
+    MotionMergeCost, MotionMergeTree&, int);
 };
 
 /// Labels 0..#V−1, one segment per vertex: the initial segmentation of the "start from vertices"
@@ -124,6 +126,18 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
 /// affine one (the error the result is judged by).
 Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
+
+/// The same from stored trajectories (identical trees; every function of this file that takes
+/// a rest pose and frames stores them as Trajectories and calls its Trajectories overload).
+Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
+
+/// One tree per cost in `costs` (at least one), built concurrently with the threads shared among
+/// them (a tree's merges are sequential, only its merge costs run in parallel); `trees` gets one
+/// tree per cost, in order, each identical to BuildMotionMergeTree's.
+Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, const std::vector<MotionMergeCost>& costs,
+  std::vector<MotionMergeTree>& trees, int numberOfThreads = 0);
 
 /// Parameters of CutAndRefine.
 struct MotionMergeRefineParameters
@@ -171,6 +185,11 @@ Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseL
   const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
   Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
 
+/// The same from stored trajectories.
+Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectories,
+  const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
+
 /// CutAndRefine of each tree (e.g. an affine-cost and a rigid-cost tree of the same initial
 /// segmentation), keeping the labels of lowest error (ties: the earlier tree); result.UsedTree
 /// says which. Every candidate's error is the exact total squared affine-fit error, so choosing
@@ -181,6 +200,28 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Poin
   const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
   int numberOfThreads = 0);
 
+/// The same from stored trajectories.
+Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
+  const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads = 0);
+
+/// The Default preset's merge stage (vtkAnimSegSegmentation, vtkAnimSegStreamedSegmentation):
+/// the trees of both costs (neither cost's refined cuts win at every count) ...
+std::vector<MotionMergeCost> DefaultPresetMergeCosts();
+/// ... cut and refined one-stage, two-stage (factor 2) and multi-level (factor 16: cut 16N,
+/// bounded by the leaves, then refine and merge by halves), keeping the lowest exact affine
+/// error. Measured: the multi-level variant is what beats the refined bottom-up baseline at the
+/// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; 2.683 with 8).
+MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
+
+/// The Default preset's merge stage on stored trajectories: the trees of
+/// DefaultPresetMergeCosts(), then CutAndRefine with DefaultPresetRefineParameters (or, with
+/// refinementIterations = 0, the cut of the affine tree), exactly `numberOfSegments` segments.
+Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
+  int numberOfThreads = 0);
+
 /// Convenience: BuildMotionMergeTree then Cut(numberOfSegments). Fails when the count exceeds the
 /// number of initial segments or is below the number of components of the segment graph.
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
@@ -188,6 +229,11 @@ Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& 
 
 /// The same with the merge cost chosen.
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
+  int numberOfThreads = 0);
+
+/// The same from stored trajectories.
+Status MotionMerge(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
   int numberOfThreads = 0);
 } // namespace animseg

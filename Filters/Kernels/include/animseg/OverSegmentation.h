@@ -83,12 +83,22 @@ public:
 
   /// Appends one pose's labels (#V). With no pose, the segmentation is the mesh's components.
   Status AddPose(const Labels& labels, int numberOfThreads = 0);
+  /// Appends several poses' labels, in order: all of them, or none when one is invalid (named
+  /// by its index in `labelings`).
+  Status AddPoses(const std::vector<Labels>& labelings, int numberOfThreads = 0);
+
+  /// Whether the per-pose labels are kept (default on). Off, memory no longer grows with the
+  /// poses (the edge counts are all the segmentation needs), but ReplacePose, RemovePose,
+  /// PoseLabels and AllPoseLabels are unavailable (errors; AllPoseLabels is empty). Set it
+  /// before the first pose.
+  void SetKeepPoseLabels(bool keep) { this->KeepPoseLabels = keep; }
+  bool GetKeepPoseLabels() const { return this->KeepPoseLabels; }
   /// Replaces the labels of pose `index` (editing a pose).
   Status ReplacePose(int index, const Labels& labels, int numberOfThreads = 0);
   /// Removes pose `index` (later poses shift down by one).
   Status RemovePose(int index, int numberOfThreads = 0);
 
-  int NumberOfPoses() const { return static_cast<int>(this->Poses.size()); }
+  int NumberOfPoses() const { return this->PoseCount; }
   int NumberOfVertices() const { return this->Adjacency.NumberOfVertices(); }
   const Labels& PoseLabels(int index) const { return this->Poses[static_cast<size_t>(index)]; }
   /// The labels of every pose, in order (e.g. for BuildSegmentGraph).
@@ -100,13 +110,16 @@ public:
 
 private:
   Status CheckLabels(const Labels& labels) const;
+  Status CheckPoseKept(const char* operation, int index) const;
   void Accumulate(const Labels& labels, int sign, int numberOfThreads);
   void Update();
 
   VertexAdjacency Adjacency;
   std::vector<int> EdgeU, EdgeV;    // unique edges u < v
   std::vector<std::int32_t> CutCount; // per edge: poses in which it is cut
-  std::vector<Labels> Poses;
+  std::vector<Labels> Poses; // KeepPoseLabels only
+  int PoseCount = 0;
+  bool KeepPoseLabels = true;
   Labels Current;
   int CurrentCount = 0;
   bool UpToDate = false;

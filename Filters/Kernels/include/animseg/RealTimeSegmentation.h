@@ -58,6 +58,11 @@ public:
   /// failing pose is named by its index in `poses`.
   Status AddPoses(const PoseList& poses, int numberOfThreads = 0);
 
+  /// Whether each pose's cluster labels are kept (default on; OverSegmentationBuilder::
+  /// SetKeepPoseLabels): the p2p-cleaning needs them, the motion merge does not. Off, memory no
+  /// longer grows with the poses and PoseClusters/AllPoseClusters are unavailable.
+  void SetKeepPoseClusters(bool keep) { this->Builder.SetKeepPoseLabels(keep); }
+
   /// Poses added so far.
   int NumberOfPoses() const { return this->Builder.NumberOfPoses(); }
   /// The per-pose cluster labels of pose `index` (kept; the coordinates are not).
