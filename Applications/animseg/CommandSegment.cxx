@@ -1,4 +1,5 @@
 // animseg segment: the whole pipeline on an animation, written as a .pvd series.
+#include "CliBenchmarkReport.h"
 #include "CliInput.h"
 #include "CliParallel.h"
 #include "CliSupport.h"
@@ -122,29 +123,44 @@ class PoseProgress : public vtkCommand
 {
 public:
   static PoseProgress* New() { return new PoseProgress; }
-  void Execute(vtkObject*, unsigned long, void* data) override
+  void Execute(vtkObject* caller, unsigned long, void* data) override
   {
-    // The filter reports pose i of K as i / (K + 1), the last stage as the rest.
+    // The filter reports pose i of K in pass p of P as (p K + i) / (P K + 1).
+    auto* filter = vtkAnimSegStreamedSegmentation::SafeDownCast(caller);
+    const int passes = filter ? filter->GetNumberOfPasses() : 1;
+    const int pass = filter ? filter->GetCurrentPass() : 0;
     const double fraction = *static_cast<double*>(data);
-    const long done = std::min<long>(this->Poses, std::lround(fraction * (this->Poses + 1)));
+    const long done = std::max<long>(0, std::min<long>(this->Poses,
+      std::lround(fraction * (passes * this->Poses + 1)) - static_cast<long>(pass) * this->Poses));
     const double seconds = SecondsSince(this->Start);
+    if (pass != this->Pass)
+    {
+      this->Pass = pass;
+      this->Printed = -1;
+      this->NextFraction = 0.0;
+    }
     if (done == this->Printed ||
       (done < this->Poses && fraction < this->NextFraction && seconds < this->NextSeconds))
     {
       return;
     }
     this->Printed = done;
-    this->NextFraction = fraction + 0.1;
+    this->NextFraction = fraction + 0.1 / passes;
     this->NextSeconds = seconds + 30.0;
+    // Default: per-pose stages, a statistics pass per merge cost, the trajectories.
+    const std::string name = pass == 0 ? "poses"
+      : pass + 1 == passes            ? "trajectories: poses"
+                                      : "fit statistics " + std::to_string(pass) + ": poses";
     std::ostringstream line;
-    line << "  poses " << done << "/" << this->Poses << ", " << std::fixed
-         << std::setprecision(1) << seconds << " s";
+    line << "  " << name << " " << done << "/" << this->Poses << ", "
+         << std::fixed << std::setprecision(1) << seconds << " s";
     Progress(line.str());
   }
   int Poses = 0;
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 
 private:
+  int Pass = 0;
   double NextFraction = 0.1;
   double NextSeconds = 30.0;
   long Printed = -1;
@@ -194,8 +210,14 @@ int RunStreamedSegment(const CommandLine& commandLine)
     (processes > 1 ? " over " + std::to_string(processes) + " processes" : std::string()));
   const double segmentSeconds = RunStage(segmentation, "streamed segmentation");
   Progress("  per-pose stages: " + std::to_string(segmentation->GetPoseStageSeconds()) + " s");
-  Progress(std::string("  ") + (settings->GetMethod() == vtkAnimSegSegmentation::FAITHFUL
-      ? "cleaning: " : "motion merge: ") + std::to_string(segmentation->GetFinalStageSeconds()) + " s");
+  const bool faithful = settings->GetMethod() == vtkAnimSegSegmentation::FAITHFUL;
+  if (!faithful)
+  {
+    Progress("  statistics and trajectories passes: " +
+      std::to_string(segmentation->GetLaterPassesSeconds()) + " s");
+  }
+  Progress(std::string("  ") + (faithful ? "cleaning: " : "motion merge and refinement: ") +
+    std::to_string(segmentation->GetFinalStageSeconds()) + " s");
 
   if (!reporting)
   {
@@ -230,7 +252,9 @@ int RunStreamedSegment(const CommandLine& commandLine)
     std::cout << "used h:          " << segmentation->GetUsedH() << "\n";
   }
   Progress("writing " + file.string() + ": " + std::to_string(writeSeconds) + " s");
+  const double peakMiB = PeakMemoryMiB();
   std::cout << "poses:           " << segmentation->GetNumberOfPosesDone() << "\n";
+  std::cout << "peak memory:     " << std::fixed << std::setprecision(0) << peakMiB << " MiB\n";
   std::cout << "written:         " << file.string() << "\n";
   if (commandLine.Has("json"))
   {
@@ -245,9 +269,11 @@ int RunStreamedSegment(const CommandLine& commandLine)
     report.Set("over_segments", segmentation->GetNumberOfOverSegments());
     report.Set("used_h", segmentation->GetUsedH());
     report.Set("pose_stage_seconds", segmentation->GetPoseStageSeconds());
+    report.Set("later_passes_seconds", segmentation->GetLaterPassesSeconds());
     report.Set("final_stage_seconds", segmentation->GetFinalStageSeconds());
     report.Set("segmentation_seconds", segmentSeconds);
     report.Set("write_seconds", writeSeconds);
+    report.Set("peak_memory_mib", peakMiB);
     report.Write(commandLine.Get("json"));
   }
   return 0;
@@ -262,8 +288,10 @@ int RunSegment(const Arguments& arguments)
   AddInputArguments(commandLine);
   commandLine.AddOption("output", "DIR", "folder to write (replaced atomically)");
   commandLine.AddOption("stream", "",
-    "read the poses one at a time (animations larger than memory): the faithful method keeps "
-    "4 bytes per vertex per pose; the default method still keeps every pose for its motion merge");
+    "read the poses one at a time and drop each after its per-pose stages: the faithful method "
+    "keeps 4 bytes per vertex per pose (cluster labels), the default method each pose's points "
+    "for its motion merge (12 bytes per vertex per pose for float32 files); automatic under "
+    "mpirun");
   AddSegmentationOptions(commandLine);
   commandLine.AddOption("json", "FILE", "also write a machine-readable report of counts and times");
   AddCommonOptions(commandLine);

@@ -31,7 +31,11 @@
 #include "animseg/SegmentGraph.h"
 #include "animseg/Threads.h"
 
+#include <algorithm>
 #include <chrono>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -77,6 +81,14 @@ struct vtkAnimSegStreamedSegmentation::vtkInternals
   // they are read, the others' after GatherPoses), another process its own ones in order.
   animseg::Trajectories Motion;
   bool HaveMotion = false;
+  // Default method: 0 the per-pose stages, then one pass per merge cost (the leaves'
+  // statistics of that cost, then its tree), then the trajectories.
+  int Pass = 0;
+  std::chrono::steady_clock::time_point PassStart;
+  animseg::MotionMergeLeaves Leaves;        ///< pass 1 (every process: its own frames)
+  std::vector<double> LeafBuffer;
+  std::vector<animseg::MotionMergeTree> Trees; ///< built on process 0 after pass 1
+  animseg::Triangles Faces;
   // Faithful method with several processes: on process 0 after GatherPoses, every pose's labels.
   std::vector<animseg::Labels> GatheredClusters;
   animseg::Labels OverSegments; ///< of all poses (process 0 with several processes)
@@ -202,8 +214,13 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
   in.WaitingNames.clear();
   in.Motion = animseg::Trajectories();
   in.HaveMotion = false;
+  in.Pass = 0;
+  in.Leaves = animseg::MotionMergeLeaves();
+  in.Trees.clear();
+  in.Faces = vtkAnimSegEigen::ToTriangles(rest);
   this->NumberOfPosesDone = 0;
   this->PoseStageSeconds = 0.0;
+  this->LaterPassesSeconds = 0.0;
   this->FinalStageSeconds = 0.0;
   return true;
 }
@@ -350,6 +367,107 @@ void vtkAnimSegStreamedSegmentation::GatherPoses(vtkPolyData* rest)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// Gives the freed heap back to the system. The leaves' statistics are many blocks (one per
+/// over-segment) below glibc's mmap threshold, which free() keeps in the heap: without this,
+/// the memory of a finished statistics pass stays resident under the next one.
+void ReleaseFreedMemory()
+{
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
+
+/// Element-wise sum over the processes of `data`, on process 0 (in pieces, to bound the buffer).
+void SumOnProcessZero(vtkMultiProcessController* controller, std::vector<double>& data)
+{
+  const size_t piece = 1 << 20;
+  std::vector<double> sum(std::min(piece, data.size()));
+  for (size_t start = 0; start < data.size(); start += piece)
+  {
+    const size_t length = std::min(piece, data.size() - start);
+    controller->Reduce(data.data() + start, sum.data(), static_cast<vtkIdType>(length),
+      vtkCommunicator::SUM_OP, 0);
+    if (controller->GetLocalProcessId() == 0)
+    {
+      std::copy(sum.begin(), sum.begin() + length, data.begin() + start);
+    }
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
+{
+  vtkInternals& in = *this->Internals;
+  const bool parallel = in.Ranks > 1;
+  const std::vector<animseg::MotionMergeCost> costs = animseg::DefaultPresetMergeCosts();
+  animseg::Status status = animseg::Status::Ok();
+  if (in.Pass == 0)
+  {
+    // The over-segmentation of all poses, on every process (the leaves of the next passes).
+    if (parallel)
+    {
+      this->ReduceOverSegmentation();
+      in.OverSegments.resize(rest->GetNumberOfPoints());
+      in.Controller->Broadcast(in.OverSegments.data(), in.OverSegments.size(), 0);
+    }
+    else
+    {
+      in.OverSegments = in.Stream.Segments();
+    }
+  }
+  else
+  {
+    // A statistics pass done: each process added its own frames; their sum is every frame
+    // (exactly: a frame's entries are zero on the other processes). Then its tree, on process 0.
+    this->LaterPassesSeconds += SecondsSince(in.PassStart);
+    const auto start = std::chrono::steady_clock::now();
+    animseg::MotionMergeLeaves& leaves = in.Leaves;
+    if (parallel)
+    {
+      if (in.Rank != 0 && leaves.HasRigid)
+      {
+        leaves.Rigid.ClearRestPart(); // counted once, on process 0
+      }
+      for (animseg::AffineFitStatistics& leaf : leaves.Affine)
+      {
+        SumOnProcessZero(in.Controller, leaf.FrameData());
+      }
+      if (leaves.HasRigid)
+      {
+        SumOnProcessZero(in.Controller, leaves.Rigid.FrameData());
+      }
+    }
+    if (in.Rank == 0)
+    {
+      leaves.Finish();
+      in.Trees.emplace_back();
+      status = animseg::BuildMotionMergeTree(std::move(leaves), in.Faces,
+        costs[static_cast<size_t>(in.Pass - 1)], in.Trees.back(), in.Threads);
+    }
+    leaves = animseg::MotionMergeLeaves();
+    ReleaseFreedMemory();
+    this->FinalStageSeconds += SecondsSince(start);
+  }
+  // The next statistics pass, for the next cost: only its own kind of statistics.
+  const size_t next = static_cast<size_t>(in.Pass);
+  if (status && next < costs.size())
+  {
+    const bool rigid = costs[next] == animseg::MotionMergeCost::Rigid;
+    status = in.Leaves.Begin(vtkAnimSegEigen::ToPoints(rest->GetPoints()), in.OverSegments,
+      static_cast<int>(in.Times.size()), !rigid, rigid);
+  }
+  if (!status)
+  {
+    vtkErrorMacro(<< "motion merge: " << status.Message());
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkAnimSegStreamedSegmentation::BroadcastResult()
 {
   vtkInternals& in = *this->Internals;
@@ -367,16 +485,24 @@ void vtkAnimSegStreamedSegmentation::BroadcastResult()
 bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* output)
 {
   vtkInternals& in = *this->Internals;
+  const bool faithful = this->Method == vtkAnimSegSegmentation::FAITHFUL;
+  if (!faithful)
+  {
+    this->LaterPassesSeconds += SecondsSince(in.PassStart);
+  }
   const auto start = std::chrono::steady_clock::now();
   const bool parallel = in.Ranks > 1;
   if (parallel)
   {
-    this->ReduceOverSegmentation();
+    if (faithful)
+    {
+      this->ReduceOverSegmentation();
+    }
     this->GatherPoses(rest);
     int poses = this->NumberOfPosesDone;
     in.Controller->AllReduce(&poses, &this->NumberOfPosesDone, 1, vtkCommunicator::SUM_OP);
   }
-  else
+  else if (faithful)
   {
     in.OverSegments = in.Stream.Segments();
   }
@@ -414,7 +540,7 @@ bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* outp
   {
     AddFieldValue(fd, "UsedH", this->UsedH);
   }
-  this->FinalStageSeconds = SecondsSince(start);
+  this->FinalStageSeconds += SecondsSince(start);
   return true;
 }
 
@@ -459,11 +585,11 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess(vtkPolyData* rest)
   }
   // The Default method's merge stage (the one vtkAnimSegSegmentation's pipeline runs).
   animseg::Labels labels;
-  const animseg::Status status = animseg::DefaultPresetMotionMerge(in.Motion,
-    vtkAnimSegEigen::ToTriangles(rest), segments, this->NumberOfSegments,
-    this->NumberOfRefinementIterations, labels, in.Threads);
+  const animseg::Status status = animseg::DefaultPresetCutAndRefine(in.Trees, in.Motion,
+    in.Faces, this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads);
   in.Motion = animseg::Trajectories();
   in.HaveMotion = false;
+  in.Trees.clear();
   if (!status)
   {
     vtkErrorMacro(<< "motion merge: " << status.Message());
@@ -485,6 +611,9 @@ void vtkAnimSegStreamedSegmentation::EndLoop(vtkInformation* request)
   in.WaitingNames.clear();
   in.Motion = animseg::Trajectories();
   in.HaveMotion = false;
+  in.Pass = 0;
+  in.Leaves = animseg::MotionMergeLeaves();
+  in.Trees.clear();
 }
 
 //------------------------------------------------------------------------------
@@ -506,12 +635,19 @@ bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, vtkPolyData*
     vtkErrorMacro(<< "pose " << index << " of " << count << ": " << fault);
     return false;
   }
-  in.Waiting.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
-  in.WaitingNames.push_back(vtkAnimSegPoseSeries::DescribePose(pose, index));
-  if (this->Method != vtkAnimSegSegmentation::FAITHFUL)
+  animseg::Status status = animseg::Status::Ok();
+  if (in.Pass == 0)
+  {
+    in.Waiting.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+    in.WaitingNames.push_back(vtkAnimSegPoseSeries::DescribePose(pose, index));
+  }
+  else if (in.Pass < this->GetNumberOfPasses() - 1)
+  {
+    status = in.Leaves.AddFrame(index, vtkAnimSegEigen::ToPoints(pose->GetPoints()), in.LeafBuffer);
+  }
+  else
   {
     // Process 0 stores every pose at its index, another process its own ones in order.
-    animseg::Status status = animseg::Status::Ok();
     if (!in.HaveMotion)
     {
       const int frames = in.Rank == 0 ? count : static_cast<int>(in.OwnPoses.size());
@@ -524,11 +660,11 @@ bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, vtkPolyData*
       status = vtkAnimSegEigen::SetTrajectoryFrame(
         in.Motion, in.Rank == 0 ? index : in.NextOwn, pose->GetPoints());
     }
-    if (!status)
-    {
-      vtkErrorMacro(<< "pose " << index << " of " << count << ": " << status.Message());
-      return false;
-    }
+  }
+  if (!status)
+  {
+    vtkErrorMacro(<< "pose " << index << " of " << count << ": " << status.Message());
+    return false;
   }
   return true;
 }
@@ -554,9 +690,13 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
     this->EndLoop(request);
     return 0;
   };
-  if (in.NextOwn == 0 && !this->Begin(rest))
+  if (in.NextOwn == 0 && in.Pass == 0 && !this->Begin(rest))
   {
     return fail();
+  }
+  if (in.NextOwn == 0)
+  {
+    in.PassStart = std::chrono::steady_clock::now();
   }
   const int own = static_cast<int>(in.OwnPoses.size());
   const bool last = own == 0 || in.NextOwn + 1 == own;
@@ -567,11 +707,14 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
     {
       return fail();
     }
-    if ((static_cast<int>(in.Waiting.size()) >= in.Threads || last) && !this->FlushPoses())
+    if (in.Pass == 0 && (static_cast<int>(in.Waiting.size()) >= in.Threads || last) &&
+      !this->FlushPoses())
     {
       return fail();
     }
-    this->UpdateProgress(static_cast<double>(in.NextOwn + 1) / static_cast<double>(own + 1));
+    const int passes = this->GetNumberOfPasses();
+    this->UpdateProgress(static_cast<double>(in.Pass * own + in.NextOwn + 1) /
+      static_cast<double>(passes * own + 1));
   }
   if (!last)
   {
@@ -585,10 +728,38 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
     this->EndLoop(request);
     return 0;
   }
+  if (in.Pass + 1 < this->GetNumberOfPasses())
+  {
+    // The next pass over the poses (collective with several processes).
+    if (!this->AgreeOnSuccess(this->EndPass(rest)))
+    {
+      this->EndLoop(request);
+      return 0;
+    }
+    ++in.Pass;
+    in.NextOwn = 0;
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
   const bool finished = this->Finish(rest, output);
   this->EndLoop(request);
   this->UpdateProgress(1.0);
   return finished ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegStreamedSegmentation::GetNumberOfPasses()
+{
+  // Default: the per-pose stages, one statistics pass per merge cost, the trajectories.
+  return this->Method == vtkAnimSegSegmentation::FAITHFUL
+    ? 1
+    : 2 + static_cast<int>(animseg::DefaultPresetMergeCosts().size());
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegStreamedSegmentation::GetCurrentPass()
+{
+  return this->Internals->Pass;
 }
 
 //------------------------------------------------------------------------------

@@ -18,13 +18,17 @@
  * - Method FAITHFUL: each pose's cluster labels (4 bytes per vertex per pose), for the
  *   p2p-cleaning of the paper on their segment graph (animseg::CleanToTarget with
  *   NumberOfSegments, or H when NumberOfSegments is 0).
- * - Method DEFAULT: the motion merge and the boundary refinement read every vertex's trajectory
- *   (the refinement moves single vertices anywhere along the segment boundaries, so it needs
- *   their positions in every pose), so each pose's points are stored in an
- *   animseg::Trajectories in their own precision: 12 bytes per vertex per pose for float32
- *   files (6 GB for a million vertices and 500 poses), 24 for double; the per-pose labels are
- *   not kept. Then animseg::DefaultPresetMotionMerge, the merge stage of
- *   vtkAnimSegSegmentation's Default method.
+ * - Method DEFAULT: four passes over the poses, so that the largest things are never in memory
+ *   together. Pass 1 (per-pose stages) keeps only the over-segmentation (no per-pose labels).
+ *   Passes 2 and 3, one per merge cost (animseg::DefaultPresetMergeCosts: affine, rigid), add
+ *   each pose to that cost's fit statistics of the over-segments (animseg::MotionMergeLeaves,
+ *   13 doubles per over-segment per pose), from which that cost's merge tree is built; the
+ *   statistics are then dropped. Pass 4 stores each pose's points in an
+ *   animseg::Trajectories in their own precision (12 bytes per vertex per pose for float32 files,
+ *   6 GB for a million vertices and 500 poses; 24 for double), which the cuts' boundary
+ *   refinement reads (it moves single vertices, so it needs their positions in every pose).
+ *   The trees, cuts and refinement are those of vtkAnimSegSegmentation's Default method
+ *   (animseg::DefaultPresetMergeCosts, DefaultPresetCutAndRefine).
  * The SegmentId is identical to that of vtkAnimSegSegmentation with the same settings on the
  * whole series (OverSegmentationMode offline; the feature chosen by the method).
  *
@@ -33,7 +37,8 @@
  * its own, then the partial over-segmentations are reduced to process 0 by
  * animseg::CombineSegmentations (label intersection and connected components, an associative
  * operation) in a binary tree; process 0 gathers what the last stage needs (each pose's cluster
- * labels for Faithful, each pose's coordinates for Default), runs it and broadcasts the result:
+ * labels for Faithful; for Default the sum of the processes' leaf statistics, each process having
+ * added its own poses, and each pose's coordinates), runs it and broadcasts the result:
  * every process's output is the segmentation, identical to the single-process one. A failure on
  * any process fails the execution on all of them (one agreement at the end of the loop).
  *
@@ -116,15 +121,23 @@ public:
   /// Connects the rest pose (input port 1).
   void SetRestPoseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
+  /// Passes over the poses of one execution: 1 (Faithful), 4 (Default: per-pose stages, affine
+  /// and rigid statistics, trajectories); GetCurrentPass() is the one under way (0-based), for progress
+  /// observers.
+  int GetNumberOfPasses();
+  int GetCurrentPass();
+
   ///@{
   /// After an execution: segments reached, over-segments, poses done, the h used (Faithful; -1
-  /// for Default), the seconds of the per-pose stages (reading not included) and of the final
-  /// stage (cleaning, or motion merge and refinement).
+  /// for Default), the seconds of the per-pose stages (reading not included), of the Default
+  /// method's later passes (reading included, tree building excluded) and of the final stage
+  /// (cleaning, or the merge trees, the cuts and their refinement).
   vtkGetMacro(ReachedSegments, int);
   vtkGetMacro(NumberOfOverSegments, int);
   vtkGetMacro(NumberOfPosesDone, int);
   vtkGetMacro(UsedH, double);
   vtkGetMacro(PoseStageSeconds, double);
+  vtkGetMacro(LaterPassesSeconds, double);
   vtkGetMacro(FinalStageSeconds, double);
   ///@}
 
@@ -150,6 +163,7 @@ protected:
   int NumberOfPosesDone = 0;
   double UsedH = -1.0;
   double PoseStageSeconds = 0.0;
+  double LaterPassesSeconds = 0.0;
   double FinalStageSeconds = 0.0;
 
 private:
@@ -162,6 +176,11 @@ private:
   bool FlushPoses();
   /// Checks the pose of this update (pose `index`) and queues it.
   bool TakePose(vtkDataObject* input, vtkPolyData* rest, int index);
+  /// The end of a pass that another follows (collective with several processes): after pass 0
+  /// the over-segmentation on every process; after a statistics pass the leaves' statistics
+  /// summed on process 0 and that cost's merge tree built there; then the next statistics
+  /// pass's leaves begun.
+  bool EndPass(vtkPolyData* rest);
   /// The last stage once every pose is in (collective with several processes); fills `output`.
   bool Finish(vtkPolyData* rest, vtkPolyData* output);
   /// The last stage itself, from the over-segmentation of all poses (process 0).

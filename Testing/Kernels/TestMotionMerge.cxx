@@ -2,10 +2,12 @@
 
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
+#include "animseg/Trajectories.h"
 
 #include "KernelTestUtilities.h"
 #include "MotionMergeTestUtilities.h"
 
+#include <cmath>
 #include <limits>
 #include <set>
 
@@ -431,4 +433,52 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
     tube.Faces, 3, off, none, noneResult));
   EXPECT_FALSE(CutAndRefine({ &affine, nullptr }, tube.Rest, tube.Frames, tube.Faces, 3, off,
     none, noneResult));
+}
+
+// Leaves filled frame by frame (in any order, one kind of statistics at a time, as the streamed
+// segmentation does) give the trees that the leaves computed at once give.
+TEST(MotionMerge, LeavesFilledFrameByFrameGiveTheSameTrees)
+{
+  const animseg_test::ArticulatedTube tube = animseg_test::MakeArticulatedTube(4, 6, 16, 7, 0.01);
+  const Labels initial = Patches(tube, 16);
+  Trajectories trajectories;
+  ASSERT_TRUE(trajectories.Assign(tube.Rest, tube.Frames));
+  for (const MotionMergeCost cost : { MotionMergeCost::Affine, MotionMergeCost::Rigid })
+  {
+    const bool rigid = cost == MotionMergeCost::Rigid;
+    MotionMergeTree whole, streamed;
+    ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, cost, whole, 2));
+    MotionMergeLeaves leaves;
+    ASSERT_TRUE(leaves.Begin(tube.Rest, initial, 7, !rigid, rigid));
+    std::vector<double> buffer;
+    for (int f = 6; f >= 0; --f)
+    {
+      ASSERT_TRUE(leaves.AddFrame(f, tube.Frames[f], buffer));
+    }
+    EXPECT_FALSE(leaves.AddFrame(7, tube.Frames[0], buffer));
+    leaves.Finish();
+    ASSERT_TRUE(BuildMotionMergeTree(std::move(leaves), tube.Faces, cost, streamed, 1));
+    ASSERT_EQ(whole.Steps.size(), streamed.Steps.size());
+    for (size_t i = 0; i < whole.Steps.size(); ++i)
+    {
+      EXPECT_EQ(whole.Steps[i].First, streamed.Steps[i].First);
+      EXPECT_EQ(whole.Steps[i].Second, streamed.Steps[i].Second);
+      EXPECT_EQ(whole.Steps[i].Cost, streamed.Steps[i].Cost);
+      if (rigid)
+      {
+        EXPECT_TRUE(std::isnan(streamed.Steps[i].TotalResidual)); // no affine statistics
+      }
+      else
+      {
+        EXPECT_EQ(whole.Steps[i].TotalResidual, streamed.Steps[i].TotalResidual);
+      }
+    }
+  }
+  // A cost without its statistics is an error.
+  MotionMergeLeaves affineOnly;
+  ASSERT_TRUE(affineOnly.Begin(tube.Rest, initial, 7, true, false));
+  MotionMergeTree tree;
+  const Status s = BuildMotionMergeTree(affineOnly, tube.Faces, MotionMergeCost::Rigid, tree);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("rigid statistics"), std::string::npos) << s.Message();
 }

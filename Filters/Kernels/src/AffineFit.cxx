@@ -350,27 +350,9 @@ Status CheckTrajectories(const Points& rest, const PoseList& frames)
   return Status::Ok();
 }
 
-Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& frames,
-  const Labels& labels, int numberOfSegments, std::vector<AffineFitStatistics>& statistics,
-  int numberOfThreads)
+Status AffineFitStatistics::BeginSegments(const Points& rest, const Labels& labels,
+  int numberOfSegments, int numberOfFrames, std::vector<AffineFitStatistics>& statistics)
 {
-  Status status = CheckTrajectories(rest, frames);
-  Trajectories trajectories;
-  if (status)
-  {
-    status = trajectories.Assign(rest, frames, numberOfThreads);
-  }
-  if (!status)
-  {
-    return status;
-  }
-  return ComputeSegments(trajectories, labels, numberOfSegments, statistics, numberOfThreads);
-}
-
-Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, const Labels& labels,
-  int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads)
-{
-  const Points& rest = trajectories.RestPose();
   const int n = static_cast<int>(rest.rows());
   if (labels.size() != n)
   {
@@ -381,6 +363,10 @@ Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, co
   {
     return Status::Error("negative number of segments");
   }
+  if (numberOfFrames < 1)
+  {
+    return Status::Error("no frames: the affine fits need at least one frame");
+  }
   for (int v = 0; v < n; ++v)
   {
     if (labels[v] < 0 || labels[v] >= numberOfSegments)
@@ -389,10 +375,7 @@ Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, co
         std::to_string(labels[v]) + " outside [0, " + std::to_string(numberOfSegments) + ")");
     }
   }
-  const int k = trajectories.NumberOfFrames();
-  const int threads = ResolveThreadCount(numberOfThreads);
-  statistics.assign(static_cast<size_t>(numberOfSegments), AffineFitStatistics(k));
-
+  statistics.assign(static_cast<size_t>(numberOfSegments), AffineFitStatistics(numberOfFrames));
   // Weights and means (sums in vertex order, then divided).
   std::vector<Eigen::Vector3d> sumX(static_cast<size_t>(numberOfSegments), Eigen::Vector3d::Zero());
   for (int v = 0; v < n; ++v)
@@ -415,49 +398,102 @@ Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, co
     const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
     s.Sxx.noalias() += dx * dx.transpose();
   }
-  // Per frame: mean, then centred cross products and squared norms, every sum in vertex order
-  // (identical for any thread count). Frames go in tiles, one tile per task, so that each vertex
-  // reads a contiguous piece of its trajectory and each tile writes its own frames' entries.
-  const int tile = 8;
-  const int tiles = (k + tile - 1) / tile;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int t = 0; t < tiles; ++t)
+  return Status::Ok();
+}
+
+void AffineFitStatistics::AddSegmentsFrame(int frame, const Points& pose, const Points& rest,
+  const Labels& labels, std::vector<AffineFitStatistics>& statistics, std::vector<double>& buffer)
+{
+  // Mean, then centred cross products and squared norms, each a sum in vertex order. The frame
+  // accumulates into a compact buffer of all segments (13 doubles each), so that the scattered
+  // per-vertex updates stay in cache, and is then copied to the segments.
+  const int n = static_cast<int>(rest.rows());
+  const int segments = static_cast<int>(statistics.size());
+  buffer.assign(static_cast<size_t>(Stride) * segments, 0.0);
+  for (int v = 0; v < n; ++v)
   {
-    const int first = t * tile, last = std::min(k, first + tile);
-    for (int v = 0; v < n; ++v)
+    double* d = buffer.data() + Stride * labels[v];
+    d[0] += pose(v, 0);
+    d[1] += pose(v, 1);
+    d[2] += pose(v, 2);
+  }
+  for (int s = 0; s < segments; ++s)
+  {
+    const double w = statistics[s].W;
+    if (w > 0.0)
     {
-      double* data = statistics[labels[v]].Data.data();
-      for (int f = first; f < last; ++f)
-      {
-        Eigen::Map<Eigen::Vector3d>(data + Stride * f) += trajectories.Position(v, f);
-      }
+      double* d = buffer.data() + Stride * s;
+      d[0] /= w;
+      d[1] /= w;
+      d[2] /= w;
     }
-    for (int s = 0; s < numberOfSegments; ++s)
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    const int s = labels[v];
+    double* d = buffer.data() + Stride * s;
+    const Eigen::Vector3d dx = rest.row(v).transpose() - statistics[s].MeanX;
+    const Eigen::Vector3d dy = pose.row(v).transpose() - Eigen::Map<const Eigen::Vector3d>(d);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    sxy.noalias() += dx * dy.transpose();
+    d[12] += dy.squaredNorm();
+  }
+  for (int s = 0; s < segments; ++s)
+  {
+    std::copy(buffer.data() + Stride * s, buffer.data() + Stride * (s + 1),
+      statistics[s].Data.data() + Stride * static_cast<size_t>(frame));
+  }
+}
+
+Status AffineFitStatistics::ComputeSegments(const Points& rest, const PoseList& frames,
+  const Labels& labels, int numberOfSegments, std::vector<AffineFitStatistics>& statistics,
+  int numberOfThreads)
+{
+  Status status = CheckTrajectories(rest, frames);
+  if (status)
+  {
+    status = BeginSegments(rest, labels, numberOfSegments, static_cast<int>(frames.size()), statistics);
+  }
+  if (!status)
+  {
+    return status;
+  }
+  const int k = static_cast<int>(frames.size());
+  const int threads = ResolveThreadCount(numberOfThreads);
+  // Each frame independently (identical for any thread count).
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> buffer;
+#pragma omp for schedule(static)
+    for (int f = 0; f < k; ++f)
     {
-      const double w = statistics[s].W;
-      if (w > 0.0)
-      {
-        for (int f = first; f < last; ++f)
-        {
-          double* d = statistics[s].Data.data() + Stride * f;
-          d[0] /= w;
-          d[1] /= w;
-          d[2] /= w;
-        }
-      }
+      AddSegmentsFrame(f, frames[f], rest, labels, statistics, buffer);
     }
-    for (int v = 0; v < n; ++v)
+  }
+  return Status::Ok();
+}
+
+Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, const Labels& labels,
+  int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads)
+{
+  const Points& rest = trajectories.RestPose();
+  const int k = trajectories.NumberOfFrames();
+  Status status = BeginSegments(rest, labels, numberOfSegments, k, statistics);
+  if (!status)
+  {
+    return status;
+  }
+  const int threads = ResolveThreadCount(numberOfThreads);
+  // Each frame independently, as from a PoseList (identical results).
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> buffer;
+    Points pose(rest.rows(), 3);
+#pragma omp for schedule(static)
+    for (int f = 0; f < k; ++f)
     {
-      AffineFitStatistics& s = statistics[labels[v]];
-      const Eigen::Vector3d dx = rest.row(v).transpose() - s.MeanX;
-      for (int f = first; f < last; ++f)
-      {
-        double* d = s.Data.data() + Stride * f;
-        const Eigen::Vector3d dy = trajectories.Position(v, f) - Eigen::Map<const Eigen::Vector3d>(d);
-        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
-        sxy.noalias() += dx * dy.transpose();
-        d[12] += dy.squaredNorm();
-      }
+      trajectories.GetFrame(f, pose.data());
+      AddSegmentsFrame(f, pose, rest, labels, statistics, buffer);
     }
   }
   return Status::Ok();

@@ -2,6 +2,7 @@
 
 #include "AnimationChecks.h"
 #include "animseg/MeshTopology.h"
+#include "animseg/RigidFitStatistics.h"
 #include "animseg/Threads.h"
 
 #include <Eigen/Dense>
@@ -99,120 +100,19 @@ Eigen::MatrixXd TrajectoryFeatures(
 }
 
 // ---------------------------------------------------------------------------------------------
-/// Sufficient statistics of rigid fits (rest -> each frame) of vertex clusters, stored in one
-/// flat array: per cluster [n, sum r (3), sum |r|^2, sum_f sum |a_f|^2, then per frame
-/// sum a_f (3) and sum a_f r^T (9, row-major)]. Coordinates are centred (rest and each frame on
-/// their own centroid) to limit cancellation.
-class RigidClusterStatistics
+/// The rigid-fit statistics (RigidFitStatistics.h) of `count` vertex clusters.
+RigidFitStatistics RigidClusterStatistics(
+  const Points& rest, const PoseList& frames, int count, const Labels& clusterOfVertex)
 {
-public:
-  RigidClusterStatistics(const Points& rest, const PoseList& frames, int numberOfClusters,
-    const Labels& clusterOfVertex)
-    : Frames(static_cast<int>(frames.size()))
-    , Stride(6 + 12 * static_cast<int>(frames.size()))
-    , Data(static_cast<size_t>(numberOfClusters) * (6 + 12 * frames.size()), 0.0)
+  RigidFitStatistics statistics;
+  statistics.Begin(rest, clusterOfVertex, count, static_cast<int>(frames.size()));
+  for (size_t f = 0; f < frames.size(); ++f)
   {
-    const int n = static_cast<int>(rest.rows());
-    const Eigen::RowVector3d restCentre = rest.colwise().mean();
-    std::vector<Eigen::RowVector3d> frameCentre(this->Frames);
-    for (int f = 0; f < this->Frames; ++f)
-    {
-      frameCentre[f] = frames[f].colwise().mean();
-    }
-    for (int v = 0; v < n; ++v)
-    {
-      double* d = this->Stats(clusterOfVertex[v]);
-      const Eigen::RowVector3d r = rest.row(v) - restCentre;
-      d[0] += 1.0;
-      d[1] += r[0];
-      d[2] += r[1];
-      d[3] += r[2];
-      d[4] += r.squaredNorm();
-      for (int f = 0; f < this->Frames; ++f)
-      {
-        const Eigen::RowVector3d a = frames[f].row(v) - frameCentre[f];
-        double* e = d + 6 + 12 * f;
-        d[5] += a.squaredNorm();
-        for (int i = 0; i < 3; ++i)
-        {
-          e[i] += a[i];
-          for (int j = 0; j < 3; ++j)
-          {
-            e[3 + 3 * i + j] += a[i] * r[j];
-          }
-        }
-      }
-    }
+    statistics.AddFrame(static_cast<int>(f), frames[f], clusterOfVertex);
   }
-
-  double* Stats(int c) { return this->Data.data() + static_cast<size_t>(c) * this->Stride; }
-  const double* Stats(int c) const
-  {
-    return this->Data.data() + static_cast<size_t>(c) * this->Stride;
-  }
-  double Size(int c) const { return this->Stats(c)[0]; }
-
-  /// into <- into + from
-  void Merge(int into, int from)
-  {
-    double* a = this->Stats(into);
-    const double* b = this->Stats(from);
-    for (int i = 0; i < this->Stride; ++i)
-    {
-      a[i] += b[i];
-    }
-  }
-
-  /// Rigid fit error of cluster a (or of a u b when b >= 0), >= 0.
-  double Error(int a, int b = -1) const
-  {
-    const double* sa = this->Stats(a);
-    const double* sb = b >= 0 ? this->Stats(b) : nullptr;
-    auto get = [&](int i) { return sb ? sa[i] + sb[i] : sa[i]; };
-    const double n = get(0);
-    if (n <= 1.0)
-    {
-      return 0.0;
-    }
-    const Eigen::Vector3d rMean(get(1) / n, get(2) / n, get(3) / n);
-    const double restTerm = std::max(0.0, get(4) - n * rMean.squaredNorm());
-    double total = get(5) + this->Frames * restTerm;
-    for (int f = 0; f < this->Frames; ++f)
-    {
-      const int o = 6 + 12 * f;
-      const Eigen::Vector3d aSum(get(o), get(o + 1), get(o + 2));
-      const Eigen::Vector3d aMean = aSum / n;
-      total -= n * aMean.squaredNorm();
-      Eigen::Matrix3d h;
-      for (int i = 0; i < 3; ++i)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          h(i, j) = get(o + 3 + 3 * i + j) - n * aMean[i] * rMean[j];
-        }
-      }
-      total -= 2.0 * MaxRotationTrace(h);
-    }
-    return std::max(0.0, total);
-  }
-
-  /// max over rotations R of trace(R^T H): s1 + s2 + sign(det H) s3.
-  static double MaxRotationTrace(const Eigen::Matrix3d& h)
-  {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(h.transpose() * h, Eigen::EigenvaluesOnly);
-    const Eigen::Vector3d l = eig.eigenvalues(); // ascending
-    const double s0 = std::sqrt(std::max(0.0, l[0]));
-    const double s1 = std::sqrt(std::max(0.0, l[1]));
-    const double s2 = std::sqrt(std::max(0.0, l[2]));
-    return s2 + s1 + (h.determinant() < 0.0 ? -s0 : s0);
-  }
-
-private:
-  int Frames;
-  int Stride;
-  std::vector<double> Data;
-};
+  statistics.Finish();
+  return statistics;
+}
 
 /// Sorted unique neighbour lists of the clusters (clusters adjacent along a mesh edge).
 std::vector<std::vector<int>> ClusterNeighbours(
@@ -272,7 +172,7 @@ Status BottomUpMerging(const Points& rest, const PoseList& frames,
   const int n = static_cast<int>(rest.rows());
   Labels identity(n);
   std::iota(identity.data(), identity.data() + n, 0);
-  RigidClusterStatistics stats(rest, frames, n, identity);
+  RigidFitStatistics stats = RigidClusterStatistics(rest, frames, n, identity);
   std::vector<double> error(n, 0.0);
   std::vector<int> stamp(n, 0);
   UnionFind sets(n);
@@ -300,7 +200,7 @@ Status BottomUpMerging(const Points& rest, const PoseList& frames,
   for (Eigen::Index e = 0; e < edges.rows(); ++e)
   {
     const int a = edges(e, 0), b = edges(e, 1);
-    initial[e] = Candidate{ stats.Error(a, b), a, b, 0, 0 };
+    initial[e] = Candidate{ stats.Residual(a, b), a, b, 0, 0 };
   }
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue(
     std::greater<Candidate>(), std::move(initial));
@@ -319,14 +219,14 @@ Status BottomUpMerging(const Points& rest, const PoseList& frames,
     {
       // A cluster changed since this pair was scored: score it again (lazy re-evaluation).
       const int x = std::min(ra, rb), y = std::max(ra, rb);
-      queue.push(Candidate{ stats.Error(x, y) - error[x] - error[y], x, y, stamp[x], stamp[y] });
+      queue.push(Candidate{ stats.Residual(x, y) - error[x] - error[y], x, y, stamp[x], stamp[y] });
       continue;
     }
     sets.Union(ra, rb);
     const int root = sets.Find(ra);
     const int other = root == ra ? rb : ra;
     stats.Merge(root, other);
-    error[root] = stats.Error(root);
+    error[root] = stats.Residual(root);
     ++stamp[root];
     --count;
   }
@@ -729,12 +629,12 @@ Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const T
   int count = count0;
   if (count > target)
   {
-    RigidClusterStatistics stats(rest, frames, count0, components);
+    RigidFitStatistics stats = RigidClusterStatistics(rest, frames, count0, components);
     auto neighbours = ClusterNeighbours(adjacency, components, count0);
     std::vector<double> error(count0);
     for (int c = 0; c < count0; ++c)
     {
-      error[c] = stats.Error(c);
+      error[c] = stats.Residual(c);
     }
     std::vector<int> parent(count0);
     std::iota(parent.begin(), parent.end(), 0);
@@ -742,7 +642,7 @@ Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const T
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
     for (int c = 0; c < count0; ++c)
     {
-      queue.push({ stats.Size(c), c });
+      queue.push({ stats.NumberOfVertices(c), c });
     }
     std::vector<char> alive(count0, 1);
     while (count > target && !queue.empty())
@@ -750,7 +650,7 @@ Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const T
       const Entry top = queue.top();
       queue.pop();
       const int c = top.second;
-      if (!alive[c] || top.first != stats.Size(c))
+      if (!alive[c] || top.first != stats.NumberOfVertices(c))
       {
         continue;
       }
@@ -758,7 +658,7 @@ Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const T
       double bestCost = std::numeric_limits<double>::infinity();
       for (int b : neighbours[c])
       {
-        const double cost = stats.Error(b, c) - error[b] - error[c];
+        const double cost = stats.Residual(b, c) - error[b] - error[c];
         if (cost < bestCost)
         {
           bestCost = cost;
@@ -771,7 +671,7 @@ Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const T
       }
       const int b = bestNeighbour;
       stats.Merge(b, c);
-      error[b] = stats.Error(b);
+      error[b] = stats.Residual(b);
       alive[c] = 0;
       parent[c] = b;
       std::vector<int> merged;
@@ -796,7 +696,7 @@ Status MakeSegmentsConnected(const Points& rest, const PoseList& frames, const T
         }
       }
       std::vector<int>().swap(neighbours[c]);
-      queue.push({ stats.Size(b), b });
+      queue.push({ stats.NumberOfVertices(b), b });
       --count;
     }
     if (count > target)

@@ -4,6 +4,7 @@
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
+#include "animseg/RigidFitStatistics.h"
 #include "animseg/Threads.h"
 #include "animseg/Trajectories.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -57,132 +59,6 @@ Status CheckMesh(int n, const Triangles& triangles)
 {
   return CheckTriangleIndices(triangles, n);
 }
-
-/// Additive sufficient statistics of the rigid (rotation + translation, det R = +1) fits from the
-/// rest pose to every frame, one flat block per slot: [n, Σr (3), Σ‖r‖², Σ_f Σ‖a_f‖², then per
-/// frame Σa_f (3) and Σ a_f rᵀ (9, row-major)], with the rest pose and each frame centred on their
-/// own centroid (limits the cancellation). Same formulas as the bottom-up baseline's statistics
-/// (GlobalSegmentation.cxx).
-class RigidStatistics
-{
-public:
-  RigidStatistics(const Trajectories& trajectories, const Labels& leaf, int leaves, int threads)
-    : Frames(trajectories.NumberOfFrames())
-    , Stride(6 + 12 * trajectories.NumberOfFrames())
-    , Data(static_cast<size_t>(leaves) * (6 + 12 * static_cast<size_t>(trajectories.NumberOfFrames())), 0.0)
-  {
-    const Points& rest = trajectories.RestPose();
-    const int n = static_cast<int>(rest.rows());
-    const Eigen::RowVector3d restCentre = rest.colwise().mean();
-    std::vector<Eigen::RowVector3d> frameCentre(static_cast<size_t>(this->Frames));
-#pragma omp parallel num_threads(threads)
-    {
-      Points frame(n, 3);
-#pragma omp for schedule(static)
-      for (int f = 0; f < this->Frames; ++f)
-      {
-        for (int v = 0; v < n; ++v)
-        {
-          frame.row(v) = trajectories.Position(v, f).transpose();
-        }
-        frameCentre[f] = frame.colwise().mean();
-      }
-    }
-    // Sequential over vertices (fixed order: identical for any thread count).
-    std::vector<double> scratch;
-    for (int v = 0; v < n; ++v)
-    {
-      double* d = this->Stats(leaf[v]);
-      const double* y = trajectories.Of(v, scratch);
-      const Eigen::RowVector3d r = rest.row(v) - restCentre;
-      d[0] += 1.0;
-      d[1] += r[0];
-      d[2] += r[1];
-      d[3] += r[2];
-      d[4] += r.squaredNorm();
-      for (int f = 0; f < this->Frames; ++f)
-      {
-        const Eigen::RowVector3d a =
-          Eigen::Map<const Eigen::RowVector3d>(y + 3 * f) - frameCentre[f];
-        double* e = d + 6 + 12 * f;
-        d[5] += a.squaredNorm();
-        for (int i = 0; i < 3; ++i)
-        {
-          e[i] += a[i];
-          for (int j = 0; j < 3; ++j)
-          {
-            e[3 + 3 * i + j] += a[i] * r[j];
-          }
-        }
-      }
-    }
-  }
-
-  double* Stats(int s) { return this->Data.data() + static_cast<size_t>(s) * this->Stride; }
-  const double* Stats(int s) const
-  {
-    return this->Data.data() + static_cast<size_t>(s) * this->Stride;
-  }
-
-  void Merge(int into, int from)
-  {
-    double* a = this->Stats(into);
-    const double* b = this->Stats(from);
-    for (int i = 0; i < this->Stride; ++i)
-    {
-      a[i] += b[i];
-    }
-  }
-
-  /// Rigid fit residual of slot a (or of a ∪ b when b ≥ 0), ≥ 0.
-  double Residual(int a, int b = -1) const
-  {
-    const double* sa = this->Stats(a);
-    const double* sb = b >= 0 ? this->Stats(b) : nullptr;
-    auto get = [&](int i) { return sb ? sa[i] + sb[i] : sa[i]; };
-    const double n = get(0);
-    if (n <= 1.0)
-    {
-      return 0.0;
-    }
-    const Eigen::Vector3d rMean(get(1) / n, get(2) / n, get(3) / n);
-    const double restTerm = std::max(0.0, get(4) - n * rMean.squaredNorm());
-    double total = get(5) + this->Frames * restTerm;
-    for (int f = 0; f < this->Frames; ++f)
-    {
-      const int o = 6 + 12 * f;
-      const Eigen::Vector3d aMean = Eigen::Vector3d(get(o), get(o + 1), get(o + 2)) / n;
-      total -= n * aMean.squaredNorm();
-      Eigen::Matrix3d h;
-      for (int i = 0; i < 3; ++i)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          h(i, j) = get(o + 3 + 3 * i + j) - n * aMean[i] * rMean[j];
-        }
-      }
-      total -= 2.0 * MaxRotationTrace(h);
-    }
-    return std::max(0.0, total);
-  }
-
-private:
-  /// max over rotations R of trace(Rᵀ H): s1 + s2 + sign(det H) s3.
-  static double MaxRotationTrace(const Eigen::Matrix3d& h)
-  {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(h.transpose() * h, Eigen::EigenvaluesOnly);
-    const Eigen::Vector3d l = eig.eigenvalues(); // ascending
-    const double s0 = std::sqrt(std::max(0.0, l[0]));
-    const double s1 = std::sqrt(std::max(0.0, l[1]));
-    const double s2 = std::sqrt(std::max(0.0, l[2]));
-    return s2 + s1 + (h.determinant() < 0.0 ? -s0 : s0);
-  }
-
-  int Frames;
-  int Stride;
-  std::vector<double> Data;
-};
 
 /// Removes a and b from the sorted list and appends c (c is larger than every live id).
 void ReplaceNeighbors(std::vector<int>& list, int a, int b, int c)
@@ -280,8 +156,20 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
 Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
 {
-  const int n = trajectories.NumberOfVertices();
-  Status status = Status::Ok();
+  MotionMergeLeaves leaves;
+  Status status = leaves.Compute(
+    trajectories, initial, cost == MotionMergeCost::Rigid, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  return BuildMotionMergeTree(std::move(leaves), triangles, cost, tree, numberOfThreads);
+}
+
+Status MotionMergeLeaves::Begin(
+  const Points& rest, const Labels& initial, int numberOfFrames, bool affine, bool rigid)
+{
+  const int n = static_cast<int>(rest.rows());
   if (initial.size() != n)
   {
     return Status::Error("the initial segmentation has " + std::to_string(initial.size()) +
@@ -295,22 +183,103 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
         "vertex " + std::to_string(v) + " has a negative segment id " + std::to_string(initial[v]));
     }
   }
-  status = CheckMesh(n, triangles);
+  this->Rest = rest;
+  this->LeafOfVertex = initial;
+  this->NumberOfLeaves = CompactLabels(this->LeafOfVertex);
+  this->HasAffine = affine;
+  this->HasRigid = rigid;
+  this->Frames = numberOfFrames;
+  this->Affine.clear();
+  Status status = affine
+    ? AffineFitStatistics::BeginSegments(
+        rest, this->LeafOfVertex, this->NumberOfLeaves, numberOfFrames, this->Affine)
+    : Status::Ok();
+  if (status && rigid)
+  {
+    status = this->Rigid.Begin(rest, this->LeafOfVertex, this->NumberOfLeaves, numberOfFrames);
+  }
+  return status;
+}
+
+Status MotionMergeLeaves::AddFrame(int frame, const Points& pose, std::vector<double>& buffer)
+{
+  const int frames = this->Frames;
+  if (frame < 0 || frame >= frames || pose.rows() != this->Rest.rows())
+  {
+    return Status::Error("frame " + std::to_string(frame) + " of " + std::to_string(pose.rows()) +
+      " vertices does not fit leaves of " + std::to_string(frames) + " frames and " +
+      std::to_string(this->Rest.rows()) + " vertices");
+  }
+  if (this->HasAffine)
+  {
+    AffineFitStatistics::AddSegmentsFrame(
+      frame, pose, this->Rest, this->LeafOfVertex, this->Affine, buffer);
+  }
+  if (this->HasRigid)
+  {
+    this->Rigid.AddFrame(frame, pose, this->LeafOfVertex);
+  }
+  return Status::Ok();
+}
+
+void MotionMergeLeaves::Finish()
+{
+  if (this->HasRigid)
+  {
+    this->Rigid.Finish();
+  }
+}
+
+Status MotionMergeLeaves::Compute(
+  const Trajectories& trajectories, const Labels& initial, bool rigid, int numberOfThreads)
+{
+  const int k = trajectories.NumberOfFrames();
+  Status status = this->Begin(trajectories.RestPose(), initial, k, true, rigid);
   if (!status)
   {
     return status;
   }
   const int threads = ResolveThreadCount(numberOfThreads);
+  // Each frame independently, as a streamed pass would (identical results).
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> buffer;
+    Points pose(trajectories.NumberOfVertices(), 3);
+#pragma omp for schedule(static)
+    for (int f = 0; f < k; ++f)
+    {
+      trajectories.GetFrame(f, pose.data());
+      this->AddFrame(f, pose, buffer);
+    }
+  }
+  this->Finish();
+  return Status::Ok();
+}
 
-  Labels leaf = initial;
-  const int leaves = CompactLabels(leaf);
-  std::vector<AffineFitStatistics> stats;
-  status = AffineFitStatistics::ComputeSegments(trajectories, leaf, leaves, stats, threads);
+Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
+  MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
+{
+  const int n = static_cast<int>(start.LeafOfVertex.size());
+  const bool rigid = cost == MotionMergeCost::Rigid;
+  if (rigid && !start.HasRigid)
+  {
+    return Status::Error("the rigid merge cost needs leaves with rigid statistics");
+  }
+  if (!rigid && !start.HasAffine)
+  {
+    return Status::Error("the affine merge cost needs leaves with affine statistics");
+  }
+  // Without affine statistics (rigid cost only) the affine residuals are not known.
+  const bool affine = start.HasAffine;
+  Status status = CheckMesh(n, triangles);
   if (!status)
   {
     return status;
   }
-
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const Labels& leaf = start.LeafOfVertex;
+  const int leaves = start.NumberOfLeaves;
+  std::vector<AffineFitStatistics>& stats = start.Affine;
   // Segment adjacency from the mesh edges (sorted, unique).
   const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
   std::vector<std::pair<int, int>> pairs;
@@ -339,15 +308,14 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
   {
     std::sort(neighbors[s].begin(), neighbors[s].end());
   }
-  std::vector<double> residual(static_cast<size_t>(maxNodes), 0.0);
+  std::vector<double> residual(static_cast<size_t>(maxNodes),
+    affine ? 0.0 : std::numeric_limits<double>::quiet_NaN());
   // The rigid cost: rigid statistics per slot and the rigid residual per node (the tree's
   // TotalResidual stays the affine one).
-  const bool rigid = cost == MotionMergeCost::Rigid;
-  std::unique_ptr<RigidStatistics> rigidStats;
+  RigidFitStatistics* rigidStats = rigid ? &start.Rigid : nullptr;
   std::vector<double> rigidResidual;
   if (rigid)
   {
-    rigidStats = std::make_unique<RigidStatistics>(trajectories, leaf, leaves, threads);
     rigidResidual.assign(static_cast<size_t>(maxNodes), 0.0);
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int s = 0; s < leaves; ++s)
@@ -357,10 +325,13 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
   }
   std::vector<int> slot(static_cast<size_t>(maxNodes), -1);
   std::vector<char> alive(static_cast<size_t>(maxNodes), 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (affine)
   for (int s = 0; s < leaves; ++s)
   {
-    residual[s] = stats[s].Residual();
+    if (affine)
+    {
+      residual[s] = stats[s].Residual();
+    }
   }
   double total = 0.0;
   for (int s = 0; s < leaves; ++s)
@@ -402,13 +373,16 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
       continue; // stale entry
     }
     const int a = top.First, b = top.Second, c = next++;
-    AffineFitStatistics& sa = stats[slot[a]];
-    sa.Merge(stats[slot[b]]);
-    stats[slot[b]] = AffineFitStatistics(); // release the memory
+    if (affine)
+    {
+      AffineFitStatistics& sa = stats[slot[a]];
+      sa.Merge(stats[slot[b]]);
+      stats[slot[b]] = AffineFitStatistics(); // release the memory
+      residual[c] = sa.Residual();
+    }
     slot[c] = slot[a];
     alive[a] = alive[b] = 0;
     alive[c] = 1;
-    residual[c] = sa.Residual();
     if (rigid)
     {
       rigidStats->Merge(slot[a], slot[b]);
@@ -437,14 +411,14 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
     }
     const int count = static_cast<int>(nc.size());
     newCosts.assign(static_cast<size_t>(count), 0.0);
-    const AffineFitStatistics& merged = stats[slot[c]];
 #pragma omp parallel for num_threads(threads) schedule(static) if (count > 256)
     for (int i = 0; i < count; ++i)
     {
       const int x = nc[i];
       newCosts[i] = rigid
         ? rigidStats->Residual(slot[x], slot[c]) - rigidResidual[x] - rigidResidual[c]
-        : AffineFitStatistics::MergedResidual(stats[slot[x]], merged) - residual[x] - residual[c];
+        : AffineFitStatistics::MergedResidual(stats[slot[x]], stats[slot[c]]) - residual[x] -
+          residual[c];
     }
     for (int i = 0; i < count; ++i)
     {
@@ -458,6 +432,21 @@ Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& 
   const Labels& initial, const std::vector<MotionMergeCost>& costs,
   std::vector<MotionMergeTree>& trees, int numberOfThreads)
 {
+  const bool rigid =
+    std::find(costs.begin(), costs.end(), MotionMergeCost::Rigid) != costs.end();
+  MotionMergeLeaves leaves;
+  Status status = leaves.Compute(trajectories, initial, rigid, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  return BuildMotionMergeTrees(std::move(leaves), triangles, costs, trees, numberOfThreads);
+}
+
+Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triangles,
+  const std::vector<MotionMergeCost>& costs, std::vector<MotionMergeTree>& trees,
+  int numberOfThreads)
+{
   if (costs.empty())
   {
     return Status::Error("BuildMotionMergeTrees needs at least one merge cost");
@@ -467,15 +456,41 @@ Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& 
   const int concurrent = std::max(1, std::min(threads, count));
   trees.assign(costs.size(), MotionMergeTree());
   std::vector<Status> statuses(costs.size(), Status::Ok());
+  // Each tree merges its own copy of the leaves (the last tree takes them): the copy of an
+  // affine-cost tree leaves the rigid statistics out.
+  auto leavesOf = [&](int t) {
+    if (t == count - 1)
+    {
+      return std::move(leaves);
+    }
+    MotionMergeLeaves copy;
+    copy.Rest = leaves.Rest;
+    copy.LeafOfVertex = leaves.LeafOfVertex;
+    copy.NumberOfLeaves = leaves.NumberOfLeaves;
+    copy.Frames = leaves.Frames;
+    copy.HasAffine = leaves.HasAffine;
+    copy.Affine = leaves.Affine;
+    copy.HasRigid = costs[t] == MotionMergeCost::Rigid && leaves.HasRigid;
+    if (copy.HasRigid)
+    {
+      copy.Rigid = leaves.Rigid;
+    }
+    return copy;
+  };
   // Rounds of `concurrent` trees, each tree on its own system thread (so that its own OpenMP
   // loops get their share of the threads; nested OpenMP regions would run on one thread).
   for (int first = 0; first < count; first += concurrent)
   {
     const int last = std::min(count, first + concurrent);
+    std::vector<MotionMergeLeaves> starts;
+    for (int t = first; t < last; ++t)
+    {
+      starts.push_back(leavesOf(t));
+    }
     auto build = [&](int t) {
       const int share = threads / concurrent + (t - first < threads % concurrent ? 1 : 0);
-      statuses[t] = BuildMotionMergeTree(
-        trajectories, triangles, initial, costs[t], trees[t], std::max(1, share));
+      statuses[t] = BuildMotionMergeTree(std::move(starts[static_cast<size_t>(t - first)]),
+        triangles, costs[t], trees[t], std::max(1, share));
     };
     std::vector<std::thread> others;
     for (int t = first + 1; t < last; ++t)
@@ -701,16 +716,13 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIteratio
   return parameters;
 }
 
-Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
-  int numberOfThreads)
+Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
+  const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
+  int refinementIterations, Labels& labels, int numberOfThreads)
 {
-  std::vector<MotionMergeTree> trees;
-  Status status = BuildMotionMergeTrees(
-    trajectories, triangles, initial, DefaultPresetMergeCosts(), trees, numberOfThreads);
-  if (!status)
+  if (trees.empty())
   {
-    return status;
+    return Status::Error("DefaultPresetCutAndRefine needs the merge trees");
   }
   if (refinementIterations <= 0)
   {
@@ -724,6 +736,21 @@ Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangle
   MotionMergeRefineResult result;
   return CutAndRefine(candidates, trajectories, triangles, numberOfSegments,
     DefaultPresetRefineParameters(refinementIterations), labels, result, numberOfThreads);
+}
+
+Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
+  int numberOfThreads)
+{
+  std::vector<MotionMergeTree> trees;
+  Status status = BuildMotionMergeTrees(
+    trajectories, triangles, initial, DefaultPresetMergeCosts(), trees, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  return DefaultPresetCutAndRefine(trees, trajectories, triangles, numberOfSegments,
+    refinementIterations, labels, numberOfThreads);
 }
 
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,

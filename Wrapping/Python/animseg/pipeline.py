@@ -75,8 +75,9 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     time, and returns the rest pose (``vtkPolyData``) with ``SegmentId``.
 
     The result equals ``segment`` on the whole series with the same settings. The faithful
-    method keeps 4 bytes per vertex per pose, whatever the size of the poses; the default method
-    still keeps every pose for its motion merge. ``rest`` names a rest-pose file (default: the
+    method keeps 4 bytes per vertex per pose (cluster labels); the default method reads the poses
+    four times (per-pose stages, two passes of fit statistics, trajectories) and keeps each
+    pose's points for its refinement (12 bytes per vertex per pose for float32 files). ``rest`` names a rest-pose file (default: the
     ``rest.<ext>`` file beside the frames, else the first frame). Under mpirun the poses are
     shared among the processes of ``controller`` (default: VTK's global controller, see
     ``animseg.mpi_controller``); every process returns the same result.

@@ -113,9 +113,24 @@ public:
   /// @param[out] statistics  numberOfSegments entries (segments without vertices are empty)
   static Status ComputeSegments(const Points& rest, const PoseList& frames, const Labels& labels,
     int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads = 0);
-  /// The same from stored trajectories (same results, parallel over tiles of frames).
+  /// The same from stored trajectories (same results).
   static Status ComputeSegments(const Trajectories& trajectories, const Labels& labels,
     int numberOfSegments, std::vector<AffineFitStatistics>& statistics, int numberOfThreads = 0);
+  ///@{
+  /// ComputeSegments frame by frame, for frames that arrive one at a time (identical results):
+  /// BeginSegments sets the rest part of every segment (weights, means, Sxx) for
+  /// `numberOfFrames` frames; AddSegmentsFrame then fills frame `frame` from its pose (#V by 3),
+  /// concurrently for different frames (each call its own `buffer`).
+  static Status BeginSegments(const Points& rest, const Labels& labels, int numberOfSegments,
+    int numberOfFrames, std::vector<AffineFitStatistics>& statistics);
+  static void AddSegmentsFrame(int frame, const Points& pose, const Points& rest,
+    const Labels& labels, std::vector<AffineFitStatistics>& statistics,
+    std::vector<double>& buffer);
+  ///@}
+
+  /// The per-frame entries (13 doubles per frame), for sums over processes of statistics whose
+  /// frames were added on different processes (zero where not added); the rest part must agree.
+  std::vector<double>& FrameData() { return this->Data; }
 
 private:
   // Per frame f, Data[13 f + 0..2] = ȳ_f, [3..11] = Sxy_f (row-major 3x3: row i = rest coord i),

@@ -46,6 +46,8 @@
 #ifndef animseg_MotionMerge_h
 #define animseg_MotionMerge_h
 
+#include "animseg/AffineFit.h"
+#include "animseg/RigidFitStatistics.h"
 #include "animseg/Status.h"
 #include "animseg/Types.h"
 
@@ -102,8 +104,8 @@ public:
 
 private:
   int Leaves = 0;
-  friend Status BuildMotionMergeTree(const Trajectories&, const Triangles&, const Labels&,
-    MotionMergeCost, MotionMergeTree&, int);
+  friend Status BuildMotionMergeTree(
+    struct MotionMergeLeaves, const Triangles&, MotionMergeCost, MotionMergeTree&, int);
 };
 
 /// Labels 0..#V−1, one segment per vertex: the initial segmentation of the "start from vertices"
@@ -132,12 +134,52 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
 Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
+/// What a merge tree starts from: the initial segments (the leaves) and their fit statistics,
+/// computed at once from trajectories (Compute) or frame by frame as the poses stream in
+/// (Begin, AddFrame for every frame, Finish; identical results).
+struct MotionMergeLeaves
+{
+  Points Rest;                             ///< #V by 3
+  Labels LeafOfVertex;                     ///< #V leaf ids 0..NumberOfLeaves−1 (CompactLabels)
+  int NumberOfLeaves = 0;
+  int Frames = 0;
+  bool HasAffine = false;                  ///< Affine holds the leaves' affine statistics
+  std::vector<AffineFitStatistics> Affine; ///< per leaf
+  bool HasRigid = false;                   ///< Rigid holds the leaves' rigid statistics
+  RigidFitStatistics Rigid;
+
+  /// The rest parts for `numberOfFrames` frames of the affine statistics (needed by the affine
+  /// cost and for the trees' TotalResidual) and/or the rigid ones (needed by the rigid cost).
+  /// `initial`: #V non-negative segment ids (any values).
+  Status Begin(
+    const Points& rest, const Labels& initial, int numberOfFrames, bool affine, bool rigid);
+  /// Frame `frame` (#V by 3); concurrent calls for different frames are safe (each with its
+  /// own `buffer`).
+  Status AddFrame(int frame, const Points& pose, std::vector<double>& buffer);
+  /// After every frame.
+  void Finish();
+  /// Begin (affine, and rigid when asked), every frame of `trajectories` (in parallel), Finish.
+  Status Compute(const Trajectories& trajectories, const Labels& initial, bool rigid,
+    int numberOfThreads = 0);
+};
+
+/// The tree from given leaves (taken by value: the merges consume their statistics). Leaves
+/// without affine statistics (rigid cost only, e.g. a streamed pass that holds one kind of
+/// statistics at a time) give the same merges, with TotalResidual and InitialResidual NaN.
+Status BuildMotionMergeTree(MotionMergeLeaves leaves, const Triangles& triangles,
+  MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
+
 /// One tree per cost in `costs` (at least one), built concurrently with the threads shared among
 /// them (a tree's merges are sequential, only its merge costs run in parallel); `trees` gets one
 /// tree per cost, in order, each identical to BuildMotionMergeTree's.
 Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, const std::vector<MotionMergeCost>& costs,
   std::vector<MotionMergeTree>& trees, int numberOfThreads = 0);
+/// The same from given leaves (with rigid statistics when a cost is Rigid), which it consumes:
+/// memory is one copy of the affine statistics per further tree.
+Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triangles,
+  const std::vector<MotionMergeCost>& costs, std::vector<MotionMergeTree>& trees,
+  int numberOfThreads = 0);
 
 /// Parameters of CutAndRefine.
 struct MotionMergeRefineParameters
@@ -215,9 +257,15 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts();
 /// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; 2.683 with 8).
 MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
 
+/// The Default preset's cut of given trees (those of DefaultPresetMergeCosts(), in order):
+/// CutAndRefine with DefaultPresetRefineParameters, or with refinementIterations = 0 the cut of
+/// the first tree, exactly `numberOfSegments` segments.
+Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
+  const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
+  int refinementIterations, Labels& labels, int numberOfThreads = 0);
+
 /// The Default preset's merge stage on stored trajectories: the trees of
-/// DefaultPresetMergeCosts(), then CutAndRefine with DefaultPresetRefineParameters (or, with
-/// refinementIterations = 0, the cut of the affine tree), exactly `numberOfSegments` segments.
+/// DefaultPresetMergeCosts(), then DefaultPresetCutAndRefine.
 Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
   int numberOfThreads = 0);
