@@ -162,7 +162,7 @@ int vtkAnimSegStreamedSegmentation::RequestUpdateExtent(
   }
   if (in.NextOwn == 0)
   {
-    // A new execution: this process's share of the poses.
+    // A new pass (or execution): this process's share of the poses, the same in every pass.
     vtkMultiProcessController* controller = in.Controller;
     in.Ranks = controller ? std::max(1, controller->GetNumberOfProcesses()) : 1;
     in.Rank = controller ? controller->GetLocalProcessId() : 0;
@@ -198,8 +198,9 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
     vtkErrorMacro(<< "the rest pose (input port 1) is missing or has no triangles");
     return false;
   }
+  in.Faces = vtkAnimSegEigen::ToTriangles(rest);
   animseg::Status status = in.Stream.Initialize(vtkAnimSegEigen::ToPoints(rest->GetPoints()),
-    vtkAnimSegEigen::ToTriangles(rest),
+    in.Faces,
     faithful ? animseg::RealTimeFeature::RotationAngle : animseg::RealTimeFeature::RotationVector,
     parameters);
   if (!status)
@@ -217,7 +218,6 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
   in.Pass = 0;
   in.Leaves = animseg::MotionMergeLeaves();
   in.Trees.clear();
-  in.Faces = vtkAnimSegEigen::ToTriangles(rest);
   this->NumberOfPosesDone = 0;
   this->PoseStageSeconds = 0.0;
   this->LaterPassesSeconds = 0.0;
@@ -417,6 +417,7 @@ bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
     {
       in.OverSegments = in.Stream.Segments();
     }
+    in.Stream = animseg::RealTimeSegmentation(); // the per-pose stages are done
   }
   else
   {
@@ -477,7 +478,7 @@ void vtkAnimSegStreamedSegmentation::BroadcastResult()
   this->ReachedSegments = static_cast<int>(counts[0]);
   this->NumberOfOverSegments = static_cast<int>(counts[1]);
   this->UsedH = counts[2];
-  in.Result.resize(in.Stream.Segments().size());
+  in.Result.resize(in.OverSegments.size());
   in.Controller->Broadcast(in.Result.data(), in.Result.size(), 0);
 }
 

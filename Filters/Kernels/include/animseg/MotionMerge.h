@@ -34,8 +34,8 @@
  * several trees). Measured with `animseg segment --clusters 20` (multi-level factor 16;
  * scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.749 /
  * 5.954 / 4.289 / 3.387 / 2.663, elephant-gallop 7.438 / 5.019 / 3.780 / 3.103 / 2.586 / 2.030,
- * below the bottom-up baseline made connected and refined (11.625 / 8.115 / 5.959 / 4.506 /
- * 3.610 / 2.671 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
+ * below the bottom-up baseline made connected and refined (11.625 / 7.775 / 5.955 / 4.446 /
+ * 3.515 / 2.675 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
  * horse by 1e-5 relative only (every candidate and the baseline reach nearly the same refined
  * partition).
  *
@@ -199,7 +199,7 @@ struct MotionMergeRefineParameters
   /// (cut 16N, then 8N, 4N, 2N, N): the boundaries of every level are repaired before its merges
   /// are decided; measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
   /// segments 2.683 without it, 2.683 with 8, 2.663 with 16 (scale-free E_RMS), where the refined
-  /// bottom-up baseline gets 2.671.
+  /// bottom-up baseline gets 2.675.
   double MultiLevelFactor = 1.0;
   /// Keep whichever of the variants (one-stage = cut N, refine; two-stage; multi-level) has the
   /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
@@ -254,7 +254,7 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts();
 /// ... cut and refined one-stage, two-stage (factor 2) and multi-level (factor 16: cut 16N,
 /// bounded by the leaves, then refine and merge by halves), keeping the lowest exact affine
 /// error. Measured: the multi-level variant is what beats the refined bottom-up baseline at the
-/// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.671; 2.683 with 8).
+/// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.675; 2.683 with 8).
 MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
 
 /// The Default preset's cut of given trees (those of DefaultPresetMergeCosts(), in order):
