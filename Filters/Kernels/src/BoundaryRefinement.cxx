@@ -121,12 +121,8 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
   const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
   BoundaryRefinementResult& result, int numberOfThreads)
 {
-  Status status = CheckTrajectories(rest, frames);
   Trajectories trajectories;
-  if (status)
-  {
-    status = trajectories.Assign(rest, frames, numberOfThreads);
-  }
+  const Status status = trajectories.Assign(rest, frames, numberOfThreads);
   if (!status)
   {
     return status;

@@ -47,14 +47,6 @@ struct CandidateAfter
   }
 };
 
-/// The trajectories of an in-memory animation, checked (the PoseList overloads' first step).
-Status StoreTrajectories(
-  const Points& rest, const PoseList& frames, Trajectories& trajectories, int numberOfThreads)
-{
-  Status status = CheckTrajectories(rest, frames);
-  return status ? trajectories.Assign(rest, frames, numberOfThreads) : status;
-}
-
 Status CheckMesh(int n, const Triangles& triangles)
 {
   return CheckTriangleIndices(triangles, n);
@@ -145,7 +137,7 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
 {
   Trajectories trajectories;
-  Status status = StoreTrajectories(rest, frames, trajectories, numberOfThreads);
+  Status status = trajectories.Assign(rest, frames, numberOfThreads);
   if (!status)
   {
     return status;
@@ -638,7 +630,7 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Poin
 {
   result = MotionMergeRefineResult();
   Trajectories trajectories;
-  Status status = StoreTrajectories(rest, frames, trajectories, numberOfThreads);
+  Status status = trajectories.Assign(rest, frames, numberOfThreads);
   if (!status)
   {
     return status;
@@ -765,7 +757,7 @@ Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& 
   int numberOfThreads)
 {
   Trajectories trajectories;
-  Status status = StoreTrajectories(rest, frames, trajectories, numberOfThreads);
+  Status status = trajectories.Assign(rest, frames, numberOfThreads);
   if (!status)
   {
     return status;

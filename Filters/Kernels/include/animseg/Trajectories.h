@@ -40,6 +40,7 @@ public:
   };
 
   /// Every frame of an in-memory animation (#V by 3 rest, #frames poses of #V by 3), Double.
+  /// Errors: no frame, no vertex, a frame whose vertex count is not the rest pose's.
   Status Assign(const Points& rest, const PoseList& frames, int numberOfThreads = 0);
 
   /// An animation of `numberOfFrames` (≥ 1) frames of rest.rows() vertices whose frames come
