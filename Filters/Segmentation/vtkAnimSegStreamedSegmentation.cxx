@@ -94,6 +94,19 @@ struct vtkAnimSegStreamedSegmentation::vtkInternals
   animseg::Labels OverSegments; ///< of all poses (process 0 with several processes)
   animseg::Labels Result;       ///< the segmentation
 
+  /// Forgets the state of a loop over the poses (the poses waiting, the statistics, the trees,
+  /// the trajectories).
+  void ResetLoop()
+  {
+    this->Waiting.clear();
+    this->WaitingNames.clear();
+    this->Motion = animseg::Trajectories();
+    this->HaveMotion = false;
+    this->Pass = 0;
+    this->Leaves = animseg::MotionMergeLeaves();
+    this->Trees.clear();
+  }
+
   /// The pose the next update requests (a process without poses reads pose 0 and ignores it).
   double RequestedTime() const
   {
@@ -211,13 +224,7 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
   // Only the p2p-cleaning reads each pose's clusters; the motion merge reads the trajectories.
   in.Stream.SetKeepPoseClusters(faithful);
   in.Threads = animseg::ResolveThreadCount(this->NumberOfThreads);
-  in.Waiting.clear();
-  in.WaitingNames.clear();
-  in.Motion = animseg::Trajectories();
-  in.HaveMotion = false;
-  in.Pass = 0;
-  in.Leaves = animseg::MotionMergeLeaves();
-  in.Trees.clear();
+  in.ResetLoop();
   this->NumberOfPosesDone = 0;
   this->PoseStageSeconds = 0.0;
   this->LaterPassesSeconds = 0.0;
@@ -608,13 +615,7 @@ void vtkAnimSegStreamedSegmentation::EndLoop(vtkInformation* request)
   vtkInternals& in = *this->Internals;
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   in.NextOwn = 0;
-  in.Waiting.clear();
-  in.WaitingNames.clear();
-  in.Motion = animseg::Trajectories();
-  in.HaveMotion = false;
-  in.Pass = 0;
-  in.Leaves = animseg::MotionMergeLeaves();
-  in.Trees.clear();
+  in.ResetLoop();
 }
 
 //------------------------------------------------------------------------------

@@ -483,19 +483,12 @@ Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, co
   {
     return status;
   }
-  const int threads = ResolveThreadCount(numberOfThreads);
   // Each frame independently, as from a PoseList (identical results).
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<double> buffer;
-    Points pose(rest.rows(), 3);
-#pragma omp for schedule(static)
-    for (int f = 0; f < k; ++f)
-    {
-      trajectories.GetFrame(f, pose.data());
+  trajectories.ForEachFrame(
+    [&](int f, const Points& pose, std::vector<double>& buffer) {
       AddSegmentsFrame(f, pose, rest, labels, statistics, buffer);
-    }
-  }
+    },
+    numberOfThreads);
   return Status::Ok();
 }
 

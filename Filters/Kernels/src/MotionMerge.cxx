@@ -231,19 +231,12 @@ Status MotionMergeLeaves::Compute(
   {
     return status;
   }
-  const int threads = ResolveThreadCount(numberOfThreads);
   // Each frame independently, as a streamed pass would (identical results).
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<double> buffer;
-    Points pose(trajectories.NumberOfVertices(), 3);
-#pragma omp for schedule(static)
-    for (int f = 0; f < k; ++f)
-    {
-      trajectories.GetFrame(f, pose.data());
+  trajectories.ForEachFrame(
+    [this](int f, const Points& pose, std::vector<double>& buffer) {
       this->AddFrame(f, pose, buffer);
-    }
-  }
+    },
+    numberOfThreads);
   this->Finish();
   return Status::Ok();
 }

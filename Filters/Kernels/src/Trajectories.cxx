@@ -193,6 +193,24 @@ const double* Trajectories::Of(int v, std::vector<double>& scratch) const
   return scratch.data();
 }
 
+void Trajectories::ForEachFrame(
+  const std::function<void(int frame, const Points& pose, std::vector<double>& scratch)>& visit,
+  int numberOfThreads) const
+{
+  const int threads = ResolveThreadCount(numberOfThreads);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> scratch;
+    Points pose(this->Rest.rows(), 3);
+#pragma omp for schedule(static)
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      this->GetFrame(f, pose.data());
+      visit(f, pose, scratch);
+    }
+  }
+}
+
 Eigen::Vector3d Trajectories::Position(int v, int f) const
 {
   const std::size_t at = this->Offset(v) + 3 * static_cast<std::size_t>(f);

@@ -25,22 +25,10 @@ def _choice(name, value, table):
     return table[value]
 
 
-def segment(series, rest=None, method="default", segments=18, clusters=0, h=None,
-            mode="offline", feature="auto", clustering="topdown", pose_stage=True,
-            refine_iterations=10, colors=True):
-    """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).
-
-    ``method="default"`` (per-pose clusters -> over-segmentation -> motion merge -> boundary
-    refinement) always reaches ``segments`` exactly; ``method="faithful"`` is the paper's method
-    (angle feature, top-down clusters, p2p-cleaning) with ``h`` or the ``segments`` count nearest
-    reachable. ``rest`` is the rest pose (default: the first pose). The input is not modified.
-    """
+def _configure(seg, method, segments, clusters, h, clustering, refine_iterations):
+    """The settings both segmentation filters share, checked."""
     if method not in ("default", "faithful"):
         raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
-    seg = vtkAnimSegSegmentation()
-    seg.SetInputDataObject(0, series)
-    if rest is not None:
-        seg.SetRestPoseData(rest)
     if method == "faithful":
         seg.SetMethodToFaithful()
     else:
@@ -55,11 +43,28 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
         seg.SetNumberOfSegments(0)
     else:
         seg.SetNumberOfSegments(int(segments))
+    seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
+    seg.SetNumberOfRefinementIterations(int(refine_iterations))
+
+
+def segment(series, rest=None, method="default", segments=18, clusters=0, h=None,
+            mode="offline", feature="auto", clustering="topdown", pose_stage=True,
+            refine_iterations=10, colors=True):
+    """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).
+
+    ``method="default"`` (per-pose clusters -> over-segmentation -> motion merge -> boundary
+    refinement) always reaches ``segments`` exactly; ``method="faithful"`` is the paper's method
+    (angle feature, top-down clusters, p2p-cleaning) with ``h`` or the ``segments`` count nearest
+    reachable. ``rest`` is the rest pose (default: the first pose). The input is not modified.
+    """
+    seg = vtkAnimSegSegmentation()
+    _configure(seg, method, segments, clusters, h, clustering, refine_iterations)
     seg.SetOverSegmentationMode(_choice("mode", mode, _MODES))
     seg.SetFeature(_choice("feature", feature, _FEATURES))
-    seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
     seg.SetUsePoseStage(bool(pose_stage))
-    seg.SetNumberOfRefinementIterations(int(refine_iterations))
+    seg.SetInputDataObject(0, series)
+    if rest is not None:
+        seg.SetRestPoseData(rest)
     last = seg
     if colors:
         painter = vtkAnimSegColorPropagation()
@@ -77,37 +82,23 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     The result equals ``segment`` on the whole series with the same settings. The faithful
     method keeps 4 bytes per vertex per pose (cluster labels); the default method reads the poses
     four times (per-pose stages, two passes of fit statistics, trajectories) and keeps each
-    pose's points for its refinement (12 bytes per vertex per pose for float32 files). ``rest`` names a rest-pose file (default: the
-    ``rest.<ext>`` file beside the frames, else the first frame). Under mpirun the poses are
+    pose's points for its refinement (12 bytes per vertex per pose for float32 files). ``rest``
+    names a rest-pose file (default: the ``rest.<ext>`` file beside the frames, else the first
+    frame). Under mpirun the poses are
     shared among the processes of ``controller`` (default: VTK's global controller, see
     ``animseg.mpi_controller``); every process returns the same result.
     """
-    if method not in ("default", "faithful"):
-        raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
+    seg = vtkAnimSegStreamedSegmentation()
+    _configure(seg, method, segments, clusters, h, clustering, refine_iterations)
+    if controller is not None:
+        seg.SetController(controller)
     reader = vtkAnimSegSequenceReader()
     reader.SetFileName(str(path))
     if rest is not None:
         reader.SetRestPoseFileName(str(rest))
     reader.StreamPosesOn()
     _update(reader, f"reading {path}")  # the first pose and the rest pose only
-    seg = vtkAnimSegStreamedSegmentation()
-    if controller is not None:
-        seg.SetController(controller)
     seg.SetInputConnection(0, reader.GetOutputPort(0))
     seg.SetRestPoseConnection(reader.GetOutputPort(1))
-    if method == "faithful":
-        seg.SetMethodToFaithful()
-    elif h is not None:
-        raise ValueError("h is a parameter of the faithful method")
-    seg.SetNumberOfClusters(int(clusters))
-    if h is not None:
-        if not 0.0 <= h <= 1.0:
-            raise ValueError(f"h must be in [0, 1], got {h}")
-        seg.SetH(float(h))
-        seg.SetNumberOfSegments(0)
-    else:
-        seg.SetNumberOfSegments(int(segments))
-    seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
-    seg.SetNumberOfRefinementIterations(int(refine_iterations))
     _update(seg, "streamed segmentation")
     return seg.GetOutputDataObject(0)

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace animseg
@@ -71,6 +72,13 @@ public:
   /// (Double), or into `scratch`, resized and filled (Single). Valid until the next call with
   /// the same scratch or the next change of the trajectories.
   const double* Of(int v, std::vector<double>& scratch) const;
+
+  /// Calls visit(frame, pose, scratch) once for every frame, frames in parallel over
+  /// `numberOfThreads` threads: `pose` is the frame gathered as #V by 3, `scratch` a vector of
+  /// the calling thread's for the visitor's own use.
+  void ForEachFrame(
+    const std::function<void(int frame, const Points& pose, std::vector<double>& scratch)>& visit,
+    int numberOfThreads = 0) const;
 
   /// Frame f's position of vertex v.
   Eigen::Vector3d Position(int v, int f) const;
