@@ -7,11 +7,12 @@
  * once per pose. VTK 9.1's vtkStreamingDemandDrivenPipeline::Update repeats its loop while the
  * algorithm asked to continue, and when the input fails to update (a bad frame file, a failing
  * stage) the algorithm is never called again to withdraw the request: Update() never returns.
- * This executive clears the continuation when an update fails, so the loop ends there. The
- * consumer then sees that it did not receive its last pose (it requested a pose in
- * RequestUpdateExtent and RequestData never came) and reports the failure; note that the
- * executive's Update() returns the result of the loop's first iteration, so the consumer's own
- * bookkeeping is what tells.
+ * This executive clears the continuation when an update fails, so the loop ends there; when
+ * that happens in the middle of a loop it also empties the algorithm's outputs (a previous
+ * execution's result must not pass for this one's) and reports an error on the algorithm (its
+ * ErrorEvent observers, else the output window). Note that the executive's Update() returns the
+ * result of the loop's first iteration, so a consumer should also check its own bookkeeping: it
+ * requested a pose in RequestUpdateExtent and RequestData never came.
  *
  * Use: override CreateDefaultExecutive() to return vtkAnimSegPoseStreamingExecutive::New().
  */

@@ -3,6 +3,7 @@
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegPoseStreaming.h"
+#include "vtkAnimSegPoseStreamingExecutive.h"
 #include "vtkAnimSegSegmentation.h"
 
 #include "vtkDataObject.h"
@@ -71,6 +72,7 @@ struct vtkAnimSegStreamedSegmentation::vtkInternals
   std::vector<double> Times;  ///< the input's poses
   std::vector<int> OwnPoses;  ///< the poses this process reads (all of them with one process)
   int NextOwn = 0;            ///< index into OwnPoses of the next request (0: no loop under way)
+  bool AwaitingPose = false;  ///< a pose was requested and RequestData has not run since
   int Threads = 1;
   animseg::RealTimeSegmentation Stream;
   // Poses read but not yet added (up to Threads of them), with their descriptions for errors.
@@ -125,6 +127,13 @@ vtkAnimSegStreamedSegmentation::vtkAnimSegStreamedSegmentation()
 }
 
 //------------------------------------------------------------------------------
+vtkExecutive* vtkAnimSegStreamedSegmentation::CreateDefaultExecutive()
+{
+  // Ends the loop over the poses when the input fails (VTK 9.1 would repeat it forever).
+  return vtkAnimSegPoseStreamingExecutive::New();
+}
+
+//------------------------------------------------------------------------------
 void vtkAnimSegStreamedSegmentation::SetController(vtkMultiProcessController* controller)
 {
   if (this->Internals->Controller != controller)
@@ -173,6 +182,14 @@ int vtkAnimSegStreamedSegmentation::RequestUpdateExtent(
   {
     return 1;
   }
+  if (in.AwaitingPose && (in.NextOwn > 0 || in.Pass > 0))
+  {
+    // The last loop ended without its pose: its input failed (vtkAnimSegPoseStreamingExecutive
+    // ended it and reported it). Start over.
+    in.NextOwn = 0;
+    in.ResetLoop();
+  }
+  in.AwaitingPose = true;
   if (in.NextOwn == 0)
   {
     // A new pass (or execution): this process's share of the poses, the same in every pass.
@@ -676,6 +693,7 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInternals& in = *this->Internals;
+  in.AwaitingPose = false;
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkPolyData* rest = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);

@@ -45,7 +45,9 @@
  * Progress events report the poses done; GetNumberOfPosesDone() and the per-phase seconds
  * (GetPoseStageSeconds: reading excluded, GetFinalStageSeconds) are kept after an execution.
  * Errors (no time steps on the input, a pose that is not of the rest pose's mesh, a bad pose)
- * name the pose and its file and end the execution.
+ * name the pose and its file and end the execution; a pose the input fails to produce (an
+ * unreadable file) ends it too, with the input's error and an empty output
+ * (vtkAnimSegPoseStreamingExecutive).
  */
 #ifndef vtkAnimSegStreamedSegmentation_h
 #define vtkAnimSegStreamedSegmentation_h
@@ -146,6 +148,7 @@ protected:
   ~vtkAnimSegStreamedSegmentation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  vtkExecutive* CreateDefaultExecutive() override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

@@ -13,6 +13,7 @@
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkTrivialProducer.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -159,6 +160,49 @@ TEST(StreamedSegmentation, AnInputThatDoesNotStreamIsAnError)
   const animseg::Labels labels = Streamed(dir / "series", Settings(), &messages, false);
   EXPECT_EQ(labels.size(), 0);
   EXPECT_NE(messages.find("does not stream its poses"), std::string::npos) << messages;
+}
+
+TEST(StreamedSegmentation, APoseTheInputFailsToMakeEndsTheExecution)
+{
+  vtkNew<vtkAnimSegSyntheticAnimationSource> source;
+  source->SetNumberOfPoses(6);
+  source->Update();
+  vtkNew<animseg_test::PoseStreamer> streamer;
+  streamer->Series = source->GetOutputDataObject(0);
+  vtkNew<vtkTrivialProducer> rest;
+  rest->SetOutput(source->GetRestPoseOutput());
+  for (const int method : { vtkAnimSegSegmentation::DEFAULT, vtkAnimSegSegmentation::FAITHFUL })
+  {
+    // Pose 4 fails: in the first pass, and for Default in the later passes too.
+    streamer->FailAtPose = 4;
+    streamer->Modified();
+    vtkNew<vtkAnimSegStreamedSegmentation> segmentation;
+    segmentation->SetInputConnection(0, streamer->GetOutputPort());
+    segmentation->SetRestPoseConnection(rest->GetOutputPort());
+    segmentation->SetMethod(method);
+    segmentation->SetNumberOfSegments(6);
+    vtkNew<MessageCollector> collector, inputErrors;
+    segmentation->AddObserver(vtkCommand::ErrorEvent, collector);
+    streamer->AddObserver(vtkCommand::ErrorEvent, inputErrors);
+    segmentation->Update(); // returns: the loop over the poses ends at the failure
+    EXPECT_NE(collector->Text.find("failed during the loop over the poses"), std::string::npos)
+      << collector->Text;
+    EXPECT_NE(inputErrors->Text.find("cannot make pose 4"), std::string::npos);
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(segmentation->GetOutput()->GetPointData()->GetArray("SegmentId"), nullptr);
+    // The input repaired, the next update starts over and succeeds.
+    streamer->FailAtPose = -1;
+    streamer->Modified();
+    collector->Text.clear();
+    segmentation->Update();
+    EXPECT_EQ(collector->Text, "") << "method " << method;
+    EXPECT_EQ(segmentation->GetNumberOfPosesDone(), 6);
+    EXPECT_NE(segmentation->GetOutput()->GetPointData()->GetArray("SegmentId"), nullptr);
+    if (method == vtkAnimSegSegmentation::DEFAULT)
+    {
+      EXPECT_EQ(segmentation->GetReachedSegments(), 6); // exact for the Default method
+    }
+  }
 }
 
 TEST(StreamedSegmentation, SharedAnimationsEqualTheInMemoryRun)
