@@ -81,15 +81,15 @@ struct vtkAnimSegStreamedSegmentation::vtkInternals
   // Default method: the trajectories of this process's poses for the motion merge, in the
   // points' own precision (float32 files stay float32); process 0 holds every pose (its own as
   // they are read, the others' after GatherPoses), another process its own ones in order.
-  animseg::Trajectories Motion;
-  bool HaveMotion = false;
+  animseg::Trajectories Motion; ///< no frames until the trajectories pass's first pose
   // Default method: 0 the per-pose stages, then one pass per merge cost (the leaves'
   // statistics of that cost, then its tree), then the trajectories.
   int Pass = 0;
   std::chrono::steady_clock::time_point PassStart;
-  animseg::MotionMergeLeaves Leaves;        ///< pass 1 (every process: its own frames)
+  animseg::MotionMergeLeaves Leaves;        ///< a statistics pass's (every process: its frames)
   std::vector<double> LeafBuffer;
   std::vector<animseg::MotionMergeTree> Trees; ///< built on process 0 after pass 1
+  animseg::Points RestPoints; ///< the rest pose, converted once per execution
   animseg::Triangles Faces;
   // Faithful method with several processes: on process 0 after GatherPoses, every pose's labels.
   std::vector<animseg::Labels> GatheredClusters;
@@ -103,7 +103,6 @@ struct vtkAnimSegStreamedSegmentation::vtkInternals
     this->Waiting.clear();
     this->WaitingNames.clear();
     this->Motion = animseg::Trajectories();
-    this->HaveMotion = false;
     this->Pass = 0;
     this->Leaves = animseg::MotionMergeLeaves();
     this->Trees.clear();
@@ -228,9 +227,9 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
     vtkErrorMacro(<< "the rest pose (input port 1) is missing or has no triangles");
     return false;
   }
+  in.RestPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
   in.Faces = vtkAnimSegEigen::ToTriangles(rest);
-  animseg::Status status = in.Stream.Initialize(vtkAnimSegEigen::ToPoints(rest->GetPoints()),
-    in.Faces,
+  animseg::Status status = in.Stream.Initialize(in.RestPoints, in.Faces,
     faithful ? animseg::RealTimeFeature::RotationAngle : animseg::RealTimeFeature::RotationVector,
     parameters);
   if (!status)
@@ -481,7 +480,7 @@ bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
   if (status && next < costs.size())
   {
     const bool rigid = costs[next] == animseg::MotionMergeCost::Rigid;
-    status = in.Leaves.Begin(vtkAnimSegEigen::ToPoints(rest->GetPoints()), in.OverSegments,
+    status = in.Leaves.Begin(in.RestPoints, in.OverSegments,
       static_cast<int>(in.Times.size()), !rigid, rigid);
   }
   if (!status)
@@ -534,7 +533,7 @@ bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* outp
   bool succeeded = true;
   if (in.Rank == 0)
   {
-    succeeded = this->SegmentOnThisProcess(rest);
+    succeeded = this->SegmentOnThisProcess();
   }
   if (parallel)
   {
@@ -570,19 +569,17 @@ bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* outp
 }
 
 //------------------------------------------------------------------------------
-bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess(vtkPolyData* rest)
+bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
 {
   vtkInternals& in = *this->Internals;
   const animseg::Labels& segments = in.OverSegments;
   this->NumberOfOverSegments = segments.size() == 0 ? 0 : segments.maxCoeff() + 1;
   if (this->Method == vtkAnimSegSegmentation::FAITHFUL)
   {
-    const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
-    const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(rest);
     animseg::SegmentGraph graph;
     animseg::Status status = animseg::BuildSegmentGraph(in.Stream.Adjacency(),
       in.Ranks > 1 ? in.GatheredClusters : in.Stream.AllPoseClusters(), segments,
-      animseg::VertexAreas(restPoints, triangles), graph, in.Threads);
+      animseg::VertexAreas(in.RestPoints, in.Faces), graph, in.Threads);
     in.GatheredClusters.clear();
     animseg::CleaningResult result;
     animseg::TargetSolution solution;
@@ -613,7 +610,6 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess(vtkPolyData* rest)
   const animseg::Status status = animseg::DefaultPresetCutAndRefine(in.Trees, in.Motion,
     in.Faces, this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads);
   in.Motion = animseg::Trajectories();
-  in.HaveMotion = false;
   in.Trees.clear();
   if (!status)
   {
@@ -667,12 +663,10 @@ bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, vtkPolyData*
   else
   {
     // Process 0 stores every pose at its index, another process its own ones in order.
-    if (!in.HaveMotion)
+    if (in.Motion.NumberOfFrames() == 0)
     {
       const int frames = in.Rank == 0 ? count : static_cast<int>(in.OwnPoses.size());
-      status = in.Motion.Reset(vtkAnimSegEigen::ToPoints(rest->GetPoints()), frames,
-        vtkAnimSegEigen::ExactPrecision({ pose }));
-      in.HaveMotion = static_cast<bool>(status);
+      status = in.Motion.Reset(in.RestPoints, frames, vtkAnimSegEigen::ExactPrecision({ pose }));
     }
     if (status)
     {

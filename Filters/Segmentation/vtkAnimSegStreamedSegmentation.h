@@ -187,7 +187,7 @@ private:
   /// The last stage once every pose is in (collective with several processes); fills `output`.
   bool Finish(vtkPolyData* rest, vtkPolyData* output);
   /// The last stage itself, from the over-segmentation of all poses (process 0).
-  bool SegmentOnThisProcess(vtkPolyData* rest);
+  bool SegmentOnThisProcess();
   /// Ends an execution (success or not): the loop state is reset.
   void EndLoop(vtkInformation* request);
   /// Whether every process succeeded so far (a collective call with several processes).
