@@ -1,11 +1,11 @@
 # Tests that render run under xvfb-run (Debian's VTK renders only through X). Each such test gets
 # its own starting display number: two `xvfb-run -a` started at the same moment by a parallel
 # ctest would otherwise both pick :99 and one of them fails with "bad X server connection".
-# Even so, a render test beside ParaView's pvbatch/GUI tests sometimes failed to connect to its
-# own server under load (seen twice in parallel ctest runs, never alone), so the tests under
-# xvfb-run also hold one lock (ANIMSEG_XVFB_LOCK) and run one at a time; the others run beside them.
-# It still happened once in a parallel run (RenderingTestRenderer, its second window), so such a
-# run is repeated once (RunUnderXvfb.sh); other failures are reported as they are.
+# Xvfb runs with -noreset: by default the server resets when its last client disconnects, and a
+# test that closes one window and opens the next can hit that reset and fail with the same
+# message (RenderingTestRenderer's second window, 9 of 15 runs on a loaded machine, 0 of 15 with
+# -noreset). The tests under xvfb-run also hold one lock (ANIMSEG_XVFB_LOCK) and run one at a
+# time; the others run beside them.
 set(ANIMSEG_XVFB_LOCK animseg_x_server)
 find_program(ANIMSEG_XVFB_RUN xvfb-run)
 set_property(GLOBAL PROPERTY animseg_next_display 120)
@@ -17,8 +17,7 @@ function(animseg_xvfb_launcher out_var)
   get_property(display GLOBAL PROPERTY animseg_next_display)
   math(EXPR next "${display} + 10")
   set_property(GLOBAL PROPERTY animseg_next_display ${next})
-  # RunUnderXvfb.sh repeats a run once when the test could not reach its own X server.
-  set(${out_var} "bash;${CMAKE_CURRENT_FUNCTION_LIST_DIR}/RunUnderXvfb.sh;${ANIMSEG_XVFB_RUN};-a;-n;${display};-s;-screen 0 1600x1200x24" PARENT_SCOPE)
+  set(${out_var} "${ANIMSEG_XVFB_RUN};-a;-n;${display};-s;-screen 0 1600x1200x24 -noreset" PARENT_SCOPE)
 endfunction()
 
 add_subdirectory(Kernels)
