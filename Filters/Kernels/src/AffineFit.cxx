@@ -483,13 +483,68 @@ Status AffineFitStatistics::ComputeSegments(const Trajectories& trajectories, co
   {
     return status;
   }
-  // Each frame independently, as from a PoseList (identical results).
-  trajectories.ForEachFrame(
-    [&](int f, const Points& pose, std::vector<double>& buffer) {
-      AddSegmentsFrame(f, pose, rest, labels, statistics, buffer);
-    },
-    numberOfThreads);
+  AddSegmentsTrajectories(trajectories, labels, statistics, numberOfThreads);
   return Status::Ok();
+}
+
+void AffineFitStatistics::AddSegmentsTrajectories(const Trajectories& trajectories,
+  const Labels& labels, std::vector<AffineFitStatistics>& statistics, int numberOfThreads)
+{
+  // AddSegmentsFrame's sums (each (segment, frame) entry in vertex order, the same operations),
+  // read vertex by vertex from the stored trajectories instead of gathering every frame: each
+  // thread takes a range of frames.
+  const Points& rest = trajectories.RestPose();
+  const int n = trajectories.NumberOfVertices();
+  const int k = trajectories.NumberOfFrames();
+  const int segments = static_cast<int>(statistics.size());
+  const int threads = std::max(1, std::min(ResolveThreadCount(numberOfThreads), k));
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int t = 0; t < threads; ++t)
+  {
+    const int first = static_cast<int>(static_cast<long long>(k) * t / threads);
+    const int last = static_cast<int>(static_cast<long long>(k) * (t + 1) / threads);
+    std::vector<double> scratch;
+    for (int v = 0; v < n; ++v)
+    {
+      const double* y = trajectories.Of(v, scratch);
+      double* d = statistics[labels[v]].Data.data();
+      for (int f = first; f < last; ++f)
+      {
+        d[Stride * f] += y[3 * f];
+        d[Stride * f + 1] += y[3 * f + 1];
+        d[Stride * f + 2] += y[3 * f + 2];
+      }
+    }
+    for (int s = 0; s < segments; ++s)
+    {
+      const double w = statistics[s].W;
+      if (w > 0.0)
+      {
+        double* d = statistics[s].Data.data();
+        for (int f = first; f < last; ++f)
+        {
+          d[Stride * f] /= w;
+          d[Stride * f + 1] /= w;
+          d[Stride * f + 2] /= w;
+        }
+      }
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      const double* y = trajectories.Of(v, scratch);
+      AffineFitStatistics& segment = statistics[labels[v]];
+      const Eigen::Vector3d dx = rest.row(v).transpose() - segment.MeanX;
+      for (int f = first; f < last; ++f)
+      {
+        double* d = segment.Data.data() + Stride * f;
+        const Eigen::Vector3d dy =
+          Eigen::Map<const Eigen::Vector3d>(y + 3 * f) - Eigen::Map<const Eigen::Vector3d>(d);
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+        sxy.noalias() += dx * dy.transpose();
+        d[12] += dy.squaredNorm();
+      }
+    }
+  }
 }
 
 double VertexResidual(

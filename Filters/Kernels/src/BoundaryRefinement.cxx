@@ -86,7 +86,7 @@ bool IsManifoldRing(int v, const VertexAdjacency& adjacency, const VertexTriangl
   return components == 1;
 }
 
-Status CheckInput(int n, const Triangles& triangles, const Labels& labels)
+Status CheckLabels(int n, const Labels& labels)
 {
   if (labels.size() != n)
   {
@@ -101,20 +101,45 @@ Status CheckInput(int n, const Triangles& triangles, const Labels& labels)
         "vertex " + std::to_string(v) + " has a negative segment id " + std::to_string(labels[v]));
     }
   }
-  return CheckTriangleIndices(triangles, n);
+  return Status::Ok();
 }
 } // namespace
 
 std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& triangles)
 {
-  const VertexAdjacency adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
-  const VertexTriangles incident = BuildVertexTriangles(numberOfVertices, triangles);
-  std::vector<char> flags(static_cast<size_t>(numberOfVertices), 0);
-  for (int v = 0; v < numberOfVertices; ++v)
+  RefinementMesh mesh;
+  if (!BuildRefinementMesh(numberOfVertices, triangles, mesh, 1))
   {
-    flags[v] = IsManifoldRing(v, adjacency, incident, triangles) ? 1 : 0;
+    return std::vector<char>(static_cast<size_t>(std::max(0, numberOfVertices)), 0);
   }
-  return flags;
+  return mesh.Movable;
+}
+
+Status BuildRefinementMesh(
+  int numberOfVertices, const Triangles& triangles, RefinementMesh& mesh, int numberOfThreads)
+{
+  const int n = numberOfVertices;
+  const Status status = CheckTriangleIndices(triangles, n);
+  if (!status)
+  {
+    return status;
+  }
+  mesh.Adjacency = BuildVertexAdjacency(n, triangles);
+  const VertexTriangles incident = BuildVertexTriangles(n, triangles);
+  mesh.LinkOffsets = incident.Offsets;
+  mesh.Link.resize(incident.Triangles.size());
+  mesh.Movable.assign(static_cast<size_t>(n), 0);
+  const int threads = ResolveThreadCount(numberOfThreads);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
+  for (int v = 0; v < n; ++v)
+  {
+    mesh.Movable[v] = IsManifoldRing(v, mesh.Adjacency, incident, triangles) ? 1 : 0;
+    for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
+    {
+      Opposite(triangles, incident.Triangles[i], v, mesh.Link[i].first, mesh.Link[i].second);
+    }
+  }
+  return Status::Ok();
 }
 
 Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
@@ -135,10 +160,29 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
   const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
   BoundaryRefinementResult& result, int numberOfThreads)
 {
+  RefinementMesh mesh;
+  const Status status =
+    BuildRefinementMesh(trajectories.NumberOfVertices(), triangles, mesh, numberOfThreads);
+  if (!status)
+  {
+    return status;
+  }
+  return RefineBoundaries(trajectories, mesh, labels, parameters, refined, result, numberOfThreads);
+}
+
+Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads)
+{
   const int maximumIterations = parameters.MaximumIterations;
   const int maximumPassesPerRound = parameters.MaximumPassesPerRound;
   const int n = trajectories.NumberOfVertices();
-  Status status = CheckInput(n, triangles, labels);
+  if (mesh.NumberOfVertices() != n)
+  {
+    return Status::Error("the refinement mesh has " + std::to_string(mesh.NumberOfVertices()) +
+      " vertices but the trajectories have " + std::to_string(n));
+  }
+  Status status = CheckLabels(n, labels);
   if (!status)
   {
     return status;
@@ -159,14 +203,8 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
     originalId[current[v]] = labels[v];
   }
 
-  const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
-  const VertexTriangles incident = BuildVertexTriangles(n, triangles);
-  std::vector<char> manifold(static_cast<size_t>(n), 0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
-  for (int v = 0; v < n; ++v)
-  {
-    manifold[v] = IsManifoldRing(v, adjacency, incident, triangles) ? 1 : 0;
-  }
+  const VertexAdjacency& adjacency = mesh.Adjacency;
+  const std::vector<char>& movable = mesh.Movable;
 
   result = BoundaryRefinementResult();
   std::vector<AffineFitStatistics> stats;
@@ -182,7 +220,7 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
   // Sets target[v] (−1: no move) and gain[v] for vertex v under the current transforms.
   auto evaluate = [&](int v) {
     target[v] = -1;
-    if (!manifold[v])
+    if (!movable[v])
     {
       return;
     }
@@ -205,11 +243,9 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
       return;
     }
     int internal = 0;
-    for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
+    for (int i = mesh.LinkOffsets[v]; i < mesh.LinkOffsets[v + 1]; ++i)
     {
-      int a, b;
-      Opposite(triangles, incident.Triangles[i], v, a, b);
-      if (current[a] == s && current[b] == s)
+      if (current[mesh.Link[i].first] == s && current[mesh.Link[i].second] == s)
       {
         ++internal;
       }
@@ -270,8 +306,25 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
     return status;
   }
   std::vector<char> dirty(static_cast<size_t>(segments), 1);
+  // Whether the passes of the last round ended by the pass cap (candidates may be left).
+  bool passesCapped = false;
   while (true)
   {
+    // 0. The vertices to evaluate this round: in or next to a segment that changed (all in the
+    // first round; all after a capped round).
+    worklist.clear();
+    for (int v = 0; v < n; ++v)
+    {
+      bool touched = passesCapped || dirty[current[v]];
+      for (const int* it = adjacency.Begin(v); !touched && it != adjacency.End(v); ++it)
+      {
+        touched = dirty[current[*it]] != 0;
+      }
+      if (touched)
+      {
+        worklist.push_back(v);
+      }
+    }
     // 1. Refit the segments that changed (in parallel only when there are many: a refit is
     // O(frames), and small parallel regions cost more than they save on a loaded machine).
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 16) if (segments > 256)
@@ -301,8 +354,6 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
     // 2. Passes under the fixed transforms: each evaluates the vertices of the work list (all
     // vertices in the first pass, then those next to a move and the candidates left over),
     // and moves an independent set of candidates in order of decreasing gain.
-    worklist.resize(static_cast<size_t>(n));
-    std::iota(worklist.begin(), worklist.end(), 0);
     int roundMoves = 0, passes = 0;
     double roundGain = 0.0;
     while (!worklist.empty() && (maximumPassesPerRound <= 0 || passes < maximumPassesPerRound))
@@ -388,6 +439,7 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
       roundMoves += moves;
       ++passes;
     }
+    passesCapped = !worklist.empty();
     if (roundMoves == 0)
     {
       result.Converged = true;

@@ -231,12 +231,17 @@ Status MotionMergeLeaves::Compute(
   {
     return status;
   }
-  // Each frame independently, as a streamed pass would (identical results).
-  trajectories.ForEachFrame(
-    [this](int f, const Points& pose, std::vector<double>& buffer) {
-      this->AddFrame(f, pose, buffer);
-    },
-    numberOfThreads);
+  // The same sums as a streamed pass (AddFrame for every frame): identical results.
+  AffineFitStatistics::AddSegmentsTrajectories(
+    trajectories, this->LeafOfVertex, this->Affine, numberOfThreads);
+  if (rigid)
+  {
+    trajectories.ForEachFrame(
+      [this](int f, const Points& pose, std::vector<double>&) {
+        this->Rigid.AddFrame(f, pose, this->LeafOfVertex);
+      },
+      numberOfThreads);
+  }
   this->Finish();
   return Status::Ok();
 }
@@ -510,6 +515,18 @@ Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectorie
   const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
   Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
 {
+  return CutAndRefine(std::vector<const MotionMergeTree*>{ &tree }, trajectories, triangles,
+    numberOfSegments, parameters, labels, result, numberOfThreads);
+}
+
+namespace
+{
+/// CutAndRefine of one tree on a refinement mesh built once for all the trees.
+Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& trajectories,
+  const Triangles& triangles, const RefinementMesh& mesh, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads)
+{
   result = MotionMergeRefineResult();
   if (tree.NumberOfVertices() != trajectories.NumberOfVertices())
   {
@@ -540,7 +557,7 @@ Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectorie
     {
       BoundaryRefinementResult refined;
       Status s =
-        RefineBoundaries(trajectories, triangles, current, refine, out, refined, numberOfThreads);
+        RefineBoundaries(trajectories, mesh, current, refine, out, refined, numberOfThreads);
       if (!s)
       {
         return s;
@@ -615,6 +632,7 @@ Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectorie
   CompactLabels(labels);
   return Status::Ok();
 }
+} // namespace
 
 Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Points& rest,
   const PoseList& frames, const Triangles& triangles, int numberOfSegments,
@@ -654,6 +672,12 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   // the choice is made afterwards in tree order, so the result is too.
   const int count = static_cast<int>(trees.size());
   const int threads = ResolveThreadCount(numberOfThreads);
+  RefinementMesh mesh;
+  Status status = BuildRefinementMesh(trajectories.NumberOfVertices(), triangles, mesh, threads);
+  if (!status)
+  {
+    return status;
+  }
   const int outer = std::max(1, std::min(threads, count));
   const int inner = std::max(1, threads / outer);
   std::vector<Labels> candidates(static_cast<size_t>(count));
@@ -662,8 +686,8 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
 #pragma omp parallel for num_threads(outer) schedule(static, 1)
   for (int t = 0; t < count; ++t)
   {
-    statuses[t] = CutAndRefine(*trees[t], trajectories, triangles, numberOfSegments, parameters,
-      candidates[t], results[t], inner);
+    statuses[t] = CutAndRefineTree(*trees[t], trajectories, triangles, mesh, numberOfSegments,
+      parameters, candidates[t], results[t], inner);
   }
   for (int t = 0; t < count; ++t)
   {

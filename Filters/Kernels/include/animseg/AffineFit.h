@@ -126,6 +126,10 @@ public:
   static void AddSegmentsFrame(int frame, const Points& pose, const Points& rest,
     const Labels& labels, std::vector<AffineFitStatistics>& statistics,
     std::vector<double>& buffer);
+  /// After BeginSegments: every frame of the stored trajectories at once, read vertex by vertex
+  /// (identical to AddSegmentsFrame for each frame, without gathering the frames).
+  static void AddSegmentsTrajectories(const Trajectories& trajectories, const Labels& labels,
+    std::vector<AffineFitStatistics>& statistics, int numberOfThreads = 0);
   ///@}
 
   /// The per-frame entries (13 doubles per frame), for sums over processes of statistics whose

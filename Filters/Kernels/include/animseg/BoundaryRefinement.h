@@ -19,7 +19,9 @@
  * rounds stop when no vertex moves (converged) or after MaximumIterations rounds.
  *
  * The per-segment statistics are computed once and then updated per moved vertex (AffineFit's
- * AddVertex/RemoveVertex), so a round costs O(vertices near the moves × frames).
+ * AddVertex/RemoveVertex), so a round costs O(vertices near the moves × frames). A round after
+ * the first evaluates only the vertices in or next to a segment that changed in the round before:
+ * the others were found without a move under the same transforms and the same labels (exact).
  *
  * Movable vertices (so that no segment is split or emptied): v's 1-ring must be manifold — its
  * link (the edges opposite v in its triangles) is one simple cycle (interior vertex) or one simple
@@ -38,6 +40,7 @@
 #ifndef animseg_BoundaryRefinement_h
 #define animseg_BoundaryRefinement_h
 
+#include "animseg/MeshTopology.h"
 #include "animseg/Status.h"
 #include "animseg/Types.h"
 
@@ -79,8 +82,28 @@ struct BoundaryRefinementParameters
 };
 
 /// Which vertices have a manifold 1-ring (link = one simple cycle or one simple path): only
-/// those may move. #V flags.
+/// those may move. #V flags (all 0 when a triangle indexes outside [0, numberOfVertices)).
 std::vector<char> ManifoldRingVertices(int numberOfVertices, const Triangles& triangles);
+
+/// The connectivity a refinement reads, built once per mesh (BuildRefinementMesh): the cut
+/// refinements of the motion merge refine one mesh some 16 times, and rebuilding it each time
+/// cost as much as a few refinement rounds.
+struct RefinementMesh
+{
+  VertexAdjacency Adjacency;
+  /// The link of vertex v: for each triangle incident to v, its two other vertices, in
+  /// Link[LinkOffsets[v] .. LinkOffsets[v+1]).
+  std::vector<int> LinkOffsets;
+  std::vector<std::pair<int, int>> Link;
+  /// ManifoldRingVertices: the vertices that may move.
+  std::vector<char> Movable;
+
+  int NumberOfVertices() const { return this->Adjacency.NumberOfVertices(); }
+};
+
+/// The refinement mesh of `triangles` (#F by 3, indices checked to be in [0, numberOfVertices)).
+Status BuildRefinementMesh(int numberOfVertices, const Triangles& triangles, RefinementMesh& mesh,
+  int numberOfThreads = 0);
 
 /// @param[in] rest       #V by 3 rest coordinates
 /// @param[in] frames     #frames poses, each #V by 3
@@ -95,6 +118,11 @@ Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triang
 
 /// The same from stored trajectories (identical results; the PoseList overload stores them).
 Status RefineBoundaries(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads = 0);
+
+/// The same on a refinement mesh built before (identical results).
+Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
   const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
   BoundaryRefinementResult& result, int numberOfThreads = 0);
 
