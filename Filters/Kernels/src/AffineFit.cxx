@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 namespace animseg
@@ -555,16 +556,40 @@ double VertexResidual(
     std::min(frames.size(), transforms.size()), transforms);
 }
 
-double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
-  const AffineTransforms& transforms)
+namespace
+{
+template <class Scalar>
+double BoundedVertexResidual(const Eigen::Vector3d& x, const Scalar* trajectory,
+  size_t numberOfFrames, const AffineTransforms& transforms, double bound)
 {
   double total = 0.0;
-  for (size_t f = 0; f < numberOfFrames; ++f)
+  for (size_t f = 0; f < numberOfFrames && total < bound; ++f)
   {
-    const Eigen::Map<const Eigen::Vector3d> y(trajectory + 3 * f);
+    const Eigen::Vector3d y =
+      Eigen::Map<const Eigen::Matrix<Scalar, 3, 1>>(trajectory + 3 * f).template cast<double>();
     const Eigen::Vector3d r = y - transforms[f].leftCols<3>() * x - transforms[f].col(3);
     total += r.squaredNorm();
   }
   return total;
+}
+} // namespace
+
+double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms)
+{
+  return BoundedVertexResidual(
+    x, trajectory, numberOfFrames, transforms, std::numeric_limits<double>::infinity());
+}
+
+double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms, double bound)
+{
+  return BoundedVertexResidual(x, trajectory, numberOfFrames, transforms, bound);
+}
+
+double VertexResidual(const Eigen::Vector3d& x, const float* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms, double bound)
+{
+  return BoundedVertexResidual(x, trajectory, numberOfFrames, transforms, bound);
 }
 } // namespace animseg

@@ -86,6 +86,60 @@ bool IsManifoldRing(int v, const VertexAdjacency& adjacency, const VertexTriangl
   return components == 1;
 }
 
+/// The residual of a vertex under one fit of a segment; when Complete is false, Value is a sum
+/// stopped at a bound (at least that bound).
+struct CachedResidual
+{
+  int Segment = -1;
+  int Fit = -1;
+  double Value = 0.0;
+  bool Complete = false;
+};
+
+/// A few CachedResidual entries per vertex (its own segment and one to three neighbouring ones
+/// is the common case); each vertex's entries are touched only by the thread evaluating it.
+class ResidualCache
+{
+public:
+  explicit ResidualCache(int numberOfVertices)
+    : Entries(static_cast<size_t>(numberOfVertices) * PerVertex)
+  {
+  }
+
+  /// The entry of vertex v that holds a usable value of `segment` under fit `fit` for a query
+  /// bounded by `bound` (a complete value, or a partial one already at least `bound`); when none
+  /// does, the entry to overwrite (the one of `segment`, else an unused one, else a fixed one).
+  CachedResidual* Find(int v, int segment, int fit, double bound)
+  {
+    CachedResidual* entries = this->Entries.data() + static_cast<size_t>(v) * PerVertex;
+    for (int i = 0; i < PerVertex; ++i)
+    {
+      CachedResidual& e = entries[i];
+      if (e.Segment == segment)
+      {
+        const bool usable = e.Fit == fit && (e.Complete || e.Value >= bound);
+        if (!usable)
+        {
+          e.Fit = -1; // to be overwritten
+        }
+        return &e;
+      }
+    }
+    for (int i = 0; i < PerVertex; ++i)
+    {
+      if (entries[i].Segment < 0)
+      {
+        return &entries[i];
+      }
+    }
+    return &entries[segment % PerVertex];
+  }
+
+private:
+  static constexpr int PerVertex = 4;
+  std::vector<CachedResidual> Entries;
+};
+
 Status CheckLabels(int n, const Labels& labels)
 {
   if (labels.size() != n)
@@ -216,6 +270,12 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
   std::vector<char> blocked(static_cast<size_t>(n), 0);
   std::vector<char> listed(static_cast<size_t>(n), 0);
   std::vector<double> moveScratch;
+  // The residuals of a vertex under the transforms of its own and neighbouring segments stay
+  // valid until those segments are refit (fitVersion counts the refits): the later passes of a
+  // round, and the later rounds for segments that did not change, evaluate the same vertices
+  // again under the same transforms.
+  ResidualCache cache(n);
+  std::vector<int> fitVersion(static_cast<size_t>(segments), 0);
 
   // Sets target[v] (−1: no move) and gain[v] for vertex v under the current transforms.
   auto evaluate = [&](int v) {
@@ -254,15 +314,22 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
     {
       return; // the same-segment neighbours are not one arc
     }
-    // The trajectory is read once for all the candidate segments.
-    thread_local std::vector<double> scratch;
-    const double* y = trajectories.Of(v, scratch);
     const Eigen::Vector3d x = trajectories.RestPosition(v);
-    auto residual = [&](int segment) {
+    // A candidate's sum stops once it reaches the best so far: it could not win (exact).
+    auto residual = [&](int segment, double bound) {
+      CachedResidual* entry = cache.Find(v, segment, fitVersion[segment], bound);
+      if (entry->Segment == segment && entry->Fit == fitVersion[segment])
+      {
+        return entry->Value;
+      }
       const AffineTransforms& fit = transforms[segment];
-      return VertexResidual(x, y, std::min(frames, fit.size()), fit);
+      const double value = trajectories.Read(v, [&](const auto* y) {
+        return VertexResidual(x, y, std::min(frames, fit.size()), fit, bound);
+      });
+      *entry = CachedResidual{ segment, fitVersion[segment], value, value < bound };
+      return value;
     };
-    const double own = residual(s);
+    const double own = residual(s, std::numeric_limits<double>::infinity());
     double bestResidual = own;
     int best = -1;
     // Distinct other labels of the ring, ascending (ties go to the smaller id).
@@ -283,7 +350,7 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
         break;
       }
       lastTried = t;
-      const double r = residual(t);
+      const double r = residual(t, bestResidual);
       if (r < bestResidual)
       {
         bestResidual = r;
@@ -310,17 +377,21 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
   bool passesCapped = false;
   while (true)
   {
-    // 0. The vertices to evaluate this round: in or next to a segment that changed (all in the
-    // first round; all after a capped round).
+    // 0. The vertices to evaluate this round: the boundary vertices in or next to a segment
+    // that changed (every boundary vertex in the first round and after a capped round).
     worklist.clear();
     for (int v = 0; v < n; ++v)
     {
-      bool touched = passesCapped || dirty[current[v]];
-      for (const int* it = adjacency.Begin(v); !touched && it != adjacency.End(v); ++it)
+      const int s = current[v];
+      bool boundary = false;
+      bool touched = passesCapped || dirty[s];
+      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
       {
-        touched = dirty[current[*it]] != 0;
+        const int t = current[*it];
+        boundary = boundary || t != s;
+        touched = touched || dirty[t];
       }
-      if (touched)
+      if (boundary && touched)
       {
         worklist.push_back(v);
       }
@@ -332,6 +403,7 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
     {
       if (dirty[s])
       {
+        ++fitVersion[s];
         residuals[s] = stats[s].Residual();
         if (!stats[s].IsEmpty())
         {

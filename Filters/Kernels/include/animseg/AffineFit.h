@@ -159,6 +159,16 @@ double VertexResidual(
 /// frame, e.g. Trajectories::Of), over the first `numberOfFrames` transforms.
 double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
   const AffineTransforms& transforms);
+///@{
+/// The same, summed only until the sum reaches `bound` (then that partial sum, ≥ bound, is
+/// returned): the terms are non-negative, so whether the residual is below `bound` is decided
+/// exactly, and a residual below it is the full one. For float32 trajectories (Trajectories::Read)
+/// the positions are converted one by one (exact), the result the same as from doubles.
+double VertexResidual(const Eigen::Vector3d& x, const double* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms, double bound);
+double VertexResidual(const Eigen::Vector3d& x, const float* trajectory, size_t numberOfFrames,
+  const AffineTransforms& transforms, double bound);
+///@}
 } // namespace animseg
 
 #endif

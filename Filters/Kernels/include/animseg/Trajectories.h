@@ -72,6 +72,14 @@ public:
   /// (Double), or into `scratch`, resized and filled (Single). Valid until the next call with
   /// the same scratch or the next change of the trajectories.
   const double* Of(int v, std::vector<double>& scratch) const;
+  /// Calls read(positions) with vertex v's positions frame after frame (#frames × 3) in their
+  /// stored precision (const float* or const double*), without a copy; returns what read returns.
+  template <class Reader>
+  auto Read(int v, Reader&& read) const
+  {
+    return this->Storage == Precision::Single ? read(this->Single.data() + this->Offset(v))
+                                              : read(this->Double.data() + this->Offset(v));
+  }
 
   /// Calls visit(frame, pose, scratch) once for every frame, frames in parallel over
   /// `numberOfThreads` threads: `pose` is the frame gathered as #V by 3, `scratch` a vector of
