@@ -451,22 +451,13 @@ bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
     animseg::MotionMergeLeaves& leaves = in.Leaves;
     if (parallel)
     {
-      if (in.Rank != 0 && leaves.HasRigid)
-      {
-        leaves.Rigid.ClearRestPart(); // counted once, on process 0
-      }
       for (animseg::AffineFitStatistics& leaf : leaves.Affine)
       {
         SumOnProcessZero(in.Controller, leaf.FrameData());
       }
-      if (leaves.HasRigid)
-      {
-        SumOnProcessZero(in.Controller, leaves.Rigid.FrameData());
-      }
     }
     if (in.Rank == 0)
     {
-      leaves.Finish();
       in.Trees.emplace_back();
       status = animseg::BuildMotionMergeTree(std::move(leaves), in.Faces,
         costs[static_cast<size_t>(in.Pass - 1)], in.Trees.back(), in.Threads);
@@ -475,13 +466,12 @@ bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
     ReleaseFreedMemory();
     this->FinalStageSeconds += SecondsSince(start);
   }
-  // The next statistics pass, for the next cost: only its own kind of statistics.
+  // The next statistics pass, for the next cost.
   const size_t next = static_cast<size_t>(in.Pass);
   if (status && next < costs.size())
   {
-    const bool rigid = costs[next] == animseg::MotionMergeCost::Rigid;
-    status = in.Leaves.Begin(in.RestPoints, in.OverSegments,
-      static_cast<int>(in.Times.size()), !rigid, rigid);
+    status =
+      in.Leaves.Begin(in.RestPoints, in.OverSegments, static_cast<int>(in.Times.size()));
   }
   if (!status)
   {

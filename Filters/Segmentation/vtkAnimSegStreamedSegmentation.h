@@ -21,9 +21,11 @@
  * - Method DEFAULT: four passes over the poses, so that the largest things are never in memory
  *   together. Pass 1 (per-pose stages) keeps only the over-segmentation (no per-pose labels).
  *   Passes 2 and 3, one per merge cost (animseg::DefaultPresetMergeCosts: affine, rigid), add
- *   each pose to that cost's fit statistics of the over-segments (animseg::MotionMergeLeaves,
- *   13 doubles per over-segment per pose), from which that cost's merge tree is built; the
- *   statistics are then dropped. Pass 4 stores each pose's points in an
+ *   each pose to the fit statistics of the over-segments (animseg::MotionMergeLeaves, 13 doubles
+ *   per over-segment per pose), from which that cost's merge tree is built; the statistics are
+ *   then dropped. Both passes make the same statistics (they give the rigid residuals too):
+ *   made twice, only one set is ever in memory, where one pass would hold a copy per tree.
+ *   Pass 4 stores each pose's points in an
  *   animseg::Trajectories in their own precision (12 bytes per vertex per pose for float32 files,
  *   6 GB for a million vertices and 500 poses; 24 for double), which the cuts' boundary
  *   refinement reads (it moves single vertices, so it needs their positions in every pose).
@@ -123,9 +125,9 @@ public:
   /// Connects the rest pose (input port 1).
   void SetRestPoseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
-  /// Passes over the poses of one execution: 1 (Faithful), 4 (Default: per-pose stages, affine
-  /// and rigid statistics, trajectories); GetCurrentPass() is the one under way (0-based), for progress
-  /// observers.
+  /// Passes over the poses of one execution: 1 (Faithful), 4 (Default: per-pose stages, the
+  /// statistics of the affine-cost tree, those of the rigid-cost tree, trajectories);
+  /// GetCurrentPass() is the one under way (0-based), for progress observers.
   int GetNumberOfPasses();
   int GetCurrentPass();
 

@@ -435,8 +435,8 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
     none, noneResult));
 }
 
-// Leaves filled frame by frame (in any order, one kind of statistics at a time, as the streamed
-// segmentation does) give the trees that the leaves computed at once give.
+// Leaves filled frame by frame (in any order, as the streamed segmentation does) give the trees
+// that the leaves computed at once give.
 TEST(MotionMerge, LeavesFilledFrameByFrameGiveTheSameTrees)
 {
   const animseg_test::ArticulatedTube tube = animseg_test::MakeArticulatedTube(4, 6, 16, 7, 0.01);
@@ -445,18 +445,16 @@ TEST(MotionMerge, LeavesFilledFrameByFrameGiveTheSameTrees)
   ASSERT_TRUE(trajectories.Assign(tube.Rest, tube.Frames));
   for (const MotionMergeCost cost : { MotionMergeCost::Affine, MotionMergeCost::Rigid })
   {
-    const bool rigid = cost == MotionMergeCost::Rigid;
     MotionMergeTree whole, streamed;
     ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, cost, whole, 2));
     MotionMergeLeaves leaves;
-    ASSERT_TRUE(leaves.Begin(tube.Rest, initial, 7, !rigid, rigid));
+    ASSERT_TRUE(leaves.Begin(tube.Rest, initial, 7));
     std::vector<double> buffer;
     for (int f = 6; f >= 0; --f)
     {
       ASSERT_TRUE(leaves.AddFrame(f, tube.Frames[f], buffer));
     }
     EXPECT_FALSE(leaves.AddFrame(7, tube.Frames[0], buffer));
-    leaves.Finish();
     ASSERT_TRUE(BuildMotionMergeTree(std::move(leaves), tube.Faces, cost, streamed, 1));
     ASSERT_EQ(whole.Steps.size(), streamed.Steps.size());
     for (size_t i = 0; i < whole.Steps.size(); ++i)
@@ -464,21 +462,15 @@ TEST(MotionMerge, LeavesFilledFrameByFrameGiveTheSameTrees)
       EXPECT_EQ(whole.Steps[i].First, streamed.Steps[i].First);
       EXPECT_EQ(whole.Steps[i].Second, streamed.Steps[i].Second);
       EXPECT_EQ(whole.Steps[i].Cost, streamed.Steps[i].Cost);
-      if (rigid)
-      {
-        EXPECT_TRUE(std::isnan(streamed.Steps[i].TotalResidual)); // no affine statistics
-      }
-      else
-      {
-        EXPECT_EQ(whole.Steps[i].TotalResidual, streamed.Steps[i].TotalResidual);
-      }
+      EXPECT_EQ(whole.Steps[i].TotalResidual, streamed.Steps[i].TotalResidual);
     }
   }
-  // A cost without its statistics is an error.
-  MotionMergeLeaves affineOnly;
-  ASSERT_TRUE(affineOnly.Begin(tube.Rest, initial, 7, true, false));
+  // Leaves that were never begun are an error.
   MotionMergeTree tree;
-  const Status s = BuildMotionMergeTree(affineOnly, tube.Faces, MotionMergeCost::Rigid, tree);
+  MotionMergeLeaves unbegun;
+  unbegun.LeafOfVertex = initial;
+  unbegun.NumberOfLeaves = initial.maxCoeff() + 1;
+  const Status s = BuildMotionMergeTree(unbegun, tube.Faces, MotionMergeCost::Rigid, tree);
   EXPECT_FALSE(s);
-  EXPECT_NE(s.Message().find("rigid statistics"), std::string::npos) << s.Message();
+  EXPECT_NE(s.Message().find("Begin not called"), std::string::npos) << s.Message();
 }

@@ -3,6 +3,8 @@
 #include "animseg/Threads.h"
 #include "animseg/Trajectories.h"
 
+#include "RotationTrace.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -273,6 +275,56 @@ double AffineFitStatistics::MergedResidual(
     projected.noalias() += c * pdx * dy.transpose();
     const double syy = da[12] + db[12] + c * dy.squaredNorm();
     residual += std::max(0.0, syy - projected.squaredNorm());
+  }
+  return residual;
+}
+
+double AffineFitStatistics::RigidResidual() const
+{
+  if (this->IsEmpty())
+  {
+    return 0.0;
+  }
+  const double restSpread = this->Sxx.trace();
+  double total = 0.0;
+  for (int f = 0; f < this->Frames; ++f)
+  {
+    const double* d = this->Data.data() + Stride * f;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+    total += std::max(0.0, d[12] + restSpread - 2.0 * MaxRotationTrace(sxy));
+  }
+  return total;
+}
+
+double AffineFitStatistics::MergedRigidResidual(
+  const AffineFitStatistics& a, const AffineFitStatistics& b)
+{
+  if (a.IsEmpty())
+  {
+    return b.RigidResidual();
+  }
+  if (b.IsEmpty())
+  {
+    return a.RigidResidual();
+  }
+  // The union's centred moments (as Merge forms them), one frame at a time.
+  const double total = a.W + b.W;
+  const double c = a.W * b.W / total;
+  const Eigen::Vector3d dx = b.MeanX - a.MeanX;
+  const double restSpread = a.Sxx.trace() + b.Sxx.trace() + c * dx.squaredNorm();
+  double residual = 0.0;
+  const int frames = std::min(a.Frames, b.Frames);
+  for (int f = 0; f < frames; ++f)
+  {
+    const double* da = a.Data.data() + Stride * f;
+    const double* db = b.Data.data() + Stride * f;
+    const Eigen::Vector3d dy =
+      Eigen::Map<const Eigen::Vector3d>(db) - Eigen::Map<const Eigen::Vector3d>(da);
+    Eigen::Matrix3d sxy = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(da + 3);
+    sxy += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(db + 3);
+    sxy.noalias() += c * dx * dy.transpose();
+    const double syy = da[12] + db[12] + c * dy.squaredNorm();
+    residual += std::max(0.0, syy + restSpread - 2.0 * MaxRotationTrace(sxy));
   }
   return residual;
 }

@@ -4,7 +4,6 @@
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
-#include "animseg/RigidFitStatistics.h"
 #include "animseg/Threads.h"
 #include "animseg/Trajectories.h"
 
@@ -149,8 +148,7 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
 {
   MotionMergeLeaves leaves;
-  Status status = leaves.Compute(
-    trajectories, initial, cost == MotionMergeCost::Rigid, numberOfThreads);
+  Status status = leaves.Compute(trajectories, initial, numberOfThreads);
   if (!status)
   {
     return status;
@@ -158,8 +156,7 @@ Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& t
   return BuildMotionMergeTree(std::move(leaves), triangles, cost, tree, numberOfThreads);
 }
 
-Status MotionMergeLeaves::Begin(
-  const Points& rest, const Labels& initial, int numberOfFrames, bool affine, bool rigid)
+Status MotionMergeLeaves::Begin(const Points& rest, const Labels& initial, int numberOfFrames)
 {
   const int n = static_cast<int>(rest.rows());
   if (initial.size() != n)
@@ -178,19 +175,10 @@ Status MotionMergeLeaves::Begin(
   this->Rest = rest;
   this->LeafOfVertex = initial;
   this->NumberOfLeaves = CompactLabels(this->LeafOfVertex);
-  this->HasAffine = affine;
-  this->HasRigid = rigid;
   this->Frames = numberOfFrames;
   this->Affine.clear();
-  Status status = affine
-    ? AffineFitStatistics::BeginSegments(
-        rest, this->LeafOfVertex, this->NumberOfLeaves, numberOfFrames, this->Affine)
-    : Status::Ok();
-  if (status && rigid)
-  {
-    status = this->Rigid.Begin(rest, this->LeafOfVertex, this->NumberOfLeaves, numberOfFrames);
-  }
-  return status;
+  return AffineFitStatistics::BeginSegments(
+    rest, this->LeafOfVertex, this->NumberOfLeaves, numberOfFrames, this->Affine);
 }
 
 Status MotionMergeLeaves::AddFrame(int frame, const Points& pose, std::vector<double>& buffer)
@@ -202,48 +190,22 @@ Status MotionMergeLeaves::AddFrame(int frame, const Points& pose, std::vector<do
       " vertices does not fit leaves of " + std::to_string(frames) + " frames and " +
       std::to_string(this->Rest.rows()) + " vertices");
   }
-  if (this->HasAffine)
-  {
-    AffineFitStatistics::AddSegmentsFrame(
-      frame, pose, this->Rest, this->LeafOfVertex, this->Affine, buffer);
-  }
-  if (this->HasRigid)
-  {
-    this->Rigid.AddFrame(frame, pose, this->LeafOfVertex);
-  }
+  AffineFitStatistics::AddSegmentsFrame(
+    frame, pose, this->Rest, this->LeafOfVertex, this->Affine, buffer);
   return Status::Ok();
-}
-
-void MotionMergeLeaves::Finish()
-{
-  if (this->HasRigid)
-  {
-    this->Rigid.Finish();
-  }
 }
 
 Status MotionMergeLeaves::Compute(
-  const Trajectories& trajectories, const Labels& initial, bool rigid, int numberOfThreads)
+  const Trajectories& trajectories, const Labels& initial, int numberOfThreads)
 {
-  const int k = trajectories.NumberOfFrames();
-  Status status = this->Begin(trajectories.RestPose(), initial, k, true, rigid);
-  if (!status)
+  Status status = this->Begin(trajectories.RestPose(), initial, trajectories.NumberOfFrames());
+  if (status)
   {
-    return status;
+    // The same sums as AddFrame for every frame (identical results).
+    AffineFitStatistics::AddSegmentsTrajectories(
+      trajectories, this->LeafOfVertex, this->Affine, numberOfThreads);
   }
-  // The same sums as a streamed pass (AddFrame for every frame): identical results.
-  AffineFitStatistics::AddSegmentsTrajectories(
-    trajectories, this->LeafOfVertex, this->Affine, numberOfThreads);
-  if (rigid)
-  {
-    trajectories.ForEachFrame(
-      [this](int f, const Points& pose, std::vector<double>&) {
-        this->Rigid.AddFrame(f, pose, this->LeafOfVertex);
-      },
-      numberOfThreads);
-  }
-  this->Finish();
-  return Status::Ok();
+  return status;
 }
 
 Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
@@ -251,16 +213,11 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
 {
   const int n = static_cast<int>(start.LeafOfVertex.size());
   const bool rigid = cost == MotionMergeCost::Rigid;
-  if (rigid && !start.HasRigid)
+  if (static_cast<int>(start.Affine.size()) != start.NumberOfLeaves)
   {
-    return Status::Error("the rigid merge cost needs leaves with rigid statistics");
+    return Status::Error("the leaves have " + std::to_string(start.Affine.size()) +
+      " statistics for " + std::to_string(start.NumberOfLeaves) + " leaves (Begin not called?)");
   }
-  if (!rigid && !start.HasAffine)
-  {
-    return Status::Error("the affine merge cost needs leaves with affine statistics");
-  }
-  // Without affine statistics (rigid cost only) the affine residuals are not known.
-  const bool affine = start.HasAffine;
   Status status = CheckMesh(n, triangles);
   if (!status)
   {
@@ -298,29 +255,19 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
   {
     std::sort(neighbors[s].begin(), neighbors[s].end());
   }
-  std::vector<double> residual(static_cast<size_t>(maxNodes),
-    affine ? 0.0 : std::numeric_limits<double>::quiet_NaN());
-  // The rigid cost: rigid statistics per slot and the rigid residual per node (the tree's
-  // TotalResidual stays the affine one).
-  RigidFitStatistics* rigidStats = rigid ? &start.Rigid : nullptr;
-  std::vector<double> rigidResidual;
-  if (rigid)
-  {
-    rigidResidual.assign(static_cast<size_t>(maxNodes), 0.0);
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (int s = 0; s < leaves; ++s)
-    {
-      rigidResidual[s] = rigidStats->Residual(s);
-    }
-  }
+  // The affine residual per node (the tree's TotalResidual) and, for the rigid cost, the rigid
+  // residual per node (from the same statistics).
+  std::vector<double> residual(static_cast<size_t>(maxNodes), 0.0);
+  std::vector<double> rigidResidual(rigid ? static_cast<size_t>(maxNodes) : 0, 0.0);
   std::vector<int> slot(static_cast<size_t>(maxNodes), -1);
   std::vector<char> alive(static_cast<size_t>(maxNodes), 0);
-#pragma omp parallel for num_threads(threads) schedule(static) if (affine)
+#pragma omp parallel for num_threads(threads) schedule(static)
   for (int s = 0; s < leaves; ++s)
   {
-    if (affine)
+    residual[s] = stats[s].Residual();
+    if (rigid)
     {
-      residual[s] = stats[s].Residual();
+      rigidResidual[s] = stats[s].RigidResidual();
     }
   }
   double total = 0.0;
@@ -338,7 +285,8 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
   {
     const int a = pairs[i].first, b = pairs[i].second;
     const double increase = rigid
-      ? rigidStats->Residual(a, b) - rigidResidual[a] - rigidResidual[b]
+      ? AffineFitStatistics::MergedRigidResidual(stats[a], stats[b]) - rigidResidual[a] -
+        rigidResidual[b]
       : AffineFitStatistics::MergedResidual(stats[a], stats[b]) - residual[a] - residual[b];
     initialCandidates[i] = Candidate{ increase, a, b };
   }
@@ -363,21 +311,17 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
       continue; // stale entry
     }
     const int a = top.First, b = top.Second, c = next++;
-    if (affine)
+    AffineFitStatistics& sa = stats[slot[a]];
+    sa.Merge(stats[slot[b]]);
+    stats[slot[b]] = AffineFitStatistics(); // release the memory
+    residual[c] = sa.Residual();
+    if (rigid)
     {
-      AffineFitStatistics& sa = stats[slot[a]];
-      sa.Merge(stats[slot[b]]);
-      stats[slot[b]] = AffineFitStatistics(); // release the memory
-      residual[c] = sa.Residual();
+      rigidResidual[c] = sa.RigidResidual();
     }
     slot[c] = slot[a];
     alive[a] = alive[b] = 0;
     alive[c] = 1;
-    if (rigid)
-    {
-      rigidStats->Merge(slot[a], slot[b]);
-      rigidResidual[c] = rigidStats->Residual(slot[c]);
-    }
     total += residual[c] - residual[a] - residual[b];
     MotionMergeStep step;
     step.First = a;
@@ -406,7 +350,8 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
     {
       const int x = nc[i];
       newCosts[i] = rigid
-        ? rigidStats->Residual(slot[x], slot[c]) - rigidResidual[x] - rigidResidual[c]
+        ? AffineFitStatistics::MergedRigidResidual(stats[slot[x]], stats[slot[c]]) -
+          rigidResidual[x] - rigidResidual[c]
         : AffineFitStatistics::MergedResidual(stats[slot[x]], stats[slot[c]]) - residual[x] -
           residual[c];
     }
@@ -422,10 +367,8 @@ Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& 
   const Labels& initial, const std::vector<MotionMergeCost>& costs,
   std::vector<MotionMergeTree>& trees, int numberOfThreads)
 {
-  const bool rigid =
-    std::find(costs.begin(), costs.end(), MotionMergeCost::Rigid) != costs.end();
   MotionMergeLeaves leaves;
-  Status status = leaves.Compute(trajectories, initial, rigid, numberOfThreads);
+  Status status = leaves.Compute(trajectories, initial, numberOfThreads);
   if (!status)
   {
     return status;
@@ -446,26 +389,13 @@ Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triang
   const int concurrent = std::max(1, std::min(threads, count));
   trees.assign(costs.size(), MotionMergeTree());
   std::vector<Status> statuses(costs.size(), Status::Ok());
-  // Each tree merges its own copy of the leaves (the last tree takes them): the copy of an
-  // affine-cost tree leaves the rigid statistics out.
+  // Each tree merges its own copy of the leaves (the last tree takes them).
   auto leavesOf = [&](int t) {
     if (t == count - 1)
     {
       return std::move(leaves);
     }
-    MotionMergeLeaves copy;
-    copy.Rest = leaves.Rest;
-    copy.LeafOfVertex = leaves.LeafOfVertex;
-    copy.NumberOfLeaves = leaves.NumberOfLeaves;
-    copy.Frames = leaves.Frames;
-    copy.HasAffine = leaves.HasAffine;
-    copy.Affine = leaves.Affine;
-    copy.HasRigid = costs[t] == MotionMergeCost::Rigid && leaves.HasRigid;
-    if (copy.HasRigid)
-    {
-      copy.Rigid = leaves.Rigid;
-    }
-    return copy;
+    return MotionMergeLeaves(leaves);
   };
   // Rounds of `concurrent` trees, each tree on its own system thread (so that its own OpenMP
   // loops get their share of the threads; nested OpenMP regions would run on one thread).

@@ -1,5 +1,7 @@
 #include "animseg/RigidFitStatistics.h"
 
+#include "RotationTrace.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -10,18 +12,6 @@ namespace animseg
 {
 namespace
 {
-/// max over rotations R of trace(Rᵀ H): s1 + s2 + sign(det H) s3.
-double MaxRotationTrace(const Eigen::Matrix3d& h)
-{
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(h.transpose() * h, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d l = eig.eigenvalues(); // ascending
-  const double s0 = std::sqrt(std::max(0.0, l[0]));
-  const double s1 = std::sqrt(std::max(0.0, l[1]));
-  const double s2 = std::sqrt(std::max(0.0, l[2]));
-  return s2 + s1 + (h.determinant() < 0.0 ? -s0 : s0);
-}
-
 constexpr int FrameStride = 13;
 } // namespace
 

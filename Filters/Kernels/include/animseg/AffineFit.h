@@ -91,6 +91,12 @@ public:
   /// Residual() of this ∪ other without forming the union (O(frames), no allocation).
   static double MergedResidual(const AffineFitStatistics& a, const AffineFitStatistics& b);
 
+  /// Σ_f min over rotations R and translations t of Σ_v w ‖y_{v,f} − R x_v − t‖² (det R = +1,
+  /// Kabsch): the residual of the best RIGID fits, from the same moments (≥ Residual()).
+  double RigidResidual() const;
+  /// RigidResidual() of this ∪ other without forming the union (O(frames), no allocation).
+  static double MergedRigidResidual(const AffineFitStatistics& a, const AffineFitStatistics& b);
+
   /// The best per-frame transforms (minimum-norm linear part when rank deficient; an empty set
   /// gives identity transforms).
   void Solve(AffineTransforms& transforms) const;

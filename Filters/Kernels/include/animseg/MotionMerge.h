@@ -47,7 +47,6 @@
 #define animseg_MotionMerge_h
 
 #include "animseg/AffineFit.h"
-#include "animseg/RigidFitStatistics.h"
 #include "animseg/Status.h"
 #include "animseg/Types.h"
 
@@ -124,8 +123,8 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
 
 /// The same with the merge cost chosen: MotionMergeCost::Affine is the overload above;
 /// MotionMergeCost::Rigid orders the merges by the increase of the summed RIGID fit residual
-/// (6 + 12·#frames more doubles per live segment), while the recorded TotalResidual stays the
-/// affine one (the error the result is judged by).
+/// (AffineFitStatistics::RigidResidual, from the same statistics), while the recorded
+/// TotalResidual stays the affine one (the error the result is judged by).
 Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
@@ -134,38 +133,29 @@ Status BuildMotionMergeTree(const Points& rest, const PoseList& frames, const Tr
 Status BuildMotionMergeTree(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
-/// What a merge tree starts from: the initial segments (the leaves) and their fit statistics,
-/// computed at once from trajectories (Compute) or frame by frame as the poses stream in
-/// (Begin, AddFrame for every frame, Finish; identical results).
+/// What a merge tree starts from: the initial segments (the leaves) and their affine fit
+/// statistics (which give the rigid residuals too), computed at once from trajectories (Compute)
+/// or frame by frame as the poses stream in (Begin, then AddFrame for every frame; identical
+/// results).
 struct MotionMergeLeaves
 {
   Points Rest;                             ///< #V by 3
   Labels LeafOfVertex;                     ///< #V leaf ids 0..NumberOfLeaves−1 (CompactLabels)
   int NumberOfLeaves = 0;
   int Frames = 0;
-  bool HasAffine = false;                  ///< Affine holds the leaves' affine statistics
   std::vector<AffineFitStatistics> Affine; ///< per leaf
-  bool HasRigid = false;                   ///< Rigid holds the leaves' rigid statistics
-  RigidFitStatistics Rigid;
 
-  /// The rest parts for `numberOfFrames` frames of the affine statistics (needed by the affine
-  /// cost and for the trees' TotalResidual) and/or the rigid ones (needed by the rigid cost).
-  /// `initial`: #V non-negative segment ids (any values).
-  Status Begin(
-    const Points& rest, const Labels& initial, int numberOfFrames, bool affine, bool rigid);
+  /// The rest parts of the statistics for `numberOfFrames` frames. `initial`: #V non-negative
+  /// segment ids (any values).
+  Status Begin(const Points& rest, const Labels& initial, int numberOfFrames);
   /// Frame `frame` (#V by 3); concurrent calls for different frames are safe (each with its
   /// own `buffer`).
   Status AddFrame(int frame, const Points& pose, std::vector<double>& buffer);
-  /// After every frame.
-  void Finish();
-  /// Begin (affine, and rigid when asked), every frame of `trajectories` (in parallel), Finish.
-  Status Compute(const Trajectories& trajectories, const Labels& initial, bool rigid,
-    int numberOfThreads = 0);
+  /// Begin and every frame of `trajectories` (in parallel over frames).
+  Status Compute(const Trajectories& trajectories, const Labels& initial, int numberOfThreads = 0);
 };
 
-/// The tree from given leaves (taken by value: the merges consume their statistics). Leaves
-/// without affine statistics (rigid cost only, e.g. a streamed pass that holds one kind of
-/// statistics at a time) give the same merges, with TotalResidual and InitialResidual NaN.
+/// The tree from given leaves (taken by value: the merges consume their statistics).
 Status BuildMotionMergeTree(MotionMergeLeaves leaves, const Triangles& triangles,
   MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
@@ -175,8 +165,8 @@ Status BuildMotionMergeTree(MotionMergeLeaves leaves, const Triangles& triangles
 Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, const std::vector<MotionMergeCost>& costs,
   std::vector<MotionMergeTree>& trees, int numberOfThreads = 0);
-/// The same from given leaves (with rigid statistics when a cost is Rigid), which it consumes:
-/// memory is one copy of the affine statistics per further tree.
+/// The same from given leaves, which it consumes: memory is one copy of the statistics per
+/// further tree.
 Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triangles,
   const std::vector<MotionMergeCost>& costs, std::vector<MotionMergeTree>& trees,
   int numberOfThreads = 0);
