@@ -8,8 +8,9 @@
  * centroid and a_f the frame-f position centred on frame f's centroid (limits the cancellation).
  * The rigid residual of a segment, min over R, t of Σ_v Σ_f ‖y − R x − t‖², follows in O(frames)
  * (Kabsch through the singular values of the centred cross moment), and the statistics of a union
- * of disjoint segments are the sums. Used by the motion merge's rigid cost and by the bottom-up
- * baseline (GlobalSegmentation.h).
+ * of disjoint segments are the sums. Used by the bottom-up baseline (GlobalSegmentation.h); the
+ * motion merge's rigid cost takes the same residual from its affine statistics
+ * (AffineFitStatistics::RigidResidual), which hold the moments it needs.
  *
  * Frame by frame: Begin sets the rest part, AddFrame fills one frame (calls for different frames
  * may run concurrently, and the frames may come from different processes: FrameData is a plain
