@@ -1,6 +1,7 @@
 #include "animseg/BoundaryRefinement.h"
 
 #include "animseg/MotionMerge.h"
+#include "animseg/Trajectories.h"
 
 #include "KernelTestUtilities.h"
 #include "MotionMergeTestUtilities.h"
@@ -244,4 +245,63 @@ TEST(BoundaryRefinement, RejectsBadInput)
   EXPECT_NE(s.Message().find("negative"), std::string::npos) << s.Message();
   EXPECT_FALSE(RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, tube.Parts, -1, out, result));
   EXPECT_FALSE(RefineBoundaries(tube.Rest, PoseList(), tube.Faces, tube.Parts, 10, out, result));
+}
+
+// The statistics overload: statistics handed out are those of the refined segments; handed in
+// (here the computed ones) they replace the computation and give the same refinement; the
+// refinement mesh built once gives the results of the triangles overload.
+TEST(BoundaryRefinement, StatisticsHandedInAndOut)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(3, 6, 12, 8, 0.03);
+  const Labels start = ShiftedParts(tube, 12, 6, 3);
+  Trajectories trajectories;
+  ASSERT_TRUE(trajectories.Assign(tube.Rest, tube.Frames));
+  RefinementMesh mesh;
+  ASSERT_TRUE(BuildRefinementMesh(static_cast<int>(tube.Rest.rows()), tube.Faces, mesh));
+  const BoundaryRefinementParameters parameters;
+  Labels plain, handedOut, handedIn;
+  BoundaryRefinementResult r0, r1, r2;
+  ASSERT_TRUE(
+    RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, parameters, plain, r0, 1));
+  std::vector<AffineFitStatistics> statistics;
+  ASSERT_TRUE(
+    RefineBoundaries(trajectories, mesh, start, parameters, handedOut, r1, statistics, 1));
+  EXPECT_EQ(handedOut, plain);
+  EXPECT_EQ(r1.Errors, r0.Errors);
+  const int segments = start.maxCoeff() + 1;
+  ASSERT_EQ(static_cast<int>(statistics.size()), segments);
+  std::vector<AffineFitStatistics> computed;
+  ASSERT_TRUE(AffineFitStatistics::ComputeSegments(trajectories, handedOut, segments, computed, 1));
+  double total = 0.0;
+  for (int s = 0; s < segments; ++s)
+  {
+    EXPECT_EQ(statistics[s].Weight(), computed[s].Weight());
+    EXPECT_NEAR(statistics[s].Residual(), computed[s].Residual(),
+      1e-9 * (1.0 + computed[s].Residual()));
+    total += statistics[s].Residual();
+  }
+  EXPECT_NEAR(total, r1.FinalError(), 1e-12 * (1.0 + total));
+
+  std::vector<AffineFitStatistics> given;
+  ASSERT_TRUE(AffineFitStatistics::ComputeSegments(trajectories, start, segments, given, 1));
+  ASSERT_TRUE(RefineBoundaries(trajectories, mesh, start, parameters, handedIn, r2, given, 1));
+  EXPECT_EQ(handedIn, plain);
+  EXPECT_EQ(r2.Errors, r0.Errors);
+
+  // By id: labels 0..S-1 and one statistics per segment.
+  Labels out;
+  BoundaryRefinementResult result;
+  std::vector<AffineFitStatistics> none;
+  const Labels sparse = start * 2;
+  Status s = RefineBoundaries(trajectories, mesh, sparse, parameters, out, result, none, 1);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("labels 0.."), std::string::npos) << s.Message();
+  std::vector<AffineFitStatistics> tooFew(2, AffineFitStatistics(trajectories.NumberOfFrames()));
+  s = RefineBoundaries(trajectories, mesh, start, parameters, out, result, tooFew, 1);
+  EXPECT_FALSE(s);
+  std::vector<AffineFitStatistics> wrongFrames(
+    static_cast<size_t>(segments), AffineFitStatistics(3));
+  s = RefineBoundaries(trajectories, mesh, start, parameters, out, result, wrongFrames, 1);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.Message().find("frames"), std::string::npos) << s.Message();
 }

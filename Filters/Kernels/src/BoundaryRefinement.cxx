@@ -224,9 +224,14 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
   return RefineBoundaries(trajectories, mesh, labels, parameters, refined, result, numberOfThreads);
 }
 
-Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
-  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
-  BoundaryRefinementResult& result, int numberOfThreads)
+namespace
+{
+/// RefineBoundaries; with `statisticsById`, `statistics` is handed in (when not empty) and out
+/// by segment id.
+Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, const Labels& labels,
+  const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, std::vector<AffineFitStatistics>& statistics,
+  int numberOfThreads, bool statisticsById)
 {
   const int maximumIterations = parameters.MaximumIterations;
   const int maximumPassesPerRound = parameters.MaximumPassesPerRound;
@@ -255,6 +260,26 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
   for (int v = 0; v < n; ++v)
   {
     originalId[current[v]] = labels[v];
+  }
+  const bool given = !statistics.empty();
+  if (statisticsById)
+  {
+    const int largest = n > 0 ? labels.maxCoeff() : -1;
+    if (largest != segments - 1 || (given && static_cast<int>(statistics.size()) != segments))
+    {
+      return Status::Error("statistics by segment id need labels 0.." +
+        std::to_string(segments - 1) + " (got ids up to " + std::to_string(largest) +
+        ") and one statistics per segment (got " + std::to_string(statistics.size()) + ")");
+    }
+    for (const AffineFitStatistics& segment : statistics)
+    {
+      if (segment.NumberOfFrames() != static_cast<int>(trajectories.NumberOfFrames()))
+      {
+        return Status::Error("the given statistics have " +
+          std::to_string(segment.NumberOfFrames()) + " frames, the trajectories " +
+          std::to_string(trajectories.NumberOfFrames()));
+      }
+    }
   }
 
   const VertexAdjacency& adjacency = mesh.Adjacency;
@@ -367,10 +392,21 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
   // The statistics are computed once, then updated by the moves (exact downdate/update), so a
   // pass costs O(vertices near the last moves * frames) and a refit only touches the segments
   // that changed.
-  status = AffineFitStatistics::ComputeSegments(trajectories, current, segments, stats, threads);
-  if (!status)
+  if (given)
   {
-    return status;
+    stats.resize(static_cast<size_t>(segments));
+    for (int c = 0; c < segments; ++c)
+    {
+      stats[c] = std::move(statistics[originalId[c]]);
+    }
+  }
+  else
+  {
+    status = AffineFitStatistics::ComputeSegments(trajectories, current, segments, stats, threads);
+    if (!status)
+    {
+      return status;
+    }
   }
   std::vector<char> dirty(static_cast<size_t>(segments), 1);
   // Whether the passes of the last round ended by the pass cap (candidates may be left).
@@ -528,8 +564,36 @@ Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& 
   {
     refined[v] = originalId[current[v]];
   }
+  if (statisticsById)
+  {
+    statistics.resize(static_cast<size_t>(segments));
+    for (int c = 0; c < segments; ++c)
+    {
+      statistics[originalId[c]] = std::move(stats[c]);
+    }
+  }
   return Status::Ok();
 }
+} // namespace
+
+Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, int numberOfThreads)
+{
+  std::vector<AffineFitStatistics> statistics;
+  return Refine(
+    trajectories, mesh, labels, parameters, refined, result, statistics, numberOfThreads, false);
+}
+
+Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, std::vector<AffineFitStatistics>& statistics,
+  int numberOfThreads)
+{
+  return Refine(
+    trajectories, mesh, labels, parameters, refined, result, statistics, numberOfThreads, true);
+}
+
 
 Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
   const Labels& labels, int maximumIterations, Labels& refined, BoundaryRefinementResult& result,

@@ -451,6 +451,52 @@ Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectorie
 
 namespace
 {
+/// The motion merge of refined segments `segments` (ids 0..S−1) given their statistics (S, by
+/// id) down to `count` segments with `cost`: `merged` (0..count−1, in order of first
+/// appearance) and `statistics` becomes theirs (each the sum of its refined segments').
+Status MergeRefined(const Labels& segments, const Triangles& triangles, int count,
+  MotionMergeCost cost, Labels& merged, std::vector<AffineFitStatistics>& statistics,
+  int numberOfThreads)
+{
+  const int n = static_cast<int>(segments.size());
+  MotionMergeLeaves leaves; // the tree reads neither Rest nor Frames
+  leaves.LeafOfVertex = segments;
+  leaves.NumberOfLeaves = CompactLabels(leaves.LeafOfVertex);
+  std::vector<int> segmentOfLeaf(static_cast<size_t>(leaves.NumberOfLeaves), 0);
+  for (int v = 0; v < n; ++v)
+  {
+    segmentOfLeaf[leaves.LeafOfVertex[v]] = segments[v];
+  }
+  leaves.Affine.reserve(segmentOfLeaf.size());
+  for (const int segment : segmentOfLeaf)
+  {
+    leaves.Affine.push_back(statistics[segment]);
+  }
+  MotionMergeTree tree;
+  Status status = BuildMotionMergeTree(std::move(leaves), triangles, cost, tree, numberOfThreads);
+  if (status)
+  {
+    status = tree.Cut(count, merged);
+  }
+  if (!status)
+  {
+    return status;
+  }
+  std::vector<int> mergedOfLeaf(segmentOfLeaf.size(), 0);
+  for (int v = 0; v < n; ++v)
+  {
+    mergedOfLeaf[tree.LeafOfVertex[v]] = merged[v];
+  }
+  std::vector<AffineFitStatistics> sums(
+    static_cast<size_t>(count), AffineFitStatistics(statistics.front().NumberOfFrames()));
+  for (size_t leaf = 0; leaf < segmentOfLeaf.size(); ++leaf)
+  {
+    sums[mergedOfLeaf[leaf]].Merge(statistics[segmentOfLeaf[leaf]]);
+  }
+  statistics.swap(sums);
+  return Status::Ok();
+}
+
 /// CutAndRefine of one tree on a refinement mesh built once for all the trees.
 Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& trajectories,
   const Triangles& triangles, const RefinementMesh& mesh, int numberOfSegments,
@@ -481,13 +527,15 @@ Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& traject
   const bool multiLevel = parameters.MultiLevelFactor > 1.0 && finest > numberOfSegments &&
     finest > (twoStage ? finer : numberOfSegments);
   // Refine `current` (a cut with `count` segments), then merge (by halves when `halve`, else
-  // straight to N) and refine, until N segments are refined.
+  // straight to N) and refine, until N segments are refined. The statistics of the refined
+  // segments are carried through the merges into the next refinement.
   auto levels = [&](Labels current, int count, bool halve, Labels& out, double& error) -> Status {
+    std::vector<AffineFitStatistics> statistics; // computed by the first refinement
     while (true)
     {
       BoundaryRefinementResult refined;
-      Status s =
-        RefineBoundaries(trajectories, mesh, current, refine, out, refined, numberOfThreads);
+      Status s = RefineBoundaries(
+        trajectories, mesh, current, refine, out, refined, statistics, numberOfThreads);
       if (!s)
       {
         return s;
@@ -498,7 +546,7 @@ Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& traject
         return Status::Ok();
       }
       count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
-      s = MotionMerge(trajectories, triangles, out, count, tree.Cost, current, numberOfThreads);
+      s = MergeRefined(out, triangles, count, tree.Cost, current, statistics, numberOfThreads);
       if (!s)
       {
         return s;

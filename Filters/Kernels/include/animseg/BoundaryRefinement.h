@@ -40,6 +40,7 @@
 #ifndef animseg_BoundaryRefinement_h
 #define animseg_BoundaryRefinement_h
 
+#include "animseg/AffineFit.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Status.h"
 #include "animseg/Types.h"
@@ -125,6 +126,18 @@ Status RefineBoundaries(const Trajectories& trajectories, const Triangles& trian
 Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
   const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
   BoundaryRefinementResult& result, int numberOfThreads = 0);
+
+/// The same with the segments' fit statistics handed in and out, for a caller that refines again
+/// after merging the refined segments (CutAndRefine), so that they are not computed from the
+/// trajectories each time. `labels` must be 0..S−1 (each present). When `statistics` is not
+/// empty it must hold S statistics over all frames, statistics[s] those of segment s (e.g. sums
+/// of the refined segments' statistics; they may differ from computed ones by rounding), and
+/// they are used instead of being computed; on return it holds those of the refined segments
+/// (same ids), updated move by move.
+Status RefineBoundaries(const Trajectories& trajectories, const RefinementMesh& mesh,
+  const Labels& labels, const BoundaryRefinementParameters& parameters, Labels& refined,
+  BoundaryRefinementResult& result, std::vector<AffineFitStatistics>& statistics,
+  int numberOfThreads = 0);
 
 /// Same with default parameters except the round cap.
 Status RefineBoundaries(const Points& rest, const PoseList& frames, const Triangles& triangles,
