@@ -409,25 +409,60 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
     }
   }
   std::vector<char> dirty(static_cast<size_t>(segments), 1);
+  // The boundary vertices (a neighbour in another segment), ascending: only they can move. A
+  // move changes the status of the moved vertex and its ring only (nearMoves, per round).
+  auto isBoundary = [&](int v) {
+    for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+    {
+      if (current[*it] != current[v])
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<char> onBoundary(static_cast<size_t>(n), 0);
+  std::vector<int> boundaryVertices, nearMoves;
+  for (int v = 0; v < n; ++v)
+  {
+    if (isBoundary(v))
+    {
+      onBoundary[v] = 1;
+      boundaryVertices.push_back(v);
+    }
+  }
   // Whether the passes of the last round ended by the pass cap (candidates may be left).
   bool passesCapped = false;
   while (true)
   {
     // 0. The vertices to evaluate this round: the boundary vertices in or next to a segment
     // that changed (every boundary vertex in the first round and after a capped round).
-    worklist.clear();
-    for (int v = 0; v < n; ++v)
+    if (!nearMoves.empty())
     {
-      const int s = current[v];
-      bool boundary = false;
-      bool touched = passesCapped || dirty[s];
-      for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+      for (const int v : nearMoves)
       {
-        const int t = current[*it];
-        boundary = boundary || t != s;
-        touched = touched || dirty[t];
+        const char now = isBoundary(v) ? 1 : 0;
+        if (now && !onBoundary[v])
+        {
+          boundaryVertices.push_back(v);
+        }
+        onBoundary[v] = now;
       }
-      if (boundary && touched)
+      nearMoves.clear();
+      boundaryVertices.erase(std::remove_if(boundaryVertices.begin(), boundaryVertices.end(),
+                               [&onBoundary](int v) { return !onBoundary[v]; }),
+        boundaryVertices.end());
+      std::sort(boundaryVertices.begin(), boundaryVertices.end());
+    }
+    worklist.clear();
+    for (const int v : boundaryVertices)
+    {
+      bool touched = passesCapped || dirty[current[v]];
+      for (const int* it = adjacency.Begin(v); !touched && it != adjacency.End(v); ++it)
+      {
+        touched = dirty[current[*it]] != 0;
+      }
+      if (touched)
       {
         worklist.push_back(v);
       }
@@ -516,9 +551,11 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
         if (current[v] == target[v])
         {
           enlist(v);
+          nearMoves.push_back(v);
           for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
           {
             enlist(*it);
+            nearMoves.push_back(*it);
           }
         }
         else
