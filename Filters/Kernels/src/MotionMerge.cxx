@@ -212,23 +212,35 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
   MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
 {
   const int n = static_cast<int>(start.LeafOfVertex.size());
+  const Status status = CheckMesh(n, triangles);
+  if (!status)
+  {
+    return status;
+  }
+  return BuildMotionMergeTree(
+    std::move(start), BuildVertexAdjacency(n, triangles), cost, tree, numberOfThreads);
+}
+
+Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adjacency,
+  MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
+{
+  const int n = static_cast<int>(start.LeafOfVertex.size());
   const bool rigid = cost == MotionMergeCost::Rigid;
   if (static_cast<int>(start.Affine.size()) != start.NumberOfLeaves)
   {
     return Status::Error("the leaves have " + std::to_string(start.Affine.size()) +
       " statistics for " + std::to_string(start.NumberOfLeaves) + " leaves (Begin not called?)");
   }
-  Status status = CheckMesh(n, triangles);
-  if (!status)
+  if (adjacency.NumberOfVertices() != n)
   {
-    return status;
+    return Status::Error("the mesh adjacency has " + std::to_string(adjacency.NumberOfVertices()) +
+      " vertices but the leaves " + std::to_string(n));
   }
   const int threads = ResolveThreadCount(numberOfThreads);
   const Labels& leaf = start.LeafOfVertex;
   const int leaves = start.NumberOfLeaves;
   std::vector<AffineFitStatistics>& stats = start.Affine;
   // Segment adjacency from the mesh edges (sorted, unique).
-  const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
   std::vector<std::pair<int, int>> pairs;
   for (int u = 0; u < n; ++u)
   {
@@ -454,7 +466,7 @@ namespace
 /// The motion merge of refined segments `segments` (ids 0..S−1) given their statistics (S, by
 /// id) down to `count` segments with `cost`: `merged` (0..count−1, in order of first
 /// appearance) and `statistics` becomes theirs (each the sum of its refined segments').
-Status MergeRefined(const Labels& segments, const Triangles& triangles, int count,
+Status MergeRefined(const Labels& segments, const VertexAdjacency& adjacency, int count,
   MotionMergeCost cost, Labels& merged, std::vector<AffineFitStatistics>& statistics,
   int numberOfThreads)
 {
@@ -473,7 +485,7 @@ Status MergeRefined(const Labels& segments, const Triangles& triangles, int coun
     leaves.Affine.push_back(statistics[segment]);
   }
   MotionMergeTree tree;
-  Status status = BuildMotionMergeTree(std::move(leaves), triangles, cost, tree, numberOfThreads);
+  Status status = BuildMotionMergeTree(std::move(leaves), adjacency, cost, tree, numberOfThreads);
   if (status)
   {
     status = tree.Cut(count, merged);
@@ -499,7 +511,7 @@ Status MergeRefined(const Labels& segments, const Triangles& triangles, int coun
 
 /// CutAndRefine of one tree on a refinement mesh built once for all the trees.
 Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& trajectories,
-  const Triangles& triangles, const RefinementMesh& mesh, int numberOfSegments,
+  const RefinementMesh& mesh, int numberOfSegments,
   const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
   int numberOfThreads)
 {
@@ -546,7 +558,8 @@ Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& traject
         return Status::Ok();
       }
       count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
-      s = MergeRefined(out, triangles, count, tree.Cost, current, statistics, numberOfThreads);
+      s = MergeRefined(
+        out, mesh.Adjacency, count, tree.Cost, current, statistics, numberOfThreads);
       if (!s)
       {
         return s;
@@ -664,8 +677,8 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
 #pragma omp parallel for num_threads(outer) schedule(static, 1)
   for (int t = 0; t < count; ++t)
   {
-    statuses[t] = CutAndRefineTree(*trees[t], trajectories, triangles, mesh, numberOfSegments,
-      parameters, candidates[t], results[t], inner);
+    statuses[t] = CutAndRefineTree(*trees[t], trajectories, mesh, numberOfSegments, parameters,
+      candidates[t], results[t], inner);
   }
   for (int t = 0; t < count; ++t)
   {

@@ -47,6 +47,7 @@
 #define animseg_MotionMerge_h
 
 #include "animseg/AffineFit.h"
+#include "animseg/MeshTopology.h"
 #include "animseg/Status.h"
 #include "animseg/Types.h"
 
@@ -104,7 +105,7 @@ public:
 private:
   int Leaves = 0;
   friend Status BuildMotionMergeTree(
-    struct MotionMergeLeaves, const Triangles&, MotionMergeCost, MotionMergeTree&, int);
+    struct MotionMergeLeaves, const VertexAdjacency&, MotionMergeCost, MotionMergeTree&, int);
 };
 
 /// Labels 0..#V−1, one segment per vertex: the initial segmentation of the "start from vertices"
@@ -157,6 +158,10 @@ struct MotionMergeLeaves
 
 /// The tree from given leaves (taken by value: the merges consume their statistics).
 Status BuildMotionMergeTree(MotionMergeLeaves leaves, const Triangles& triangles,
+  MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
+/// The same on the mesh's vertex adjacency (BuildVertexAdjacency of the triangles), for callers
+/// that hold it already.
+Status BuildMotionMergeTree(MotionMergeLeaves leaves, const VertexAdjacency& adjacency,
   MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
 /// One tree per cost in `costs` (at least one), built concurrently with the threads shared among
