@@ -104,6 +104,7 @@ private:
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
   void TwoMeans(const std::vector<int>& members);
+  int Root(int i);
   int Pieces(const std::vector<int>& members);
   void MergePieces(const std::vector<int>& members, int pieceCount);
 
@@ -115,6 +116,7 @@ private:
   std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
   std::vector<double> Weight; ///< TwoMeans' scratch: the vertex weight per local index
   std::vector<int> Piece;   ///< piece per local index
+  std::vector<int> Parent;  ///< Pieces' union-find: a smaller or equal local index of the same piece
   std::vector<int> Queue;
 };
 
@@ -260,35 +262,53 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
   }
 }
 
+int TopDownSplitter::Root(int i)
+{
+  while (this->Parent[i] != i)
+  {
+    this->Parent[i] = this->Parent[this->Parent[i]]; // path halving keeps Parent[i] <= i
+    i = this->Parent[i];
+  }
+  return i;
+}
+
 int TopDownSplitter::Pieces(const std::vector<int>& members)
 {
+  // Union-find over the edges joining members of one side, visiting the members in order (a
+  // stream through the adjacency, where a breadth-first search jumps around it). Each set's root
+  // is its smallest member, and pieces are numbered in the order of their smallest member: the
+  // numbering of a breadth-first search started from each unlabelled member in turn.
   const int m = static_cast<int>(members.size());
-  this->Piece.assign(static_cast<size_t>(m), -1);
-  int count = 0;
-  for (int start = 0; start < m; ++start)
+  this->Parent.resize(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i)
   {
-    if (this->Piece[start] >= 0)
+    this->Parent[i] = i;
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    const int u = members[i];
+    const char side = this->Side[i];
+    for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
     {
-      continue;
-    }
-    this->Piece[start] = count;
-    this->Queue.clear();
-    this->Queue.push_back(start);
-    for (size_t head = 0; head < this->Queue.size(); ++head)
-    {
-      const int i = this->Queue[head];
-      const int u = members[i];
-      for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
+      const int j = this->Local[*it];
+      if (j > i && this->Side[j] == side)
       {
-        const int j = this->Local[*it];
-        if (j >= 0 && this->Piece[j] < 0 && this->Side[j] == this->Side[i])
+        const int a = this->Root(i);
+        const int b = this->Root(j);
+        if (a != b)
         {
-          this->Piece[j] = count;
-          this->Queue.push_back(j);
+          this->Parent[std::max(a, b)] = std::min(a, b);
         }
       }
     }
-    ++count;
+  }
+  this->Piece.resize(static_cast<size_t>(m));
+  int count = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    // Parent[i] < i is already a root here: its own parent was resolved earlier in this loop.
+    this->Parent[i] = this->Parent[this->Parent[i]];
+    this->Piece[i] = this->Parent[i] == i ? count++ : this->Piece[this->Parent[i]];
   }
   return count;
 }
