@@ -11,6 +11,7 @@
 #include <map>
 #include <queue>
 #include <sstream>
+#include <utility>
 
 namespace animseg
 {
@@ -93,6 +94,8 @@ public:
     : P(problem)
     , Iterations(iterations)
     , Local(static_cast<size_t>(problem.N), -1)
+    , Mean(static_cast<size_t>(problem.D))
+    , Centred(static_cast<size_t>(problem.D))
   {
   }
 
@@ -115,9 +118,15 @@ private:
   std::vector<char> Side;   ///< 0/1 per local index
   std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
   std::vector<double> Weight; ///< TwoMeans' scratch: the vertex weight per local index
+  std::vector<double> WeightedX; ///< TwoMeans' scratch: weight times projection per local index
   std::vector<int> Piece;   ///< piece per local index
   std::vector<int> Parent;  ///< Pieces' union-find: a smaller or equal local index of the same piece
+  std::vector<std::pair<int, int>> CrossEdges; ///< Pieces' edges (i < j) between the two sides
   std::vector<int> Queue;
+  std::vector<double> Mean;     ///< Project's scratch: the weighted mean feature
+  std::vector<double> Centred;  ///< Project's scratch: one feature minus the mean
+  Eigen::MatrixXd Covariance;   ///< Project's scratch: the weighted feature covariance
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> Solver;
 };
 
 void TopDownSplitter::Project(const std::vector<int>& members)
@@ -133,28 +142,55 @@ void TopDownSplitter::Project(const std::vector<int>& members)
     }
     return;
   }
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(d);
+  // Plain loops rather than dynamic-size Eigen expressions (which cost more than the arithmetic
+  // at d = 3), each value computed with the operations, in the order, that those expressions use.
+  double* mean = this->Mean.data();
+  std::fill(mean, mean + d, 0.0);
   double weight = 0.0;
   for (int i = 0; i < m; ++i)
   {
     const double w = this->P.W[members[i]];
+    const double* f = this->P.Feature(members[i]);
     weight += w;
-    mean += w * Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d);
+    for (int k = 0; k < d; ++k)
+    {
+      mean[k] += w * f[k];
+    }
   }
-  mean /= weight;
-  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
-  Eigen::VectorXd t(d); // allocated once: this loop runs over every vertex of the cluster
+  for (int k = 0; k < d; ++k)
+  {
+    mean[k] /= weight;
+  }
+  this->Covariance.setZero(d, d);
+  double* t = this->Centred.data();
   for (int i = 0; i < m; ++i)
   {
-    t = Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean;
-    covariance.noalias() += this->P.W[members[i]] * t * t.transpose();
+    const double w = this->P.W[members[i]];
+    const double* f = this->P.Feature(members[i]);
+    for (int k = 0; k < d; ++k)
+    {
+      t[k] = f[k] - mean[k];
+    }
+    // The outer product (w t) t^T, column by column.
+    for (int c = 0; c < d; ++c)
+    {
+      for (int r = 0; r < d; ++r)
+      {
+        this->Covariance(r, c) += t[c] * (w * t[r]);
+      }
+    }
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
-  const Eigen::VectorXd axis = solver.eigenvectors().col(d - 1);
+  this->Solver.compute(this->Covariance);
+  const auto axis = this->Solver.eigenvectors().col(d - 1);
   for (int i = 0; i < m; ++i)
   {
-    this->X[i] =
-      (Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean).dot(axis);
+    const double* f = this->P.Feature(members[i]);
+    double x = (f[0] - mean[0]) * axis[0];
+    for (int k = 1; k < d; ++k)
+    {
+      x += (f[k] - mean[k]) * axis[k];
+    }
+    this->X[i] = x;
   }
 }
 
@@ -200,17 +236,20 @@ void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
 void TopDownSplitter::TwoMeans(const std::vector<int>& members)
 {
   // Each side's sums are accumulated in member order, as a plain loop over w[side] would, but
-  // in registers and over the weights gathered once (this is the inner loop of the top-down
+  // in registers, over the weights and weighted projections computed once, and without a branch
+  // on the side (adding 0.0 leaves a sum unchanged; this is the inner loop of the top-down
   // clustering).
   const int m = static_cast<int>(members.size());
   this->Weight.resize(static_cast<size_t>(m));
+  this->WeightedX.resize(static_cast<size_t>(m));
   double weight = 0.0, sum = 0.0;
   for (int i = 0; i < m; ++i)
   {
     const double wi = this->P.W[members[i]];
     this->Weight[i] = wi;
+    this->WeightedX[i] = wi * this->X[i];
     weight += wi;
-    sum += wi * this->X[i];
+    sum += this->WeightedX[i];
   }
   const double threshold = sum / weight;
   this->Side.resize(static_cast<size_t>(m));
@@ -224,17 +263,13 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
     double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
     for (int i = 0; i < m; ++i)
     {
+      const bool one = this->Side[i] != 0;
       const double wi = this->Weight[i];
-      if (this->Side[i])
-      {
-        w1 += wi;
-        s1 += wi * this->X[i];
-      }
-      else
-      {
-        w0 += wi;
-        s0 += wi * this->X[i];
-      }
+      const double wx = this->WeightedX[i];
+      w1 += one ? wi : 0.0;
+      s1 += one ? wx : 0.0;
+      w0 += one ? 0.0 : wi;
+      s0 += one ? 0.0 : wx;
     }
     if (!(w0 > 0.0) || !(w1 > 0.0))
     {
@@ -284,6 +319,7 @@ int TopDownSplitter::Pieces(const std::vector<int>& members)
   {
     this->Parent[i] = i;
   }
+  this->CrossEdges.clear();
   for (int i = 0; i < m; ++i)
   {
     const int u = members[i];
@@ -291,14 +327,20 @@ int TopDownSplitter::Pieces(const std::vector<int>& members)
     for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
     {
       const int j = this->Local[*it];
-      if (j > i && this->Side[j] == side)
+      if (j <= i)
       {
-        const int a = this->Root(i);
-        const int b = this->Root(j);
-        if (a != b)
-        {
-          this->Parent[std::max(a, b)] = std::min(a, b);
-        }
+        continue; // outside the cluster, or an edge already seen from j
+      }
+      if (this->Side[j] != side)
+      {
+        this->CrossEdges.emplace_back(i, j);
+        continue;
+      }
+      const int a = this->Root(i);
+      const int b = this->Root(j);
+      if (a != b)
+      {
+        this->Parent[std::max(a, b)] = std::min(a, b);
       }
     }
   }
@@ -321,18 +363,16 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
   std::vector<std::map<int, int>> neighbours(static_cast<size_t>(pieceCount));
   for (int i = 0; i < m; ++i)
   {
-    const int u = members[i];
     const int p = this->Piece[i];
-    area[p] += this->P.W[u];
-    sum[p] += this->P.W[u] * this->X[i];
-    for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
-    {
-      const int j = this->Local[*it];
-      if (j >= 0 && this->Piece[j] != p)
-      {
-        ++neighbours[p][this->Piece[j]]; // each shared edge counted once per direction
-      }
-    }
+    area[p] += this->Weight[i];
+    sum[p] += this->WeightedX[i];
+  }
+  // The edges between pieces are exactly those between the sides (adjacent members of one side
+  // are in one piece); each shared edge is counted once per direction.
+  for (const auto& [i, j] : this->CrossEdges)
+  {
+    ++neighbours[this->Piece[i]][this->Piece[j]];
+    ++neighbours[this->Piece[j]][this->Piece[i]];
   }
   std::vector<int> into(static_cast<size_t>(pieceCount));
   for (int p = 0; p < pieceCount; ++p)
