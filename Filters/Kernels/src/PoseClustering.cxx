@@ -94,16 +94,24 @@ public:
     : P(problem)
     , Iterations(iterations)
     , Local(static_cast<size_t>(problem.N), -1)
-    , Mean(static_cast<size_t>(problem.D))
     , Centred(static_cast<size_t>(problem.D))
   {
+    // Adjacency rows are sorted: the neighbours above each vertex are a suffix of its row.
+    const VertexAdjacency& adjacency = *problem.Adjacency;
+    this->Higher.resize(static_cast<size_t>(problem.N));
+    for (int v = 0; v < problem.N; ++v)
+    {
+      this->Higher[v] = std::upper_bound(adjacency.Begin(v), adjacency.End(v), v);
+    }
   }
 
-  /// Splits a connected cluster of >= 2 vertices into two connected non-empty parts.
-  void Split(const std::vector<int>& members, std::vector<int>& first, std::vector<int>& second);
+  /// Splits a connected cluster of >= 2 vertices, whose weighted mean feature is `mean` (as
+  /// ClusterStatistics computes it), into two connected non-empty parts.
+  void Split(const std::vector<int>& members, const std::vector<double>& mean,
+    std::vector<int>& first, std::vector<int>& second);
 
 private:
-  void Project(const std::vector<int>& members);
+  void Project(const std::vector<int>& members, const double* mean);
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
   void TwoMeans(const std::vector<int>& members);
@@ -114,6 +122,7 @@ private:
   const Problem& P;
   int Iterations;
   std::vector<int> Local;   ///< vertex -> index in the cluster being split, else -1
+  std::vector<const int*> Higher; ///< per vertex, its first neighbour of a higher index
   std::vector<double> X;    ///< projection per local index
   std::vector<char> Side;   ///< 0/1 per local index
   std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
@@ -121,15 +130,14 @@ private:
   std::vector<double> WeightedX; ///< TwoMeans' scratch: weight times projection per local index
   std::vector<int> Piece;   ///< piece per local index
   std::vector<int> Parent;  ///< Pieces' union-find: a smaller or equal local index of the same piece
-  std::vector<std::pair<int, int>> CrossEdges; ///< Pieces' edges (i < j) between the two sides
+  std::vector<std::pair<int, int>> CrossEdges; ///< Pieces' edges between the two sides, once each
   std::vector<int> Queue;
-  std::vector<double> Mean;     ///< Project's scratch: the weighted mean feature
   std::vector<double> Centred;  ///< Project's scratch: one feature minus the mean
   Eigen::MatrixXd Covariance;   ///< Project's scratch: the weighted feature covariance
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> Solver;
 };
 
-void TopDownSplitter::Project(const std::vector<int>& members)
+void TopDownSplitter::Project(const std::vector<int>& members, const double* mean)
 {
   const int m = static_cast<int>(members.size());
   const int d = this->P.D;
@@ -144,23 +152,7 @@ void TopDownSplitter::Project(const std::vector<int>& members)
   }
   // Plain loops rather than dynamic-size Eigen expressions (which cost more than the arithmetic
   // at d = 3), each value computed with the operations, in the order, that those expressions use.
-  double* mean = this->Mean.data();
-  std::fill(mean, mean + d, 0.0);
-  double weight = 0.0;
-  for (int i = 0; i < m; ++i)
-  {
-    const double w = this->P.W[members[i]];
-    const double* f = this->P.Feature(members[i]);
-    weight += w;
-    for (int k = 0; k < d; ++k)
-    {
-      mean[k] += w * f[k];
-    }
-  }
-  for (int k = 0; k < d; ++k)
-  {
-    mean[k] /= weight;
-  }
+  // Only the lower triangle of the covariance: the solver reads nothing else.
   this->Covariance.setZero(d, d);
   double* t = this->Centred.data();
   for (int i = 0; i < m; ++i)
@@ -174,7 +166,7 @@ void TopDownSplitter::Project(const std::vector<int>& members)
     // The outer product (w t) t^T, column by column.
     for (int c = 0; c < d; ++c)
     {
-      for (int r = 0; r < d; ++r)
+      for (int r = c; r < d; ++r)
       {
         this->Covariance(r, c) += t[c] * (w * t[r]);
       }
@@ -277,12 +269,12 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
     }
     const double next = 0.5 * (s0 / w0 + s1 / w1);
     int ones = 0;
-    bool changed = false;
+    int changes = 0; // counted rather than or-ed with a short circuit: the loop vectorises
     for (int i = 0; i < m; ++i)
     {
       const char side = this->X[i] >= next ? 1 : 0;
       ones += side;
-      changed = changed || side != this->Side[i];
+      changes += side != this->Side[i];
       this->NextSide[i] = side;
     }
     if (ones == 0 || ones == m)
@@ -290,7 +282,7 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
       break; // cannot happen in exact arithmetic; keep the previous threshold
     }
     this->Side.swap(this->NextSide);
-    if (!changed)
+    if (changes == 0)
     {
       break;
     }
@@ -324,23 +316,29 @@ int TopDownSplitter::Pieces(const std::vector<int>& members)
   {
     const int u = members[i];
     const char side = this->Side[i];
-    for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
+    int root = -1; // of i, found at its first union
+    // Each edge once, from its lower vertex.
+    for (const int* it = this->Higher[u]; it != this->P.Adjacency->End(u); ++it)
     {
       const int j = this->Local[*it];
-      if (j <= i)
+      if (j < 0)
       {
-        continue; // outside the cluster, or an edge already seen from j
+        continue;
       }
       if (this->Side[j] != side)
       {
         this->CrossEdges.emplace_back(i, j);
         continue;
       }
-      const int a = this->Root(i);
-      const int b = this->Root(j);
-      if (a != b)
+      if (root < 0)
       {
-        this->Parent[std::max(a, b)] = std::min(a, b);
+        root = this->Root(i);
+      }
+      const int other = this->Root(j);
+      if (other != root)
+      {
+        this->Parent[std::max(root, other)] = std::min(root, other);
+        root = std::min(root, other);
       }
     }
   }
@@ -442,15 +440,15 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
   }
 }
 
-void TopDownSplitter::Split(
-  const std::vector<int>& members, std::vector<int>& first, std::vector<int>& second)
+void TopDownSplitter::Split(const std::vector<int>& members, const std::vector<double>& mean,
+  std::vector<int>& first, std::vector<int>& second)
 {
   const int m = static_cast<int>(members.size());
   for (int i = 0; i < m; ++i)
   {
     this->Local[members[i]] = i;
   }
-  this->Project(members);
+  this->Project(members, mean.data());
   const auto range = std::minmax_element(this->X.begin(), this->X.end());
   if (!(*range.first < *range.second))
   {
@@ -484,10 +482,10 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
     clusters[topology.GetComponents()[v]].push_back(v);
   }
   std::vector<double> weight(clusters.size()), sse(clusters.size());
-  std::vector<double> mean;
+  std::vector<std::vector<double>> mean(clusters.size()); // kept for the split's projection
   for (size_t c = 0; c < clusters.size(); ++c)
   {
-    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean);
+    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean[c]);
   }
   TopDownSplitter splitter(problem, iterations);
   std::vector<int> first, second;
@@ -509,13 +507,14 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
     {
       break; // every cluster is a single vertex (cannot happen for k <= #V)
     }
-    splitter.Split(clusters[chosen], first, second);
+    splitter.Split(clusters[chosen], mean[chosen], first, second);
     clusters[chosen].swap(first);
     clusters.push_back(second);
     weight.push_back(0.0);
     sse.push_back(0.0);
-    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean);
-    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean);
+    mean.emplace_back();
+    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean[chosen]);
+    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean.back());
   }
   labels.resize(problem.N);
   for (size_t c = 0; c < clusters.size(); ++c)
