@@ -4,7 +4,9 @@
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
@@ -36,6 +38,47 @@ struct PoseResult
   vtkSmartPointer<vtkIntArray> Count;
 };
 using CacheKey = std::pair<vtkPoints*, vtkDataArray*>;
+
+/// Whether ToFeatureMatrix reads `feature` through its pointer (safe on any thread).
+bool IsReadDirectly(vtkDataArray* feature)
+{
+  return vtkDoubleArray::SafeDownCast(feature) || vtkFloatArray::SafeDownCast(feature);
+}
+
+/// The #V by d matrix of a feature array.
+void ToFeatureMatrix(vtkDataArray* feature, Eigen::MatrixXd& matrix)
+{
+  const vtkIdType n = feature->GetNumberOfTuples();
+  const int d = feature->GetNumberOfComponents();
+  matrix.resize(n, d);
+  auto copy = [&](const auto* values) {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < d; ++c)
+      {
+        matrix(i, c) = static_cast<double>(values[i * d + c]);
+      }
+    }
+  };
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(feature))
+  {
+    copy(doubles->GetPointer(0));
+  }
+  else if (auto* floats = vtkFloatArray::SafeDownCast(feature))
+  {
+    copy(floats->GetPointer(0));
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < d; ++c)
+      {
+        matrix(i, c) = feature->GetComponent(i, c);
+      }
+    }
+  }
+}
 } // namespace
 
 struct vtkAnimSegPoseClustering::vtkInternals
@@ -185,21 +228,16 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
   }
   in.Cache.clear();
 
-  // Features to Eigen serially (generic vtkDataArray reads), then cluster in parallel.
+  // Features to Eigen: float and double arrays by each pose's thread, other arrays here,
+  // serially (generic vtkDataArray reads); then cluster in parallel.
   const int jobs = static_cast<int>(todo.size());
   std::vector<Eigen::MatrixXd> matrices(todo.size());
   for (int j = 0; j < jobs; ++j)
   {
     vtkDataArray* feature = features[static_cast<size_t>(todo[j])];
-    const int d = feature->GetNumberOfComponents();
-    Eigen::MatrixXd& m = matrices[static_cast<size_t>(j)];
-    m.resize(n, d);
-    for (vtkIdType i = 0; i < n; ++i)
+    if (!IsReadDirectly(feature))
     {
-      for (int c = 0; c < d; ++c)
-      {
-        m(i, c) = feature->GetComponent(i, c);
-      }
+      ToFeatureMatrix(feature, matrices[static_cast<size_t>(j)]);
     }
   }
   this->UpdateProgress(0.1);
@@ -216,11 +254,17 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1 && jobs > 1)
   for (int j = 0; j < jobs; ++j)
   {
+    vtkDataArray* feature = features[static_cast<size_t>(todo[j])];
+    if (IsReadDirectly(feature))
+    {
+      ToFeatureMatrix(feature, matrices[j]);
+    }
     const animseg::Points points =
       vtkAnimSegEigen::ToPoints(poses[static_cast<size_t>(todo[j])]->GetPoints());
     const Eigen::VectorXd weights = animseg::VertexAreas(points, in.Faces);
     statuses[j] = animseg::ClusterPose(
       in.Topology, matrices[j], weights, parameters, labels[j], clusterCounts[j]);
+    matrices[j].resize(0, 0); // its memory back before the next pose's
   }
   this->UpdateProgress(0.9);
   for (int j = 0; j < jobs; ++j)
