@@ -184,28 +184,8 @@ int vtkAnimSegPoseFeature::ExecuteSeries(
   selection.PerTriangle = this->ComputeCellFeatures;
   const int threads = this->GetResolvedNumberOfThreads();
   const int jobs = static_cast<int>(todo.size());
-  std::vector<animseg::PoseFeatureValues> values(todo.size());
-  std::vector<animseg::Status> statuses(todo.size(), animseg::Status::Ok());
-  const int inner = jobs > 1 ? 1 : threads;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1 && jobs > 1)
-  for (int j = 0; j < jobs; ++j)
-  {
-    const animseg::Points points =
-      vtkAnimSegEigen::ToPoints(poses[static_cast<size_t>(todo[j])]->GetPoints());
-    statuses[j] = animseg::ComputePoseFeatures(in.Rest, points, selection, values[j], inner);
-  }
-  this->UpdateProgress(0.8);
-  for (int j = 0; j < jobs; ++j)
-  {
-    vtkPolyData* pose = poses[static_cast<size_t>(todo[j])];
-    if (!statuses[j])
-    {
-      vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(pose, todo[j]) << ": "
-                    << statuses[j].Message());
-      return 0;
-    }
-    const animseg::PoseFeatureValues& v = values[j];
-    PoseArrays& entry = cache[pose->GetPoints()];
+  // The output arrays of one pose, in a fixed order.
+  auto makeArrays = [&](vtkPolyData* pose, const animseg::PoseFeatureValues& v, PoseArrays& entry) {
     const vtkIdType n = pose->GetNumberOfPoints();
     const vtkIdType nf = pose->GetNumberOfCells();
     if (this->ComputeRotationAngle)
@@ -238,6 +218,40 @@ int vtkAnimSegPoseFeature::ExecuteSeries(
     if (this->ComputeDisplacement)
     {
       entry.PointArrays.push_back(NewArray(this->DisplacementArrayName, 3, n, v.Displacement.data()));
+    }
+  };
+  std::vector<PoseArrays*> entries(todo.size());
+  for (int j = 0; j < jobs; ++j)
+  {
+    entries[j] = &cache[poses[static_cast<size_t>(todo[j])]->GetPoints()];
+  }
+  std::vector<animseg::Status> statuses(todo.size(), animseg::Status::Ok());
+  const int inner = jobs > 1 ? 1 : threads;
+#pragma omp parallel num_threads(threads) if (threads > 1 && jobs > 1)
+  {
+    // One set of values per thread, its allocations reused from pose to pose; each pose's
+    // arrays are made (and their memory first touched) by its own thread.
+    animseg::PoseFeatureValues values;
+#pragma omp for schedule(dynamic, 1)
+    for (int j = 0; j < jobs; ++j)
+    {
+      vtkPolyData* pose = poses[static_cast<size_t>(todo[j])];
+      const animseg::Points points = vtkAnimSegEigen::ToPoints(pose->GetPoints());
+      statuses[j] = animseg::ComputePoseFeatures(in.Rest, points, selection, values, inner);
+      if (statuses[j])
+      {
+        makeArrays(pose, values, *entries[j]);
+      }
+    }
+  }
+  this->UpdateProgress(0.8);
+  for (int j = 0; j < jobs; ++j)
+  {
+    if (!statuses[j])
+    {
+      vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(poses[static_cast<size_t>(todo[j])], todo[j])
+                    << ": " << statuses[j].Message());
+      return 0;
     }
   }
   this->NumberOfPosesComputed = jobs;
