@@ -117,18 +117,25 @@ Status ComputePoseFeaturesForPoses(const PoseFeatureRest& rest, const PoseList& 
 template <class In, class Out>
 void PoseFeatureRest::TrianglesToVertices(const In& in, Out& out) const
 {
+  // One pass over each vertex's triangles for all columns; each column's sum still runs over
+  // the triangles in order from 0.0.
   const int n = this->NumberOfVertices();
-  out.resize(n, in.cols());
+  const Eigen::Index columns = in.cols();
+  out.resize(n, columns);
   for (int v = 0; v < n; ++v)
   {
-    for (Eigen::Index c = 0; c < in.cols(); ++c)
+    for (Eigen::Index c = 0; c < columns; ++c)
     {
-      double sum = 0.0;
-      for (int k = this->Offsets[v]; k < this->Offsets[v + 1]; ++k)
+      out(v, c) = 0.0;
+    }
+    for (int k = this->Offsets[v]; k < this->Offsets[v + 1]; ++k)
+    {
+      const double weight = this->Weights[k];
+      const int triangle = this->Incident[k];
+      for (Eigen::Index c = 0; c < columns; ++c)
       {
-        sum += this->Weights[k] * in(this->Incident[k], c);
+        out(v, c) += weight * in(triangle, c);
       }
-      out(v, c) = sum;
     }
   }
 }
