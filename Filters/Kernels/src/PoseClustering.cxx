@@ -11,6 +11,7 @@
 #include <map>
 #include <queue>
 #include <sstream>
+#include <utility>
 
 namespace animseg
 {
@@ -93,32 +94,50 @@ public:
     : P(problem)
     , Iterations(iterations)
     , Local(static_cast<size_t>(problem.N), -1)
+    , Centred(static_cast<size_t>(problem.D))
   {
+    // Adjacency rows are sorted: the neighbours above each vertex are a suffix of its row.
+    const VertexAdjacency& adjacency = *problem.Adjacency;
+    this->Higher.resize(static_cast<size_t>(problem.N));
+    for (int v = 0; v < problem.N; ++v)
+    {
+      this->Higher[v] = std::upper_bound(adjacency.Begin(v), adjacency.End(v), v);
+    }
   }
 
-  /// Splits a connected cluster of >= 2 vertices into two connected non-empty parts.
-  void Split(const std::vector<int>& members, std::vector<int>& first, std::vector<int>& second);
+  /// Splits a connected cluster of >= 2 vertices, whose weighted mean feature is `mean` (as
+  /// ClusterStatistics computes it), into two connected non-empty parts.
+  void Split(const std::vector<int>& members, const std::vector<double>& mean,
+    std::vector<int>& first, std::vector<int>& second);
 
 private:
-  void Project(const std::vector<int>& members);
+  void Project(const std::vector<int>& members, const double* mean);
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
   void TwoMeans(const std::vector<int>& members);
+  int Root(int i);
   int Pieces(const std::vector<int>& members);
   void MergePieces(const std::vector<int>& members, int pieceCount);
 
   const Problem& P;
   int Iterations;
   std::vector<int> Local;   ///< vertex -> index in the cluster being split, else -1
+  std::vector<const int*> Higher; ///< per vertex, its first neighbour of a higher index
   std::vector<double> X;    ///< projection per local index
   std::vector<char> Side;   ///< 0/1 per local index
   std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
   std::vector<double> Weight; ///< TwoMeans' scratch: the vertex weight per local index
+  std::vector<double> WeightedX; ///< TwoMeans' scratch: weight times projection per local index
   std::vector<int> Piece;   ///< piece per local index
+  std::vector<int> Parent;  ///< Pieces' union-find: a smaller or equal local index of the same piece
+  std::vector<std::pair<int, int>> CrossEdges; ///< Pieces' edges between the two sides, once each
   std::vector<int> Queue;
+  std::vector<double> Centred;  ///< Project's scratch: one feature minus the mean
+  Eigen::MatrixXd Covariance;   ///< Project's scratch: the weighted feature covariance
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> Solver;
 };
 
-void TopDownSplitter::Project(const std::vector<int>& members)
+void TopDownSplitter::Project(const std::vector<int>& members, const double* mean)
 {
   const int m = static_cast<int>(members.size());
   const int d = this->P.D;
@@ -131,28 +150,39 @@ void TopDownSplitter::Project(const std::vector<int>& members)
     }
     return;
   }
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(d);
-  double weight = 0.0;
+  // Plain loops rather than dynamic-size Eigen expressions (which cost more than the arithmetic
+  // at d = 3), each value computed with the operations, in the order, that those expressions use.
+  // Only the lower triangle of the covariance: the solver reads nothing else.
+  this->Covariance.setZero(d, d);
+  double* t = this->Centred.data();
   for (int i = 0; i < m; ++i)
   {
     const double w = this->P.W[members[i]];
-    weight += w;
-    mean += w * Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d);
+    const double* f = this->P.Feature(members[i]);
+    for (int k = 0; k < d; ++k)
+    {
+      t[k] = f[k] - mean[k];
+    }
+    // The outer product (w t) t^T, column by column.
+    for (int c = 0; c < d; ++c)
+    {
+      for (int r = c; r < d; ++r)
+      {
+        this->Covariance(r, c) += t[c] * (w * t[r]);
+      }
+    }
   }
-  mean /= weight;
-  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(d, d);
-  Eigen::VectorXd t(d); // allocated once: this loop runs over every vertex of the cluster
+  this->Solver.compute(this->Covariance);
+  const auto axis = this->Solver.eigenvectors().col(d - 1);
   for (int i = 0; i < m; ++i)
   {
-    t = Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean;
-    covariance.noalias() += this->P.W[members[i]] * t * t.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
-  const Eigen::VectorXd axis = solver.eigenvectors().col(d - 1);
-  for (int i = 0; i < m; ++i)
-  {
-    this->X[i] =
-      (Eigen::Map<const Eigen::VectorXd>(this->P.Feature(members[i]), d) - mean).dot(axis);
+    const double* f = this->P.Feature(members[i]);
+    double x = (f[0] - mean[0]) * axis[0];
+    for (int k = 1; k < d; ++k)
+    {
+      x += (f[k] - mean[k]) * axis[k];
+    }
+    this->X[i] = x;
   }
 }
 
@@ -198,17 +228,20 @@ void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
 void TopDownSplitter::TwoMeans(const std::vector<int>& members)
 {
   // Each side's sums are accumulated in member order, as a plain loop over w[side] would, but
-  // in registers and over the weights gathered once (this is the inner loop of the top-down
+  // in registers, over the weights and weighted projections computed once, and without a branch
+  // on the side (adding 0.0 leaves a sum unchanged; this is the inner loop of the top-down
   // clustering).
   const int m = static_cast<int>(members.size());
   this->Weight.resize(static_cast<size_t>(m));
+  this->WeightedX.resize(static_cast<size_t>(m));
   double weight = 0.0, sum = 0.0;
   for (int i = 0; i < m; ++i)
   {
     const double wi = this->P.W[members[i]];
     this->Weight[i] = wi;
+    this->WeightedX[i] = wi * this->X[i];
     weight += wi;
-    sum += wi * this->X[i];
+    sum += this->WeightedX[i];
   }
   const double threshold = sum / weight;
   this->Side.resize(static_cast<size_t>(m));
@@ -222,17 +255,13 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
     double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
     for (int i = 0; i < m; ++i)
     {
+      const bool one = this->Side[i] != 0;
       const double wi = this->Weight[i];
-      if (this->Side[i])
-      {
-        w1 += wi;
-        s1 += wi * this->X[i];
-      }
-      else
-      {
-        w0 += wi;
-        s0 += wi * this->X[i];
-      }
+      const double wx = this->WeightedX[i];
+      w1 += one ? wi : 0.0;
+      s1 += one ? wx : 0.0;
+      w0 += one ? 0.0 : wi;
+      s0 += one ? 0.0 : wx;
     }
     if (!(w0 > 0.0) || !(w1 > 0.0))
     {
@@ -240,12 +269,12 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
     }
     const double next = 0.5 * (s0 / w0 + s1 / w1);
     int ones = 0;
-    bool changed = false;
+    int changes = 0; // counted rather than or-ed with a short circuit: the loop vectorises
     for (int i = 0; i < m; ++i)
     {
       const char side = this->X[i] >= next ? 1 : 0;
       ones += side;
-      changed = changed || side != this->Side[i];
+      changes += side != this->Side[i];
       this->NextSide[i] = side;
     }
     if (ones == 0 || ones == m)
@@ -253,42 +282,73 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
       break; // cannot happen in exact arithmetic; keep the previous threshold
     }
     this->Side.swap(this->NextSide);
-    if (!changed)
+    if (changes == 0)
     {
       break;
     }
   }
 }
 
+int TopDownSplitter::Root(int i)
+{
+  while (this->Parent[i] != i)
+  {
+    this->Parent[i] = this->Parent[this->Parent[i]]; // path halving keeps Parent[i] <= i
+    i = this->Parent[i];
+  }
+  return i;
+}
+
 int TopDownSplitter::Pieces(const std::vector<int>& members)
 {
+  // Union-find over the edges joining members of one side, visiting the members in order (a
+  // stream through the adjacency, where a breadth-first search jumps around it). Each set's root
+  // is its smallest member, and pieces are numbered in the order of their smallest member: the
+  // numbering of a breadth-first search started from each unlabelled member in turn.
   const int m = static_cast<int>(members.size());
-  this->Piece.assign(static_cast<size_t>(m), -1);
-  int count = 0;
-  for (int start = 0; start < m; ++start)
+  this->Parent.resize(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i)
   {
-    if (this->Piece[start] >= 0)
+    this->Parent[i] = i;
+  }
+  this->CrossEdges.clear();
+  for (int i = 0; i < m; ++i)
+  {
+    const int u = members[i];
+    const char side = this->Side[i];
+    int root = -1; // of i, found at its first union
+    // Each edge once, from its lower vertex.
+    for (const int* it = this->Higher[u]; it != this->P.Adjacency->End(u); ++it)
     {
-      continue;
-    }
-    this->Piece[start] = count;
-    this->Queue.clear();
-    this->Queue.push_back(start);
-    for (size_t head = 0; head < this->Queue.size(); ++head)
-    {
-      const int i = this->Queue[head];
-      const int u = members[i];
-      for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
+      const int j = this->Local[*it];
+      if (j < 0)
       {
-        const int j = this->Local[*it];
-        if (j >= 0 && this->Piece[j] < 0 && this->Side[j] == this->Side[i])
-        {
-          this->Piece[j] = count;
-          this->Queue.push_back(j);
-        }
+        continue;
+      }
+      if (this->Side[j] != side)
+      {
+        this->CrossEdges.emplace_back(i, j);
+        continue;
+      }
+      if (root < 0)
+      {
+        root = this->Root(i);
+      }
+      const int other = this->Root(j);
+      if (other != root)
+      {
+        this->Parent[std::max(root, other)] = std::min(root, other);
+        root = std::min(root, other);
       }
     }
-    ++count;
+  }
+  this->Piece.resize(static_cast<size_t>(m));
+  int count = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    // Parent[i] < i is already a root here: its own parent was resolved earlier in this loop.
+    this->Parent[i] = this->Parent[this->Parent[i]];
+    this->Piece[i] = this->Parent[i] == i ? count++ : this->Piece[this->Parent[i]];
   }
   return count;
 }
@@ -301,18 +361,16 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
   std::vector<std::map<int, int>> neighbours(static_cast<size_t>(pieceCount));
   for (int i = 0; i < m; ++i)
   {
-    const int u = members[i];
     const int p = this->Piece[i];
-    area[p] += this->P.W[u];
-    sum[p] += this->P.W[u] * this->X[i];
-    for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
-    {
-      const int j = this->Local[*it];
-      if (j >= 0 && this->Piece[j] != p)
-      {
-        ++neighbours[p][this->Piece[j]]; // each shared edge counted once per direction
-      }
-    }
+    area[p] += this->Weight[i];
+    sum[p] += this->WeightedX[i];
+  }
+  // The edges between pieces are exactly those between the sides (adjacent members of one side
+  // are in one piece); each shared edge is counted once per direction.
+  for (const auto& [i, j] : this->CrossEdges)
+  {
+    ++neighbours[this->Piece[i]][this->Piece[j]];
+    ++neighbours[this->Piece[j]][this->Piece[i]];
   }
   std::vector<int> into(static_cast<size_t>(pieceCount));
   for (int p = 0; p < pieceCount; ++p)
@@ -382,15 +440,15 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
   }
 }
 
-void TopDownSplitter::Split(
-  const std::vector<int>& members, std::vector<int>& first, std::vector<int>& second)
+void TopDownSplitter::Split(const std::vector<int>& members, const std::vector<double>& mean,
+  std::vector<int>& first, std::vector<int>& second)
 {
   const int m = static_cast<int>(members.size());
   for (int i = 0; i < m; ++i)
   {
     this->Local[members[i]] = i;
   }
-  this->Project(members);
+  this->Project(members, mean.data());
   const auto range = std::minmax_element(this->X.begin(), this->X.end());
   if (!(*range.first < *range.second))
   {
@@ -424,10 +482,10 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
     clusters[topology.GetComponents()[v]].push_back(v);
   }
   std::vector<double> weight(clusters.size()), sse(clusters.size());
-  std::vector<double> mean;
+  std::vector<std::vector<double>> mean(clusters.size()); // kept for the split's projection
   for (size_t c = 0; c < clusters.size(); ++c)
   {
-    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean);
+    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean[c]);
   }
   TopDownSplitter splitter(problem, iterations);
   std::vector<int> first, second;
@@ -449,13 +507,14 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
     {
       break; // every cluster is a single vertex (cannot happen for k <= #V)
     }
-    splitter.Split(clusters[chosen], first, second);
+    splitter.Split(clusters[chosen], mean[chosen], first, second);
     clusters[chosen].swap(first);
     clusters.push_back(second);
     weight.push_back(0.0);
     sse.push_back(0.0);
-    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean);
-    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean);
+    mean.emplace_back();
+    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean[chosen]);
+    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean.back());
   }
   labels.resize(problem.N);
   for (size_t c = 0; c < clusters.size(); ++c)
