@@ -166,25 +166,53 @@ Status FitAndEvaluate(const Points& rest, const PoseList& frames, const Labels& 
   return Status::Ok();
 }
 
+/// Scratch buffers of SimplexLeastSquares, kept by one thread from vertex to vertex so that the
+/// per-vertex solves allocate only when a system is larger than any before. The KKT systems and
+/// their factorisations are kept per number of free weights (p), as p changes within one solve.
+struct SimplexWorkspace
+{
+  std::vector<char> Free;
+  std::vector<int> Index;
+  std::vector<Eigen::MatrixXd> Kkt;    ///< [p]: (p + 1) by (p + 1)
+  std::vector<Eigen::VectorXd> Rhs;    ///< [p]: p + 1
+  std::vector<Eigen::VectorXd> Solution; ///< [p]: p + 1
+  std::vector<Eigen::FullPivLU<Eigen::MatrixXd>> Lu; ///< [p]
+  Eigen::VectorXd Gradient;
+
+  void Reserve(int m)
+  {
+    if (static_cast<int>(this->Kkt.size()) <= m)
+    {
+      this->Kkt.resize(m + 1);
+      this->Rhs.resize(m + 1);
+      this->Solution.resize(m + 1);
+      this->Lu.resize(m + 1);
+    }
+  }
+};
+
 /**
  * min 1/2 w^T G w - h^T w  subject to  w >= 0, sum w = 1, over the `allowed` entries (others 0).
  * Primal active-set method started from the vertex e_start of the simplex. `g` is already
- * regularised (positive definite). Returns w (size m).
+ * regularised (positive definite). Writes w (size m).
  */
-Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
-  const std::vector<char>& allowed, int start)
+void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
+  const std::vector<char>& allowed, int start, SimplexWorkspace& work, Eigen::VectorXd& w)
 {
   const int m = static_cast<int>(h.size());
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(m);
+  work.Reserve(m);
+  w.setZero(m);
   w[start] = 1.0;
-  std::vector<char> free(m, 0);
+  std::vector<char>& free = work.Free;
+  free.assign(m, 0);
   free[start] = 1;
   const double scale = std::max({ g.diagonal().cwiseAbs().maxCoeff(), h.cwiseAbs().maxCoeff(),
     std::numeric_limits<double>::min() });
   const double tolerance = 1e-12 * scale;
   for (int iteration = 0; iteration < 10 * m + 20; ++iteration)
   {
-    std::vector<int> index;
+    std::vector<int>& index = work.Index;
+    index.clear();
     for (int i = 0; i < m; ++i)
     {
       if (free[i])
@@ -193,8 +221,10 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
       }
     }
     const int p = static_cast<int>(index.size());
-    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(p + 1, p + 1);
-    Eigen::VectorXd rhs(p + 1);
+    Eigen::MatrixXd& kkt = work.Kkt[p];
+    Eigen::VectorXd& rhs = work.Rhs[p];
+    kkt.setZero(p + 1, p + 1);
+    rhs.resize(p + 1);
     for (int i = 0; i < p; ++i)
     {
       for (int j = 0; j < p; ++j)
@@ -205,7 +235,8 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
       rhs[i] = h[index[i]];
     }
     rhs[p] = 1.0;
-    const Eigen::VectorXd solution = kkt.fullPivLu().solve(rhs);
+    Eigen::VectorXd& solution = work.Solution[p];
+    solution = work.Lu[p].compute(kkt).solve(rhs);
     bool feasible = true;
     for (int i = 0; i < p; ++i)
     {
@@ -221,7 +252,8 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
         w[index[i]] = solution[i];
       }
       const double nu = solution[p];
-      const Eigen::VectorXd gradient = g * w - h;
+      Eigen::VectorXd& gradient = work.Gradient;
+      gradient = g * w - h;
       int entering = -1;
       double most = -tolerance;
       for (int j = 0; j < m; ++j)
@@ -295,7 +327,6 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
     w.setZero();
     w[start] = 1.0;
   }
-  return w;
 }
 } // namespace
 
@@ -427,103 +458,129 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
       }
     }
   }
-  for (auto& list : neighbours)
+  // The candidates of a vertex depend only on its segment: its own and the adjacent ones, sorted.
+  std::vector<std::vector<int>> candidatesOf(numberOfSegments);
+  for (int s = 0; s < numberOfSegments; ++s)
   {
+    std::vector<int>& list = neighbours[s];
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
+    candidatesOf[s] = list;
+    candidatesOf[s].insert(
+      std::lower_bound(candidatesOf[s].begin(), candidatesOf[s].end(), s), s);
   }
 
   SkinningWeights fitted;
   fitted.Bones.setConstant(n, maxInfluences, -1);
   fitted.Weights.setZero(n, maxInfluences);
 
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
-  for (int v = 0; v < n; ++v)
+  // Vertices are solved in blocks whose frame positions are first gathered frame by frame: one
+  // vertex's k positions lie in k different frames, which the solve would read cache line by line.
+  constexpr int blockSize = 256;
+  const int numberOfBlocks = (n + blockSize - 1) / blockSize;
+#pragma omp parallel num_threads(threads)
   {
-    const int own = segments[v];
-    std::vector<int> candidates;
-    candidates.reserve(neighbours[own].size() + 1);
-    candidates.push_back(own);
-    candidates.insert(candidates.end(), neighbours[own].begin(), neighbours[own].end());
-    std::sort(candidates.begin(), candidates.end());
-    const int m = static_cast<int>(candidates.size());
-    const int ownIndex =
-      static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
-    if (m == 1)
+    // Per-thread buffers, reused from vertex to vertex (resized only when m changes).
+    Eigen::MatrixXd p, g, gRegular;
+    Eigen::MatrixXd blockTargets(3 * k, blockSize); // column: a vertex's positions, frame by frame
+    Eigen::VectorXd target(3 * k), h, w, old;
+    std::vector<char> allowed;
+    std::vector<int> order;
+    SimplexWorkspace work;
+#pragma omp for schedule(dynamic, 1)
+    for (int block = 0; block < numberOfBlocks; ++block)
     {
-      fitted.Bones(v, 0) = own;
-      fitted.Weights(v, 0) = 1.0;
-      continue;
-    }
-    // Predictions of every candidate bone over all frames: 3k by m.
-    const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-    Eigen::MatrixXd p(3 * k, m);
-    Eigen::VectorXd target(3 * k);
-    for (int f = 0; f < k; ++f)
-    {
-      target.segment<3>(3 * f) = frames[f].row(v).transpose();
-      for (int b = 0; b < m; ++b)
+      const int first = block * blockSize, last = std::min(first + blockSize, n);
+      for (int f = 0; f < k; ++f)
       {
-        p.block<3, 1>(3 * f, b) = bones[static_cast<size_t>(candidates[b]) * k + f] * r;
-      }
-    }
-    const Eigen::MatrixXd g = p.transpose() * p;
-    const Eigen::VectorXd h = p.transpose() * target;
-    Eigen::MatrixXd gRegular = g;
-    const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
-    gRegular.diagonal().array() += ridge;
-
-    std::vector<char> allowed(m, 1);
-    Eigen::VectorXd w = SimplexLeastSquares(gRegular, h, allowed, ownIndex);
-    std::vector<int> order(m);
-    std::iota(order.begin(), order.end(), 0);
-    auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
-    if ((w.array() > 0.0).count() > maxInfluences)
-    {
-      std::sort(order.begin(), order.end(), byWeight);
-      std::fill(allowed.begin(), allowed.end(), 0);
-      for (int i = 0; i < maxInfluences; ++i)
-      {
-        allowed[order[i]] = 1;
-      }
-      const int start = allowed[ownIndex] ? ownIndex : order[0];
-      w = SimplexLeastSquares(gRegular, h, allowed, start);
-    }
-    // Never worse than the vertex's own bone alone, nor than the previous weights.
-    double blended = w.dot(g * w) - 2.0 * h.dot(w);
-    const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
-    if (!(blended <= single))
-    {
-      w.setZero();
-      w[ownIndex] = 1.0;
-      blended = single;
-    }
-    if (previous)
-    {
-      Eigen::VectorXd old = Eigen::VectorXd::Zero(m);
-      bool representable = true;
-      for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
-      {
-        const auto it =
-          std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
-        if (it == candidates.end() || *it != previous->Bones(v, i))
+        for (int v = first; v < last; ++v)
         {
-          representable = false;
-          break;
+          blockTargets.block<3, 1>(3 * f, v - first) = frames[f].row(v).transpose();
         }
-        old[it - candidates.begin()] = previous->Weights(v, i);
       }
-      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+      for (int v = first; v < last; ++v)
       {
-        w = old;
+        const int own = segments[v];
+        const std::vector<int>& candidates = candidatesOf[own];
+        const int m = static_cast<int>(candidates.size());
+        const int ownIndex = static_cast<int>(
+          std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
+        if (m == 1)
+        {
+          fitted.Bones(v, 0) = own;
+          fitted.Weights(v, 0) = 1.0;
+          continue;
+        }
+        // Predictions of every candidate bone over all frames: 3k by m.
+        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+        p.resize(3 * k, m);
+        target = blockTargets.col(v - first);
+        for (int f = 0; f < k; ++f)
+        {
+          for (int b = 0; b < m; ++b)
+          {
+            p.block<3, 1>(3 * f, b) = bones[static_cast<size_t>(candidates[b]) * k + f] * r;
+          }
+        }
+        g.noalias() = p.transpose() * p;
+        h.noalias() = p.transpose() * target;
+        gRegular = g;
+        const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
+        gRegular.diagonal().array() += ridge;
+
+        allowed.assign(m, 1);
+        SimplexLeastSquares(gRegular, h, allowed, ownIndex, work, w);
+        order.resize(m);
+        std::iota(order.begin(), order.end(), 0);
+        auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
+        if ((w.array() > 0.0).count() > maxInfluences)
+        {
+          std::sort(order.begin(), order.end(), byWeight);
+          std::fill(allowed.begin(), allowed.end(), 0);
+          for (int i = 0; i < maxInfluences; ++i)
+          {
+            allowed[order[i]] = 1;
+          }
+          const int start = allowed[ownIndex] ? ownIndex : order[0];
+          SimplexLeastSquares(gRegular, h, allowed, start, work, w);
+        }
+        // Never worse than the vertex's own bone alone, nor than the previous weights.
+        double blended = w.dot(g * w) - 2.0 * h.dot(w);
+        const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
+        if (!(blended <= single))
+        {
+          w.setZero();
+          w[ownIndex] = 1.0;
+          blended = single;
+        }
+        if (previous)
+        {
+          old.setZero(m);
+          bool representable = true;
+          for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
+          {
+            const auto it =
+              std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
+            if (it == candidates.end() || *it != previous->Bones(v, i))
+            {
+              representable = false;
+              break;
+            }
+            old[it - candidates.begin()] = previous->Weights(v, i);
+          }
+          if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+          {
+            w = old;
+          }
+        }
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), byWeight);
+        for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
+        {
+          fitted.Bones(v, i) = candidates[order[i]];
+          fitted.Weights(v, i) = w[order[i]];
+        }
       }
-    }
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), byWeight);
-    for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
-    {
-      fitted.Bones(v, i) = candidates[order[i]];
-      fitted.Weights(v, i) = w[order[i]];
     }
   }
   weights = std::move(fitted);
