@@ -15,8 +15,23 @@ namespace
 {
 using Vector3 = Eigen::Vector3d;
 
-/// Refits every bone's rigid transform, frame by frame, given the weights (see RigFit.h). Frames
-/// are independent, so the frame loop is parallel and each frame's bone order is fixed.
+/// The weighted-Kabsch statistics of the residual targets of bone b that involve another bone c
+/// (RefitBones): sums over the vertices weighted by both, of w_b w_c [r; 1] and of
+/// w_b w_c [r; 1] (r - centre_b)^T.
+struct BonePair
+{
+  int Other = -1;
+  Eigen::Vector4d Sum = Eigen::Vector4d::Zero();
+  Eigen::Matrix<double, 4, 3> Moment = Eigen::Matrix<double, 4, 3>::Zero();
+};
+
+/// Refits every bone's rigid transform, frame by frame, given the weights (see RigFit.h).
+/// The sums of the weighted Kabsch fit of bone b on its residual targets
+/// q_v = a_v - sum_{c != b} w_vc T_c [r_v; 1] are split into a part of the frame's positions alone
+/// (one pass over the bone's vertices) and parts linear in the other bones' transforms, whose
+/// frame-independent coefficients (BonePair) are summed once: the Gauss-Seidel sweep over the
+/// bones then costs nothing per vertex. Frames are independent, so the frame loop is parallel and
+/// each frame's bone order is fixed.
 void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeights& weights,
   int numberOfBones, int threads, std::vector<Transform34>& bones)
 {
@@ -49,8 +64,12 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
     }
   }
 
-  // Rest centroid of each bone's vertices (the reference point of the cross-covariances).
+  // Rest centroid of each bone's vertices (the reference point of the cross-covariances), the
+  // frame-independent sums of the fit and each member's weighted offset from the centroid.
   std::vector<Vector3> centres(numberOfBones, Vector3::Zero());
+  std::vector<double> weightSquared(numberOfBones, 0.0);
+  std::vector<Vector3> sumX(numberOfBones, Vector3::Zero());
+  std::vector<Vector3> weightedOffset(offsets.back());
   for (int b = 0; b < numberOfBones; ++b)
   {
     for (int j = offsets[b]; j < offsets[b + 1]; ++j)
@@ -58,68 +77,92 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
       centres[b] += rest.row(members[j]).transpose();
     }
     centres[b] /= std::max(offsets[b + 1] - offsets[b], 1);
+    for (int j = offsets[b]; j < offsets[b + 1]; ++j)
+    {
+      const double w = memberWeight[j];
+      const Vector3 d = rest.row(members[j]).transpose() - centres[b];
+      weightSquared[b] += w * w;
+      sumX[b] += w * w * d;
+      weightedOffset[j] = w * d;
+    }
+  }
+  std::vector<std::vector<BonePair>> pairs(numberOfBones);
+  for (int v = 0; v < n; ++v)
+  {
+    const Eigen::Vector4d x(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+    {
+      const int b = weights.Bones(v, i);
+      const Vector3 d = x.head<3>() - centres[b];
+      for (int l = 0; l < influences && weights.Bones(v, l) >= 0; ++l)
+      {
+        const int c = weights.Bones(v, l);
+        if (c == b)
+        {
+          continue;
+        }
+        auto& list = pairs[b];
+        auto it =
+          std::find_if(list.begin(), list.end(), [c](const BonePair& e) { return e.Other == c; });
+        if (it == list.end())
+        {
+          it = list.emplace(list.end());
+          it->Other = c;
+        }
+        const Eigen::Vector4d wx = (weights.Weights(v, i) * weights.Weights(v, l)) * x;
+        it->Sum += wx;
+        it->Moment += wx * d.transpose();
+      }
+    }
   }
 
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int f = 0; f < k; ++f)
   {
     const Points& a = frames[f];
-    Points reconstructed = Points::Zero(n, 3);
-    for (int v = 0; v < n; ++v)
-    {
-      for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
-      {
-        const Transform34& t = bones[static_cast<size_t>(weights.Bones(v, i)) * k + f];
-        reconstructed.row(v) += weights.Weights(v, i) *
-          (t.leftCols<3>() * rest.row(v).transpose() + t.col(3)).transpose();
-      }
-    }
     for (int b = 0; b < numberOfBones; ++b)
     {
       const int begin = offsets[b], end = offsets[b + 1];
-      if (begin == end)
+      const double c = weightSquared[b];
+      if (begin == end || !(c > 0.0))
       {
         continue;
       }
-      Transform34& t = bones[static_cast<size_t>(b) * k + f];
       // min sum_v || w (R x + t) - q ||^2 = sum_v w^2 || R x + t - q / w ||^2: weighted Kabsch
-      // with weights w^2 and targets q / w, in one pass with the rest coordinates taken relative
-      // to the bone's rest centroid (no cancellation in the cross-covariance).
-      const Vector3& centre = centres[b];
-      double c = 0.0;
-      Vector3 sumX = Vector3::Zero(), sumY = Vector3::Zero();
-      Eigen::Matrix3d sumYX = Eigen::Matrix3d::Zero();
+      // with weights w^2 and targets q / w, with the rest coordinates taken relative to the
+      // bone's rest centroid (no cancellation in the cross-covariance).
+      // Scalar accumulators: Eigen's fixed-size sums were kept in memory in this loop.
+      double y[3] = { 0.0, 0.0, 0.0 };
+      double yx[3][3] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
       for (int j = begin; j < end; ++j)
       {
-        const int v = members[j];
-        const double w = memberWeight[j];
-        const Vector3 x = rest.row(v).transpose();
-        const Vector3 q = a.row(v).transpose() - reconstructed.row(v).transpose() +
-          w * (t.leftCols<3>() * x + t.col(3));
-        const Vector3 d = x - centre;
-        c += w * w;
-        sumX += w * w * d;
-        sumY += w * q;
-        sumYX += (w * q) * d.transpose();
+        const double* position = a.row(members[j]).data();
+        const Vector3& offset = weightedOffset[j];
+        for (int r = 0; r < 3; ++r)
+        {
+          y[r] += memberWeight[j] * position[r];
+          for (int c = 0; c < 3; ++c)
+          {
+            yx[r][c] += position[r] * offset[c];
+          }
+        }
       }
-      if (!(c > 0.0))
+      Vector3 sumY(y[0], y[1], y[2]);
+      Eigen::Matrix3d sumYX;
+      sumYX << yx[0][0], yx[0][1], yx[0][2], yx[1][0], yx[1][1], yx[1][2], yx[2][0], yx[2][1],
+        yx[2][2];
+      for (const BonePair& pair : pairs[b])
       {
-        continue;
+        const Transform34& other = bones[static_cast<size_t>(pair.Other) * k + f];
+        sumY -= other * pair.Sum;
+        sumYX -= other * pair.Moment;
       }
-      const Vector3 meanD = sumX / c, meanY = sumY / c;
+      const Vector3 meanD = sumX[b] / c, meanY = sumY / c;
       const Eigen::Matrix3d cross = sumYX - c * meanY * meanD.transpose();
-      const Vector3 meanX = centre + meanD;
-      Transform34 refitted;
-      refitted.leftCols<3>() = KabschRotation(cross);
-      refitted.col(3) = meanY - refitted.leftCols<3>() * meanX;
-      for (int j = begin; j < end; ++j)
-      {
-        const int v = members[j];
-        const Vector3 x = rest.row(v).transpose();
-        reconstructed.row(v) += memberWeight[j] *
-          ((refitted.leftCols<3>() - t.leftCols<3>()) * x + refitted.col(3) - t.col(3)).transpose();
-      }
-      t = refitted;
+      const Vector3 meanX = centres[b] + meanD;
+      Transform34& t = bones[static_cast<size_t>(b) * k + f];
+      t.leftCols<3>() = KabschRotation(cross);
+      t.col(3) = meanY - t.leftCols<3>() * meanX;
     }
   }
 }
