@@ -1,6 +1,7 @@
 #include "animseg/RigFit.h"
 
 #include "AnimationChecks.h"
+#include "SkinningEvaluation.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
@@ -373,25 +374,19 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
   result.NumberOfBones = numberOfBones;
   const int threads = ResolveThreadCount(options.NumberOfThreads);
 
-  // Initial fit: the segments' Kabsch bones and their weights.
-  SkinningErrorOptions rigidOptions;
-  rigidOptions.Fit = SkinningFit::Rigid;
-  rigidOptions.NumberOfThreads = threads;
-  SkinningErrorResult rigid;
-  status = ComputeSkinningError(rest, frames, bones, rigidOptions, rigid);
+  // Initial fit: the segments' Kabsch bones and their weights. The input is checked above, so
+  // the evaluations below skip the public functions' checks of every frame.
+  std::vector<Transform34> transforms;
+  status = FitSegmentTransforms(rest, frames, bones, SkinningFit::Rigid, threads, transforms);
   if (!status)
   {
     return status;
   }
-  std::vector<Transform34> transforms = std::move(rigid.Transforms);
   SkinningWeights weights;
   FitSkinningWeights(
     rest, frames, bones, triangles, transforms, options.MaxInfluences, nullptr, threads, weights);
-  status = EvaluateLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, result.Error);
-  if (!status)
-  {
-    return status;
-  }
+  EvaluateCheckedLinearBlendSkinning(
+    rest, frames, bones, transforms, weights, threads, result.Error);
   result.Transforms = transforms;
   result.Weights = weights;
   result.IterationERMS.assign(1, result.Error.ERMS);
@@ -405,11 +400,7 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
       &weights, threads, refitted);
     weights = std::move(refitted);
     SkinningErrorResult error;
-    status = EvaluateLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, error);
-    if (!status)
-    {
-      return status;
-    }
+    EvaluateCheckedLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, error);
     result.IterationERMS.push_back(error.ERMS);
     if (error.ERMS < result.Error.ERMS)
     {

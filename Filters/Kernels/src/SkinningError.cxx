@@ -1,6 +1,7 @@
 #include "animseg/SkinningError.h"
 
 #include "AnimationChecks.h"
+#include "SkinningEvaluation.h"
 #include "animseg/AffineFit.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
@@ -44,17 +45,21 @@ void FillErrors(const Eigen::MatrixXd& errorSquared, const std::vector<double>& 
     frameSum[f] = s;
     result.FrameERMS[f] = 1000.0 * std::sqrt(s / (3.0 * static_cast<double>(n)));
   }
-  Eigen::VectorXd pointSum(n);
+  // Per vertex, summed frame by frame for blocks of vertices: errorSquared is column-major, and
+  // a vertex's k terms one after the other were a cache miss each (same sums, same order).
+  constexpr Eigen::Index blockSize = 1024;
+  const Eigen::Index numberOfBlocks = (n + blockSize - 1) / blockSize;
+  Eigen::VectorXd pointSum = Eigen::VectorXd::Zero(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (Eigen::Index v = 0; v < n; ++v)
+  for (Eigen::Index block = 0; block < numberOfBlocks; ++block)
   {
-    double s = 0.0;
+    const Eigen::Index first = block * blockSize, size = std::min(blockSize, n - first);
     for (Eigen::Index f = 0; f < k; ++f)
     {
-      s += errorSquared(v, f);
+      pointSum.segment(first, size) += errorSquared.col(f).segment(first, size);
     }
-    pointSum[v] = s;
-    result.PointERMS[v] = 1000.0 * std::sqrt(s / (3.0 * static_cast<double>(k)));
+    result.PointERMS.segment(first, size) =
+      1000.0 * (pointSum.segment(first, size) / (3.0 * static_cast<double>(k))).cwiseSqrt();
   }
   double total = 0.0;
   for (Eigen::Index f = 0; f < k; ++f)
@@ -94,49 +99,18 @@ void FillErrors(const Eigen::MatrixXd& errorSquared, const std::vector<double>& 
 }
 
 /// Rigid-assignment fit and residuals. Also returns the squared errors (#V by k).
-/// The per-segment sufficient statistics and the affine solve are AffineFitStatistics'
-/// (AffineFit.h); the Kabsch solve uses its centred cross-covariance. Residuals are direct.
+/// Residuals are direct.
 Status FitAndEvaluate(const Points& rest, const PoseList& frames, const Labels& segments,
   SkinningFit fit, int threads, SkinningErrorResult& result, Eigen::MatrixXd& errorSquared)
 {
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
   const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
-
-  std::vector<AffineFitStatistics> statistics;
-  Status status = AffineFitStatistics::ComputeSegments(
-    rest, frames, segments, numberOfSegments, statistics, threads);
+  Status status = FitSegmentTransforms(rest, frames, segments, fit, threads, result.Transforms);
   if (!status)
   {
     return status;
   }
-  result.Transforms.assign(static_cast<size_t>(numberOfSegments) * k, Transform34::Zero());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int s = 0; s < numberOfSegments; ++s)
-  {
-    const AffineFitStatistics& stats = statistics[s];
-    AffineTransforms transforms;
-    stats.Solve(transforms); // identity for an empty id
-    if (fit == SkinningFit::Rigid && !stats.IsEmpty())
-    {
-      const double w = stats.Weight();
-      const Eigen::Matrix4d moment = stats.HomogeneousMoment();
-      const Vector3 meanX = moment.topRightCorner<3, 1>() / w;
-      for (int f = 0; f < k; ++f)
-      {
-        const Eigen::Matrix<double, 4, 3> cross = stats.CrossMoment(f);
-        const Vector3 meanY = cross.row(3).transpose() / w;
-        // X = sum (y - mean y)(x - mean x)^T
-        const Matrix3 x = cross.topRows<3>().transpose() - w * meanY * meanX.transpose();
-        const Matrix3 r = KabschRotation(x);
-        transforms[f].leftCols<3>() = r;
-        transforms[f].col(3) = meanY - r * meanX;
-      }
-    }
-    std::copy(transforms.begin(), transforms.end(),
-      result.Transforms.begin() + static_cast<std::ptrdiff_t>(s) * k);
-  }
-
   errorSquared.resize(n, k);
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
@@ -329,6 +303,49 @@ void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
   }
 }
 } // namespace
+
+// The per-segment sufficient statistics and the affine solve are AffineFitStatistics'
+// (AffineFit.h); the Kabsch solve uses its centred cross-covariance.
+Status FitSegmentTransforms(const Points& rest, const PoseList& frames, const Labels& segments,
+  SkinningFit fit, int threads, std::vector<Transform34>& transforms)
+{
+  const int k = static_cast<int>(frames.size());
+  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
+  std::vector<AffineFitStatistics> statistics;
+  Status status = AffineFitStatistics::ComputeSegments(
+    rest, frames, segments, numberOfSegments, statistics, threads);
+  if (!status)
+  {
+    return status;
+  }
+  transforms.assign(static_cast<size_t>(numberOfSegments) * k, Transform34::Zero());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const AffineFitStatistics& stats = statistics[s];
+    AffineTransforms fitted;
+    stats.Solve(fitted); // identity for an empty id
+    if (fit == SkinningFit::Rigid && !stats.IsEmpty())
+    {
+      const double w = stats.Weight();
+      const Eigen::Matrix4d moment = stats.HomogeneousMoment();
+      const Vector3 meanX = moment.topRightCorner<3, 1>() / w;
+      for (int f = 0; f < k; ++f)
+      {
+        const Eigen::Matrix<double, 4, 3> cross = stats.CrossMoment(f);
+        const Vector3 meanY = cross.row(3).transpose() / w;
+        // X = sum (y - mean y)(x - mean x)^T
+        const Matrix3 x = cross.topRows<3>().transpose() - w * meanY * meanX.transpose();
+        const Matrix3 r = KabschRotation(x);
+        fitted[f].leftCols<3>() = r;
+        fitted[f].col(3) = meanY - r * meanX;
+      }
+    }
+    std::copy(
+      fitted.begin(), fitted.end(), transforms.begin() + static_cast<std::ptrdiff_t>(s) * k);
+  }
+  return Status::Ok();
+}
 
 // ---------------------------------------------------------------------------------------------
 // X = U S V^T: R = U diag(1, 1, det(U V^T)) V^T.
@@ -608,13 +625,23 @@ Status EvaluateLinearBlendSkinning(const Points& rest, const PoseList& frames,
   {
     return Status::Error("the skinning weights do not have one row per vertex");
   }
-  const int influences = static_cast<int>(weights.Bones.cols());
   if (weights.Bones.size() > 0 && weights.Bones.maxCoeff() >= numberOfBones)
   {
     return Status::Error("a skinning weight names bone " + std::to_string(weights.Bones.maxCoeff()) +
       " but there are " + std::to_string(numberOfBones) + " bones");
   }
-  const int threads = ResolveThreadCount(numberOfThreads);
+  EvaluateCheckedLinearBlendSkinning(
+    rest, frames, segments, bones, weights, ResolveThreadCount(numberOfThreads), result);
+  return Status::Ok();
+}
+
+void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& frames,
+  const Labels& segments, const std::vector<Transform34>& bones, const SkinningWeights& weights,
+  int threads, SkinningErrorResult& result)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const int influences = static_cast<int>(weights.Bones.cols());
   Eigen::MatrixXd errorSquared(n, k);
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
@@ -645,6 +672,5 @@ Status EvaluateLinearBlendSkinning(const Points& rest, const PoseList& frames,
   }
   FillErrors(errorSquared, frameMax, frameMaxVertex, segments, segments.maxCoeff() + 1,
     BoundingBoxDiagonal(rest), threads, result);
-  return Status::Ok();
 }
 } // namespace animseg

@@ -1,0 +1,28 @@
+/**
+ * Private entry points of SkinningError.cxx (not installed) for kernels that have validated the
+ * animation already and call them repeatedly (RigFit): the same computations as the public
+ * functions, without their input checks or the figures the caller does not need.
+ */
+#ifndef animseg_SkinningEvaluation_h
+#define animseg_SkinningEvaluation_h
+
+#include "animseg/SkinningError.h"
+
+#include <vector>
+
+namespace animseg
+{
+/// The rigid-assignment transforms of ComputeSkinningError (its result.Transforms, segment-major)
+/// without the residuals and error figures. Input as validated by ValidateSkinningInput.
+Status FitSegmentTransforms(const Points& rest, const PoseList& frames, const Labels& segments,
+  SkinningFit fit, int threads, std::vector<Transform34>& transforms);
+
+/// EvaluateLinearBlendSkinning once its checks have passed (`threads` resolved, >= 1): input as
+/// validated by ValidateSkinningInput, one row of `weights` per vertex, bone ids below the number
+/// of bones and that number a whole multiple of the frames.
+void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& frames,
+  const Labels& segments, const std::vector<Transform34>& bones, const SkinningWeights& weights,
+  int threads, SkinningErrorResult& result);
+} // namespace animseg
+
+#endif
