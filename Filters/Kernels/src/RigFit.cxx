@@ -383,7 +383,7 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
     return status;
   }
   SkinningWeights weights;
-  FitSkinningWeights(
+  FitSkinningWeightsByMoments(
     rest, frames, bones, triangles, transforms, options.MaxInfluences, nullptr, threads, weights);
   EvaluateCheckedLinearBlendSkinning(
     rest, frames, bones, transforms, weights, threads, result.Error);
@@ -396,8 +396,8 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
   {
     RefitBones(rest, frames, weights, numberOfBones, threads, transforms);
     SkinningWeights refitted;
-    FitSkinningWeights(rest, frames, bones, triangles, transforms, options.MaxInfluences,
-      &weights, threads, refitted);
+    FitSkinningWeightsByMoments(rest, frames, bones, triangles, transforms,
+      options.MaxInfluences, &weights, threads, refitted);
     weights = std::move(refitted);
     SkinningErrorResult error;
     EvaluateCheckedLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, error);

@@ -302,6 +302,132 @@ void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
     w[start] = 1.0;
   }
 }
+
+/// The candidate bones of a vertex depend only on its segment s: s and the segments adjacent to
+/// it on the mesh (sharing an edge), sorted. One list per segment id (max id + 1).
+std::vector<std::vector<int>> SegmentCandidates(const Labels& segments, const Triangles& triangles)
+{
+  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
+  std::vector<std::vector<int>> candidates(numberOfSegments);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = segments[triangles(t, c)], b = segments[triangles(t, (c + 1) % 3)];
+      if (a != b)
+      {
+        candidates[a].push_back(b);
+        candidates[b].push_back(a);
+      }
+    }
+  }
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    std::vector<int>& list = candidates[s];
+    list.push_back(s);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return candidates;
+}
+
+/// Columns 0..last-first-1 of `targets` (3k rows): the positions of vertices first..last-1 over
+/// the frames, gathered frame by frame (one vertex's k positions lie in k different frames).
+void GatherTargets(const PoseList& frames, int first, int last, Eigen::MatrixXd& targets)
+{
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    for (int v = first; v < last; ++v)
+    {
+      targets.block<3, 1>(3 * static_cast<Eigen::Index>(f), v - first) =
+        frames[f].row(v).transpose();
+    }
+  }
+}
+
+/// The weights of one vertex from its normal equations over its candidate bones (see
+/// FitSkinningWeights): g = P^T P and h = P^T a, P the candidates' predictions over the frames
+/// (3k by m), a the vertex's positions. Keeps its buffers from vertex to vertex.
+class VertexWeightSolver
+{
+public:
+  /// Writes row v of `fitted`. `candidates` sorted, `own` among them, m = #candidates >= 2.
+  void Solve(int v, const std::vector<int>& candidates, int own, const Eigen::MatrixXd& g,
+    const Eigen::VectorXd& h, int maxInfluences, const SkinningWeights* previous,
+    SkinningWeights& fitted)
+  {
+    const int m = static_cast<int>(candidates.size());
+    const int ownIndex = static_cast<int>(
+      std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
+    Eigen::VectorXd& w = this->W;
+    this->GRegular = g;
+    const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
+    this->GRegular.diagonal().array() += ridge;
+
+    std::vector<char>& allowed = this->Allowed;
+    allowed.assign(m, 1);
+    SimplexLeastSquares(this->GRegular, h, allowed, ownIndex, this->Work, w);
+    std::vector<int>& order = this->Order;
+    order.resize(m);
+    std::iota(order.begin(), order.end(), 0);
+    auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
+    if ((w.array() > 0.0).count() > maxInfluences)
+    {
+      std::sort(order.begin(), order.end(), byWeight);
+      std::fill(allowed.begin(), allowed.end(), 0);
+      for (int i = 0; i < maxInfluences; ++i)
+      {
+        allowed[order[i]] = 1;
+      }
+      const int start = allowed[ownIndex] ? ownIndex : order[0];
+      SimplexLeastSquares(this->GRegular, h, allowed, start, this->Work, w);
+    }
+    // Never worse than the vertex's own bone alone, nor than the previous weights.
+    double blended = w.dot(g * w) - 2.0 * h.dot(w);
+    const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
+    if (!(blended <= single))
+    {
+      w.setZero();
+      w[ownIndex] = 1.0;
+      blended = single;
+    }
+    if (previous)
+    {
+      Eigen::VectorXd& old = this->Old;
+      old.setZero(m);
+      bool representable = true;
+      for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
+      {
+        const auto it =
+          std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
+        if (it == candidates.end() || *it != previous->Bones(v, i))
+        {
+          representable = false;
+          break;
+        }
+        old[it - candidates.begin()] = previous->Weights(v, i);
+      }
+      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+      {
+        w = old;
+      }
+    }
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), byWeight);
+    for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
+    {
+      fitted.Bones(v, i) = candidates[order[i]];
+      fitted.Weights(v, i) = w[order[i]];
+    }
+  }
+
+private:
+  Eigen::MatrixXd GRegular;
+  Eigen::VectorXd W, Old;
+  std::vector<char> Allowed;
+  std::vector<int> Order;
+  SimplexWorkspace Work;
+};
 } // namespace
 
 // The per-segment sufficient statistics and the affine solve are AffineFitStatistics'
@@ -459,33 +585,7 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
   const int threads = ResolveThreadCount(numberOfThreads);
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
-  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
-
-  // Segment adjacency (sorted, unique) from the mesh edges.
-  std::vector<std::vector<int>> neighbours(numberOfSegments);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const int a = segments[triangles(t, c)], b = segments[triangles(t, (c + 1) % 3)];
-      if (a != b)
-      {
-        neighbours[a].push_back(b);
-        neighbours[b].push_back(a);
-      }
-    }
-  }
-  // The candidates of a vertex depend only on its segment: its own and the adjacent ones, sorted.
-  std::vector<std::vector<int>> candidatesOf(numberOfSegments);
-  for (int s = 0; s < numberOfSegments; ++s)
-  {
-    std::vector<int>& list = neighbours[s];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    candidatesOf[s] = list;
-    candidatesOf[s].insert(
-      std::lower_bound(candidatesOf[s].begin(), candidatesOf[s].end(), s), s);
-  }
+  const std::vector<std::vector<int>> candidatesOf = SegmentCandidates(segments, triangles);
 
   SkinningWeights fitted;
   fitted.Bones.setConstant(n, maxInfluences, -1);
@@ -498,30 +598,20 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
 #pragma omp parallel num_threads(threads)
   {
     // Per-thread buffers, reused from vertex to vertex (resized only when m changes).
-    Eigen::MatrixXd p, g, gRegular;
+    Eigen::MatrixXd p, g;
     Eigen::MatrixXd blockTargets(3 * k, blockSize); // column: a vertex's positions, frame by frame
-    Eigen::VectorXd target(3 * k), h, w, old;
-    std::vector<char> allowed;
-    std::vector<int> order;
-    SimplexWorkspace work;
+    Eigen::VectorXd target(3 * k), h;
+    VertexWeightSolver solver;
 #pragma omp for schedule(dynamic, 1)
     for (int block = 0; block < numberOfBlocks; ++block)
     {
       const int first = block * blockSize, last = std::min(first + blockSize, n);
-      for (int f = 0; f < k; ++f)
-      {
-        for (int v = first; v < last; ++v)
-        {
-          blockTargets.block<3, 1>(3 * f, v - first) = frames[f].row(v).transpose();
-        }
-      }
+      GatherTargets(frames, first, last, blockTargets);
       for (int v = first; v < last; ++v)
       {
         const int own = segments[v];
         const std::vector<int>& candidates = candidatesOf[own];
         const int m = static_cast<int>(candidates.size());
-        const int ownIndex = static_cast<int>(
-          std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
         if (m == 1)
         {
           fitted.Bones(v, 0) = own;
@@ -530,8 +620,8 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
         }
         // Predictions of every candidate bone over all frames: 3k by m.
         const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-        p.resize(3 * k, m);
         target = blockTargets.col(v - first);
+        p.resize(3 * k, m);
         for (int f = 0; f < k; ++f)
         {
           for (int b = 0; b < m; ++b)
@@ -541,62 +631,119 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
         }
         g.noalias() = p.transpose() * p;
         h.noalias() = p.transpose() * target;
-        gRegular = g;
-        const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
-        gRegular.diagonal().array() += ridge;
+        solver.Solve(v, candidates, own, g, h, maxInfluences, previous, fitted);
+      }
+    }
+  }
+  weights = std::move(fitted);
+}
 
-        allowed.assign(m, 1);
-        SimplexLeastSquares(gRegular, h, allowed, ownIndex, work, w);
-        order.resize(m);
-        std::iota(order.begin(), order.end(), 0);
-        auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
-        if ((w.array() > 0.0).count() > maxInfluences)
+void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
+  const Labels& segments, const Triangles& triangles, const std::vector<Transform34>& bones,
+  int maxInfluences, const SkinningWeights* previous, int threads, SkinningWeights& weights)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const std::vector<std::vector<int>> candidatesOf = SegmentCandidates(segments, triangles);
+  const int numberOfSegments = static_cast<int>(candidatesOf.size());
+
+  // Per segment: its candidates' transforms stacked over the frames (3k by 4m, bone c's columns
+  // 4c..4c+3) and the frame moments M_cd = sum_f T_cf^T T_df (4 by 4, c <= d, row-major pairs).
+  std::vector<Eigen::MatrixXd> stacked(numberOfSegments);
+  std::vector<std::vector<Eigen::Matrix4d>> moments(numberOfSegments);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const std::vector<int>& candidates = candidatesOf[s];
+    const int m = static_cast<int>(candidates.size());
+    stacked[s].resize(3 * k, 4 * m);
+    for (int c = 0; c < m; ++c)
+    {
+      for (int f = 0; f < k; ++f)
+      {
+        stacked[s].block<3, 4>(3 * f, 4 * c) = bones[static_cast<size_t>(candidates[c]) * k + f];
+      }
+    }
+    moments[s].resize(static_cast<size_t>(m) * m);
+    for (int c = 0; c < m; ++c)
+    {
+      for (int d = c; d < m; ++d)
+      {
+        moments[s][static_cast<size_t>(c) * m + d].noalias() =
+          stacked[s].middleCols<4>(4 * c).transpose().lazyProduct(
+            stacked[s].middleCols<4>(4 * d));
+      }
+    }
+  }
+
+  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment.
+  constexpr int blockSize = 128;
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(
+    order.begin(), order.end(), [&](int x, int y) { return segments[x] < segments[y]; });
+  std::vector<int> blockStart;
+  for (int i = 0; i < n; ++i)
+  {
+    if (i == 0 || segments[order[i]] != segments[order[i - 1]] ||
+      i - blockStart.back() == blockSize)
+    {
+      blockStart.push_back(i);
+    }
+  }
+  blockStart.push_back(n);
+  const int numberOfBlocks = static_cast<int>(blockStart.size()) - 1;
+
+  SkinningWeights fitted;
+  fitted.Bones.setConstant(n, maxInfluences, -1);
+  fitted.Weights.setZero(n, maxInfluences);
+#pragma omp parallel num_threads(threads)
+  {
+    Eigen::MatrixXd blockTargets(3 * k, blockSize), projected, g;
+    Eigen::VectorXd h;
+    VertexWeightSolver solver;
+#pragma omp for schedule(dynamic, 1)
+    for (int block = 0; block < numberOfBlocks; ++block)
+    {
+      const int first = blockStart[block], last = blockStart[block + 1];
+      const int own = segments[order[first]];
+      const std::vector<int>& candidates = candidatesOf[own];
+      const int m = static_cast<int>(candidates.size());
+      if (m == 1)
+      {
+        for (int i = first; i < last; ++i)
         {
-          std::sort(order.begin(), order.end(), byWeight);
-          std::fill(allowed.begin(), allowed.end(), 0);
-          for (int i = 0; i < maxInfluences; ++i)
+          fitted.Bones(order[i], 0) = own;
+          fitted.Weights(order[i], 0) = 1.0;
+        }
+        continue;
+      }
+      for (int f = 0; f < k; ++f)
+      {
+        for (int i = first; i < last; ++i)
+        {
+          blockTargets.block<3, 1>(3 * f, i - first) = frames[f].row(order[i]).transpose();
+        }
+      }
+      // Column i - first: sum_f T_cf^T a_vf for every candidate c (4m), one product per block.
+      // Coefficient-wise (lazyProduct): Eigen's blocked product would start its own threads here.
+      projected.noalias() =
+        stacked[own].transpose().lazyProduct(blockTargets.leftCols(last - first));
+      g.resize(m, m);
+      h.resize(m);
+      for (int i = first; i < last; ++i)
+      {
+        const int v = order[i];
+        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+        for (int c = 0; c < m; ++c)
+        {
+          h[c] = r.dot(projected.col(i - first).segment<4>(4 * c));
+          for (int d = c; d < m; ++d)
           {
-            allowed[order[i]] = 1;
-          }
-          const int start = allowed[ownIndex] ? ownIndex : order[0];
-          SimplexLeastSquares(gRegular, h, allowed, start, work, w);
-        }
-        // Never worse than the vertex's own bone alone, nor than the previous weights.
-        double blended = w.dot(g * w) - 2.0 * h.dot(w);
-        const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
-        if (!(blended <= single))
-        {
-          w.setZero();
-          w[ownIndex] = 1.0;
-          blended = single;
-        }
-        if (previous)
-        {
-          old.setZero(m);
-          bool representable = true;
-          for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
-          {
-            const auto it =
-              std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
-            if (it == candidates.end() || *it != previous->Bones(v, i))
-            {
-              representable = false;
-              break;
-            }
-            old[it - candidates.begin()] = previous->Weights(v, i);
-          }
-          if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
-          {
-            w = old;
+            g(c, d) = g(d, c) = r.dot(moments[own][static_cast<size_t>(c) * m + d] * r);
           }
         }
-        std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), byWeight);
-        for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
-        {
-          fitted.Bones(v, i) = candidates[order[i]];
-          fitted.Weights(v, i) = w[order[i]];
-        }
+        solver.Solve(v, candidates, own, g, h, maxInfluences, previous, fitted);
       }
     }
   }

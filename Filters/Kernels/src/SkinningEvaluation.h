@@ -23,6 +23,14 @@ Status FitSegmentTransforms(const Points& rest, const PoseList& frames, const La
 void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& frames,
   const Labels& segments, const std::vector<Transform34>& bones, const SkinningWeights& weights,
   int threads, SkinningErrorResult& result);
+
+/// FitSkinningWeights with each vertex's normal equations formed from frame sums instead of its
+/// 3k by m prediction matrix P: (P^T P)_cd = [r; 1]^T (sum_f T_cf^T T_df) [r; 1], the 4 by 4 sums
+/// once per segment, and P^T a from one product per block of a segment's vertices. The same
+/// solve, fallback and influence limit; the same weights up to rounding (`threads` resolved).
+void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
+  const Labels& segments, const Triangles& triangles, const std::vector<Transform34>& bones,
+  int maxInfluences, const SkinningWeights* previous, int threads, SkinningWeights& weights);
 } // namespace animseg
 
 #endif

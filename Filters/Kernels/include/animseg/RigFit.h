@@ -6,7 +6,8 @@
  * Bones. Bone i is the i-th non-empty segment id in increasing order (BoneSegment). Its initial
  * transform per frame is the segment's Kabsch fit (ComputeSkinningError, Fit = Rigid).
  * Weights. FitSkinningWeights (SkinningError.h): per vertex, <= MaxInfluences non-negative weights
- * summing to 1 over the bones of its own and the adjacent segments.
+ * summing to 1 over the bones of its own and the adjacent segments (its normal equations formed
+ * from per-segment frame sums: the same weights up to rounding).
  * Alternations (NumberOfIterations, as in SSDR, Le & Deng 2012): every bone's rigid transform is
  * refitted per frame given the weights and the other bones (weighted Kabsch on the residual
  * targets q_v = a_vf - sum_{c != b} w_vc T_cf r_v with weights w_vb^2, bones in id order,
