@@ -139,12 +139,12 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
       {
         const double* position = a.row(members[j]).data();
         const Vector3& offset = weightedOffset[j];
-        for (int r = 0; r < 3; ++r)
+        for (int row = 0; row < 3; ++row)
         {
-          y[r] += memberWeight[j] * position[r];
-          for (int c = 0; c < 3; ++c)
+          y[row] += memberWeight[j] * position[row];
+          for (int column = 0; column < 3; ++column)
           {
-            yx[r][c] += position[r] * offset[c];
+            yx[row][column] += position[row] * offset[column];
           }
         }
       }

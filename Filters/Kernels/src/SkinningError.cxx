@@ -331,16 +331,18 @@ std::vector<std::vector<int>> SegmentCandidates(const Labels& segments, const Tr
   return candidates;
 }
 
-/// Columns 0..last-first-1 of `targets` (3k rows): the positions of vertices first..last-1 over
-/// the frames, gathered frame by frame (one vertex's k positions lie in k different frames).
-void GatherTargets(const PoseList& frames, int first, int last, Eigen::MatrixXd& targets)
+/// Columns 0..count-1 of `targets` (3k rows): the positions over the frames of the vertices
+/// vertexOf(0..count-1), gathered frame by frame (one vertex's k positions lie in k different
+/// frames, which a vertex-by-vertex read would fetch cache line by cache line).
+template <class VertexOf>
+void GatherTargets(const PoseList& frames, int count, VertexOf&& vertexOf, Eigen::MatrixXd& targets)
 {
   for (size_t f = 0; f < frames.size(); ++f)
   {
-    for (int v = first; v < last; ++v)
+    for (int i = 0; i < count; ++i)
     {
-      targets.block<3, 1>(3 * static_cast<Eigen::Index>(f), v - first) =
-        frames[f].row(v).transpose();
+      targets.block<3, 1>(3 * static_cast<Eigen::Index>(f), i) =
+        frames[f].row(vertexOf(i)).transpose();
     }
   }
 }
@@ -591,8 +593,7 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
   fitted.Bones.setConstant(n, maxInfluences, -1);
   fitted.Weights.setZero(n, maxInfluences);
 
-  // Vertices are solved in blocks whose frame positions are first gathered frame by frame: one
-  // vertex's k positions lie in k different frames, which the solve would read cache line by line.
+  // Vertices are solved in blocks whose frame positions are first gathered (GatherTargets).
   constexpr int blockSize = 256;
   const int numberOfBlocks = (n + blockSize - 1) / blockSize;
 #pragma omp parallel num_threads(threads)
@@ -606,7 +607,7 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
     for (int block = 0; block < numberOfBlocks; ++block)
     {
       const int first = block * blockSize, last = std::min(first + blockSize, n);
-      GatherTargets(frames, first, last, blockTargets);
+      GatherTargets(frames, last - first, [first](int i) { return first + i; }, blockTargets);
       for (int v = first; v < last; ++v)
       {
         const int own = segments[v];
@@ -718,13 +719,8 @@ void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
         }
         continue;
       }
-      for (int f = 0; f < k; ++f)
-      {
-        for (int i = first; i < last; ++i)
-        {
-          blockTargets.block<3, 1>(3 * f, i - first) = frames[f].row(order[i]).transpose();
-        }
-      }
+      GatherTargets(
+        frames, last - first, [&](int i) { return order[first + i]; }, blockTargets);
       // Column i - first: sum_f T_cf^T a_vf for every candidate c (4m), one product per block.
       // Coefficient-wise (lazyProduct): Eigen's blocked product would start its own threads here.
       projected.noalias() =
