@@ -1,6 +1,7 @@
 #include "animseg/SkinningError.h"
 
 #include "AnimationChecks.h"
+#include "SkinningEvaluation.h"
 #include "animseg/AffineFit.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
@@ -44,17 +45,21 @@ void FillErrors(const Eigen::MatrixXd& errorSquared, const std::vector<double>& 
     frameSum[f] = s;
     result.FrameERMS[f] = 1000.0 * std::sqrt(s / (3.0 * static_cast<double>(n)));
   }
-  Eigen::VectorXd pointSum(n);
+  // Per vertex, summed frame by frame for blocks of vertices: errorSquared is column-major, and
+  // a vertex's k terms one after the other were a cache miss each (same sums, same order).
+  constexpr Eigen::Index blockSize = 1024;
+  const Eigen::Index numberOfBlocks = (n + blockSize - 1) / blockSize;
+  Eigen::VectorXd pointSum = Eigen::VectorXd::Zero(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (Eigen::Index v = 0; v < n; ++v)
+  for (Eigen::Index block = 0; block < numberOfBlocks; ++block)
   {
-    double s = 0.0;
+    const Eigen::Index first = block * blockSize, size = std::min(blockSize, n - first);
     for (Eigen::Index f = 0; f < k; ++f)
     {
-      s += errorSquared(v, f);
+      pointSum.segment(first, size) += errorSquared.col(f).segment(first, size);
     }
-    pointSum[v] = s;
-    result.PointERMS[v] = 1000.0 * std::sqrt(s / (3.0 * static_cast<double>(k)));
+    result.PointERMS.segment(first, size) =
+      1000.0 * (pointSum.segment(first, size) / (3.0 * static_cast<double>(k))).cwiseSqrt();
   }
   double total = 0.0;
   for (Eigen::Index f = 0; f < k; ++f)
@@ -94,49 +99,18 @@ void FillErrors(const Eigen::MatrixXd& errorSquared, const std::vector<double>& 
 }
 
 /// Rigid-assignment fit and residuals. Also returns the squared errors (#V by k).
-/// The per-segment sufficient statistics and the affine solve are AffineFitStatistics'
-/// (AffineFit.h); the Kabsch solve uses its centred cross-covariance. Residuals are direct.
+/// Residuals are direct.
 Status FitAndEvaluate(const Points& rest, const PoseList& frames, const Labels& segments,
   SkinningFit fit, int threads, SkinningErrorResult& result, Eigen::MatrixXd& errorSquared)
 {
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
   const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
-
-  std::vector<AffineFitStatistics> statistics;
-  Status status = AffineFitStatistics::ComputeSegments(
-    rest, frames, segments, numberOfSegments, statistics, threads);
+  Status status = FitSegmentTransforms(rest, frames, segments, fit, threads, result.Transforms);
   if (!status)
   {
     return status;
   }
-  result.Transforms.assign(static_cast<size_t>(numberOfSegments) * k, Transform34::Zero());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int s = 0; s < numberOfSegments; ++s)
-  {
-    const AffineFitStatistics& stats = statistics[s];
-    AffineTransforms transforms;
-    stats.Solve(transforms); // identity for an empty id
-    if (fit == SkinningFit::Rigid && !stats.IsEmpty())
-    {
-      const double w = stats.Weight();
-      const Eigen::Matrix4d moment = stats.HomogeneousMoment();
-      const Vector3 meanX = moment.topRightCorner<3, 1>() / w;
-      for (int f = 0; f < k; ++f)
-      {
-        const Eigen::Matrix<double, 4, 3> cross = stats.CrossMoment(f);
-        const Vector3 meanY = cross.row(3).transpose() / w;
-        // X = sum (y - mean y)(x - mean x)^T
-        const Matrix3 x = cross.topRows<3>().transpose() - w * meanY * meanX.transpose();
-        const Matrix3 r = KabschRotation(x);
-        transforms[f].leftCols<3>() = r;
-        transforms[f].col(3) = meanY - r * meanX;
-      }
-    }
-    std::copy(transforms.begin(), transforms.end(),
-      result.Transforms.begin() + static_cast<std::ptrdiff_t>(s) * k);
-  }
-
   errorSquared.resize(n, k);
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
@@ -166,25 +140,53 @@ Status FitAndEvaluate(const Points& rest, const PoseList& frames, const Labels& 
   return Status::Ok();
 }
 
+/// Scratch buffers of SimplexLeastSquares, kept by one thread from vertex to vertex so that the
+/// per-vertex solves allocate only when a system is larger than any before. The KKT systems and
+/// their factorisations are kept per number of free weights (p), as p changes within one solve.
+struct SimplexWorkspace
+{
+  std::vector<char> Free;
+  std::vector<int> Index;
+  std::vector<Eigen::MatrixXd> Kkt;    ///< [p]: (p + 1) by (p + 1)
+  std::vector<Eigen::VectorXd> Rhs;    ///< [p]: p + 1
+  std::vector<Eigen::VectorXd> Solution; ///< [p]: p + 1
+  std::vector<Eigen::FullPivLU<Eigen::MatrixXd>> Lu; ///< [p]
+  Eigen::VectorXd Gradient;
+
+  void Reserve(int m)
+  {
+    if (static_cast<int>(this->Kkt.size()) <= m)
+    {
+      this->Kkt.resize(m + 1);
+      this->Rhs.resize(m + 1);
+      this->Solution.resize(m + 1);
+      this->Lu.resize(m + 1);
+    }
+  }
+};
+
 /**
  * min 1/2 w^T G w - h^T w  subject to  w >= 0, sum w = 1, over the `allowed` entries (others 0).
  * Primal active-set method started from the vertex e_start of the simplex. `g` is already
- * regularised (positive definite). Returns w (size m).
+ * regularised (positive definite). Writes w (size m).
  */
-Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
-  const std::vector<char>& allowed, int start)
+void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
+  const std::vector<char>& allowed, int start, SimplexWorkspace& work, Eigen::VectorXd& w)
 {
   const int m = static_cast<int>(h.size());
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(m);
+  work.Reserve(m);
+  w.setZero(m);
   w[start] = 1.0;
-  std::vector<char> free(m, 0);
+  std::vector<char>& free = work.Free;
+  free.assign(m, 0);
   free[start] = 1;
   const double scale = std::max({ g.diagonal().cwiseAbs().maxCoeff(), h.cwiseAbs().maxCoeff(),
     std::numeric_limits<double>::min() });
   const double tolerance = 1e-12 * scale;
   for (int iteration = 0; iteration < 10 * m + 20; ++iteration)
   {
-    std::vector<int> index;
+    std::vector<int>& index = work.Index;
+    index.clear();
     for (int i = 0; i < m; ++i)
     {
       if (free[i])
@@ -193,8 +195,10 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
       }
     }
     const int p = static_cast<int>(index.size());
-    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(p + 1, p + 1);
-    Eigen::VectorXd rhs(p + 1);
+    Eigen::MatrixXd& kkt = work.Kkt[p];
+    Eigen::VectorXd& rhs = work.Rhs[p];
+    kkt.setZero(p + 1, p + 1);
+    rhs.resize(p + 1);
     for (int i = 0; i < p; ++i)
     {
       for (int j = 0; j < p; ++j)
@@ -205,7 +209,8 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
       rhs[i] = h[index[i]];
     }
     rhs[p] = 1.0;
-    const Eigen::VectorXd solution = kkt.fullPivLu().solve(rhs);
+    Eigen::VectorXd& solution = work.Solution[p];
+    solution = work.Lu[p].compute(kkt).solve(rhs);
     bool feasible = true;
     for (int i = 0; i < p; ++i)
     {
@@ -221,7 +226,8 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
         w[index[i]] = solution[i];
       }
       const double nu = solution[p];
-      const Eigen::VectorXd gradient = g * w - h;
+      Eigen::VectorXd& gradient = work.Gradient;
+      gradient = g * w - h;
       int entering = -1;
       double most = -tolerance;
       for (int j = 0; j < m; ++j)
@@ -295,9 +301,179 @@ Eigen::VectorXd SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::Vecto
     w.setZero();
     w[start] = 1.0;
   }
-  return w;
 }
+
+/// The candidate bones of a vertex depend only on its segment s: s and the segments adjacent to
+/// it on the mesh (sharing an edge), sorted. One list per segment id (max id + 1).
+std::vector<std::vector<int>> SegmentCandidates(const Labels& segments, const Triangles& triangles)
+{
+  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
+  std::vector<std::vector<int>> candidates(numberOfSegments);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = segments[triangles(t, c)], b = segments[triangles(t, (c + 1) % 3)];
+      if (a != b)
+      {
+        candidates[a].push_back(b);
+        candidates[b].push_back(a);
+      }
+    }
+  }
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    std::vector<int>& list = candidates[s];
+    list.push_back(s);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return candidates;
+}
+
+/// Columns 0..count-1 of `targets` (3k rows): the positions over the frames of the vertices
+/// vertexOf(0..count-1), gathered frame by frame (one vertex's k positions lie in k different
+/// frames, which a vertex-by-vertex read would fetch cache line by cache line).
+template <class VertexOf>
+void GatherTargets(const PoseList& frames, int count, VertexOf&& vertexOf, Eigen::MatrixXd& targets)
+{
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      targets.block<3, 1>(3 * static_cast<Eigen::Index>(f), i) =
+        frames[f].row(vertexOf(i)).transpose();
+    }
+  }
+}
+
+/// The weights of one vertex from its normal equations over its candidate bones (see
+/// FitSkinningWeights): g = P^T P and h = P^T a, P the candidates' predictions over the frames
+/// (3k by m), a the vertex's positions. Keeps its buffers from vertex to vertex.
+class VertexWeightSolver
+{
+public:
+  /// Writes row v of `fitted`. `candidates` sorted, `own` among them, m = #candidates >= 2.
+  void Solve(int v, const std::vector<int>& candidates, int own, const Eigen::MatrixXd& g,
+    const Eigen::VectorXd& h, int maxInfluences, const SkinningWeights* previous,
+    SkinningWeights& fitted)
+  {
+    const int m = static_cast<int>(candidates.size());
+    const int ownIndex = static_cast<int>(
+      std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
+    Eigen::VectorXd& w = this->W;
+    this->GRegular = g;
+    const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
+    this->GRegular.diagonal().array() += ridge;
+
+    std::vector<char>& allowed = this->Allowed;
+    allowed.assign(m, 1);
+    SimplexLeastSquares(this->GRegular, h, allowed, ownIndex, this->Work, w);
+    std::vector<int>& order = this->Order;
+    order.resize(m);
+    std::iota(order.begin(), order.end(), 0);
+    auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
+    if ((w.array() > 0.0).count() > maxInfluences)
+    {
+      std::sort(order.begin(), order.end(), byWeight);
+      std::fill(allowed.begin(), allowed.end(), 0);
+      for (int i = 0; i < maxInfluences; ++i)
+      {
+        allowed[order[i]] = 1;
+      }
+      const int start = allowed[ownIndex] ? ownIndex : order[0];
+      SimplexLeastSquares(this->GRegular, h, allowed, start, this->Work, w);
+    }
+    // Never worse than the vertex's own bone alone, nor than the previous weights.
+    double blended = w.dot(g * w) - 2.0 * h.dot(w);
+    const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
+    if (!(blended <= single))
+    {
+      w.setZero();
+      w[ownIndex] = 1.0;
+      blended = single;
+    }
+    if (previous)
+    {
+      Eigen::VectorXd& old = this->Old;
+      old.setZero(m);
+      bool representable = true;
+      for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
+      {
+        const auto it =
+          std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
+        if (it == candidates.end() || *it != previous->Bones(v, i))
+        {
+          representable = false;
+          break;
+        }
+        old[it - candidates.begin()] = previous->Weights(v, i);
+      }
+      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+      {
+        w = old;
+      }
+    }
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), byWeight);
+    for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
+    {
+      fitted.Bones(v, i) = candidates[order[i]];
+      fitted.Weights(v, i) = w[order[i]];
+    }
+  }
+
+private:
+  Eigen::MatrixXd GRegular;
+  Eigen::VectorXd W, Old;
+  std::vector<char> Allowed;
+  std::vector<int> Order;
+  SimplexWorkspace Work;
+};
 } // namespace
+
+// The per-segment sufficient statistics and the affine solve are AffineFitStatistics'
+// (AffineFit.h); the Kabsch solve uses its centred cross-covariance.
+Status FitSegmentTransforms(const Points& rest, const PoseList& frames, const Labels& segments,
+  SkinningFit fit, int threads, std::vector<Transform34>& transforms)
+{
+  const int k = static_cast<int>(frames.size());
+  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
+  std::vector<AffineFitStatistics> statistics;
+  Status status = AffineFitStatistics::ComputeSegments(
+    rest, frames, segments, numberOfSegments, statistics, threads);
+  if (!status)
+  {
+    return status;
+  }
+  transforms.assign(static_cast<size_t>(numberOfSegments) * k, Transform34::Zero());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const AffineFitStatistics& stats = statistics[s];
+    AffineTransforms fitted;
+    stats.Solve(fitted); // identity for an empty id
+    if (fit == SkinningFit::Rigid && !stats.IsEmpty())
+    {
+      const double w = stats.Weight();
+      const Eigen::Matrix4d moment = stats.HomogeneousMoment();
+      const Vector3 meanX = moment.topRightCorner<3, 1>() / w;
+      for (int f = 0; f < k; ++f)
+      {
+        const Eigen::Matrix<double, 4, 3> cross = stats.CrossMoment(f);
+        const Vector3 meanY = cross.row(3).transpose() / w;
+        // X = sum (y - mean y)(x - mean x)^T
+        const Matrix3 x = cross.topRows<3>().transpose() - w * meanY * meanX.transpose();
+        const Matrix3 r = KabschRotation(x);
+        fitted[f].leftCols<3>() = r;
+        fitted[f].col(3) = meanY - r * meanX;
+      }
+    }
+    std::copy(
+      fitted.begin(), fitted.end(), transforms.begin() + static_cast<std::ptrdiff_t>(s) * k);
+  }
+  return Status::Ok();
+}
 
 // ---------------------------------------------------------------------------------------------
 // X = U S V^T: R = U diag(1, 1, det(U V^T)) V^T.
@@ -411,119 +587,160 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
   const int threads = ResolveThreadCount(numberOfThreads);
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
-  const int numberOfSegments = segments.size() > 0 ? segments.maxCoeff() + 1 : 0;
-
-  // Segment adjacency (sorted, unique) from the mesh edges.
-  std::vector<std::vector<int>> neighbours(numberOfSegments);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const int a = segments[triangles(t, c)], b = segments[triangles(t, (c + 1) % 3)];
-      if (a != b)
-      {
-        neighbours[a].push_back(b);
-        neighbours[b].push_back(a);
-      }
-    }
-  }
-  for (auto& list : neighbours)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
+  const std::vector<std::vector<int>> candidatesOf = SegmentCandidates(segments, triangles);
 
   SkinningWeights fitted;
   fitted.Bones.setConstant(n, maxInfluences, -1);
   fitted.Weights.setZero(n, maxInfluences);
 
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
-  for (int v = 0; v < n; ++v)
+  // Vertices are solved in blocks whose frame positions are first gathered (GatherTargets).
+  constexpr int blockSize = 256;
+  const int numberOfBlocks = (n + blockSize - 1) / blockSize;
+#pragma omp parallel num_threads(threads)
   {
-    const int own = segments[v];
-    std::vector<int> candidates;
-    candidates.reserve(neighbours[own].size() + 1);
-    candidates.push_back(own);
-    candidates.insert(candidates.end(), neighbours[own].begin(), neighbours[own].end());
-    std::sort(candidates.begin(), candidates.end());
-    const int m = static_cast<int>(candidates.size());
-    const int ownIndex =
-      static_cast<int>(std::lower_bound(candidates.begin(), candidates.end(), own) - candidates.begin());
-    if (m == 1)
+    // Per-thread buffers, reused from vertex to vertex (resized only when m changes).
+    Eigen::MatrixXd p, g;
+    Eigen::MatrixXd blockTargets(3 * k, blockSize); // column: a vertex's positions, frame by frame
+    Eigen::VectorXd target(3 * k), h;
+    VertexWeightSolver solver;
+#pragma omp for schedule(dynamic, 1)
+    for (int block = 0; block < numberOfBlocks; ++block)
     {
-      fitted.Bones(v, 0) = own;
-      fitted.Weights(v, 0) = 1.0;
-      continue;
-    }
-    // Predictions of every candidate bone over all frames: 3k by m.
-    const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-    Eigen::MatrixXd p(3 * k, m);
-    Eigen::VectorXd target(3 * k);
-    for (int f = 0; f < k; ++f)
-    {
-      target.segment<3>(3 * f) = frames[f].row(v).transpose();
-      for (int b = 0; b < m; ++b)
+      const int first = block * blockSize, last = std::min(first + blockSize, n);
+      GatherTargets(frames, last - first, [first](int i) { return first + i; }, blockTargets);
+      for (int v = first; v < last; ++v)
       {
-        p.block<3, 1>(3 * f, b) = bones[static_cast<size_t>(candidates[b]) * k + f] * r;
-      }
-    }
-    const Eigen::MatrixXd g = p.transpose() * p;
-    const Eigen::VectorXd h = p.transpose() * target;
-    Eigen::MatrixXd gRegular = g;
-    const double ridge = 1e-12 * std::max(g.diagonal().maxCoeff(), 1e-300);
-    gRegular.diagonal().array() += ridge;
-
-    std::vector<char> allowed(m, 1);
-    Eigen::VectorXd w = SimplexLeastSquares(gRegular, h, allowed, ownIndex);
-    std::vector<int> order(m);
-    std::iota(order.begin(), order.end(), 0);
-    auto byWeight = [&](int x, int y) { return w[x] > w[y] || (w[x] == w[y] && x < y); };
-    if ((w.array() > 0.0).count() > maxInfluences)
-    {
-      std::sort(order.begin(), order.end(), byWeight);
-      std::fill(allowed.begin(), allowed.end(), 0);
-      for (int i = 0; i < maxInfluences; ++i)
-      {
-        allowed[order[i]] = 1;
-      }
-      const int start = allowed[ownIndex] ? ownIndex : order[0];
-      w = SimplexLeastSquares(gRegular, h, allowed, start);
-    }
-    // Never worse than the vertex's own bone alone, nor than the previous weights.
-    double blended = w.dot(g * w) - 2.0 * h.dot(w);
-    const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
-    if (!(blended <= single))
-    {
-      w.setZero();
-      w[ownIndex] = 1.0;
-      blended = single;
-    }
-    if (previous)
-    {
-      Eigen::VectorXd old = Eigen::VectorXd::Zero(m);
-      bool representable = true;
-      for (int i = 0; i < previous->Bones.cols() && previous->Bones(v, i) >= 0; ++i)
-      {
-        const auto it =
-          std::lower_bound(candidates.begin(), candidates.end(), previous->Bones(v, i));
-        if (it == candidates.end() || *it != previous->Bones(v, i))
+        const int own = segments[v];
+        const std::vector<int>& candidates = candidatesOf[own];
+        const int m = static_cast<int>(candidates.size());
+        if (m == 1)
         {
-          representable = false;
-          break;
+          fitted.Bones(v, 0) = own;
+          fitted.Weights(v, 0) = 1.0;
+          continue;
         }
-        old[it - candidates.begin()] = previous->Weights(v, i);
-      }
-      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
-      {
-        w = old;
+        // Predictions of every candidate bone over all frames: 3k by m.
+        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+        target = blockTargets.col(v - first);
+        p.resize(3 * k, m);
+        for (int f = 0; f < k; ++f)
+        {
+          for (int b = 0; b < m; ++b)
+          {
+            p.block<3, 1>(3 * f, b) = bones[static_cast<size_t>(candidates[b]) * k + f] * r;
+          }
+        }
+        g.noalias() = p.transpose() * p;
+        h.noalias() = p.transpose() * target;
+        solver.Solve(v, candidates, own, g, h, maxInfluences, previous, fitted);
       }
     }
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), byWeight);
-    for (int i = 0; i < maxInfluences && i < m && w[order[i]] > 0.0; ++i)
+  }
+  weights = std::move(fitted);
+}
+
+void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
+  const Labels& segments, const Triangles& triangles, const std::vector<Transform34>& bones,
+  int maxInfluences, const SkinningWeights* previous, int threads, SkinningWeights& weights)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const std::vector<std::vector<int>> candidatesOf = SegmentCandidates(segments, triangles);
+  const int numberOfSegments = static_cast<int>(candidatesOf.size());
+
+  // Per segment: its candidates' transforms stacked over the frames (3k by 4m, bone c's columns
+  // 4c..4c+3) and the frame moments M_cd = sum_f T_cf^T T_df (4 by 4, c <= d, row-major pairs).
+  std::vector<Eigen::MatrixXd> stacked(numberOfSegments);
+  std::vector<std::vector<Eigen::Matrix4d>> moments(numberOfSegments);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int s = 0; s < numberOfSegments; ++s)
+  {
+    const std::vector<int>& candidates = candidatesOf[s];
+    const int m = static_cast<int>(candidates.size());
+    stacked[s].resize(3 * k, 4 * m);
+    for (int c = 0; c < m; ++c)
     {
-      fitted.Bones(v, i) = candidates[order[i]];
-      fitted.Weights(v, i) = w[order[i]];
+      for (int f = 0; f < k; ++f)
+      {
+        stacked[s].block<3, 4>(3 * f, 4 * c) = bones[static_cast<size_t>(candidates[c]) * k + f];
+      }
+    }
+    moments[s].resize(static_cast<size_t>(m) * m);
+    for (int c = 0; c < m; ++c)
+    {
+      for (int d = c; d < m; ++d)
+      {
+        moments[s][static_cast<size_t>(c) * m + d].noalias() =
+          stacked[s].middleCols<4>(4 * c).transpose().lazyProduct(
+            stacked[s].middleCols<4>(4 * d));
+      }
+    }
+  }
+
+  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment.
+  constexpr int blockSize = 128;
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(
+    order.begin(), order.end(), [&](int x, int y) { return segments[x] < segments[y]; });
+  std::vector<int> blockStart;
+  for (int i = 0; i < n; ++i)
+  {
+    if (i == 0 || segments[order[i]] != segments[order[i - 1]] ||
+      i - blockStart.back() == blockSize)
+    {
+      blockStart.push_back(i);
+    }
+  }
+  blockStart.push_back(n);
+  const int numberOfBlocks = static_cast<int>(blockStart.size()) - 1;
+
+  SkinningWeights fitted;
+  fitted.Bones.setConstant(n, maxInfluences, -1);
+  fitted.Weights.setZero(n, maxInfluences);
+#pragma omp parallel num_threads(threads)
+  {
+    Eigen::MatrixXd blockTargets(3 * k, blockSize), projected, g;
+    Eigen::VectorXd h;
+    VertexWeightSolver solver;
+#pragma omp for schedule(dynamic, 1)
+    for (int block = 0; block < numberOfBlocks; ++block)
+    {
+      const int first = blockStart[block], last = blockStart[block + 1];
+      const int own = segments[order[first]];
+      const std::vector<int>& candidates = candidatesOf[own];
+      const int m = static_cast<int>(candidates.size());
+      if (m == 1)
+      {
+        for (int i = first; i < last; ++i)
+        {
+          fitted.Bones(order[i], 0) = own;
+          fitted.Weights(order[i], 0) = 1.0;
+        }
+        continue;
+      }
+      GatherTargets(
+        frames, last - first, [&](int i) { return order[first + i]; }, blockTargets);
+      // Column i - first: sum_f T_cf^T a_vf for every candidate c (4m), one product per block.
+      // Coefficient-wise (lazyProduct): Eigen's blocked product would start its own threads here.
+      projected.noalias() =
+        stacked[own].transpose().lazyProduct(blockTargets.leftCols(last - first));
+      g.resize(m, m);
+      h.resize(m);
+      for (int i = first; i < last; ++i)
+      {
+        const int v = order[i];
+        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+        for (int c = 0; c < m; ++c)
+        {
+          h[c] = r.dot(projected.col(i - first).segment<4>(4 * c));
+          for (int d = c; d < m; ++d)
+          {
+            g(c, d) = g(d, c) = r.dot(moments[own][static_cast<size_t>(c) * m + d] * r);
+          }
+        }
+        solver.Solve(v, candidates, own, g, h, maxInfluences, previous, fitted);
+      }
     }
   }
   weights = std::move(fitted);
@@ -551,13 +768,23 @@ Status EvaluateLinearBlendSkinning(const Points& rest, const PoseList& frames,
   {
     return Status::Error("the skinning weights do not have one row per vertex");
   }
-  const int influences = static_cast<int>(weights.Bones.cols());
   if (weights.Bones.size() > 0 && weights.Bones.maxCoeff() >= numberOfBones)
   {
     return Status::Error("a skinning weight names bone " + std::to_string(weights.Bones.maxCoeff()) +
       " but there are " + std::to_string(numberOfBones) + " bones");
   }
-  const int threads = ResolveThreadCount(numberOfThreads);
+  EvaluateCheckedLinearBlendSkinning(
+    rest, frames, segments, bones, weights, ResolveThreadCount(numberOfThreads), result);
+  return Status::Ok();
+}
+
+void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& frames,
+  const Labels& segments, const std::vector<Transform34>& bones, const SkinningWeights& weights,
+  int threads, SkinningErrorResult& result)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int k = static_cast<int>(frames.size());
+  const int influences = static_cast<int>(weights.Bones.cols());
   Eigen::MatrixXd errorSquared(n, k);
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
@@ -588,6 +815,5 @@ Status EvaluateLinearBlendSkinning(const Points& rest, const PoseList& frames,
   }
   FillErrors(errorSquared, frameMax, frameMaxVertex, segments, segments.maxCoeff() + 1,
     BoundingBoxDiagonal(rest), threads, result);
-  return Status::Ok();
 }
 } // namespace animseg
