@@ -16,7 +16,6 @@
 #include <numeric>
 #include <queue>
 #include <string>
-#include <thread>
 
 namespace animseg
 {
@@ -357,7 +356,11 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adja
     }
     const int count = static_cast<int>(nc.size());
     newCosts.assign(static_cast<size_t>(count), 0.0);
-#pragma omp parallel for num_threads(threads) schedule(static) if (count > 256)
+    // A rigid cost (a 3x3 eigenvalue problem per frame) is worth a parallel region from a few
+    // neighbours on (measured: elephant rigid tree 0.36 -> 0.28 s on 2 threads); an affine one
+    // only from hundreds.
+    const bool parallel = rigid ? count >= 4 : count > 256;
+#pragma omp parallel for num_threads(threads) schedule(static) if (parallel)
     for (int i = 0; i < count; ++i)
     {
       const int x = nc[i];
@@ -397,46 +400,16 @@ Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triang
     return Status::Error("BuildMotionMergeTrees needs at least one merge cost");
   }
   const int count = static_cast<int>(costs.size());
-  const int threads = ResolveThreadCount(numberOfThreads);
-  const int concurrent = std::max(1, std::min(threads, count));
   trees.assign(costs.size(), MotionMergeTree());
-  std::vector<Status> statuses(costs.size(), Status::Ok());
-  // Each tree merges its own copy of the leaves (the last tree takes them).
-  auto leavesOf = [&](int t) {
-    if (t == count - 1)
-    {
-      return std::move(leaves);
-    }
-    return MotionMergeLeaves(leaves);
-  };
-  // Rounds of `concurrent` trees, each tree on its own system thread (so that its own OpenMP
-  // loops get their share of the threads; nested OpenMP regions would run on one thread).
-  for (int first = 0; first < count; first += concurrent)
+  // One after the other, each with every thread (its merge costs in parallel), each tree
+  // merging its own copy of the leaves (the last takes them). Measured on elephant-gallop with
+  // 2 threads: 0.37 s, where building the two trees concurrently on a thread each took 0.45 s
+  // (the rigid tree's merges, the longer, then ran on one thread).
+  for (int t = 0; t < count; ++t)
   {
-    const int last = std::min(count, first + concurrent);
-    std::vector<MotionMergeLeaves> starts;
-    for (int t = first; t < last; ++t)
-    {
-      starts.push_back(leavesOf(t));
-    }
-    auto build = [&](int t) {
-      const int share = threads / concurrent + (t - first < threads % concurrent ? 1 : 0);
-      statuses[t] = BuildMotionMergeTree(std::move(starts[static_cast<size_t>(t - first)]),
-        triangles, costs[t], trees[t], std::max(1, share));
-    };
-    std::vector<std::thread> others;
-    for (int t = first + 1; t < last; ++t)
-    {
-      others.emplace_back(build, t);
-    }
-    build(first);
-    for (std::thread& other : others)
-    {
-      other.join();
-    }
-  }
-  for (const Status& status : statuses)
-  {
+    MotionMergeLeaves start = t == count - 1 ? std::move(leaves) : MotionMergeLeaves(leaves);
+    const Status status =
+      BuildMotionMergeTree(std::move(start), triangles, costs[t], trees[t], numberOfThreads);
     if (!status)
     {
       return status;

@@ -164,9 +164,9 @@ Status BuildMotionMergeTree(MotionMergeLeaves leaves, const Triangles& triangles
 Status BuildMotionMergeTree(MotionMergeLeaves leaves, const VertexAdjacency& adjacency,
   MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
-/// One tree per cost in `costs` (at least one), built concurrently with the threads shared among
-/// them (a tree's merges are sequential, only its merge costs run in parallel); `trees` gets one
-/// tree per cost, in order, each identical to BuildMotionMergeTree's.
+/// One tree per cost in `costs` (at least one), built one after the other with every thread (a
+/// tree's merges are sequential, its merge costs run in parallel); `trees` gets one tree per
+/// cost, in order, each identical to BuildMotionMergeTree's.
 Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, const std::vector<MotionMergeCost>& costs,
   std::vector<MotionMergeTree>& trees, int numberOfThreads = 0);
