@@ -48,6 +48,34 @@ struct AffineFitAccess
   static Eigen::Vector3d& MeanX(AffineFitStatistics& s) { return s.MeanX; }
   static Eigen::Matrix3d& Sxx(AffineFitStatistics& s) { return s.Sxx; }
   static std::vector<double>& Data(AffineFitStatistics& s) { return s.Data; }
+
+  /// The pairwise merge (Chan et al.) of two non-empty sets: c = W_a W_b / (W_a + W_b) and
+  /// dx = x̄_b − x̄_a.
+  static void MergeWeights(
+    const AffineFitStatistics& a, const AffineFitStatistics& b, double& c, Eigen::Vector3d& dx)
+  {
+    c = a.W * b.W / (a.W + b.W);
+    dx = b.MeanX - a.MeanX;
+  }
+
+  /// Σ over the common frames of term(da, db, dy), in frame order: da and db the frame's entries
+  /// of a and b, dy = ȳ_b − ȳ_a.
+  template <class Term>
+  static double SumOverFrames(
+    const AffineFitStatistics& a, const AffineFitStatistics& b, Term&& term)
+  {
+    double sum = 0.0;
+    const int frames = std::min(a.Frames, b.Frames);
+    for (int f = 0; f < frames; ++f)
+    {
+      const double* da = a.Data.data() + AffineFitStatistics::Stride * f;
+      const double* db = b.Data.data() + AffineFitStatistics::Stride * f;
+      const Eigen::Vector3d dy =
+        Eigen::Map<const Eigen::Vector3d>(db) - Eigen::Map<const Eigen::Vector3d>(da);
+      sum += term(da, db, dy);
+    }
+    return sum;
+  }
 };
 
 AffineFitStatistics::AffineFitStatistics(int numberOfFrames)
@@ -251,32 +279,25 @@ double AffineFitStatistics::MergedResidual(
   {
     return a.Residual();
   }
-  const double total = a.W + b.W;
-  const double c = a.W * b.W / total;
-  const Eigen::Vector3d dx = b.MeanX - a.MeanX;
+  double c;
+  Eigen::Vector3d dx;
+  AffineFitAccess::MergeWeights(a, b, c, dx);
   Eigen::Matrix3d sxx = a.Sxx + b.Sxx;
   sxx.noalias() += c * dx * dx.transpose();
   Eigen::Matrix3d factor;
   PseudoInverseFactor(sxx, factor);
   const Eigen::Vector3d pdx = factor * dx;
-  double residual = 0.0;
-  const int frames = std::min(a.Frames, b.Frames);
-  for (int f = 0; f < frames; ++f)
-  {
-    const double* da = a.Data.data() + Stride * f;
-    const double* db = b.Data.data() + Stride * f;
-    const Eigen::Vector3d dy =
-      Eigen::Map<const Eigen::Vector3d>(db) - Eigen::Map<const Eigen::Vector3d>(da);
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sa(da + 3);
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sb(db + 3);
-    // P (Sa + Sb + c dx dyᵀ) = P Sa + P Sb + c (P dx) dyᵀ
-    Eigen::Matrix3d projected = factor * sa;
-    projected.noalias() += factor * sb;
-    projected.noalias() += c * pdx * dy.transpose();
-    const double syy = da[12] + db[12] + c * dy.squaredNorm();
-    residual += std::max(0.0, syy - projected.squaredNorm());
-  }
-  return residual;
+  return AffineFitAccess::SumOverFrames(
+    a, b, [&](const double* da, const double* db, const Eigen::Vector3d& dy) {
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sa(da + 3);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sb(db + 3);
+      // P (Sa + Sb + c dx dyᵀ) = P Sa + P Sb + c (P dx) dyᵀ
+      Eigen::Matrix3d projected = factor * sa;
+      projected.noalias() += factor * sb;
+      projected.noalias() += c * pdx * dy.transpose();
+      const double syy = da[12] + db[12] + c * dy.squaredNorm();
+      return std::max(0.0, syy - projected.squaredNorm());
+    });
 }
 
 double AffineFitStatistics::RigidResidual() const
@@ -308,25 +329,18 @@ double AffineFitStatistics::MergedRigidResidual(
     return a.RigidResidual();
   }
   // The union's centred moments (as Merge forms them), one frame at a time.
-  const double total = a.W + b.W;
-  const double c = a.W * b.W / total;
-  const Eigen::Vector3d dx = b.MeanX - a.MeanX;
+  double c;
+  Eigen::Vector3d dx;
+  AffineFitAccess::MergeWeights(a, b, c, dx);
   const double restSpread = a.Sxx.trace() + b.Sxx.trace() + c * dx.squaredNorm();
-  double residual = 0.0;
-  const int frames = std::min(a.Frames, b.Frames);
-  for (int f = 0; f < frames; ++f)
-  {
-    const double* da = a.Data.data() + Stride * f;
-    const double* db = b.Data.data() + Stride * f;
-    const Eigen::Vector3d dy =
-      Eigen::Map<const Eigen::Vector3d>(db) - Eigen::Map<const Eigen::Vector3d>(da);
-    Eigen::Matrix3d sxy = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(da + 3);
-    sxy += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(db + 3);
-    sxy.noalias() += c * dx * dy.transpose();
-    const double syy = da[12] + db[12] + c * dy.squaredNorm();
-    residual += std::max(0.0, syy + restSpread - 2.0 * MaxRotationTrace(sxy));
-  }
-  return residual;
+  return AffineFitAccess::SumOverFrames(
+    a, b, [&](const double* da, const double* db, const Eigen::Vector3d& dy) {
+      Eigen::Matrix3d sxy = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(da + 3);
+      sxy += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(db + 3);
+      sxy.noalias() += c * dx * dy.transpose();
+      const double syy = da[12] + db[12] + c * dy.squaredNorm();
+      return std::max(0.0, syy + restSpread - 2.0 * MaxRotationTrace(sxy));
+    });
 }
 
 void AffineFitStatistics::Solve(AffineTransforms& transforms) const

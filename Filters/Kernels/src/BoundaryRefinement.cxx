@@ -494,9 +494,9 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
       break;
     }
 
-    // 2. Passes under the fixed transforms: each evaluates the vertices of the work list (all
-    // vertices in the first pass, then those next to a move and the candidates left over),
-    // and moves an independent set of candidates in order of decreasing gain.
+    // 2. Passes under the fixed transforms: each evaluates the vertices of the work list (the
+    // round's in the first pass, then those next to a move and the candidates left over), and
+    // moves an independent set of candidates in order of decreasing gain.
     int roundMoves = 0, passes = 0;
     double roundGain = 0.0;
     while (!worklist.empty() && (maximumPassesPerRound <= 0 || passes < maximumPassesPerRound))
