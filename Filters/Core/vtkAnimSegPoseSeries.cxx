@@ -24,7 +24,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <mutex>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkAnimSegPoseSeries);
@@ -73,17 +76,22 @@ bool AllTriangles(vtkPolyData* pose, vtkIdType& badCell)
     badCell = 0;
     return false;
   }
+  // Straight through the offsets array (this runs on every pose of every stage's input).
   vtkCellArray* polys = pose->GetPolys();
   const vtkIdType cells = polys->GetNumberOfCells();
-  for (vtkIdType c = 0; c < cells; ++c)
-  {
-    if (polys->GetCellSize(c) != 3)
+  auto firstNonTriangle = [cells](const auto* offsets) {
+    for (vtkIdType c = 0; c < cells; ++c)
     {
-      badCell = c;
-      return false;
+      if (offsets[c + 1] - offsets[c] != 3)
+      {
+        return c;
+      }
     }
-  }
-  return true;
+    return vtkIdType(-1);
+  };
+  badCell = polys->IsStorage64Bit() ? firstNonTriangle(polys->GetOffsetsArray64()->GetPointer(0))
+                                    : firstNonTriangle(polys->GetOffsetsArray32()->GetPointer(0));
+  return badCell < 0;
 }
 
 /// True when the triangles of `a` and `b` are identical (same ids, same order).
@@ -107,6 +115,17 @@ bool SameTriangles(vtkPolyData* a, vtkPolyData* b)
     return false;
   }
   const vtkIdType n = connA->GetNumberOfValues();
+  // The same storage (the usual case): the raw ids; otherwise value by value.
+  if (ca->IsStorage64Bit() && cb->IsStorage64Bit())
+  {
+    const vtkTypeInt64* ids = ca->GetConnectivityArray64()->GetPointer(0);
+    return std::equal(ids, ids + n, cb->GetConnectivityArray64()->GetPointer(0));
+  }
+  if (!ca->IsStorage64Bit() && !cb->IsStorage64Bit())
+  {
+    const vtkTypeInt32* ids = ca->GetConnectivityArray32()->GetPointer(0);
+    return std::equal(ids, ids + n, cb->GetConnectivityArray32()->GetPointer(0));
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (connA->GetComponent(i, 0) != connB->GetComponent(i, 0))
@@ -184,7 +203,7 @@ std::string CheckGeometryWith(const Coordinate* xyz, vtkPolyData* pose, const st
   return CheckGeometryOf(xyz, points, polys->GetConnectivityArray32()->GetPointer(0), triangles, name);
 }
 
-std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
+std::string CheckGeometryOfPose(vtkPolyData* pose, const std::string& name)
 {
   vtkDataArray* data = pose->GetPoints()->GetData();
   if (auto* f = vtkFloatArray::SafeDownCast(data))
@@ -199,6 +218,68 @@ std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
   vtkNew<vtkDoubleArray> converted;
   converted->DeepCopy(data);
   return CheckGeometryWith(converted->GetPointer(0), pose, name);
+}
+
+/// The point and triangle arrays whose geometry passed, with their modification times: the
+/// stages of a pipeline pass the same arrays on (shallow copies), so each pose's geometry is
+/// checked once rather than once per stage. A modified or new array has a newer time, so an
+/// entry never vouches for other data; the oldest entries are dropped beyond a bound.
+class CheckedGeometry
+{
+public:
+  static bool Contains(vtkPolyData* pose)
+  {
+    const Key key = KeyOf(pose);
+    std::lock_guard<std::mutex> lock(Mutex());
+    const std::deque<Key>& keys = Keys();
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  }
+
+  static void Insert(vtkPolyData* pose)
+  {
+    std::lock_guard<std::mutex> lock(Mutex());
+    std::deque<Key>& keys = Keys();
+    keys.push_back(KeyOf(pose));
+    if (keys.size() > 4096)
+    {
+      keys.pop_front();
+    }
+  }
+
+private:
+  using Key = std::tuple<vtkPoints*, vtkMTimeType, vtkCellArray*, vtkMTimeType>;
+  static Key KeyOf(vtkPolyData* pose)
+  {
+    vtkPoints* points = pose->GetPoints(); // its time includes its data array's
+    vtkCellArray* polys = pose->GetPolys();
+    const vtkMTimeType cellsTime = std::max({ polys->GetMTime(),
+      polys->GetConnectivityArray()->GetMTime(), polys->GetOffsetsArray()->GetMTime() });
+    return Key(points, points->GetMTime(), polys, cellsTime);
+  }
+  static std::mutex& Mutex()
+  {
+    static std::mutex mutex;
+    return mutex;
+  }
+  static std::deque<Key>& Keys()
+  {
+    static std::deque<Key> keys;
+    return keys;
+  }
+};
+
+std::string CheckGeometry(vtkPolyData* pose, const std::string& name)
+{
+  if (CheckedGeometry::Contains(pose))
+  {
+    return std::string();
+  }
+  std::string fault = CheckGeometryOfPose(pose, name);
+  if (fault.empty())
+  {
+    CheckedGeometry::Insert(pose);
+  }
+  return fault;
 }
 
 /// The first vertex that no triangle uses, or -1.

@@ -264,3 +264,23 @@ TEST(PoseSeriesValidation, ReExecutionOnAModifiedInputIsCheckedAgain)
     << errors.Message();
   EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(feature->GetOutputDataObject(0)), 0);
 }
+
+// Geometry that passed is not checked again while its point and cell arrays are unmodified (the
+// stages of a pipeline pass the same arrays on), and is checked again once they are modified.
+TEST(PoseSeriesValidation, GeometryIsCheckedAgainOnceModified)
+{
+  auto series = GoodSeries();
+  ASSERT_EQ(Check(series), "");
+  ASSERT_EQ(Check(series), "");
+  vtkPoints* points = Pose(series, 1)->GetPoints();
+  double original[3];
+  points->GetPoint(5, original);
+  points->SetPoint(5, std::nan(""), 0, 0);
+  points->Modified();
+  const std::string fault = Check(series);
+  EXPECT_NE(fault.find("pose 1: vertex 5 has a non-finite coordinate"), std::string::npos) << fault;
+  EXPECT_EQ(Check(series), fault);
+  points->SetPoint(5, original);
+  points->Modified();
+  EXPECT_EQ(Check(series), "");
+}
