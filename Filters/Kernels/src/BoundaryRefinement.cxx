@@ -7,6 +7,7 @@
 #include "animseg/Trajectories.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -106,23 +107,30 @@ public:
   {
   }
 
-  /// The entry of vertex v that holds a usable value of `segment` under fit `fit` for a query
-  /// bounded by `bound` (a complete value, or a partial one already at least `bound`); when none
-  /// does, the entry to overwrite (the one of `segment`, else an unused one, else a fixed one).
-  CachedResidual* Find(int v, int segment, int fit, double bound)
+  /// Vertex v's entry of `segment`, or null.
+  const CachedResidual* Find(int v, int segment) const
+  {
+    const CachedResidual* entries = this->Entries.data() + static_cast<size_t>(v) * PerVertex;
+    for (int i = 0; i < PerVertex; ++i)
+    {
+      if (entries[i].Segment == segment)
+      {
+        return &entries[i];
+      }
+    }
+    return nullptr;
+  }
+
+  /// The entry to hold vertex v's value of `segment`: its entry, else an unused one, else a
+  /// fixed one.
+  CachedResidual* Slot(int v, int segment)
   {
     CachedResidual* entries = this->Entries.data() + static_cast<size_t>(v) * PerVertex;
     for (int i = 0; i < PerVertex; ++i)
     {
-      CachedResidual& e = entries[i];
-      if (e.Segment == segment)
+      if (entries[i].Segment == segment)
       {
-        const bool usable = e.Fit == fit && (e.Complete || e.Value >= bound);
-        if (!usable)
-        {
-          e.Fit = -1; // to be overwritten
-        }
-        return &e;
+        return &entries[i];
       }
     }
     for (int i = 0; i < PerVertex; ++i)
@@ -302,6 +310,71 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
   ResidualCache cache(n);
   std::vector<int> fitVersion(static_cast<size_t>(segments), 0);
 
+  // How far each segment's fit moved at each of its last refits: G = Σ_f D_fᵀ D_f with D_f the
+  // change of frame f's transform (4x4; and the square roots of its diagonal, for the rounding
+  // margin). A residual r cached under an earlier fit lies within (√r ± Σ √(x̃ᵀ G x̃))² under the
+  // current one, the sum over the refits since (the triangle inequality over all frames).
+  constexpr int driftHistory = 4;
+  struct Drift
+  {
+    int Version = -1; ///< the fit this drift led to
+    Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d Scale = Eigen::Vector4d::Zero();
+  };
+  std::vector<AffineTransforms> previousFit(static_cast<size_t>(segments));
+  std::vector<std::array<Drift, driftHistory>> drifts(static_cast<size_t>(segments));
+  // Vertex v's cached residual of `segment`, widened by the segment's drift since it was
+  // computed: an upper bound (complete values only) or a lower bound (partial ones too: they are
+  // at most the full residual). False when there is no such value.
+  auto cachedBound = [&](int v, int segment, const Eigen::Vector4d& xh, bool upper,
+                       double& bound) {
+    const CachedResidual* e = cache.Find(v, segment);
+    if (!e || (upper && !e->Complete) || fitVersion[segment] - e->Fit > driftHistory)
+    {
+      return false;
+    }
+    double shift = 0.0;
+    for (int version = e->Fit + 1; version <= fitVersion[segment]; ++version)
+    {
+      const Drift& d = drifts[segment][version % driftHistory];
+      if (d.Version != version)
+      {
+        return false;
+      }
+      // |G_ij| ≤ √(G_ii G_jj), so the form's rounding is far below (Σ_i |x̃_i| √G_ii)².
+      const double q = xh.dot(d.G * xh);
+      const double scale = xh.cwiseAbs().dot(d.Scale);
+      shift += std::sqrt(std::max(0.0, q) + 1e-12 * scale * scale);
+    }
+    const double root = std::sqrt(e->Value);
+    bound = upper ? (root + shift) * (root + shift)
+                  : (root > shift ? (root - shift) * (root - shift) : 0.0);
+    return true;
+  };
+  // True when the cached residuals already show, with a margin far above rounding, that every
+  // neighbouring segment predicts v worse than its own: the evaluation would find no move.
+  auto staysPut = [&](int v, int s, const Eigen::Vector3d& x) {
+    const Eigen::Vector4d xh(x[0], x[1], x[2], 1.0);
+    double ownUpper;
+    if (!cachedBound(v, s, xh, true, ownUpper))
+    {
+      return false;
+    }
+    const double absolute = 1e-12 * static_cast<double>(frames) * xh.squaredNorm();
+    for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+    {
+      const int t = current[*it];
+      double lower;
+      if (t != s &&
+        (!cachedBound(v, t, xh, false, lower) ||
+          !(lower > ownUpper + 1e-9 * (ownUpper + lower) + absolute)))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+
   // Sets target[v] (−1: no move) and gain[v] for vertex v under the current transforms.
   auto evaluate = [&](int v) {
     target[v] = -1;
@@ -340,10 +413,15 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
       return; // the same-segment neighbours are not one arc
     }
     const Eigen::Vector3d x = trajectories.RestPosition(v);
+    if (staysPut(v, s, x))
+    {
+      return;
+    }
     // A candidate's sum stops once it reaches the best so far: it could not win (exact).
     auto residual = [&](int segment, double bound) {
-      CachedResidual* entry = cache.Find(v, segment, fitVersion[segment], bound);
-      if (entry->Segment == segment && entry->Fit == fitVersion[segment])
+      CachedResidual* entry = cache.Slot(v, segment);
+      if (entry->Segment == segment && entry->Fit == fitVersion[segment] &&
+        (entry->Complete || entry->Value >= bound))
       {
         return entry->Value;
       }
@@ -478,7 +556,20 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
         residuals[s] = stats[s].Residual();
         if (!stats[s].IsEmpty())
         {
+          previousFit[s].swap(transforms[s]);
           stats[s].Solve(transforms[s]);
+          if (previousFit[s].size() == transforms[s].size())
+          {
+            Drift& d = drifts[s][fitVersion[s] % driftHistory];
+            d.Version = fitVersion[s];
+            d.G.setZero();
+            for (size_t f = 0; f < transforms[s].size(); ++f)
+            {
+              const Eigen::Matrix<double, 3, 4> change = transforms[s][f] - previousFit[s][f];
+              d.G.noalias() += change.transpose() * change;
+            }
+            d.Scale = d.G.diagonal().cwiseMax(0.0).cwiseSqrt();
+          }
         }
         dirty[s] = 0;
       }
