@@ -305,3 +305,132 @@ TEST(BoundaryRefinement, StatisticsHandedInAndOut)
   EXPECT_FALSE(s);
   EXPECT_NE(s.Message().find("frames"), std::string::npos) << s.Message();
 }
+
+namespace
+{
+/// The refinement as the header specifies it, without any of the kernel's shortcuts (statistics
+/// recomputed every round, every vertex evaluated in every pass, nothing cached or skipped).
+Labels ReferenceRefinement(const ArticulatedTube& tube, Labels labels, int rounds)
+{
+  const int n = static_cast<int>(tube.Rest.rows());
+  const VertexAdjacency adjacency = BuildVertexAdjacency(n, tube.Faces);
+  const VertexTriangles incident = BuildVertexTriangles(n, tube.Faces);
+  const std::vector<char> movable = ManifoldRingVertices(n, tube.Faces);
+  const int segments = labels.maxCoeff() + 1;
+  for (int round = 0; round < rounds; ++round)
+  {
+    std::vector<AffineFitStatistics> stats;
+    EXPECT_TRUE(
+      AffineFitStatistics::ComputeSegments(tube.Rest, tube.Frames, labels, segments, stats, 1));
+    std::vector<AffineTransforms> fits(static_cast<size_t>(segments));
+    for (int s = 0; s < segments; ++s)
+    {
+      stats[s].Solve(fits[s]);
+    }
+    int roundMoves = 0;
+    while (true)
+    {
+      std::vector<int> target(static_cast<size_t>(n), -1);
+      std::vector<double> gain(static_cast<size_t>(n), 0.0);
+      std::vector<int> candidates;
+      for (int v = 0; v < n; ++v)
+      {
+        const int s = labels[v];
+        std::set<int> others;
+        int same = 0;
+        for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+        {
+          if (labels[*it] == s)
+          {
+            ++same;
+          }
+          else
+          {
+            others.insert(labels[*it]);
+          }
+        }
+        int internal = 0;
+        for (int i = incident.Offsets[v]; i < incident.Offsets[v + 1]; ++i)
+        {
+          int inSegment = 0;
+          for (int c = 0; c < 3; ++c)
+          {
+            const int u = tube.Faces(incident.Triangles[i], c);
+            inSegment += u != v && labels[u] == s;
+          }
+          internal += inSegment == 2;
+        }
+        if (!movable[v] || others.empty() || same == 0 || internal != same - 1)
+        {
+          continue;
+        }
+        const double own = VertexResidual(v, tube.Rest, tube.Frames, fits[s]);
+        double best = own;
+        for (const int t : others)
+        {
+          const double r = VertexResidual(v, tube.Rest, tube.Frames, fits[t]);
+          if (r < best)
+          {
+            best = r;
+            target[v] = t;
+          }
+        }
+        if (target[v] >= 0)
+        {
+          gain[v] = own - best;
+          candidates.push_back(v);
+        }
+      }
+      std::stable_sort(candidates.begin(), candidates.end(),
+        [&gain](int x, int y) { return gain[x] > gain[y] || (gain[x] == gain[y] && x < y); });
+      std::vector<char> blocked(static_cast<size_t>(n), 0);
+      int moves = 0;
+      for (const int v : candidates)
+      {
+        if (blocked[v])
+        {
+          continue;
+        }
+        blocked[v] = 1;
+        for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
+        {
+          blocked[*it] = 1;
+        }
+        labels[v] = target[v];
+        ++moves;
+      }
+      if (moves == 0)
+      {
+        break;
+      }
+      roundMoves += moves;
+    }
+    if (roundMoves == 0)
+    {
+      break;
+    }
+  }
+  return labels;
+}
+} // namespace
+
+// The kernel's shortcuts (statistics updated move by move, work lists, cached and bounded
+// residuals, skipped vertices) change no decision: the same labels as the plain refinement.
+TEST(BoundaryRefinement, SameLabelsAsThePlainRefinement)
+{
+  for (const int shift : { 2, 3 })
+  {
+    const ArticulatedTube tube = MakeArticulatedTube(4, 6, 12, 8, 0.03);
+    const Labels start = ShiftedParts(tube, 12, 6, shift);
+    for (const int rounds : { 1, 3, 10 })
+    {
+      Labels refined;
+      BoundaryRefinementResult result;
+      ASSERT_TRUE(
+        RefineBoundaries(tube.Rest, tube.Frames, tube.Faces, start, rounds, refined, result, 1));
+      EXPECT_GT(result.MovedVertices, 0);
+      EXPECT_EQ(refined, ReferenceRefinement(tube, start, rounds))
+        << "shift " << shift << ", " << rounds << " rounds";
+    }
+  }
+}
