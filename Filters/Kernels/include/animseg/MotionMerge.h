@@ -33,7 +33,7 @@
  * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
  * several trees). Measured with `animseg segment --clusters 20` (multi-level factor 16;
  * scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.749 /
- * 5.954 / 4.289 / 3.387 / 2.663, elephant-gallop 7.438 / 5.019 / 3.780 / 3.103 / 2.586 / 2.030,
+ * 5.954 / 4.289 / 3.387 / 2.663, elephant-gallop 7.438 / 5.019 / 3.784 / 3.103 / 2.586 / 2.030,
  * below the bottom-up baseline made connected and refined (11.625 / 7.775 / 5.955 / 4.446 /
  * 3.515 / 2.675 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
  * horse by 1e-5 relative only (every candidate and the baseline reach nearly the same refined
