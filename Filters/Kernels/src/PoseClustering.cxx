@@ -29,6 +29,12 @@ Status PoseClusteringTopology::Build(int numberOfVertices, const Triangles& tria
   }
   this->Adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
   this->ComponentCount = ConnectedComponents(this->Adjacency, this->Components);
+  this->LowerDegree.resize(static_cast<size_t>(numberOfVertices));
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    this->LowerDegree[v] = static_cast<int>(
+      std::lower_bound(this->Adjacency.Begin(v), this->Adjacency.End(v), v) - this->Adjacency.Begin(v));
+  }
   return Status::Ok();
 }
 
@@ -57,72 +63,91 @@ struct Problem
   }
 };
 
-/// Weighted total and sum of squared deviations from the weighted mean of a vertex set.
-void ClusterStatistics(const Problem& problem, const std::vector<int>& members, double& weight,
-  double& sse, std::vector<double>& mean)
+/// A vertex set's weighted total, weighted mean feature and sum of squared deviations from it.
+struct ClusterStatistics
 {
-  const int d = problem.D;
-  mean.assign(static_cast<size_t>(d), 0.0);
-  weight = 0.0;
-  for (const int v : members)
+  double Weight = 0.0;
+  double Sse = 0.0;
+  std::vector<double> Mean; ///< D; the weighted feature sum until Finish
+
+  void Start(int d)
+  {
+    this->Weight = 0.0;
+    this->Mean.assign(static_cast<size_t>(d), 0.0);
+  }
+
+  /// Adds a member to the sums; members are added in the set's order.
+  void Add(const Problem& problem, int v)
   {
     const double w = problem.W[v];
     const double* f = problem.Feature(v);
-    weight += w;
-    for (int k = 0; k < d; ++k)
+    this->Weight += w;
+    for (int k = 0; k < problem.D; ++k)
     {
-      mean[k] += w * f[k];
+      this->Mean[k] += w * f[k];
     }
   }
-  for (int k = 0; k < d; ++k)
+
+  /// The mean from the sums, then the squared deviations from it (a second pass over the set).
+  void Finish(const Problem& problem, const std::vector<int>& members)
   {
-    mean[k] /= weight;
+    for (int k = 0; k < problem.D; ++k)
+    {
+      this->Mean[k] /= this->Weight;
+    }
+    this->Sse = 0.0;
+    for (const int v : members)
+    {
+      this->Sse += problem.W[v] * problem.Distance2(v, this->Mean.data());
+    }
   }
-  sse = 0.0;
-  for (const int v : members)
+
+  void Compute(const Problem& problem, const std::vector<int>& members)
   {
-    sse += problem.W[v] * problem.Distance2(v, mean.data());
+    this->Start(problem.D);
+    for (const int v : members)
+    {
+      this->Add(problem, v);
+    }
+    this->Finish(problem, members);
   }
-}
+};
 
 // ---------------------------------------------------------------------------------------------
 // Top-down splitting
 class TopDownSplitter
 {
 public:
-  TopDownSplitter(const Problem& problem, int iterations)
+  TopDownSplitter(const Problem& problem, const PoseClusteringTopology& topology, int iterations)
     : P(problem)
+    , Topology(topology)
     , Iterations(iterations)
-    , Local(static_cast<size_t>(problem.N), -1)
+    , Member(static_cast<size_t>(problem.N), -1)
     , Centred(static_cast<size_t>(problem.D))
   {
-    // Adjacency rows are sorted: the neighbours above each vertex are a suffix of its row.
-    const VertexAdjacency& adjacency = *problem.Adjacency;
-    this->Higher.resize(static_cast<size_t>(problem.N));
-    for (int v = 0; v < problem.N; ++v)
-    {
-      this->Higher[v] = std::upper_bound(adjacency.Begin(v), adjacency.End(v), v);
-    }
   }
 
-  /// Splits a connected cluster of >= 2 vertices, whose weighted mean feature is `mean` (as
-  /// ClusterStatistics computes it), into two connected non-empty parts.
-  void Split(const std::vector<int>& members, const std::vector<double>& mean,
-    std::vector<int>& first, std::vector<int>& second);
+  /// Splits a connected cluster of >= 2 vertices, with its statistics, into two connected
+  /// non-empty parts, with theirs (the same values as ClusterStatistics::Compute on each part).
+  void Split(const std::vector<int>& members, const ClusterStatistics& statistics,
+    std::vector<int>& first, ClusterStatistics& firstStatistics, std::vector<int>& second,
+    ClusterStatistics& secondStatistics);
 
 private:
   void Project(const std::vector<int>& members, const double* mean);
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
-  void TwoMeans(const std::vector<int>& members);
+  void TwoMeans(const std::vector<int>& members, double weight);
   int Root(int i);
   int Pieces(const std::vector<int>& members);
   void MergePieces(const std::vector<int>& members, int pieceCount);
 
   const Problem& P;
+  const PoseClusteringTopology& Topology;
   int Iterations;
-  std::vector<int> Local;   ///< vertex -> index in the cluster being split, else -1
-  std::vector<const int*> Higher; ///< per vertex, its first neighbour of a higher index
+  /// vertex -> 2 * its index in the cluster being split + its side (0 until Pieces), else -1:
+  /// one load gives a neighbour's index and side
+  std::vector<int> Member;
   std::vector<double> X;    ///< projection per local index
   std::vector<char> Side;   ///< 0/1 per local index
   std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
@@ -203,8 +228,9 @@ int TopDownSplitter::Bfs(const std::vector<int>& members, int sourceLocal, std::
     }
     for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
     {
-      const int j = this->Local[*it];
-      if (j >= 0 && distance[j] < 0)
+      const int tag = this->Member[*it];
+      const int j = tag >> 1;
+      if (tag >= 0 && distance[j] < 0)
       {
         distance[j] = distance[i] + 1;
         this->Queue.push_back(j);
@@ -216,6 +242,10 @@ int TopDownSplitter::Bfs(const std::vector<int>& members, int sourceLocal, std::
 
 void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
 {
+  for (size_t i = 0; i < members.size(); ++i)
+  {
+    this->Member[members[i]] = 2 * static_cast<int>(i);
+  }
   std::vector<int> distance;
   const int end = this->Bfs(members, 0, distance);
   this->Bfs(members, end, distance);
@@ -225,22 +255,21 @@ void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
   }
 }
 
-void TopDownSplitter::TwoMeans(const std::vector<int>& members)
+void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
 {
   // Each side's sums are accumulated in member order, as a plain loop over w[side] would, but
   // in registers, over the weights and weighted projections computed once, and without a branch
   // on the side (adding 0.0 leaves a sum unchanged; this is the inner loop of the top-down
-  // clustering).
+  // clustering). `weight` is the members' total weight, summed in member order.
   const int m = static_cast<int>(members.size());
   this->Weight.resize(static_cast<size_t>(m));
   this->WeightedX.resize(static_cast<size_t>(m));
-  double weight = 0.0, sum = 0.0;
+  double sum = 0.0;
   for (int i = 0; i < m; ++i)
   {
     const double wi = this->P.W[members[i]];
     this->Weight[i] = wi;
     this->WeightedX[i] = wi * this->X[i];
-    weight += wi;
     sum += this->WeightedX[i];
   }
   const double threshold = sum / weight;
@@ -311,21 +340,26 @@ int TopDownSplitter::Pieces(const std::vector<int>& members)
   {
     this->Parent[i] = i;
   }
+  for (int i = 0; i < m; ++i)
+  {
+    this->Member[members[i]] = 2 * i + this->Side[i];
+  }
   this->CrossEdges.clear();
   for (int i = 0; i < m; ++i)
   {
     const int u = members[i];
-    const char side = this->Side[i];
+    const int side = this->Side[i];
     int root = -1; // of i, found at its first union
     // Each edge once, from its lower vertex.
-    for (const int* it = this->Higher[u]; it != this->P.Adjacency->End(u); ++it)
+    for (const int* it = this->Topology.BeginHigher(u); it != this->P.Adjacency->End(u); ++it)
     {
-      const int j = this->Local[*it];
-      if (j < 0)
+      const int tag = this->Member[*it];
+      if (tag < 0)
       {
         continue;
       }
-      if (this->Side[j] != side)
+      const int j = tag >> 1;
+      if ((tag & 1) != side)
       {
         this->CrossEdges.emplace_back(i, j);
         continue;
@@ -440,37 +474,40 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
   }
 }
 
-void TopDownSplitter::Split(const std::vector<int>& members, const std::vector<double>& mean,
-  std::vector<int>& first, std::vector<int>& second)
+void TopDownSplitter::Split(const std::vector<int>& members, const ClusterStatistics& statistics,
+  std::vector<int>& first, ClusterStatistics& firstStatistics, std::vector<int>& second,
+  ClusterStatistics& secondStatistics)
 {
   const int m = static_cast<int>(members.size());
-  for (int i = 0; i < m; ++i)
-  {
-    this->Local[members[i]] = i;
-  }
-  this->Project(members, mean.data());
+  this->Project(members, statistics.Mean.data());
   const auto range = std::minmax_element(this->X.begin(), this->X.end());
   if (!(*range.first < *range.second))
   {
     this->GeometricProjection(members);
   }
-  this->TwoMeans(members);
+  this->TwoMeans(members, statistics.Weight);
   const int pieceCount = this->Pieces(members);
   if (pieceCount > 2)
   {
     this->MergePieces(members, pieceCount);
   }
+  // The parts' sums while partitioning: each part's members are added in its order, as
+  // ClusterStatistics::Compute adds them.
   first.clear();
   second.clear();
+  firstStatistics.Start(this->P.D);
+  secondStatistics.Start(this->P.D);
   const int firstPiece = this->Piece[0];
   for (int i = 0; i < m; ++i)
   {
-    (this->Piece[i] == firstPiece ? first : second).push_back(members[i]);
+    const int v = members[i];
+    const bool inFirst = this->Piece[i] == firstPiece;
+    (inFirst ? first : second).push_back(v);
+    (inFirst ? firstStatistics : secondStatistics).Add(this->P, v);
+    this->Member[v] = -1;
   }
-  for (int i = 0; i < m; ++i)
-  {
-    this->Local[members[i]] = -1;
-  }
+  firstStatistics.Finish(this->P, first);
+  secondStatistics.Finish(this->P, second);
 }
 
 void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topology, int k,
@@ -481,14 +518,14 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
   {
     clusters[topology.GetComponents()[v]].push_back(v);
   }
-  std::vector<double> weight(clusters.size()), sse(clusters.size());
-  std::vector<std::vector<double>> mean(clusters.size()); // kept for the split's projection
+  std::vector<ClusterStatistics> statistics(clusters.size()); // the mean for the split's projection
   for (size_t c = 0; c < clusters.size(); ++c)
   {
-    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean[c]);
+    statistics[c].Compute(problem, clusters[c]);
   }
-  TopDownSplitter splitter(problem, iterations);
+  TopDownSplitter splitter(problem, topology, iterations);
   std::vector<int> first, second;
+  ClusterStatistics firstStatistics, secondStatistics;
   while (static_cast<int>(clusters.size()) < k)
   {
     int chosen = -1;
@@ -498,7 +535,9 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
       {
         continue;
       }
-      if (chosen < 0 || sse[c] > sse[chosen] || (sse[c] == sse[chosen] && weight[c] > weight[chosen]))
+      const ClusterStatistics& candidate = statistics[c];
+      if (chosen < 0 || candidate.Sse > statistics[chosen].Sse ||
+        (candidate.Sse == statistics[chosen].Sse && candidate.Weight > statistics[chosen].Weight))
       {
         chosen = static_cast<int>(c);
       }
@@ -507,14 +546,12 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
     {
       break; // every cluster is a single vertex (cannot happen for k <= #V)
     }
-    splitter.Split(clusters[chosen], mean[chosen], first, second);
+    splitter.Split(
+      clusters[chosen], statistics[chosen], first, firstStatistics, second, secondStatistics);
     clusters[chosen].swap(first);
     clusters.push_back(second);
-    weight.push_back(0.0);
-    sse.push_back(0.0);
-    mean.emplace_back();
-    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean[chosen]);
-    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean.back());
+    std::swap(statistics[chosen], firstStatistics);
+    statistics.push_back(secondStatistics);
   }
   labels.resize(problem.N);
   for (size_t c = 0; c < clusters.size(); ++c)

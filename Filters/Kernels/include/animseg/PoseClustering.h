@@ -87,11 +87,15 @@ public:
   /// Connected component of each vertex (ids in the order of their smallest vertex).
   const Labels& GetComponents() const { return this->Components; }
   int NumberOfComponents() const { return this->ComponentCount; }
+  /// The neighbours of v above v: the suffix [BeginHigher(v), GetAdjacency().End(v)) of its
+  /// sorted row (each edge once, from its lower vertex).
+  const int* BeginHigher(int v) const { return this->Adjacency.Begin(v) + this->LowerDegree[v]; }
 
 private:
   VertexAdjacency Adjacency;
   Labels Components;
   int ComponentCount = 0;
+  std::vector<int> LowerDegree; ///< per vertex, its number of neighbours below it
 };
 
 /// The checks of ClusterPose on the parameters alone: K in [1, #V], iterations >= 1.
