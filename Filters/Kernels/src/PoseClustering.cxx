@@ -138,15 +138,16 @@ private:
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
   void TwoMeans(const std::vector<int>& members, double weight);
-  int Root(int i);
+  static int Root(int* parent, int i);
   int Pieces(const std::vector<int>& members);
   void MergePieces(const std::vector<int>& members, int pieceCount);
 
   const Problem& P;
   const PoseClusteringTopology& Topology;
   int Iterations;
-  /// vertex -> 2 * its index in the cluster being split + its side (0 until Pieces), else -1:
-  /// one load gives a neighbour's index and side
+  /// vertex -> 2 * its index in the cluster being split + its side, else -1 (one load gives a
+  /// neighbour's index and side); set by Pieces (and with side 0 by GeometricProjection before
+  /// it), reset by Split
   std::vector<int> Member;
   std::vector<double> X;    ///< projection per local index
   std::vector<char> Side;   ///< 0/1 per local index
@@ -274,19 +275,26 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
   }
   const double threshold = sum / weight;
   this->Side.resize(static_cast<size_t>(m));
+  this->NextSide.resize(static_cast<size_t>(m));
+  // Plain pointers: a char store may alias a vector's own pointers, which would then be
+  // reloaded at every element.
+  const double* x = this->X.data();
+  const double* vertexWeight = this->Weight.data();
+  const double* weightedX = this->WeightedX.data();
+  char* side = this->Side.data();
+  char* nextSide = this->NextSide.data();
   for (int i = 0; i < m; ++i)
   {
-    this->Side[i] = this->X[i] >= threshold ? 1 : 0;
+    side[i] = x[i] >= threshold ? 1 : 0;
   }
-  this->NextSide.resize(static_cast<size_t>(m));
   for (int it = 0; it < this->Iterations; ++it)
   {
     double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
     for (int i = 0; i < m; ++i)
     {
-      const bool one = this->Side[i] != 0;
-      const double wi = this->Weight[i];
-      const double wx = this->WeightedX[i];
+      const bool one = side[i] != 0;
+      const double wi = vertexWeight[i];
+      const double wx = weightedX[i];
       w1 += one ? wi : 0.0;
       s1 += one ? wx : 0.0;
       w0 += one ? 0.0 : wi;
@@ -301,15 +309,16 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
     int changes = 0; // counted rather than or-ed with a short circuit: the loop vectorises
     for (int i = 0; i < m; ++i)
     {
-      const char side = this->X[i] >= next ? 1 : 0;
-      ones += side;
-      changes += side != this->Side[i];
-      this->NextSide[i] = side;
+      const char nextSideOfI = x[i] >= next ? 1 : 0;
+      ones += nextSideOfI;
+      changes += nextSideOfI != side[i];
+      nextSide[i] = nextSideOfI;
     }
     if (ones == 0 || ones == m)
     {
       break; // cannot happen in exact arithmetic; keep the previous threshold
     }
+    std::swap(side, nextSide);
     this->Side.swap(this->NextSide);
     if (changes == 0)
     {
@@ -318,12 +327,12 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
   }
 }
 
-int TopDownSplitter::Root(int i)
+int TopDownSplitter::Root(int* parent, int i)
 {
-  while (this->Parent[i] != i)
+  while (parent[i] != i)
   {
-    this->Parent[i] = this->Parent[this->Parent[i]]; // path halving keeps Parent[i] <= i
-    i = this->Parent[i];
+    parent[i] = parent[parent[i]]; // path halving keeps parent[i] <= i
+    i = parent[i];
   }
   return i;
 }
@@ -334,55 +343,60 @@ int TopDownSplitter::Pieces(const std::vector<int>& members)
   // stream through the adjacency, where a breadth-first search jumps around it). Each set's root
   // is its smallest member, and pieces are numbered in the order of their smallest member: the
   // numbering of a breadth-first search started from each unlabelled member in turn.
+  // Plain pointers: the stores into Parent may alias the vectors' own pointers, which would
+  // then be reloaded at every edge.
   const int m = static_cast<int>(members.size());
   this->Parent.resize(static_cast<size_t>(m));
+  int* parent = this->Parent.data();
+  int* member = this->Member.data();
+  const char* side = this->Side.data();
   for (int i = 0; i < m; ++i)
   {
-    this->Parent[i] = i;
-  }
-  for (int i = 0; i < m; ++i)
-  {
-    this->Member[members[i]] = 2 * i + this->Side[i];
+    parent[i] = i;
+    member[members[i]] = 2 * i + side[i];
   }
   this->CrossEdges.clear();
+  const VertexAdjacency& adjacency = *this->P.Adjacency;
   for (int i = 0; i < m; ++i)
   {
     const int u = members[i];
-    const int side = this->Side[i];
+    const int sideOfI = side[i];
     int root = -1; // of i, found at its first union
     // Each edge once, from its lower vertex.
-    for (const int* it = this->Topology.BeginHigher(u); it != this->P.Adjacency->End(u); ++it)
+    const int* end = adjacency.End(u);
+    for (const int* it = this->Topology.BeginHigher(u); it != end; ++it)
     {
-      const int tag = this->Member[*it];
+      const int tag = member[*it];
       if (tag < 0)
       {
         continue;
       }
       const int j = tag >> 1;
-      if ((tag & 1) != side)
+      if ((tag & 1) != sideOfI)
       {
         this->CrossEdges.emplace_back(i, j);
         continue;
       }
       if (root < 0)
       {
-        root = this->Root(i);
+        root = Root(parent, i);
       }
-      const int other = this->Root(j);
+      const int other = Root(parent, j);
       if (other != root)
       {
-        this->Parent[std::max(root, other)] = std::min(root, other);
+        parent[std::max(root, other)] = std::min(root, other);
         root = std::min(root, other);
       }
     }
   }
   this->Piece.resize(static_cast<size_t>(m));
+  int* piece = this->Piece.data();
   int count = 0;
   for (int i = 0; i < m; ++i)
   {
-    // Parent[i] < i is already a root here: its own parent was resolved earlier in this loop.
-    this->Parent[i] = this->Parent[this->Parent[i]];
-    this->Piece[i] = this->Parent[i] == i ? count++ : this->Piece[this->Parent[i]];
+    // parent[i] < i is already a root here: its own parent was resolved earlier in this loop.
+    parent[i] = parent[parent[i]];
+    piece[i] = parent[i] == i ? count++ : piece[parent[i]];
   }
   return count;
 }
