@@ -259,9 +259,11 @@ void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
 void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
 {
   // Each side's sums are accumulated in member order, as a plain loop over w[side] would, but
-  // in registers, over the weights and weighted projections computed once, and without a branch
-  // on the side (adding 0.0 leaves a sum unchanged; this is the inner loop of the top-down
-  // clustering). `weight` is the members' total weight, summed in member order.
+  // in registers, over the weights and weighted projections computed once. A branch on the side
+  // rather than adding 0.0 to the other side's sums: the sides come in runs along the members,
+  // so it predicts well, and each side's additions then wait only on that side's previous ones
+  // (this is the inner loop of the top-down clustering). `weight` is the members' total weight,
+  // summed in member order.
   const int m = static_cast<int>(members.size());
   this->Weight.resize(static_cast<size_t>(m));
   this->WeightedX.resize(static_cast<size_t>(m));
@@ -292,13 +294,16 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
     double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
     for (int i = 0; i < m; ++i)
     {
-      const bool one = side[i] != 0;
-      const double wi = vertexWeight[i];
-      const double wx = weightedX[i];
-      w1 += one ? wi : 0.0;
-      s1 += one ? wx : 0.0;
-      w0 += one ? 0.0 : wi;
-      s0 += one ? 0.0 : wx;
+      if (side[i] != 0)
+      {
+        w1 += vertexWeight[i];
+        s1 += weightedX[i];
+      }
+      else
+      {
+        w0 += vertexWeight[i];
+        s0 += weightedX[i];
+      }
     }
     if (!(w0 > 0.0) || !(w1 > 0.0))
     {
