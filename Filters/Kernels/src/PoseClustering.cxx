@@ -29,6 +29,12 @@ Status PoseClusteringTopology::Build(int numberOfVertices, const Triangles& tria
   }
   this->Adjacency = BuildVertexAdjacency(numberOfVertices, triangles);
   this->ComponentCount = ConnectedComponents(this->Adjacency, this->Components);
+  this->LowerDegree.resize(static_cast<size_t>(numberOfVertices));
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    this->LowerDegree[v] = static_cast<int>(
+      std::lower_bound(this->Adjacency.Begin(v), this->Adjacency.End(v), v) - this->Adjacency.Begin(v));
+  }
   return Status::Ok();
 }
 
@@ -57,72 +63,92 @@ struct Problem
   }
 };
 
-/// Weighted total and sum of squared deviations from the weighted mean of a vertex set.
-void ClusterStatistics(const Problem& problem, const std::vector<int>& members, double& weight,
-  double& sse, std::vector<double>& mean)
+/// A vertex set's weighted total, weighted mean feature and sum of squared deviations from it.
+struct ClusterStatistics
 {
-  const int d = problem.D;
-  mean.assign(static_cast<size_t>(d), 0.0);
-  weight = 0.0;
-  for (const int v : members)
+  double Weight = 0.0;
+  double Sse = 0.0;
+  std::vector<double> Mean; ///< D; the weighted feature sum until Finish
+
+  void Start(int d)
+  {
+    this->Weight = 0.0;
+    this->Mean.assign(static_cast<size_t>(d), 0.0);
+  }
+
+  /// Adds a member to the sums; members are added in the set's order.
+  void Add(const Problem& problem, int v)
   {
     const double w = problem.W[v];
     const double* f = problem.Feature(v);
-    weight += w;
-    for (int k = 0; k < d; ++k)
+    this->Weight += w;
+    for (int k = 0; k < problem.D; ++k)
     {
-      mean[k] += w * f[k];
+      this->Mean[k] += w * f[k];
     }
   }
-  for (int k = 0; k < d; ++k)
+
+  /// The mean from the sums, then the squared deviations from it (a second pass over the set).
+  void Finish(const Problem& problem, const std::vector<int>& members)
   {
-    mean[k] /= weight;
+    for (int k = 0; k < problem.D; ++k)
+    {
+      this->Mean[k] /= this->Weight;
+    }
+    this->Sse = 0.0;
+    for (const int v : members)
+    {
+      this->Sse += problem.W[v] * problem.Distance2(v, this->Mean.data());
+    }
   }
-  sse = 0.0;
-  for (const int v : members)
+
+  void Compute(const Problem& problem, const std::vector<int>& members)
   {
-    sse += problem.W[v] * problem.Distance2(v, mean.data());
+    this->Start(problem.D);
+    for (const int v : members)
+    {
+      this->Add(problem, v);
+    }
+    this->Finish(problem, members);
   }
-}
+};
 
 // ---------------------------------------------------------------------------------------------
 // Top-down splitting
 class TopDownSplitter
 {
 public:
-  TopDownSplitter(const Problem& problem, int iterations)
+  TopDownSplitter(const Problem& problem, const PoseClusteringTopology& topology, int iterations)
     : P(problem)
+    , Topology(topology)
     , Iterations(iterations)
-    , Local(static_cast<size_t>(problem.N), -1)
+    , Member(static_cast<size_t>(problem.N), -1)
     , Centred(static_cast<size_t>(problem.D))
   {
-    // Adjacency rows are sorted: the neighbours above each vertex are a suffix of its row.
-    const VertexAdjacency& adjacency = *problem.Adjacency;
-    this->Higher.resize(static_cast<size_t>(problem.N));
-    for (int v = 0; v < problem.N; ++v)
-    {
-      this->Higher[v] = std::upper_bound(adjacency.Begin(v), adjacency.End(v), v);
-    }
   }
 
-  /// Splits a connected cluster of >= 2 vertices, whose weighted mean feature is `mean` (as
-  /// ClusterStatistics computes it), into two connected non-empty parts.
-  void Split(const std::vector<int>& members, const std::vector<double>& mean,
-    std::vector<int>& first, std::vector<int>& second);
+  /// Splits a connected cluster of >= 2 vertices, with its statistics, into two connected
+  /// non-empty parts, with theirs (the same values as ClusterStatistics::Compute on each part).
+  void Split(const std::vector<int>& members, const ClusterStatistics& statistics,
+    std::vector<int>& first, ClusterStatistics& firstStatistics, std::vector<int>& second,
+    ClusterStatistics& secondStatistics);
 
 private:
   void Project(const std::vector<int>& members, const double* mean);
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
-  void TwoMeans(const std::vector<int>& members);
-  int Root(int i);
+  void TwoMeans(const std::vector<int>& members, double weight);
+  static int Root(int* parent, int i);
   int Pieces(const std::vector<int>& members);
   void MergePieces(const std::vector<int>& members, int pieceCount);
 
   const Problem& P;
+  const PoseClusteringTopology& Topology;
   int Iterations;
-  std::vector<int> Local;   ///< vertex -> index in the cluster being split, else -1
-  std::vector<const int*> Higher; ///< per vertex, its first neighbour of a higher index
+  /// vertex -> 2 * its index in the cluster being split + its side, else -1 (one load gives a
+  /// neighbour's index and side); set by Pieces (and with side 0 by GeometricProjection before
+  /// it), reset by Split
+  std::vector<int> Member;
   std::vector<double> X;    ///< projection per local index
   std::vector<char> Side;   ///< 0/1 per local index
   std::vector<char> NextSide; ///< TwoMeans' scratch: the sides of the next threshold
@@ -203,8 +229,9 @@ int TopDownSplitter::Bfs(const std::vector<int>& members, int sourceLocal, std::
     }
     for (const int* it = this->P.Adjacency->Begin(u); it != this->P.Adjacency->End(u); ++it)
     {
-      const int j = this->Local[*it];
-      if (j >= 0 && distance[j] < 0)
+      const int tag = this->Member[*it];
+      const int j = tag >> 1;
+      if (tag >= 0 && distance[j] < 0)
       {
         distance[j] = distance[i] + 1;
         this->Queue.push_back(j);
@@ -216,6 +243,10 @@ int TopDownSplitter::Bfs(const std::vector<int>& members, int sourceLocal, std::
 
 void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
 {
+  for (size_t i = 0; i < members.size(); ++i)
+  {
+    this->Member[members[i]] = 2 * static_cast<int>(i);
+  }
   std::vector<int> distance;
   const int end = this->Bfs(members, 0, distance);
   this->Bfs(members, end, distance);
@@ -225,43 +256,54 @@ void TopDownSplitter::GeometricProjection(const std::vector<int>& members)
   }
 }
 
-void TopDownSplitter::TwoMeans(const std::vector<int>& members)
+void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
 {
   // Each side's sums are accumulated in member order, as a plain loop over w[side] would, but
-  // in registers, over the weights and weighted projections computed once, and without a branch
-  // on the side (adding 0.0 leaves a sum unchanged; this is the inner loop of the top-down
-  // clustering).
+  // in registers, over the weights and weighted projections computed once. A branch on the side
+  // rather than adding 0.0 to the other side's sums: the sides come in runs along the members,
+  // so it predicts well, and each side's additions then wait only on that side's previous ones
+  // (this is the inner loop of the top-down clustering). `weight` is the members' total weight,
+  // summed in member order.
   const int m = static_cast<int>(members.size());
   this->Weight.resize(static_cast<size_t>(m));
   this->WeightedX.resize(static_cast<size_t>(m));
-  double weight = 0.0, sum = 0.0;
+  double sum = 0.0;
   for (int i = 0; i < m; ++i)
   {
     const double wi = this->P.W[members[i]];
     this->Weight[i] = wi;
     this->WeightedX[i] = wi * this->X[i];
-    weight += wi;
     sum += this->WeightedX[i];
   }
   const double threshold = sum / weight;
   this->Side.resize(static_cast<size_t>(m));
+  this->NextSide.resize(static_cast<size_t>(m));
+  // Plain pointers: a char store may alias a vector's own pointers, which would then be
+  // reloaded at every element.
+  const double* x = this->X.data();
+  const double* vertexWeight = this->Weight.data();
+  const double* weightedX = this->WeightedX.data();
+  char* side = this->Side.data();
+  char* nextSide = this->NextSide.data();
   for (int i = 0; i < m; ++i)
   {
-    this->Side[i] = this->X[i] >= threshold ? 1 : 0;
+    side[i] = x[i] >= threshold ? 1 : 0;
   }
-  this->NextSide.resize(static_cast<size_t>(m));
   for (int it = 0; it < this->Iterations; ++it)
   {
     double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
     for (int i = 0; i < m; ++i)
     {
-      const bool one = this->Side[i] != 0;
-      const double wi = this->Weight[i];
-      const double wx = this->WeightedX[i];
-      w1 += one ? wi : 0.0;
-      s1 += one ? wx : 0.0;
-      w0 += one ? 0.0 : wi;
-      s0 += one ? 0.0 : wx;
+      if (side[i] != 0)
+      {
+        w1 += vertexWeight[i];
+        s1 += weightedX[i];
+      }
+      else
+      {
+        w0 += vertexWeight[i];
+        s0 += weightedX[i];
+      }
     }
     if (!(w0 > 0.0) || !(w1 > 0.0))
     {
@@ -272,15 +314,16 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
     int changes = 0; // counted rather than or-ed with a short circuit: the loop vectorises
     for (int i = 0; i < m; ++i)
     {
-      const char side = this->X[i] >= next ? 1 : 0;
-      ones += side;
-      changes += side != this->Side[i];
-      this->NextSide[i] = side;
+      const char nextSideOfI = x[i] >= next ? 1 : 0;
+      ones += nextSideOfI;
+      changes += nextSideOfI != side[i];
+      nextSide[i] = nextSideOfI;
     }
     if (ones == 0 || ones == m)
     {
       break; // cannot happen in exact arithmetic; keep the previous threshold
     }
+    std::swap(side, nextSide);
     this->Side.swap(this->NextSide);
     if (changes == 0)
     {
@@ -289,12 +332,12 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members)
   }
 }
 
-int TopDownSplitter::Root(int i)
+int TopDownSplitter::Root(int* parent, int i)
 {
-  while (this->Parent[i] != i)
+  while (parent[i] != i)
   {
-    this->Parent[i] = this->Parent[this->Parent[i]]; // path halving keeps Parent[i] <= i
-    i = this->Parent[i];
+    parent[i] = parent[parent[i]]; // path halving keeps parent[i] <= i
+    i = parent[i];
   }
   return i;
 }
@@ -305,50 +348,60 @@ int TopDownSplitter::Pieces(const std::vector<int>& members)
   // stream through the adjacency, where a breadth-first search jumps around it). Each set's root
   // is its smallest member, and pieces are numbered in the order of their smallest member: the
   // numbering of a breadth-first search started from each unlabelled member in turn.
+  // Plain pointers: the stores into Parent may alias the vectors' own pointers, which would
+  // then be reloaded at every edge.
   const int m = static_cast<int>(members.size());
   this->Parent.resize(static_cast<size_t>(m));
+  int* parent = this->Parent.data();
+  int* member = this->Member.data();
+  const char* side = this->Side.data();
   for (int i = 0; i < m; ++i)
   {
-    this->Parent[i] = i;
+    parent[i] = i;
+    member[members[i]] = 2 * i + side[i];
   }
   this->CrossEdges.clear();
+  const VertexAdjacency& adjacency = *this->P.Adjacency;
   for (int i = 0; i < m; ++i)
   {
     const int u = members[i];
-    const char side = this->Side[i];
+    const int sideOfI = side[i];
     int root = -1; // of i, found at its first union
     // Each edge once, from its lower vertex.
-    for (const int* it = this->Higher[u]; it != this->P.Adjacency->End(u); ++it)
+    const int* end = adjacency.End(u);
+    for (const int* it = this->Topology.BeginHigher(u); it != end; ++it)
     {
-      const int j = this->Local[*it];
-      if (j < 0)
+      const int tag = member[*it];
+      if (tag < 0)
       {
         continue;
       }
-      if (this->Side[j] != side)
+      const int j = tag >> 1;
+      if ((tag & 1) != sideOfI)
       {
         this->CrossEdges.emplace_back(i, j);
         continue;
       }
       if (root < 0)
       {
-        root = this->Root(i);
+        root = Root(parent, i);
       }
-      const int other = this->Root(j);
+      const int other = Root(parent, j);
       if (other != root)
       {
-        this->Parent[std::max(root, other)] = std::min(root, other);
+        parent[std::max(root, other)] = std::min(root, other);
         root = std::min(root, other);
       }
     }
   }
   this->Piece.resize(static_cast<size_t>(m));
+  int* piece = this->Piece.data();
   int count = 0;
   for (int i = 0; i < m; ++i)
   {
-    // Parent[i] < i is already a root here: its own parent was resolved earlier in this loop.
-    this->Parent[i] = this->Parent[this->Parent[i]];
-    this->Piece[i] = this->Parent[i] == i ? count++ : this->Piece[this->Parent[i]];
+    // parent[i] < i is already a root here: its own parent was resolved earlier in this loop.
+    parent[i] = parent[parent[i]];
+    piece[i] = parent[i] == i ? count++ : piece[parent[i]];
   }
   return count;
 }
@@ -440,37 +493,40 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
   }
 }
 
-void TopDownSplitter::Split(const std::vector<int>& members, const std::vector<double>& mean,
-  std::vector<int>& first, std::vector<int>& second)
+void TopDownSplitter::Split(const std::vector<int>& members, const ClusterStatistics& statistics,
+  std::vector<int>& first, ClusterStatistics& firstStatistics, std::vector<int>& second,
+  ClusterStatistics& secondStatistics)
 {
   const int m = static_cast<int>(members.size());
-  for (int i = 0; i < m; ++i)
-  {
-    this->Local[members[i]] = i;
-  }
-  this->Project(members, mean.data());
+  this->Project(members, statistics.Mean.data());
   const auto range = std::minmax_element(this->X.begin(), this->X.end());
   if (!(*range.first < *range.second))
   {
     this->GeometricProjection(members);
   }
-  this->TwoMeans(members);
+  this->TwoMeans(members, statistics.Weight);
   const int pieceCount = this->Pieces(members);
   if (pieceCount > 2)
   {
     this->MergePieces(members, pieceCount);
   }
+  // The parts' sums while partitioning: each part's members are added in its order, as
+  // ClusterStatistics::Compute adds them.
   first.clear();
   second.clear();
+  firstStatistics.Start(this->P.D);
+  secondStatistics.Start(this->P.D);
   const int firstPiece = this->Piece[0];
   for (int i = 0; i < m; ++i)
   {
-    (this->Piece[i] == firstPiece ? first : second).push_back(members[i]);
+    const int v = members[i];
+    const bool inFirst = this->Piece[i] == firstPiece;
+    (inFirst ? first : second).push_back(v);
+    (inFirst ? firstStatistics : secondStatistics).Add(this->P, v);
+    this->Member[v] = -1;
   }
-  for (int i = 0; i < m; ++i)
-  {
-    this->Local[members[i]] = -1;
-  }
+  firstStatistics.Finish(this->P, first);
+  secondStatistics.Finish(this->P, second);
 }
 
 void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topology, int k,
@@ -481,14 +537,14 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
   {
     clusters[topology.GetComponents()[v]].push_back(v);
   }
-  std::vector<double> weight(clusters.size()), sse(clusters.size());
-  std::vector<std::vector<double>> mean(clusters.size()); // kept for the split's projection
+  std::vector<ClusterStatistics> statistics(clusters.size()); // the mean for the split's projection
   for (size_t c = 0; c < clusters.size(); ++c)
   {
-    ClusterStatistics(problem, clusters[c], weight[c], sse[c], mean[c]);
+    statistics[c].Compute(problem, clusters[c]);
   }
-  TopDownSplitter splitter(problem, iterations);
+  TopDownSplitter splitter(problem, topology, iterations);
   std::vector<int> first, second;
+  ClusterStatistics firstStatistics, secondStatistics;
   while (static_cast<int>(clusters.size()) < k)
   {
     int chosen = -1;
@@ -498,7 +554,9 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
       {
         continue;
       }
-      if (chosen < 0 || sse[c] > sse[chosen] || (sse[c] == sse[chosen] && weight[c] > weight[chosen]))
+      const ClusterStatistics& candidate = statistics[c];
+      if (chosen < 0 || candidate.Sse > statistics[chosen].Sse ||
+        (candidate.Sse == statistics[chosen].Sse && candidate.Weight > statistics[chosen].Weight))
       {
         chosen = static_cast<int>(c);
       }
@@ -507,14 +565,12 @@ void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topolo
     {
       break; // every cluster is a single vertex (cannot happen for k <= #V)
     }
-    splitter.Split(clusters[chosen], mean[chosen], first, second);
+    splitter.Split(
+      clusters[chosen], statistics[chosen], first, firstStatistics, second, secondStatistics);
     clusters[chosen].swap(first);
     clusters.push_back(second);
-    weight.push_back(0.0);
-    sse.push_back(0.0);
-    mean.emplace_back();
-    ClusterStatistics(problem, clusters[chosen], weight[chosen], sse[chosen], mean[chosen]);
-    ClusterStatistics(problem, clusters.back(), weight.back(), sse.back(), mean.back());
+    std::swap(statistics[chosen], firstStatistics);
+    statistics.push_back(secondStatistics);
   }
   labels.resize(problem.N);
   for (size_t c = 0; c < clusters.size(); ++c)
