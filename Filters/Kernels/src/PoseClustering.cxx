@@ -311,7 +311,7 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
     }
     const double next = 0.5 * (s0 / w0 + s1 / w1);
     int ones = 0;
-    int changes = 0; // counted rather than or-ed with a short circuit: the loop vectorises
+    int changes = 0; // counted, so the loop has no early exit
     for (int i = 0; i < m; ++i)
     {
       const char nextSideOfI = x[i] >= next ? 1 : 0;
