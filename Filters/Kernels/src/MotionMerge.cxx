@@ -482,26 +482,30 @@ Status MergeRefined(const Labels& segments, const VertexAdjacency& adjacency, in
   return Status::Ok();
 }
 
-/// CutAndRefine of one tree on a refinement mesh built once for all the trees.
-Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& trajectories,
-  const RefinementMesh& mesh, int numberOfSegments,
-  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
-  int numberOfThreads)
+/// The variants of CutAndRefine, in the order in which KeepBetter prefers them on ties.
+enum class RefineVariant
 {
-  result = MotionMergeRefineResult();
-  if (tree.NumberOfVertices() != trajectories.NumberOfVertices())
-  {
-    return Status::Error("the merge tree has " + std::to_string(tree.NumberOfVertices()) +
-      " vertices but the mesh has " + std::to_string(trajectories.NumberOfVertices()));
-  }
-  Labels cut;
-  Status status = tree.Cut(numberOfSegments, cut);
-  if (!status)
-  {
-    return status;
-  }
-  BoundaryRefinementParameters refine;
-  refine.MaximumIterations = parameters.RefinementIterations;
+  OneStage,   ///< cut N, refine
+  TwoStage,   ///< cut Factor·N, refine, merge to N, refine
+  MultiLevel, ///< cut Factor·N, then refine and merge by halves down to N
+};
+
+/// One variant of one tree: an independent chain of refinements and merges.
+struct RefineChain
+{
+  int Tree = 0;
+  RefineVariant Variant = RefineVariant::OneStage;
+  int StartCount = 0; ///< segments of the first cut
+  Labels Refined;     ///< the refined N segments
+  double Error = 0.0; ///< their total squared affine-fit error
+  Status Outcome = Status::Ok();
+};
+
+/// The chains that CutAndRefine runs for `tree` (see MotionMergeRefineParameters), in
+/// preference order.
+std::vector<RefineChain> PlanChains(const MotionMergeTree& tree, int treeIndex,
+  int numberOfSegments, const MotionMergeRefineParameters& parameters)
+{
   const int leaves = tree.MaximumNumberOfSegments();
   auto level = [&](double factor) {
     return static_cast<int>(std::min<double>(leaves, std::round(factor * numberOfSegments)));
@@ -511,90 +515,61 @@ Status CutAndRefineTree(const MotionMergeTree& tree, const Trajectories& traject
   const int finest = level(parameters.MultiLevelFactor);
   const bool multiLevel = parameters.MultiLevelFactor > 1.0 && finest > numberOfSegments &&
     finest > (twoStage ? finer : numberOfSegments);
-  // Refine `current` (a cut with `count` segments), then merge (by halves when `halve`, else
-  // straight to N) and refine, until N segments are refined. The statistics of the refined
-  // segments are carried through the merges into the next refinement.
-  auto levels = [&](Labels current, int count, bool halve, Labels& out, double& error) -> Status {
-    std::vector<AffineFitStatistics> statistics; // computed by the first refinement
-    while (true)
-    {
-      BoundaryRefinementResult refined;
-      Status s = RefineBoundaries(
-        trajectories, mesh, current, refine, out, refined, statistics, numberOfThreads);
-      if (!s)
-      {
-        return s;
-      }
-      error = refined.FinalError();
-      if (count == numberOfSegments)
-      {
-        return Status::Ok();
-      }
-      count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
-      s = MergeRefined(
-        out, mesh.Adjacency, count, tree.Cost, current, statistics, numberOfThreads);
-      if (!s)
-      {
-        return s;
-      }
-    }
-  };
-  Labels best;
-  bool have = false;
-  double bestError = 0.0;
-  auto consider = [&](Labels& candidate, double error, int variant) {
-    if (!have || !parameters.KeepBetter || error < bestError)
-    {
-      have = true;
-      bestError = error;
-      best.swap(candidate);
-      result.UsedTwoStage = variant == 1;
-      result.UsedMultiLevel = variant == 2;
-    }
+  std::vector<RefineChain> chains;
+  auto add = [&](RefineVariant variant, int startCount) {
+    RefineChain chain;
+    chain.Tree = treeIndex;
+    chain.Variant = variant;
+    chain.StartCount = startCount;
+    chains.push_back(std::move(chain));
   };
   if ((!twoStage && !multiLevel) || parameters.KeepBetter)
   {
-    Labels one;
-    status = levels(cut, numberOfSegments, false, one, result.OneStageError);
-    if (!status)
-    {
-      return status;
-    }
-    consider(one, result.OneStageError, 0);
+    add(RefineVariant::OneStage, numberOfSegments);
   }
   if (twoStage)
   {
-    Labels fine, two;
-    status = tree.Cut(finer, fine);
-    if (status)
-    {
-      // Refine at Factor·N, merge to N (the tree's cost), refine.
-      status = levels(fine, finer, false, two, result.TwoStageError);
-    }
-    if (!status)
-    {
-      return status;
-    }
-    consider(two, result.TwoStageError, 1);
+    add(RefineVariant::TwoStage, finer);
   }
   if (multiLevel)
   {
-    Labels fine, multi;
-    status = tree.Cut(finest, fine);
-    if (status)
-    {
-      status = levels(fine, finest, true, multi, result.MultiLevelError);
-    }
-    if (!status)
-    {
-      return status;
-    }
-    consider(multi, result.MultiLevelError, 2);
+    add(RefineVariant::MultiLevel, finest);
   }
-  result.Error = bestError;
-  labels.swap(best);
-  CompactLabels(labels);
-  return Status::Ok();
+  return chains;
+}
+
+/// Runs a chain: cut the tree at its start count, refine, then merge (by halves for the
+/// multi-level variant, else straight to N) and refine, until N segments are refined. The
+/// statistics of the refined segments are carried through the merges into the next refinement.
+void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
+  const RefinementMesh& mesh, int numberOfSegments, int refinementIterations, RefineChain& chain,
+  int numberOfThreads)
+{
+  BoundaryRefinementParameters refine;
+  refine.MaximumIterations = refinementIterations;
+  const bool halve = chain.Variant == RefineVariant::MultiLevel;
+  int count = chain.StartCount;
+  Labels current;
+  chain.Outcome = tree.Cut(count, current);
+  std::vector<AffineFitStatistics> statistics; // computed by the first refinement
+  while (chain.Outcome)
+  {
+    BoundaryRefinementResult refined;
+    chain.Outcome = RefineBoundaries(
+      trajectories, mesh, current, refine, chain.Refined, refined, statistics, numberOfThreads);
+    if (!chain.Outcome)
+    {
+      return;
+    }
+    chain.Error = refined.FinalError();
+    if (count == numberOfSegments)
+    {
+      return;
+    }
+    count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
+    chain.Outcome = MergeRefined(
+      chain.Refined, mesh.Adjacency, count, tree.Cost, current, statistics, numberOfThreads);
+  }
 }
 } // namespace
 
@@ -631,37 +606,88 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
       return Status::Error("CutAndRefine was given a null merge tree");
     }
   }
-  // The trees are independent: with several threads, each tree's CutAndRefine runs on its own
-  // share of the threads, concurrently. Every candidate is identical for any thread count, and
-  // the choice is made afterwards in tree order, so the result is too.
-  const int count = static_cast<int>(trees.size());
+  // The chains (variants of each tree) are independent: with several threads they run
+  // concurrently, the longest first (the multi-level chains cost most), each on its share of
+  // the threads. Every chain's result is identical for any thread count, and the choice is made
+  // afterwards in tree and variant order, so the result is too. (A thread per tree left one
+  // core idle for the last third: the rigid tree's chains take longer.)
   const int threads = ResolveThreadCount(numberOfThreads);
+  std::vector<RefineChain> chains;
+  for (int t = 0; t < static_cast<int>(trees.size()); ++t)
+  {
+    const MotionMergeTree& tree = *trees[t];
+    if (tree.NumberOfVertices() != trajectories.NumberOfVertices())
+    {
+      return Status::Error("the merge tree has " + std::to_string(tree.NumberOfVertices()) +
+        " vertices but the mesh has " + std::to_string(trajectories.NumberOfVertices()));
+    }
+    Labels cut;
+    const Status reachable = tree.Cut(numberOfSegments, cut); // the count's own checks
+    if (!reachable)
+    {
+      return reachable;
+    }
+    for (RefineChain& chain : PlanChains(tree, t, numberOfSegments, parameters))
+    {
+      chains.push_back(std::move(chain));
+    }
+  }
   RefinementMesh mesh;
   Status status = BuildRefinementMesh(trajectories.NumberOfVertices(), triangles, mesh, threads);
   if (!status)
   {
     return status;
   }
+  std::vector<int> order(chains.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&chains](int x, int y) {
+    return chains[x].StartCount > chains[y].StartCount;
+  });
+  const int count = static_cast<int>(chains.size());
   const int outer = std::max(1, std::min(threads, count));
   const int inner = std::max(1, threads / outer);
-  std::vector<Labels> candidates(static_cast<size_t>(count));
-  std::vector<MotionMergeRefineResult> results(static_cast<size_t>(count));
-  std::vector<Status> statuses(static_cast<size_t>(count), Status::Ok());
-#pragma omp parallel for num_threads(outer) schedule(static, 1)
-  for (int t = 0; t < count; ++t)
+#pragma omp parallel for num_threads(outer) schedule(dynamic, 1)
+  for (int i = 0; i < count; ++i)
   {
-    statuses[t] = CutAndRefineTree(*trees[t], trajectories, mesh, numberOfSegments, parameters,
-      candidates[t], results[t], inner);
+    RefineChain& chain = chains[order[i]];
+    RunChain(*trees[chain.Tree], trajectories, mesh, numberOfSegments,
+      parameters.RefinementIterations, chain, inner);
   }
-  for (int t = 0; t < count; ++t)
+  // Per tree, KeepBetter's choice among its variants (ties: the earlier variant; without
+  // KeepBetter the last one); then the tree of lowest error (ties: the earlier tree).
+  std::vector<MotionMergeRefineResult> results(trees.size());
+  std::vector<int> chosen(trees.size(), -1);
+  for (int i = 0; i < count; ++i)
   {
-    if (!statuses[t])
+    const RefineChain& chain = chains[i];
+    if (!chain.Outcome)
     {
-      return statuses[t];
+      return chain.Outcome;
+    }
+    MotionMergeRefineResult& r = results[chain.Tree];
+    switch (chain.Variant)
+    {
+      case RefineVariant::OneStage:
+        r.OneStageError = chain.Error;
+        break;
+      case RefineVariant::TwoStage:
+        r.TwoStageError = chain.Error;
+        break;
+      case RefineVariant::MultiLevel:
+        r.MultiLevelError = chain.Error;
+        break;
+    }
+    int& best = chosen[chain.Tree];
+    if (best < 0 || !parameters.KeepBetter || chain.Error < chains[best].Error)
+    {
+      best = i;
+      r.Error = chain.Error;
+      r.UsedTwoStage = chain.Variant == RefineVariant::TwoStage;
+      r.UsedMultiLevel = chain.Variant == RefineVariant::MultiLevel;
     }
   }
   int best = 0;
-  for (int t = 1; t < count; ++t)
+  for (int t = 1; t < static_cast<int>(trees.size()); ++t)
   {
     if (results[t].Error < results[best].Error)
     {
@@ -670,7 +696,8 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   }
   result = results[best];
   result.UsedTree = best;
-  labels.swap(candidates[best]);
+  labels.swap(chains[chosen[best]].Refined);
+  CompactLabels(labels);
   return Status::Ok();
 }
 
