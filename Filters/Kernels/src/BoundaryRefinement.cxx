@@ -361,15 +361,26 @@ Status Refine(const Trajectories& trajectories, const RefinementMesh& mesh, cons
       return false;
     }
     const double absolute = 1e-12 * static_cast<double>(frames) * xh.squaredNorm();
+    // Each neighbouring segment once (a ring has a few segments, each on several neighbours).
+    constexpr int remembered = 8;
+    int checked[remembered];
+    int numberChecked = 0;
     for (const int* it = adjacency.Begin(v); it != adjacency.End(v); ++it)
     {
       const int t = current[*it];
+      if (t == s || std::find(checked, checked + numberChecked, t) != checked + numberChecked)
+      {
+        continue;
+      }
       double lower;
-      if (t != s &&
-        (!cachedBound(v, t, xh, false, lower) ||
-          !(lower > ownUpper + 1e-9 * (ownUpper + lower) + absolute)))
+      if (!cachedBound(v, t, xh, false, lower) ||
+        !(lower > ownUpper + 1e-9 * (ownUpper + lower) + absolute))
       {
         return false;
+      }
+      if (numberChecked < remembered)
+      {
+        checked[numberChecked++] = t;
       }
     }
     return true;
