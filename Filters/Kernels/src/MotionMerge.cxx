@@ -220,11 +220,56 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
     std::move(start), BuildVertexAdjacency(n, triangles), cost, tree, numberOfThreads);
 }
 
-Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adjacency,
-  MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
+namespace
+{
+/// The greedy merging of one tree in two phases, so that several trees can share the threads:
+/// Start computes the leaves' residuals and the costs of the initial pairs (in parallel); Merge
+/// makes the merges one after the other, computing each new pair's cost. A merge's new pairs
+/// are few (about ten), too little work for a parallel region: under load from another process
+/// every region waits for a descheduled thread, which made the elephant's rigid tree take 22 s
+/// instead of 0.4 s when its new pairs ran in parallel. Trees therefore run concurrently, one per
+/// thread, and a merge's costs go parallel only from hundreds of new pairs.
+class MotionMergeTreeBuilder
+{
+public:
+  Status Start(MotionMergeLeaves start, const VertexAdjacency& adjacency, MotionMergeCost cost,
+    int numberOfThreads);
+  int NumberOfLeaves() const { return this->Leaves; }
+  /// The tree's merges, vertex leaves, residuals and cost (all but its leaf count, which only
+  /// the tree's friends set).
+  void Merge(MotionMergeTree& tree, int numberOfThreads);
+
+private:
+  /// The tree's cost of merging nodes x and y.
+  double MergeCost(int x, int y) const
+  {
+    const AffineFitStatistics& sx = this->Stats[this->Slot[x]];
+    const AffineFitStatistics& sy = this->Stats[this->Slot[y]];
+    return this->Rigid
+      ? AffineFitStatistics::MergedRigidResidual(sx, sy) - this->RigidResidual[x] -
+        this->RigidResidual[y]
+      : AffineFitStatistics::MergedResidual(sx, sy) - this->Residual[x] - this->Residual[y];
+  }
+
+  MotionMergeCost Cost = MotionMergeCost::Affine;
+  bool Rigid = false;
+  Labels LeafOfVertex;
+  int Leaves = 0;
+  std::vector<AffineFitStatistics> Stats; ///< by slot: a merged node takes its first part's
+  std::vector<std::vector<int>> Neighbors; ///< by node, sorted
+  /// The affine residual per node (the tree's TotalResidual) and, for the rigid cost, the rigid
+  /// residual per node (from the same statistics).
+  std::vector<double> Residual, RigidResidual;
+  std::vector<int> Slot;
+  std::vector<char> Alive;
+  double Total = 0.0;
+  std::vector<Candidate> InitialCandidates;
+};
+
+Status MotionMergeTreeBuilder::Start(MotionMergeLeaves start, const VertexAdjacency& adjacency,
+  MotionMergeCost cost, int numberOfThreads)
 {
   const int n = static_cast<int>(start.LeafOfVertex.size());
-  const bool rigid = cost == MotionMergeCost::Rigid;
   if (static_cast<int>(start.Affine.size()) != start.NumberOfLeaves)
   {
     return Status::Error("the leaves have " + std::to_string(start.Affine.size()) +
@@ -236,9 +281,13 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adja
       " vertices but the leaves " + std::to_string(n));
   }
   const int threads = ResolveThreadCount(numberOfThreads);
-  const Labels& leaf = start.LeafOfVertex;
-  const int leaves = start.NumberOfLeaves;
-  std::vector<AffineFitStatistics>& stats = start.Affine;
+  this->Cost = cost;
+  this->Rigid = cost == MotionMergeCost::Rigid;
+  this->LeafOfVertex = std::move(start.LeafOfVertex);
+  this->Leaves = start.NumberOfLeaves;
+  this->Stats = std::move(start.Affine);
+  const Labels& leaf = this->LeafOfVertex;
+  const int leaves = this->Leaves;
   // Segment adjacency from the mesh edges (sorted, unique).
   std::vector<std::pair<int, int>> pairs;
   for (int u = 0; u < n; ++u)
@@ -256,61 +305,62 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adja
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
   const int maxNodes = 2 * leaves;
-  std::vector<std::vector<int>> neighbors(static_cast<size_t>(maxNodes));
+  this->Neighbors.assign(static_cast<size_t>(maxNodes), std::vector<int>());
   for (const auto& p : pairs)
   {
-    neighbors[p.first].push_back(p.second);
-    neighbors[p.second].push_back(p.first);
+    this->Neighbors[p.first].push_back(p.second);
+    this->Neighbors[p.second].push_back(p.first);
   }
   for (int s = 0; s < leaves; ++s)
   {
-    std::sort(neighbors[s].begin(), neighbors[s].end());
+    std::sort(this->Neighbors[s].begin(), this->Neighbors[s].end());
   }
-  // The affine residual per node (the tree's TotalResidual) and, for the rigid cost, the rigid
-  // residual per node (from the same statistics).
-  std::vector<double> residual(static_cast<size_t>(maxNodes), 0.0);
-  std::vector<double> rigidResidual(rigid ? static_cast<size_t>(maxNodes) : 0, 0.0);
-  std::vector<int> slot(static_cast<size_t>(maxNodes), -1);
-  std::vector<char> alive(static_cast<size_t>(maxNodes), 0);
+  this->Residual.assign(static_cast<size_t>(maxNodes), 0.0);
+  this->RigidResidual.assign(this->Rigid ? static_cast<size_t>(maxNodes) : 0, 0.0);
+  this->Slot.assign(static_cast<size_t>(maxNodes), -1);
+  this->Alive.assign(static_cast<size_t>(maxNodes), 0);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int s = 0; s < leaves; ++s)
   {
-    residual[s] = stats[s].Residual();
-    if (rigid)
+    this->Residual[s] = this->Stats[s].Residual();
+    if (this->Rigid)
     {
-      rigidResidual[s] = stats[s].RigidResidual();
+      this->RigidResidual[s] = this->Stats[s].RigidResidual();
     }
   }
-  double total = 0.0;
+  this->Total = 0.0;
   for (int s = 0; s < leaves; ++s)
   {
-    slot[s] = s;
-    alive[s] = 1;
-    total += residual[s];
+    this->Slot[s] = s;
+    this->Alive[s] = 1;
+    this->Total += this->Residual[s];
   }
-
-  std::vector<Candidate> initialCandidates(pairs.size());
+  this->InitialCandidates.resize(pairs.size());
   const long long pairCount = static_cast<long long>(pairs.size());
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
   for (long long i = 0; i < pairCount; ++i)
   {
     const int a = pairs[i].first, b = pairs[i].second;
-    const double increase = rigid
-      ? AffineFitStatistics::MergedRigidResidual(stats[a], stats[b]) - rigidResidual[a] -
-        rigidResidual[b]
-      : AffineFitStatistics::MergedResidual(stats[a], stats[b]) - residual[a] - residual[b];
-    initialCandidates[i] = Candidate{ increase, a, b };
+    this->InitialCandidates[i] = Candidate{ this->MergeCost(a, b), a, b };
   }
-  std::priority_queue<Candidate, std::vector<Candidate>, CandidateAfter> queue(
-    CandidateAfter(), std::move(initialCandidates));
+  return Status::Ok();
+}
 
-  tree.LeafOfVertex = leaf;
+void MotionMergeTreeBuilder::Merge(MotionMergeTree& tree, int numberOfThreads)
+{
+  const int threads = ResolveThreadCount(numberOfThreads);
+  const int leaves = this->Leaves;
+  std::priority_queue<Candidate, std::vector<Candidate>, CandidateAfter> queue(
+    CandidateAfter(), std::move(this->InitialCandidates));
   tree.Steps.clear();
   tree.Steps.reserve(static_cast<size_t>(std::max(0, leaves - 1)));
-  tree.InitialResidual = total;
-  tree.Cost = cost;
-  tree.Leaves = leaves;
+  tree.InitialResidual = this->Total;
+  tree.Cost = this->Cost;
 
+  std::vector<std::vector<int>>& neighbors = this->Neighbors;
+  std::vector<AffineFitStatistics>& stats = this->Stats;
+  std::vector<int>& slot = this->Slot;
+  std::vector<char>& alive = this->Alive;
   int next = leaves;
   std::vector<double> newCosts;
   while (!queue.empty())
@@ -325,21 +375,21 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adja
     AffineFitStatistics& sa = stats[slot[a]];
     sa.Merge(stats[slot[b]]);
     stats[slot[b]] = AffineFitStatistics(); // release the memory
-    residual[c] = sa.Residual();
-    if (rigid)
+    this->Residual[c] = sa.Residual();
+    if (this->Rigid)
     {
-      rigidResidual[c] = sa.RigidResidual();
+      this->RigidResidual[c] = sa.RigidResidual();
     }
     slot[c] = slot[a];
     alive[a] = alive[b] = 0;
     alive[c] = 1;
-    total += residual[c] - residual[a] - residual[b];
+    this->Total += this->Residual[c] - this->Residual[a] - this->Residual[b];
     MotionMergeStep step;
     step.First = a;
     step.Second = b;
     step.Result = c;
     step.Cost = top.Cost;
-    step.TotalResidual = total;
+    step.TotalResidual = this->Total;
     tree.Steps.push_back(step);
 
     // Neighbours of c: the union of a's and b's, without a and b (all sorted).
@@ -356,26 +406,32 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adja
     }
     const int count = static_cast<int>(nc.size());
     newCosts.assign(static_cast<size_t>(count), 0.0);
-    // A rigid cost (a 3x3 eigenvalue problem per frame) is worth a parallel region from a few
-    // neighbours on (measured: elephant rigid tree 0.36 -> 0.28 s on 2 threads); an affine one
-    // only from hundreds.
-    const bool parallel = rigid ? count >= 4 : count > 256;
-#pragma omp parallel for num_threads(threads) schedule(static) if (parallel)
+#pragma omp parallel for num_threads(threads) schedule(static) if (count > 256)
     for (int i = 0; i < count; ++i)
     {
-      const int x = nc[i];
-      newCosts[i] = rigid
-        ? AffineFitStatistics::MergedRigidResidual(stats[slot[x]], stats[slot[c]]) -
-          rigidResidual[x] - rigidResidual[c]
-        : AffineFitStatistics::MergedResidual(stats[slot[x]], stats[slot[c]]) - residual[x] -
-          residual[c];
+      newCosts[i] = this->MergeCost(nc[i], c);
     }
     for (int i = 0; i < count; ++i)
     {
       queue.push(Candidate{ newCosts[i], nc[i], c });
     }
   }
-  return Status::Ok();
+  tree.LeafOfVertex = std::move(this->LeafOfVertex);
+  *this = MotionMergeTreeBuilder(); // the statistics' memory back
+}
+} // namespace
+
+Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adjacency,
+  MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads)
+{
+  MotionMergeTreeBuilder builder;
+  const Status status = builder.Start(std::move(start), adjacency, cost, numberOfThreads);
+  if (status)
+  {
+    tree.Leaves = builder.NumberOfLeaves();
+    builder.Merge(tree, numberOfThreads);
+  }
+  return status;
 }
 
 Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
@@ -399,21 +455,37 @@ Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triang
   {
     return Status::Error("BuildMotionMergeTrees needs at least one merge cost");
   }
+  const int n = static_cast<int>(leaves.LeafOfVertex.size());
+  Status status = CheckMesh(n, triangles);
+  if (!status)
+  {
+    return status;
+  }
+  const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
   const int count = static_cast<int>(costs.size());
-  trees.assign(costs.size(), MotionMergeTree());
-  // One after the other, each with every thread (its merge costs in parallel), each tree
-  // merging its own copy of the leaves (the last takes them). Measured on elephant-gallop with
-  // 2 threads: 0.37 s, where building the two trees concurrently on a thread each took 0.45 s
-  // (the rigid tree's merges, the longer, then ran on one thread).
-  for (int t = 0; t < count; ++t)
+  const int threads = ResolveThreadCount(numberOfThreads);
+  // Each tree's initial pairs with every thread, each tree merging its own copy of the leaves
+  // (the last takes them); then the trees' merges concurrently, a thread each. Measured on
+  // elephant-gallop with 2 threads: WALL s (one tree after the other, each merge's costs in
+  // parallel: 0.37 s unloaded, 22 s with another process on one core).
+  std::vector<MotionMergeTreeBuilder> builders(costs.size());
+  for (int t = 0; t < count && status; ++t)
   {
     MotionMergeLeaves start = t == count - 1 ? std::move(leaves) : MotionMergeLeaves(leaves);
-    const Status status =
-      BuildMotionMergeTree(std::move(start), triangles, costs[t], trees[t], numberOfThreads);
-    if (!status)
-    {
-      return status;
-    }
+    status = builders[t].Start(std::move(start), adjacency, costs[t], threads);
+  }
+  if (!status)
+  {
+    return status;
+  }
+  trees.assign(costs.size(), MotionMergeTree());
+  const int outer = std::max(1, std::min(threads, count));
+  const int inner = std::max(1, threads / outer);
+#pragma omp parallel for num_threads(outer) schedule(dynamic, 1)
+  for (int t = 0; t < count; ++t)
+  {
+    trees[t].Leaves = builders[t].NumberOfLeaves();
+    builders[t].Merge(trees[t], inner);
   }
   return Status::Ok();
 }

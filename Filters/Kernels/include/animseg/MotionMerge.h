@@ -106,6 +106,8 @@ private:
   int Leaves = 0;
   friend Status BuildMotionMergeTree(
     struct MotionMergeLeaves, const VertexAdjacency&, MotionMergeCost, MotionMergeTree&, int);
+  friend Status BuildMotionMergeTrees(struct MotionMergeLeaves&&, const Triangles&,
+    const std::vector<MotionMergeCost>&, std::vector<MotionMergeTree>&, int);
 };
 
 /// Labels 0..#V−1, one segment per vertex: the initial segmentation of the "start from vertices"
@@ -164,9 +166,9 @@ Status BuildMotionMergeTree(MotionMergeLeaves leaves, const Triangles& triangles
 Status BuildMotionMergeTree(MotionMergeLeaves leaves, const VertexAdjacency& adjacency,
   MotionMergeCost cost, MotionMergeTree& tree, int numberOfThreads = 0);
 
-/// One tree per cost in `costs` (at least one), built one after the other with every thread (a
-/// tree's merges are sequential, its merge costs run in parallel); `trees` gets one tree per
-/// cost, in order, each identical to BuildMotionMergeTree's.
+/// One tree per cost in `costs` (at least one): the initial pair costs of each with every
+/// thread, then the trees' merges concurrently (a tree's merges are sequential); `trees` gets
+/// one tree per cost, in order, each identical to BuildMotionMergeTree's.
 Status BuildMotionMergeTrees(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, const std::vector<MotionMergeCost>& costs,
   std::vector<MotionMergeTree>& trees, int numberOfThreads = 0);
