@@ -425,7 +425,8 @@ bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
 {
   vtkInternals& in = *this->Internals;
   const bool parallel = in.Ranks > 1;
-  const std::vector<animseg::MotionMergeCost> costs = animseg::DefaultPresetMergeCosts();
+  const std::vector<animseg::MotionMergeCost> costs =
+    animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations);
   animseg::Status status = animseg::Status::Ok();
   if (in.Pass == 0)
   {
@@ -757,7 +758,8 @@ int vtkAnimSegStreamedSegmentation::GetNumberOfPasses()
   // Default: the per-pose stages, one statistics pass per merge cost, the trajectories.
   return this->Method == vtkAnimSegSegmentation::FAITHFUL
     ? 1
-    : 2 + static_cast<int>(animseg::DefaultPresetMergeCosts().size());
+    : 2 + static_cast<int>(
+            animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations).size());
 }
 
 //------------------------------------------------------------------------------

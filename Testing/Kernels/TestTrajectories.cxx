@@ -142,7 +142,8 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
   }
   // Both trees at once equal each built alone.
   std::vector<MotionMergeTree> trees;
-  ASSERT_TRUE(BuildMotionMergeTrees(single, tube.Faces, initial, DefaultPresetMergeCosts(), trees, 2));
+  ASSERT_TRUE(
+    BuildMotionMergeTrees(single, tube.Faces, initial, DefaultPresetMergeCosts(10), trees, 2));
   ASSERT_EQ(trees.size(), 2u);
   MotionMergeTree rigid;
   ASSERT_TRUE(BuildMotionMergeTree(single, tube.Faces, initial, MotionMergeCost::Rigid, rigid, 1));
@@ -168,6 +169,13 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
   EXPECT_EQ(preset, byHand);
   EXPECT_EQ(animseg_test::CountLabels(preset), 4);
   EXPECT_TRUE(animseg_test::SamePartition(preset, tube.Parts));
+
+  // Without refinement the preset's result is the affine tree's cut, and only that tree is built.
+  EXPECT_EQ(DefaultPresetMergeCosts(0), std::vector<MotionMergeCost>{ MotionMergeCost::Affine });
+  Labels unrefined, cutOfAffine;
+  ASSERT_TRUE(DefaultPresetMotionMerge(single, tube.Faces, initial, 4, 0, unrefined, 2));
+  ASSERT_TRUE(trees[0].Cut(4, cutOfAffine));
+  EXPECT_EQ(unrefined, cutOfAffine);
 }
 
 TEST(OverSegmentationBuilder, WithoutThePoseLabelsGivesTheSameSegments)

@@ -773,8 +773,12 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   return Status::Ok();
 }
 
-std::vector<MotionMergeCost> DefaultPresetMergeCosts()
+std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations)
 {
+  if (refinementIterations <= 0)
+  {
+    return { MotionMergeCost::Affine };
+  }
   return { MotionMergeCost::Affine, MotionMergeCost::Rigid };
 }
 
@@ -816,7 +820,8 @@ Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangle
 {
   std::vector<MotionMergeTree> trees;
   Status status = BuildMotionMergeTrees(
-    trajectories, triangles, initial, DefaultPresetMergeCosts(), trees, numberOfThreads);
+    trajectories, triangles, initial, DefaultPresetMergeCosts(refinementIterations), trees,
+    numberOfThreads);
   if (!status)
   {
     return status;

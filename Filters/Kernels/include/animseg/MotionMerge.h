@@ -246,15 +246,16 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   int numberOfThreads = 0);
 
 /// The Default preset's merge stage (vtkAnimSegSegmentation, vtkAnimSegStreamedSegmentation):
-/// the trees of both costs (neither cost's refined cuts win at every count) ...
-std::vector<MotionMergeCost> DefaultPresetMergeCosts();
+/// the trees of both costs (neither cost's refined cuts win at every count); without refinement
+/// (refinementIterations ≤ 0) only the affine tree, whose cut is then the result ...
+std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
 /// ... cut and refined one-stage, two-stage (factor 2) and multi-level (factor 16: cut 16N,
 /// bounded by the leaves, then refine and merge by halves), keeping the lowest exact affine
 /// error. Measured: the multi-level variant is what beats the refined bottom-up baseline at the
 /// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.675; 2.683 with 8).
 MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
 
-/// The Default preset's cut of given trees (those of DefaultPresetMergeCosts(), in order):
+/// The Default preset's cut of given trees (those of DefaultPresetMergeCosts, in order):
 /// CutAndRefine with DefaultPresetRefineParameters, or with refinementIterations = 0 the cut of
 /// the first tree, exactly `numberOfSegments` segments.
 Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
@@ -262,7 +263,7 @@ Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
   int refinementIterations, Labels& labels, int numberOfThreads = 0);
 
 /// The Default preset's merge stage on stored trajectories: the trees of
-/// DefaultPresetMergeCosts(), then DefaultPresetCutAndRefine.
+/// DefaultPresetMergeCosts, then DefaultPresetCutAndRefine.
 Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
   int numberOfThreads = 0);
