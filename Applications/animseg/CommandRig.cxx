@@ -37,7 +37,11 @@ int RunRig(const Arguments& arguments)
     "0");
   commandLine.AddOption("clusters", "K",
     "segmentation: clusters per pose (0: the default pipeline's choice)", "0");
-  commandLine.AddOption("refine-iters", "N", "segmentation: boundary refinement rounds", "10");
+  commandLine.AddOption("refine-iters", "N",
+    "segmentation: boundary refinement rounds (0: the merge tree's cut; the rig's weight fit "
+    "re-decides the boundary vertices' influences, so refining the segments first changed the "
+    "rig's E_RMS by -3 % to +11 % on the benchmark animations at about 40 % of the run's time)",
+    "0");
   commandLine.AddOption("json", "FILE", "also write a machine-readable report of figures and times");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))

@@ -47,8 +47,12 @@ def test_rig_segments_first_and_reports_bad_input(tmp_path, synthetic):
     frames, rest, parts = synthetic
     fit = animseg.rig(frames, parts, rest=rest)
     assert fit.GetFittedNumberOfBones() == parts
+    refined = animseg.rig(frames, parts, rest=rest, refine_iterations=10)
+    assert refined.GetFittedNumberOfBones() == parts
     with pytest.raises(ValueError, match="bones"):
         animseg.rig(frames, 0, rest=rest)
+    with pytest.raises(ValueError, match="refine_iterations"):
+        animseg.rig(frames, parts, rest=rest, refine_iterations=-1)
     with pytest.raises(AnimSegError, match="bones requested but the segmentation has"):
         animseg.rig(frames, parts + 1, rest=rest, segment_id="TruePartId")
     with pytest.raises(AnimSegError, match="cannot write rig"):

@@ -6,12 +6,14 @@ from animseg.series import _update
 
 
 def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=-1, fps=0.0,
-        segment_id=None):
+        segment_id=None, refine_iterations=0):
     """Fits a rig with one rigid bone per segment and returns the vtkAnimSegRigFit filter.
 
     The animation is segmented into ``bones`` parts with the default pipeline
-    (vtkAnimSegSegmentation) unless ``segment_id`` names a point array of ``series`` that already
-    holds a segmentation. The filter's outputs are the rest mesh with ``JointIndices`` /
+    (vtkAnimSegSegmentation, with ``refine_iterations`` rounds of boundary refinement: 0, the merge
+    tree's cut, as ``animseg rig`` does, since the weight fit re-decides the boundary vertices'
+    influences) unless ``segment_id`` names a point array of ``series`` that already holds a
+    segmentation. The filter's outputs are the rest mesh with ``JointIndices`` /
     ``JointWeights`` (``GetRestMesh()``), the bones (``GetBoneTable()``) and the per-frame
     transforms (``GetTransformTable()``); ``GetERMS()`` / ``GetScaleFreeERMS()`` give the fitted
     skinning error. With ``output`` the rig is also written there as ``.glb`` (``fps`` 0: the
@@ -24,6 +26,8 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
         raise ValueError(f"influences must be in 1..4, got {influences}")
     if int(iterations) < 0:
         raise ValueError(f"iterations must be 0 or more, got {iterations}")
+    if int(refine_iterations) < 0:
+        raise ValueError(f"refine_iterations must be 0 or more, got {refine_iterations}")
     fit = vtkAnimSegRigFit()
     if segment_id is None:
         seg = vtkAnimSegSegmentation()
@@ -31,6 +35,7 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
         if rest is not None:
             seg.SetRestPoseData(rest)
         seg.SetNumberOfSegments(int(bones))
+        seg.SetNumberOfRefinementIterations(int(refine_iterations))
         _update(seg, "segmentation")
         fit.SetInputDataObject(0, seg.GetOutputDataObject(0))
     else:
