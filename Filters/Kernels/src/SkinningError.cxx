@@ -785,29 +785,56 @@ void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& fram
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
   const int influences = static_cast<int>(weights.Bones.cols());
+  // Blocks of vertices, each over all the frames: a block's rest positions and weights stay in
+  // cache from frame to frame, where a frame-by-frame pass re-read them from memory every frame.
+  // A frame's maximum is the first of its largest errors, over the blocks in vertex order, so it
+  // does not depend on the number of threads.
+  constexpr int blockSize = 512;
+  const int numberOfBlocks = (n + blockSize - 1) / blockSize;
   Eigen::MatrixXd errorSquared(n, k);
+  std::vector<double> blockMax(static_cast<size_t>(numberOfBlocks) * k);
+  std::vector<int> blockMaxVertex(static_cast<size_t>(numberOfBlocks) * k);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int block = 0; block < numberOfBlocks; ++block)
+  {
+    const int first = block * blockSize, last = std::min(first + blockSize, n);
+    for (int f = 0; f < k; ++f)
+    {
+      double maxValue = -1.0;
+      int maxVertex = -1;
+      for (int v = first; v < last; ++v)
+      {
+        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+        Vector3 reconstructed = Vector3::Zero();
+        for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+        {
+          reconstructed += weights.Weights(v, i) *
+            (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
+        }
+        const double e2 = (frames[f].row(v).transpose() - reconstructed).squaredNorm();
+        errorSquared(v, f) = e2;
+        if (e2 > maxValue)
+        {
+          maxValue = e2;
+          maxVertex = v;
+        }
+      }
+      blockMax[static_cast<size_t>(block) * k + f] = maxValue;
+      blockMaxVertex[static_cast<size_t>(block) * k + f] = maxVertex;
+    }
+  }
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int f = 0; f < k; ++f)
   {
     double maxValue = -1.0;
     int maxVertex = -1;
-    for (int v = 0; v < n; ++v)
+    for (int block = 0; block < numberOfBlocks; ++block)
     {
-      const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-      Vector3 reconstructed = Vector3::Zero();
-      for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+      if (blockMax[static_cast<size_t>(block) * k + f] > maxValue)
       {
-        reconstructed += weights.Weights(v, i) *
-          (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
-      }
-      const double e2 = (frames[f].row(v).transpose() - reconstructed).squaredNorm();
-      errorSquared(v, f) = e2;
-      if (e2 > maxValue)
-      {
-        maxValue = e2;
-        maxVertex = v;
+        maxValue = blockMax[static_cast<size_t>(block) * k + f];
+        maxVertex = blockMaxVertex[static_cast<size_t>(block) * k + f];
       }
     }
     frameMax[f] = std::sqrt(std::max(maxValue, 0.0));
