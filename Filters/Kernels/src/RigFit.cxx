@@ -382,9 +382,11 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
   {
     return status;
   }
+  MomentWeightFitLayout weightFitLayout;
+  PrepareMomentWeightFit(frames, bones, triangles, threads, weightFitLayout);
   SkinningWeights weights;
   FitSkinningWeightsByMoments(
-    rest, frames, bones, triangles, transforms, options.MaxInfluences, nullptr, threads, weights);
+    rest, bones, weightFitLayout, transforms, options.MaxInfluences, nullptr, threads, weights);
   EvaluateCheckedLinearBlendSkinning(
     rest, frames, bones, transforms, weights, threads, result.Error);
   result.Transforms = transforms;
@@ -396,8 +398,8 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
   {
     RefitBones(rest, frames, weights, numberOfBones, threads, transforms);
     SkinningWeights refitted;
-    FitSkinningWeightsByMoments(rest, frames, bones, triangles, transforms,
-      options.MaxInfluences, &weights, threads, refitted);
+    FitSkinningWeightsByMoments(rest, bones, weightFitLayout, transforms, options.MaxInfluences,
+      &weights, threads, refitted);
     weights = std::move(refitted);
     SkinningErrorResult error;
     EvaluateCheckedLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, error);

@@ -639,13 +639,54 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
   weights = std::move(fitted);
 }
 
-void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
-  const Labels& segments, const Triangles& triangles, const std::vector<Transform34>& bones,
-  int maxInfluences, const SkinningWeights* previous, int threads, SkinningWeights& weights)
+void PrepareMomentWeightFit(const PoseList& frames, const Labels& segments,
+  const Triangles& triangles, int threads, MomentWeightFitLayout& layout)
+{
+  const int n = static_cast<int>(segments.size());
+  const int k = static_cast<int>(frames.size());
+  layout.NumberOfFrames = k;
+  layout.Candidates = SegmentCandidates(segments, triangles);
+
+  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment.
+  constexpr int blockSize = 128;
+  std::vector<int>& order = layout.Order;
+  order.resize(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(
+    order.begin(), order.end(), [&](int x, int y) { return segments[x] < segments[y]; });
+  std::vector<int>& blockStart = layout.BlockStart;
+  blockStart.clear();
+  for (int i = 0; i < n; ++i)
+  {
+    if (i == 0 || segments[order[i]] != segments[order[i - 1]] ||
+      i - blockStart.back() == blockSize)
+    {
+      blockStart.push_back(i);
+    }
+  }
+  blockStart.push_back(n);
+  const int numberOfBlocks = static_cast<int>(blockStart.size()) - 1;
+  layout.Targets.assign(numberOfBlocks, Eigen::MatrixXd());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int block = 0; block < numberOfBlocks; ++block)
+  {
+    const int first = blockStart[block], last = blockStart[block + 1];
+    if (layout.Candidates[segments[order[first]]].size() > 1)
+    {
+      layout.Targets[block].resize(3 * k, last - first);
+      GatherTargets(
+        frames, last - first, [&](int i) { return order[first + i]; }, layout.Targets[block]);
+    }
+  }
+}
+
+void FitSkinningWeightsByMoments(const Points& rest, const Labels& segments,
+  const MomentWeightFitLayout& layout, const std::vector<Transform34>& bones, int maxInfluences,
+  const SkinningWeights* previous, int threads, SkinningWeights& weights)
 {
   const int n = static_cast<int>(rest.rows());
-  const int k = static_cast<int>(frames.size());
-  const std::vector<std::vector<int>> candidatesOf = SegmentCandidates(segments, triangles);
+  const int k = layout.NumberOfFrames;
+  const std::vector<std::vector<int>>& candidatesOf = layout.Candidates;
   const int numberOfSegments = static_cast<int>(candidatesOf.size());
 
   // Per segment: its candidates' transforms stacked over the frames (3k by 4m, bone c's columns
@@ -677,30 +718,15 @@ void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
     }
   }
 
-  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment.
-  constexpr int blockSize = 128;
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(
-    order.begin(), order.end(), [&](int x, int y) { return segments[x] < segments[y]; });
-  std::vector<int> blockStart;
-  for (int i = 0; i < n; ++i)
-  {
-    if (i == 0 || segments[order[i]] != segments[order[i - 1]] ||
-      i - blockStart.back() == blockSize)
-    {
-      blockStart.push_back(i);
-    }
-  }
-  blockStart.push_back(n);
+  const std::vector<int>& order = layout.Order;
+  const std::vector<int>& blockStart = layout.BlockStart;
   const int numberOfBlocks = static_cast<int>(blockStart.size()) - 1;
-
   SkinningWeights fitted;
   fitted.Bones.setConstant(n, maxInfluences, -1);
   fitted.Weights.setZero(n, maxInfluences);
 #pragma omp parallel num_threads(threads)
   {
-    Eigen::MatrixXd blockTargets(3 * k, blockSize), projected, g;
+    Eigen::MatrixXd projected, g;
     Eigen::VectorXd h;
     VertexWeightSolver solver;
 #pragma omp for schedule(dynamic, 1)
@@ -719,12 +745,9 @@ void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
         }
         continue;
       }
-      GatherTargets(
-        frames, last - first, [&](int i) { return order[first + i]; }, blockTargets);
       // Column i - first: sum_f T_cf^T a_vf for every candidate c (4m), one product per block.
       // Coefficient-wise (lazyProduct): Eigen's blocked product would start its own threads here.
-      projected.noalias() =
-        stacked[own].transpose().lazyProduct(blockTargets.leftCols(last - first));
+      projected.noalias() = stacked[own].transpose().lazyProduct(layout.Targets[block]);
       g.resize(m, m);
       h.resize(m);
       for (int i = first; i < last; ++i)
