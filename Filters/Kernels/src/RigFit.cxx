@@ -66,11 +66,15 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
   }
 
   // Rest centroid of each bone's vertices (the reference point of the cross-covariances), the
-  // frame-independent sums of the fit and each member's weighted offset from the centroid.
+  // frame-independent sums of the fit, each member's weighted offset from the centroid and the
+  // bone's pairs. Bone by bone, in parallel: a bone's members are in vertex order, so its sums
+  // are added in the order of a vertex-by-vertex pass.
   std::vector<Vector3> centres(numberOfBones, Vector3::Zero());
   std::vector<double> weightSquared(numberOfBones, 0.0);
   std::vector<Vector3> sumX(numberOfBones, Vector3::Zero());
   std::vector<Vector3> weightedOffset(offsets.back());
+  std::vector<std::vector<BonePair>> pairs(numberOfBones);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int b = 0; b < numberOfBones; ++b)
   {
     for (int j = offsets[b]; j < offsets[b + 1]; ++j)
@@ -78,23 +82,16 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
       centres[b] += rest.row(members[j]).transpose();
     }
     centres[b] /= std::max(offsets[b + 1] - offsets[b], 1);
+    std::vector<BonePair>& list = pairs[b];
     for (int j = offsets[b]; j < offsets[b + 1]; ++j)
     {
+      const int v = members[j];
       const double w = memberWeight[j];
-      const Vector3 d = rest.row(members[j]).transpose() - centres[b];
+      const Eigen::Vector4d x(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+      const Vector3 d = x.head<3>() - centres[b];
       weightSquared[b] += w * w;
       sumX[b] += w * w * d;
       weightedOffset[j] = w * d;
-    }
-  }
-  std::vector<std::vector<BonePair>> pairs(numberOfBones);
-  for (int v = 0; v < n; ++v)
-  {
-    const Eigen::Vector4d x(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
-    {
-      const int b = weights.Bones(v, i);
-      const Vector3 d = x.head<3>() - centres[b];
       for (int l = 0; l < influences && weights.Bones(v, l) >= 0; ++l)
       {
         const int c = weights.Bones(v, l);
@@ -102,7 +99,6 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
         {
           continue;
         }
-        auto& list = pairs[b];
         auto it =
           std::find_if(list.begin(), list.end(), [c](const BonePair& e) { return e.Other == c; });
         if (it == list.end())
@@ -110,7 +106,7 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
           it = list.emplace(list.end());
           it->Other = c;
         }
-        const Eigen::Vector4d wx = (weights.Weights(v, i) * weights.Weights(v, l)) * x;
+        const Eigen::Vector4d wx = (w * weights.Weights(v, l)) * x;
         it->Sum += wx;
         it->Moment += wx * d.transpose();
       }
