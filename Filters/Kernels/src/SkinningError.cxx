@@ -227,7 +227,8 @@ void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
       }
       const double nu = solution[p];
       Eigen::VectorXd& gradient = work.Gradient;
-      gradient = g * w - h;
+      gradient.noalias() = g * w; // into the kept buffer: `g * w - h` allocated a temporary
+      gradient -= h;
       int entering = -1;
       double most = -tolerance;
       for (int j = 0; j < m; ++j)
@@ -385,7 +386,10 @@ public:
       SimplexLeastSquares(this->GRegular, h, allowed, start, this->Work, w);
     }
     // Never worse than the vertex's own bone alone, nor than the previous weights.
-    double blended = w.dot(g * w) - 2.0 * h.dot(w);
+    // The products g w into a kept buffer: inside dot() they allocated a temporary each time.
+    Eigen::VectorXd& gw = this->GW;
+    gw.noalias() = g * w;
+    double blended = w.dot(gw) - 2.0 * h.dot(w);
     const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
     if (!(blended <= single))
     {
@@ -409,9 +413,13 @@ public:
         }
         old[it - candidates.begin()] = previous->Weights(v, i);
       }
-      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+      if (representable)
       {
-        w = old;
+        gw.noalias() = g * old;
+        if (old.dot(gw) - 2.0 * h.dot(old) < blended)
+        {
+          w = old;
+        }
       }
     }
     std::iota(order.begin(), order.end(), 0);
@@ -425,7 +433,7 @@ public:
 
 private:
   Eigen::MatrixXd GRegular;
-  Eigen::VectorXd W, Old;
+  Eigen::VectorXd W, Old, GW;
   std::vector<char> Allowed;
   std::vector<int> Order;
   SimplexWorkspace Work;
