@@ -2,13 +2,13 @@
 
 #include "AnimationChecks.h"
 #include "SkinningEvaluation.h"
-#include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 namespace animseg
 {
@@ -164,12 +164,34 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
   }
 }
 
+/// The mesh edges (u, v), u < v, whose ends are on different bones, each once, in increasing
+/// order: the edges of UniqueEdges that the hierarchy uses, in the same order, without building
+/// the whole mesh's adjacency.
+std::vector<std::pair<int, int>> BoundaryEdges(const Triangles& triangles, const Labels& bones)
+{
+  std::vector<std::pair<int, int>> edges;
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int u = triangles(t, c), v = triangles(t, (c + 1) % 3);
+      if (bones[u] != bones[v])
+      {
+        edges.emplace_back(std::min(u, v), std::max(u, v));
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 /// Parents by a maximum spanning tree of the boundary lengths (see RigFit.h) and joints.
 void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels& bones,
   int numberOfBones, int root, RigFitResult& result)
 {
   const int n = static_cast<int>(rest.rows());
-  const auto edges = UniqueEdges(BuildVertexAdjacency(n, triangles));
+  const std::vector<std::pair<int, int>> edges = BoundaryEdges(triangles, bones);
   // Boundary length of each adjacent pair (a < b), accumulated in edge order.
   std::vector<std::vector<std::pair<int, double>>> boundary(numberOfBones);
   auto addLength = [&](int a, int b, double length) {
@@ -184,16 +206,12 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
       it->second += length;
     }
   };
-  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  for (const auto& [u, v] : edges)
   {
-    const int u = edges(e, 0), v = edges(e, 1);
     const int a = bones[u], b = bones[v];
-    if (a != b)
-    {
-      const double length = (rest.row(u) - rest.row(v)).norm();
-      addLength(a, b, length);
-      addLength(b, a, length);
-    }
+    const double length = (rest.row(u) - rest.row(v)).norm();
+    addLength(a, b, length);
+    addLength(b, a, length);
   }
 
   // Prim from the root; other pieces start at their largest bone and hang from the root.
@@ -255,14 +273,13 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
 
   // Joints: the centroid of the vertices on the edges shared with the parent (each vertex once).
   std::vector<std::pair<int, int>> jointVertices; // (bone, vertex)
-  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  for (const auto& [u, v] : edges)
   {
-    const int u = edges(e, 0), v = edges(e, 1);
     const int a = bones[u], b = bones[v];
     for (const int child : { a, b })
     {
       const int other = child == a ? b : a;
-      if (a != b && result.Parent[child] == other && !pieceTop[child])
+      if (result.Parent[child] == other && !pieceTop[child])
       {
         jointVertices.emplace_back(child, u);
         jointVertices.emplace_back(child, v);
