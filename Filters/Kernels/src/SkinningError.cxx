@@ -655,13 +655,22 @@ void PrepareMomentWeightFit(const PoseList& frames, const Labels& segments,
   layout.NumberOfFrames = k;
   layout.Candidates = SegmentCandidates(segments, triangles);
 
-  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment.
+  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment (the
+  // order of a stable sort by segment, by counting).
   constexpr int blockSize = 128;
+  const int numberOfSegments = static_cast<int>(layout.Candidates.size());
+  std::vector<int> next(static_cast<size_t>(numberOfSegments) + 1, 0);
+  for (int v = 0; v < n; ++v)
+  {
+    ++next[segments[v] + 1];
+  }
+  std::partial_sum(next.begin(), next.end(), next.begin());
   std::vector<int>& order = layout.Order;
   order.resize(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(
-    order.begin(), order.end(), [&](int x, int y) { return segments[x] < segments[y]; });
+  for (int v = 0; v < n; ++v)
+  {
+    order[next[segments[v]]++] = v;
+  }
   std::vector<int>& blockStart = layout.BlockStart;
   blockStart.clear();
   for (int i = 0; i < n; ++i)
