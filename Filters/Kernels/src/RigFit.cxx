@@ -2,13 +2,13 @@
 
 #include "AnimationChecks.h"
 #include "SkinningEvaluation.h"
-#include "animseg/MeshTopology.h"
 #include "animseg/Threads.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 namespace animseg
 {
@@ -66,11 +66,15 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
   }
 
   // Rest centroid of each bone's vertices (the reference point of the cross-covariances), the
-  // frame-independent sums of the fit and each member's weighted offset from the centroid.
+  // frame-independent sums of the fit, each member's weighted offset from the centroid and the
+  // bone's pairs. Bone by bone, in parallel: a bone's members are in vertex order, so its sums
+  // are added in the order of a vertex-by-vertex pass.
   std::vector<Vector3> centres(numberOfBones, Vector3::Zero());
   std::vector<double> weightSquared(numberOfBones, 0.0);
   std::vector<Vector3> sumX(numberOfBones, Vector3::Zero());
   std::vector<Vector3> weightedOffset(offsets.back());
+  std::vector<std::vector<BonePair>> pairs(numberOfBones);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int b = 0; b < numberOfBones; ++b)
   {
     for (int j = offsets[b]; j < offsets[b + 1]; ++j)
@@ -78,23 +82,16 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
       centres[b] += rest.row(members[j]).transpose();
     }
     centres[b] /= std::max(offsets[b + 1] - offsets[b], 1);
+    std::vector<BonePair>& list = pairs[b];
     for (int j = offsets[b]; j < offsets[b + 1]; ++j)
     {
+      const int v = members[j];
       const double w = memberWeight[j];
-      const Vector3 d = rest.row(members[j]).transpose() - centres[b];
+      const Eigen::Vector4d x(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+      const Vector3 d = x.head<3>() - centres[b];
       weightSquared[b] += w * w;
       sumX[b] += w * w * d;
       weightedOffset[j] = w * d;
-    }
-  }
-  std::vector<std::vector<BonePair>> pairs(numberOfBones);
-  for (int v = 0; v < n; ++v)
-  {
-    const Eigen::Vector4d x(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
-    {
-      const int b = weights.Bones(v, i);
-      const Vector3 d = x.head<3>() - centres[b];
       for (int l = 0; l < influences && weights.Bones(v, l) >= 0; ++l)
       {
         const int c = weights.Bones(v, l);
@@ -102,7 +99,6 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
         {
           continue;
         }
-        auto& list = pairs[b];
         auto it =
           std::find_if(list.begin(), list.end(), [c](const BonePair& e) { return e.Other == c; });
         if (it == list.end())
@@ -110,7 +106,7 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
           it = list.emplace(list.end());
           it->Other = c;
         }
-        const Eigen::Vector4d wx = (weights.Weights(v, i) * weights.Weights(v, l)) * x;
+        const Eigen::Vector4d wx = (w * weights.Weights(v, l)) * x;
         it->Sum += wx;
         it->Moment += wx * d.transpose();
       }
@@ -168,12 +164,34 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
   }
 }
 
+/// The mesh edges (u, v), u < v, whose ends are on different bones, each once, in increasing
+/// order: the edges of UniqueEdges that the hierarchy uses, in the same order, without building
+/// the whole mesh's adjacency.
+std::vector<std::pair<int, int>> BoundaryEdges(const Triangles& triangles, const Labels& bones)
+{
+  std::vector<std::pair<int, int>> edges;
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int u = triangles(t, c), v = triangles(t, (c + 1) % 3);
+      if (bones[u] != bones[v])
+      {
+        edges.emplace_back(std::min(u, v), std::max(u, v));
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 /// Parents by a maximum spanning tree of the boundary lengths (see RigFit.h) and joints.
 void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels& bones,
   int numberOfBones, int root, RigFitResult& result)
 {
   const int n = static_cast<int>(rest.rows());
-  const auto edges = UniqueEdges(BuildVertexAdjacency(n, triangles));
+  const std::vector<std::pair<int, int>> edges = BoundaryEdges(triangles, bones);
   // Boundary length of each adjacent pair (a < b), accumulated in edge order.
   std::vector<std::vector<std::pair<int, double>>> boundary(numberOfBones);
   auto addLength = [&](int a, int b, double length) {
@@ -188,16 +206,12 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
       it->second += length;
     }
   };
-  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  for (const auto& [u, v] : edges)
   {
-    const int u = edges(e, 0), v = edges(e, 1);
     const int a = bones[u], b = bones[v];
-    if (a != b)
-    {
-      const double length = (rest.row(u) - rest.row(v)).norm();
-      addLength(a, b, length);
-      addLength(b, a, length);
-    }
+    const double length = (rest.row(u) - rest.row(v)).norm();
+    addLength(a, b, length);
+    addLength(b, a, length);
   }
 
   // Prim from the root; other pieces start at their largest bone and hang from the root.
@@ -259,14 +273,13 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
 
   // Joints: the centroid of the vertices on the edges shared with the parent (each vertex once).
   std::vector<std::pair<int, int>> jointVertices; // (bone, vertex)
-  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  for (const auto& [u, v] : edges)
   {
-    const int u = edges(e, 0), v = edges(e, 1);
     const int a = bones[u], b = bones[v];
     for (const int child : { a, b })
     {
       const int other = child == a ? b : a;
-      if (a != b && result.Parent[child] == other && !pieceTop[child])
+      if (result.Parent[child] == other && !pieceTop[child])
       {
         jointVertices.emplace_back(child, u);
         jointVertices.emplace_back(child, v);
@@ -382,9 +395,11 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
   {
     return status;
   }
+  MomentWeightFitLayout weightFitLayout;
+  PrepareMomentWeightFit(frames, bones, triangles, threads, weightFitLayout);
   SkinningWeights weights;
   FitSkinningWeightsByMoments(
-    rest, frames, bones, triangles, transforms, options.MaxInfluences, nullptr, threads, weights);
+    rest, bones, weightFitLayout, transforms, options.MaxInfluences, nullptr, threads, weights);
   EvaluateCheckedLinearBlendSkinning(
     rest, frames, bones, transforms, weights, threads, result.Error);
   result.Transforms = transforms;
@@ -396,8 +411,8 @@ Status FitRig(const Points& rest, const PoseList& frames, const Triangles& trian
   {
     RefitBones(rest, frames, weights, numberOfBones, threads, transforms);
     SkinningWeights refitted;
-    FitSkinningWeightsByMoments(rest, frames, bones, triangles, transforms,
-      options.MaxInfluences, &weights, threads, refitted);
+    FitSkinningWeightsByMoments(rest, bones, weightFitLayout, transforms, options.MaxInfluences,
+      &weights, threads, refitted);
     weights = std::move(refitted);
     SkinningErrorResult error;
     EvaluateCheckedLinearBlendSkinning(rest, frames, bones, transforms, weights, threads, error);

@@ -227,7 +227,8 @@ void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
       }
       const double nu = solution[p];
       Eigen::VectorXd& gradient = work.Gradient;
-      gradient = g * w - h;
+      gradient.noalias() = g * w; // into the kept buffer: `g * w - h` allocated a temporary
+      gradient -= h;
       int entering = -1;
       double most = -tolerance;
       for (int j = 0; j < m; ++j)
@@ -385,7 +386,10 @@ public:
       SimplexLeastSquares(this->GRegular, h, allowed, start, this->Work, w);
     }
     // Never worse than the vertex's own bone alone, nor than the previous weights.
-    double blended = w.dot(g * w) - 2.0 * h.dot(w);
+    // The products g w into a kept buffer: inside dot() they allocated a temporary each time.
+    Eigen::VectorXd& gw = this->GW;
+    gw.noalias() = g * w;
+    double blended = w.dot(gw) - 2.0 * h.dot(w);
     const double single = g(ownIndex, ownIndex) - 2.0 * h[ownIndex];
     if (!(blended <= single))
     {
@@ -409,9 +413,13 @@ public:
         }
         old[it - candidates.begin()] = previous->Weights(v, i);
       }
-      if (representable && old.dot(g * old) - 2.0 * h.dot(old) < blended)
+      if (representable)
       {
-        w = old;
+        gw.noalias() = g * old;
+        if (old.dot(gw) - 2.0 * h.dot(old) < blended)
+        {
+          w = old;
+        }
       }
     }
     std::iota(order.begin(), order.end(), 0);
@@ -425,7 +433,7 @@ public:
 
 private:
   Eigen::MatrixXd GRegular;
-  Eigen::VectorXd W, Old;
+  Eigen::VectorXd W, Old, GW;
   std::vector<char> Allowed;
   std::vector<int> Order;
   SimplexWorkspace Work;
@@ -639,13 +647,63 @@ void FitSkinningWeights(const Points& rest, const PoseList& frames, const Labels
   weights = std::move(fitted);
 }
 
-void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
-  const Labels& segments, const Triangles& triangles, const std::vector<Transform34>& bones,
-  int maxInfluences, const SkinningWeights* previous, int threads, SkinningWeights& weights)
+void PrepareMomentWeightFit(const PoseList& frames, const Labels& segments,
+  const Triangles& triangles, int threads, MomentWeightFitLayout& layout)
+{
+  const int n = static_cast<int>(segments.size());
+  const int k = static_cast<int>(frames.size());
+  layout.NumberOfFrames = k;
+  layout.Candidates = SegmentCandidates(segments, triangles);
+
+  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment (the
+  // order of a stable sort by segment, by counting).
+  constexpr int blockSize = 128;
+  const int numberOfSegments = static_cast<int>(layout.Candidates.size());
+  std::vector<int> next(static_cast<size_t>(numberOfSegments) + 1, 0);
+  for (int v = 0; v < n; ++v)
+  {
+    ++next[segments[v] + 1];
+  }
+  std::partial_sum(next.begin(), next.end(), next.begin());
+  std::vector<int>& order = layout.Order;
+  order.resize(n);
+  for (int v = 0; v < n; ++v)
+  {
+    order[next[segments[v]]++] = v;
+  }
+  std::vector<int>& blockStart = layout.BlockStart;
+  blockStart.clear();
+  for (int i = 0; i < n; ++i)
+  {
+    if (i == 0 || segments[order[i]] != segments[order[i - 1]] ||
+      i - blockStart.back() == blockSize)
+    {
+      blockStart.push_back(i);
+    }
+  }
+  blockStart.push_back(n);
+  const int numberOfBlocks = static_cast<int>(blockStart.size()) - 1;
+  layout.Targets.assign(numberOfBlocks, Eigen::MatrixXd());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int block = 0; block < numberOfBlocks; ++block)
+  {
+    const int first = blockStart[block], last = blockStart[block + 1];
+    if (layout.Candidates[segments[order[first]]].size() > 1)
+    {
+      layout.Targets[block].resize(3 * k, last - first);
+      GatherTargets(
+        frames, last - first, [&](int i) { return order[first + i]; }, layout.Targets[block]);
+    }
+  }
+}
+
+void FitSkinningWeightsByMoments(const Points& rest, const Labels& segments,
+  const MomentWeightFitLayout& layout, const std::vector<Transform34>& bones, int maxInfluences,
+  const SkinningWeights* previous, int threads, SkinningWeights& weights)
 {
   const int n = static_cast<int>(rest.rows());
-  const int k = static_cast<int>(frames.size());
-  const std::vector<std::vector<int>> candidatesOf = SegmentCandidates(segments, triangles);
+  const int k = layout.NumberOfFrames;
+  const std::vector<std::vector<int>>& candidatesOf = layout.Candidates;
   const int numberOfSegments = static_cast<int>(candidatesOf.size());
 
   // Per segment: its candidates' transforms stacked over the frames (3k by 4m, bone c's columns
@@ -677,30 +735,15 @@ void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
     }
   }
 
-  // Blocks of up to blockSize vertices of one segment, in vertex order within the segment.
-  constexpr int blockSize = 128;
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(
-    order.begin(), order.end(), [&](int x, int y) { return segments[x] < segments[y]; });
-  std::vector<int> blockStart;
-  for (int i = 0; i < n; ++i)
-  {
-    if (i == 0 || segments[order[i]] != segments[order[i - 1]] ||
-      i - blockStart.back() == blockSize)
-    {
-      blockStart.push_back(i);
-    }
-  }
-  blockStart.push_back(n);
+  const std::vector<int>& order = layout.Order;
+  const std::vector<int>& blockStart = layout.BlockStart;
   const int numberOfBlocks = static_cast<int>(blockStart.size()) - 1;
-
   SkinningWeights fitted;
   fitted.Bones.setConstant(n, maxInfluences, -1);
   fitted.Weights.setZero(n, maxInfluences);
 #pragma omp parallel num_threads(threads)
   {
-    Eigen::MatrixXd blockTargets(3 * k, blockSize), projected, g;
+    Eigen::MatrixXd projected, g;
     Eigen::VectorXd h;
     VertexWeightSolver solver;
 #pragma omp for schedule(dynamic, 1)
@@ -719,12 +762,9 @@ void FitSkinningWeightsByMoments(const Points& rest, const PoseList& frames,
         }
         continue;
       }
-      GatherTargets(
-        frames, last - first, [&](int i) { return order[first + i]; }, blockTargets);
       // Column i - first: sum_f T_cf^T a_vf for every candidate c (4m), one product per block.
       // Coefficient-wise (lazyProduct): Eigen's blocked product would start its own threads here.
-      projected.noalias() =
-        stacked[own].transpose().lazyProduct(blockTargets.leftCols(last - first));
+      projected.noalias() = stacked[own].transpose().lazyProduct(layout.Targets[block]);
       g.resize(m, m);
       h.resize(m);
       for (int i = first; i < last; ++i)
@@ -785,29 +825,56 @@ void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& fram
   const int n = static_cast<int>(rest.rows());
   const int k = static_cast<int>(frames.size());
   const int influences = static_cast<int>(weights.Bones.cols());
+  // Blocks of vertices, each over all the frames: a block's rest positions and weights stay in
+  // cache from frame to frame, where a frame-by-frame pass re-read them from memory every frame.
+  // A frame's maximum is the first of its largest errors, over the blocks in vertex order, so it
+  // does not depend on the number of threads.
+  constexpr int blockSize = 512;
+  const int numberOfBlocks = (n + blockSize - 1) / blockSize;
   Eigen::MatrixXd errorSquared(n, k);
+  std::vector<double> blockMax(static_cast<size_t>(numberOfBlocks) * k);
+  std::vector<int> blockMaxVertex(static_cast<size_t>(numberOfBlocks) * k);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int block = 0; block < numberOfBlocks; ++block)
+  {
+    const int first = block * blockSize, last = std::min(first + blockSize, n);
+    for (int f = 0; f < k; ++f)
+    {
+      double maxValue = -1.0;
+      int maxVertex = -1;
+      for (int v = first; v < last; ++v)
+      {
+        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
+        Vector3 reconstructed = Vector3::Zero();
+        for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+        {
+          reconstructed += weights.Weights(v, i) *
+            (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
+        }
+        const double e2 = (frames[f].row(v).transpose() - reconstructed).squaredNorm();
+        errorSquared(v, f) = e2;
+        if (e2 > maxValue)
+        {
+          maxValue = e2;
+          maxVertex = v;
+        }
+      }
+      blockMax[static_cast<size_t>(block) * k + f] = maxValue;
+      blockMaxVertex[static_cast<size_t>(block) * k + f] = maxVertex;
+    }
+  }
   std::vector<double> frameMax(k, 0.0);
   std::vector<int> frameMaxVertex(k, -1);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int f = 0; f < k; ++f)
   {
     double maxValue = -1.0;
     int maxVertex = -1;
-    for (int v = 0; v < n; ++v)
+    for (int block = 0; block < numberOfBlocks; ++block)
     {
-      const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-      Vector3 reconstructed = Vector3::Zero();
-      for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
+      if (blockMax[static_cast<size_t>(block) * k + f] > maxValue)
       {
-        reconstructed += weights.Weights(v, i) *
-          (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
-      }
-      const double e2 = (frames[f].row(v).transpose() - reconstructed).squaredNorm();
-      errorSquared(v, f) = e2;
-      if (e2 > maxValue)
-      {
-        maxValue = e2;
-        maxVertex = v;
+        maxValue = blockMax[static_cast<size_t>(block) * k + f];
+        maxVertex = blockMaxVertex[static_cast<size_t>(block) * k + f];
       }
     }
     frameMax[f] = std::sqrt(std::max(maxValue, 0.0));
