@@ -139,6 +139,13 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     stored = static_cast<bool>(status);
     return status;
   };
+  animseg::MotionMergeRefineParameters parameters;
+  parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
+  parameters.TwoStageFactor = this->TwoStageFactor;
+  parameters.MultiLevelFactor = this->MultiLevelFactor;
+  animseg::Labels labels;
+  animseg::MotionMergeRefineResult result;
+  bool refined = false; // by the tree build itself (BuildTreesAndCutAndRefine)
   const bool reuse = cache.Valid && cache.InputTime == inputTime &&
     cache.FromVertices == this->StartFromVertices &&
     cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&
@@ -163,7 +170,14 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     animseg::Status status = storeTrajectories();
     this->UpdateProgress(0.2);
     std::vector<animseg::MotionMergeTree> trees;
-    if (status)
+    if (status && this->RefineResult)
+    {
+      // Trees and refinement overlapped: a tree's refinements start as soon as it is built.
+      status = animseg::BuildTreesAndCutAndRefine(trajectories, triangles, initial, costs,
+        this->NumberOfSegments, parameters, trees, labels, result, threads);
+      refined = static_cast<bool>(status);
+    }
+    else if (status)
     {
       status = animseg::BuildMotionMergeTrees(
         trajectories, triangles, initial, costs, trees, threads);
@@ -189,7 +203,6 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   }
   this->UpdateProgress(0.9);
 
-  animseg::Labels labels;
   double residual = 0.0;
   int usedTwoStage = -1;
   const vtkInternals::RefinedKey key{ this->NumberOfSegments,
@@ -204,24 +217,17 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   }
   else if (this->RefineResult)
   {
-    animseg::Status status = storeTrajectories();
-    if (!status)
+    animseg::Status status = refined ? animseg::Status::Ok() : storeTrajectories();
+    if (status && !refined)
     {
-      vtkErrorMacro(<< status.Message());
-      return 0;
+      std::vector<const animseg::MotionMergeTree*> trees = { &cache.Tree };
+      if (this->MergeCost == AFFINE_AND_RIGID)
+      {
+        trees.push_back(&cache.RigidTree);
+      }
+      status = animseg::CutAndRefine(trees, trajectories, vtkAnimSegEigen::ToTriangles(poses[0]),
+        this->NumberOfSegments, parameters, labels, result, this->GetResolvedNumberOfThreads());
     }
-    animseg::MotionMergeRefineParameters parameters;
-    parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
-    parameters.TwoStageFactor = this->TwoStageFactor;
-    parameters.MultiLevelFactor = this->MultiLevelFactor;
-    std::vector<const animseg::MotionMergeTree*> trees = { &cache.Tree };
-    if (this->MergeCost == AFFINE_AND_RIGID)
-    {
-      trees.push_back(&cache.RigidTree);
-    }
-    animseg::MotionMergeRefineResult result;
-    status = animseg::CutAndRefine(trees, trajectories, vtkAnimSegEigen::ToTriangles(poses[0]),
-      this->NumberOfSegments, parameters, labels, result, this->GetResolvedNumberOfThreads());
     if (!status)
     {
       vtkErrorMacro(<< status.Message());

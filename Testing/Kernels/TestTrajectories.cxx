@@ -168,6 +168,33 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
     DefaultPresetRefineParameters(10), byHand, result, 1));
   EXPECT_EQ(preset, byHand);
   EXPECT_EQ(animseg_test::CountLabels(preset), 4);
+  // Trees and refinement overlapped give the same trees and labels, for any thread count.
+  for (const int threads : { 1, 2 })
+  {
+    std::vector<MotionMergeTree> overlapped;
+    Labels combined;
+    MotionMergeRefineResult combinedResult;
+    ASSERT_TRUE(BuildTreesAndCutAndRefine(single, tube.Faces, initial, DefaultPresetMergeCosts(10),
+      4, DefaultPresetRefineParameters(10), overlapped, combined, combinedResult, threads));
+    ASSERT_EQ(overlapped.size(), trees.size());
+    for (size_t t = 0; t < trees.size(); ++t)
+    {
+      ASSERT_EQ(overlapped[t].Steps.size(), trees[t].Steps.size());
+      for (size_t i = 0; i < trees[t].Steps.size(); ++i)
+      {
+        EXPECT_EQ(overlapped[t].Steps[i].Result, trees[t].Steps[i].Result);
+        EXPECT_EQ(overlapped[t].Steps[i].Cost, trees[t].Steps[i].Cost);
+      }
+    }
+    EXPECT_EQ(combined, byHand) << threads << " threads";
+    EXPECT_EQ(combinedResult.Error, result.Error);
+    EXPECT_EQ(combinedResult.UsedTree, result.UsedTree);
+  }
+  Labels unreachable;
+  std::vector<MotionMergeTree> unused;
+  EXPECT_FALSE(BuildTreesAndCutAndRefine(single, tube.Faces, initial, DefaultPresetMergeCosts(10),
+    static_cast<int>(tube.Rest.rows()) + 1, DefaultPresetRefineParameters(10), unused,
+    unreachable, result, 2));
   EXPECT_TRUE(animseg_test::SamePartition(preset, tube.Parts));
 
   // Without refinement the preset's result is the affine tree's cut, and only that tree is built.

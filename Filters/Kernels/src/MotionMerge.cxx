@@ -11,11 +11,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <queue>
 #include <string>
+#include <thread>
 
 namespace animseg
 {
@@ -220,6 +223,12 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const Triangles& triangles,
     std::move(start), BuildVertexAdjacency(n, triangles), cost, tree, numberOfThreads);
 }
 
+/// The tree builder's access to a tree's leaf count.
+struct MotionMergeTreeAccess
+{
+  static void SetLeaves(MotionMergeTree& tree, int leaves) { tree.Leaves = leaves; }
+};
+
 namespace
 {
 /// The greedy merging of one tree in two phases, so that several trees can share the threads:
@@ -234,9 +243,7 @@ class MotionMergeTreeBuilder
 public:
   Status Start(MotionMergeLeaves start, const VertexAdjacency& adjacency, MotionMergeCost cost,
     int numberOfThreads);
-  int NumberOfLeaves() const { return this->Leaves; }
-  /// The tree's merges, vertex leaves, residuals and cost (all but its leaf count, which only
-  /// the tree's friends set).
+  /// The whole tree (the builder is empty afterwards).
   void Merge(MotionMergeTree& tree, int numberOfThreads);
 
 private:
@@ -356,6 +363,7 @@ void MotionMergeTreeBuilder::Merge(MotionMergeTree& tree, int numberOfThreads)
   tree.Steps.reserve(static_cast<size_t>(std::max(0, leaves - 1)));
   tree.InitialResidual = this->Total;
   tree.Cost = this->Cost;
+  MotionMergeTreeAccess::SetLeaves(tree, leaves);
 
   std::vector<std::vector<int>>& neighbors = this->Neighbors;
   std::vector<AffineFitStatistics>& stats = this->Stats;
@@ -419,6 +427,23 @@ void MotionMergeTreeBuilder::Merge(MotionMergeTree& tree, int numberOfThreads)
   tree.LeafOfVertex = std::move(this->LeafOfVertex);
   *this = MotionMergeTreeBuilder(); // the statistics' memory back
 }
+
+/// Start of one builder per cost (each with every thread), each merging its own copy of the
+/// leaves (the last takes them).
+Status StartTrees(MotionMergeLeaves&& leaves, const VertexAdjacency& adjacency,
+  const std::vector<MotionMergeCost>& costs, int threads,
+  std::vector<MotionMergeTreeBuilder>& builders)
+{
+  const int count = static_cast<int>(costs.size());
+  builders.resize(costs.size());
+  Status status = Status::Ok();
+  for (int t = 0; t < count && status; ++t)
+  {
+    MotionMergeLeaves start = t == count - 1 ? std::move(leaves) : MotionMergeLeaves(leaves);
+    status = builders[t].Start(std::move(start), adjacency, costs[t], threads);
+  }
+  return status;
+}
 } // namespace
 
 Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adjacency,
@@ -428,7 +453,6 @@ Status BuildMotionMergeTree(MotionMergeLeaves start, const VertexAdjacency& adja
   const Status status = builder.Start(std::move(start), adjacency, cost, numberOfThreads);
   if (status)
   {
-    tree.Leaves = builder.NumberOfLeaves();
     builder.Merge(tree, numberOfThreads);
   }
   return status;
@@ -461,19 +485,15 @@ Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triang
   {
     return status;
   }
-  const VertexAdjacency adjacency = BuildVertexAdjacency(n, triangles);
   const int count = static_cast<int>(costs.size());
   const int threads = ResolveThreadCount(numberOfThreads);
-  // Each tree's initial pairs with every thread, each tree merging its own copy of the leaves
-  // (the last takes them); then the trees' merges concurrently, a thread each. Measured on
-  // elephant-gallop with 2 threads: WALL s (one tree after the other, each merge's costs in
-  // parallel: 0.37 s unloaded, 22 s with another process on one core).
-  std::vector<MotionMergeTreeBuilder> builders(costs.size());
-  for (int t = 0; t < count && status; ++t)
-  {
-    MotionMergeLeaves start = t == count - 1 ? std::move(leaves) : MotionMergeLeaves(leaves);
-    status = builders[t].Start(std::move(start), adjacency, costs[t], threads);
-  }
+  // Each tree's initial pairs with every thread, then the trees' merges concurrently, a thread
+  // each. Measured on elephant-gallop with 2 threads: 0.48-0.50 s, where one tree after the
+  // other with each merge's new pairs in parallel took 0.45-0.50 s unloaded but 22 s with
+  // another process busy on one core.
+  std::vector<MotionMergeTreeBuilder> builders;
+  status = StartTrees(
+    std::move(leaves), BuildVertexAdjacency(n, triangles), costs, threads, builders);
   if (!status)
   {
     return status;
@@ -484,7 +504,6 @@ Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triang
 #pragma omp parallel for num_threads(outer) schedule(dynamic, 1)
   for (int t = 0; t < count; ++t)
   {
-    trees[t].Leaves = builders[t].NumberOfLeaves();
     builders[t].Merge(trees[t], inner);
   }
   return Status::Ok();
@@ -643,6 +662,81 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
       chain.Refined, mesh.Adjacency, count, tree.Cost, current, statistics, numberOfThreads);
   }
 }
+
+/// Checks `tree` for a refinement to N segments and appends its chains (PlanChains) to `chains`.
+Status PlanTreeChains(const MotionMergeTree& tree, int treeIndex,
+  const Trajectories& trajectories, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, std::vector<RefineChain>& chains)
+{
+  if (tree.NumberOfVertices() != trajectories.NumberOfVertices())
+  {
+    return Status::Error("the merge tree has " + std::to_string(tree.NumberOfVertices()) +
+      " vertices but the mesh has " + std::to_string(trajectories.NumberOfVertices()));
+  }
+  Labels cut;
+  const Status reachable = tree.Cut(numberOfSegments, cut); // the count's own checks
+  if (!reachable)
+  {
+    return reachable;
+  }
+  for (RefineChain& chain : PlanChains(tree, treeIndex, numberOfSegments, parameters))
+  {
+    chains.push_back(std::move(chain));
+  }
+  return Status::Ok();
+}
+
+/// The result of run chains (in tree order, each tree's in preference order): per tree,
+/// KeepBetter's choice among its variants (ties: the earlier variant; without KeepBetter the
+/// last one), then the tree of lowest error (ties: the earlier tree).
+Status ChooseRefined(std::vector<RefineChain>& chains, int numberOfTrees,
+  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result)
+{
+  std::vector<MotionMergeRefineResult> results(static_cast<size_t>(numberOfTrees));
+  std::vector<int> chosen(static_cast<size_t>(numberOfTrees), -1);
+  for (int i = 0; i < static_cast<int>(chains.size()); ++i)
+  {
+    const RefineChain& chain = chains[i];
+    if (!chain.Outcome)
+    {
+      return chain.Outcome;
+    }
+    MotionMergeRefineResult& r = results[chain.Tree];
+    switch (chain.Variant)
+    {
+      case RefineVariant::OneStage:
+        r.OneStageError = chain.Error;
+        break;
+      case RefineVariant::TwoStage:
+        r.TwoStageError = chain.Error;
+        break;
+      case RefineVariant::MultiLevel:
+        r.MultiLevelError = chain.Error;
+        break;
+    }
+    int& best = chosen[chain.Tree];
+    if (best < 0 || !parameters.KeepBetter || chain.Error < chains[best].Error)
+    {
+      best = i;
+      r.Error = chain.Error;
+      r.UsedTwoStage = chain.Variant == RefineVariant::TwoStage;
+      r.UsedMultiLevel = chain.Variant == RefineVariant::MultiLevel;
+    }
+  }
+  int best = 0;
+  for (int t = 1; t < numberOfTrees; ++t)
+  {
+    if (results[t].Error < results[best].Error)
+    {
+      best = t;
+    }
+  }
+  result = results[best];
+  result.UsedTree = best;
+  labels.swap(chains[chosen[best]].Refined);
+  CompactLabels(labels);
+  return Status::Ok();
+}
 } // namespace
 
 Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees, const Points& rest,
@@ -687,21 +781,11 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   std::vector<RefineChain> chains;
   for (int t = 0; t < static_cast<int>(trees.size()); ++t)
   {
-    const MotionMergeTree& tree = *trees[t];
-    if (tree.NumberOfVertices() != trajectories.NumberOfVertices())
+    const Status planned =
+      PlanTreeChains(*trees[t], t, trajectories, numberOfSegments, parameters, chains);
+    if (!planned)
     {
-      return Status::Error("the merge tree has " + std::to_string(tree.NumberOfVertices()) +
-        " vertices but the mesh has " + std::to_string(trajectories.NumberOfVertices()));
-    }
-    Labels cut;
-    const Status reachable = tree.Cut(numberOfSegments, cut); // the count's own checks
-    if (!reachable)
-    {
-      return reachable;
-    }
-    for (RefineChain& chain : PlanChains(tree, t, numberOfSegments, parameters))
-    {
-      chains.push_back(std::move(chain));
+      return planned;
     }
   }
   RefinementMesh mesh;
@@ -725,52 +809,120 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
     RunChain(*trees[chain.Tree], trajectories, mesh, numberOfSegments,
       parameters.RefinementIterations, chain, inner);
   }
-  // Per tree, KeepBetter's choice among its variants (ties: the earlier variant; without
-  // KeepBetter the last one); then the tree of lowest error (ties: the earlier tree).
-  std::vector<MotionMergeRefineResult> results(trees.size());
-  std::vector<int> chosen(trees.size(), -1);
-  for (int i = 0; i < count; ++i)
+  return ChooseRefined(chains, static_cast<int>(trees.size()), parameters, labels, result);
+}
+
+Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, const std::vector<MotionMergeCost>& costs, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, std::vector<MotionMergeTree>& trees,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
+{
+  result = MotionMergeRefineResult();
+  if (costs.empty())
   {
-    const RefineChain& chain = chains[i];
-    if (!chain.Outcome)
+    return Status::Error("BuildTreesAndCutAndRefine needs at least one merge cost");
+  }
+  const int n = trajectories.NumberOfVertices();
+  Status status = CheckMesh(n, triangles);
+  if (!status)
+  {
+    return status;
+  }
+  const int threads = ResolveThreadCount(numberOfThreads);
+  MotionMergeLeaves leaves;
+  status = leaves.Compute(trajectories, initial, threads);
+  std::vector<MotionMergeTreeBuilder> builders;
+  if (status)
+  {
+    status = StartTrees(std::move(leaves), BuildVertexAdjacency(n, triangles), costs, threads,
+      builders);
+  }
+  RefinementMesh mesh;
+  if (status)
+  {
+    status = BuildRefinementMesh(n, triangles, mesh, threads);
+  }
+  if (!status)
+  {
+    return status;
+  }
+  // One work list for every thread: the trees' merges first, then each tree's chains (the
+  // longest first) as soon as that tree is built, so that no thread idles while the slower
+  // tree (the rigid one) is still merging. Every job is the same for any thread count.
+  const int count = static_cast<int>(costs.size());
+  trees.assign(costs.size(), MotionMergeTree());
+  std::vector<std::vector<RefineChain>> chains(costs.size());
+  std::vector<Status> planned(costs.size(), Status::Ok());
+  struct Job
+  {
+    int Tree;
+    int Chain; ///< −1: the tree's merges
+  };
+  std::deque<Job> jobs;
+  for (int t = 0; t < count; ++t)
+  {
+    jobs.push_back(Job{ t, -1 });
+  }
+  int treesMerging = count;
+  std::mutex lock;
+#pragma omp parallel num_threads(threads)
+  while (true)
+  {
+    Job job{ -1, -1 };
+    bool finished = false;
     {
-      return chain.Outcome;
+      const std::lock_guard<std::mutex> guard(lock);
+      if (!jobs.empty())
+      {
+        job = jobs.front();
+        jobs.pop_front();
+      }
+      finished = jobs.empty() && job.Tree < 0 && treesMerging == 0;
     }
-    MotionMergeRefineResult& r = results[chain.Tree];
-    switch (chain.Variant)
+    if (finished)
     {
-      case RefineVariant::OneStage:
-        r.OneStageError = chain.Error;
-        break;
-      case RefineVariant::TwoStage:
-        r.TwoStageError = chain.Error;
-        break;
-      case RefineVariant::MultiLevel:
-        r.MultiLevelError = chain.Error;
-        break;
+      break;
     }
-    int& best = chosen[chain.Tree];
-    if (best < 0 || !parameters.KeepBetter || chain.Error < chains[best].Error)
+    if (job.Tree < 0)
     {
-      best = i;
-      r.Error = chain.Error;
-      r.UsedTwoStage = chain.Variant == RefineVariant::TwoStage;
-      r.UsedMultiLevel = chain.Variant == RefineVariant::MultiLevel;
+      std::this_thread::yield(); // the chains to come wait for a tree still merging
+      continue;
+    }
+    if (job.Chain >= 0)
+    {
+      RunChain(trees[job.Tree], trajectories, mesh, numberOfSegments,
+        parameters.RefinementIterations, chains[job.Tree][job.Chain], 1);
+      continue;
+    }
+    MotionMergeTree& tree = trees[job.Tree];
+    builders[job.Tree].Merge(tree, 1);
+    planned[job.Tree] = PlanTreeChains(
+      tree, job.Tree, trajectories, numberOfSegments, parameters, chains[job.Tree]);
+    std::vector<int> order(chains[job.Tree].size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+      return chains[job.Tree][x].StartCount > chains[job.Tree][y].StartCount;
+    });
+    const std::lock_guard<std::mutex> guard(lock);
+    for (const int c : order)
+    {
+      jobs.push_back(Job{ job.Tree, c });
+    }
+    --treesMerging;
+  }
+  std::vector<RefineChain> all;
+  for (int t = 0; t < count; ++t)
+  {
+    if (!planned[t])
+    {
+      return planned[t];
+    }
+    for (RefineChain& chain : chains[t])
+    {
+      all.push_back(std::move(chain));
     }
   }
-  int best = 0;
-  for (int t = 1; t < static_cast<int>(trees.size()); ++t)
-  {
-    if (results[t].Error < results[best].Error)
-    {
-      best = t;
-    }
-  }
-  result = results[best];
-  result.UsedTree = best;
-  labels.swap(chains[chosen[best]].Refined);
-  CompactLabels(labels);
-  return Status::Ok();
+  return ChooseRefined(all, count, parameters, labels, result);
 }
 
 std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations)
@@ -819,15 +971,16 @@ Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangle
   int numberOfThreads)
 {
   std::vector<MotionMergeTree> trees;
-  Status status = BuildMotionMergeTrees(
-    trajectories, triangles, initial, DefaultPresetMergeCosts(refinementIterations), trees,
-    numberOfThreads);
-  if (!status)
+  const std::vector<MotionMergeCost> costs = DefaultPresetMergeCosts(refinementIterations);
+  if (refinementIterations <= 0)
   {
-    return status;
+    const Status status =
+      BuildMotionMergeTrees(trajectories, triangles, initial, costs, trees, numberOfThreads);
+    return status ? trees.front().Cut(numberOfSegments, labels) : status;
   }
-  return DefaultPresetCutAndRefine(trees, trajectories, triangles, numberOfSegments,
-    refinementIterations, labels, numberOfThreads);
+  MotionMergeRefineResult result;
+  return BuildTreesAndCutAndRefine(trajectories, triangles, initial, costs, numberOfSegments,
+    DefaultPresetRefineParameters(refinementIterations), trees, labels, result, numberOfThreads);
 }
 
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,

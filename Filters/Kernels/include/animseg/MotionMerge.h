@@ -104,10 +104,7 @@ public:
 
 private:
   int Leaves = 0;
-  friend Status BuildMotionMergeTree(
-    struct MotionMergeLeaves, const VertexAdjacency&, MotionMergeCost, MotionMergeTree&, int);
-  friend Status BuildMotionMergeTrees(struct MotionMergeLeaves&&, const Triangles&,
-    const std::vector<MotionMergeCost>&, std::vector<MotionMergeTree>&, int);
+  friend struct MotionMergeTreeAccess; // the tree builder's
 };
 
 /// Labels 0..#V−1, one segment per vertex: the initial segmentation of the "start from vertices"
@@ -244,6 +241,14 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
   const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result,
   int numberOfThreads = 0);
+
+/// BuildMotionMergeTrees (from the trajectories) then CutAndRefine over the trees, with the same
+/// trees and labels, overlapped: each tree's refinement chains start as soon as that tree is
+/// built, so that no thread idles while the slower tree (the rigid one) is still merging.
+Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangles& triangles,
+  const Labels& initial, const std::vector<MotionMergeCost>& costs, int numberOfSegments,
+  const MotionMergeRefineParameters& parameters, std::vector<MotionMergeTree>& trees,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
 
 /// The Default preset's merge stage (vtkAnimSegSegmentation, vtkAnimSegStreamedSegmentation):
 /// the trees of both costs (neither cost's refined cuts win at every count); without refinement
