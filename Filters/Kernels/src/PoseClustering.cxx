@@ -285,16 +285,17 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
   const double* weightedX = this->WeightedX.data();
   char* side = this->Side.data();
   char* nextSide = this->NextSide.data();
-  for (int i = 0; i < m; ++i)
-  {
-    side[i] = x[i] >= threshold ? 1 : 0;
-  }
-  for (int it = 0; it < this->Iterations; ++it)
-  {
-    double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
+  // Each pass sets the sides of a threshold and sums the sides' weights and weighted
+  // projections, in member order, for the next threshold (one pass per Lloyd step).
+  double w0 = 0.0, w1 = 0.0, s0 = 0.0, s1 = 0.0;
+  auto assign = [&](double t, char* out, int& ones, int& changes) {
+    w0 = w1 = s0 = s1 = 0.0;
+    ones = 0;
+    changes = 0; // counted, so the loop has no early exit
     for (int i = 0; i < m; ++i)
     {
-      if (side[i] != 0)
+      const char sideOfI = x[i] >= t ? 1 : 0;
+      if (sideOfI != 0)
       {
         w1 += vertexWeight[i];
         s1 += weightedX[i];
@@ -304,21 +305,21 @@ void TopDownSplitter::TwoMeans(const std::vector<int>& members, double weight)
         w0 += vertexWeight[i];
         s0 += weightedX[i];
       }
+      ones += sideOfI;
+      changes += sideOfI != side[i];
+      out[i] = sideOfI;
     }
+  };
+  int ones = 0, changes = 0;
+  assign(threshold, side, ones, changes); // (its change count is not used)
+  for (int it = 0; it < this->Iterations; ++it)
+  {
     if (!(w0 > 0.0) || !(w1 > 0.0))
     {
       break;
     }
     const double next = 0.5 * (s0 / w0 + s1 / w1);
-    int ones = 0;
-    int changes = 0; // counted, so the loop has no early exit
-    for (int i = 0; i < m; ++i)
-    {
-      const char nextSideOfI = x[i] >= next ? 1 : 0;
-      ones += nextSideOfI;
-      changes += nextSideOfI != side[i];
-      nextSide[i] = nextSideOfI;
-    }
+    assign(next, nextSide, ones, changes);
     if (ones == 0 || ones == m)
     {
       break; // cannot happen in exact arithmetic; keep the previous threshold
