@@ -39,8 +39,9 @@ int RunRig(const Arguments& arguments)
     "segmentation: clusters per pose (0: the default pipeline's choice)", "0");
   commandLine.AddOption("refine-iters", "N",
     "segmentation: boundary refinement rounds (0: the merge tree's cut; the rig's weight fit "
-    "re-decides the boundary vertices' influences, so refining the segments first changed the "
-    "rig's E_RMS by -3 % to +11 % on the benchmark animations at about 40 % of the run's time)",
+    "re-decides the boundary vertices' influences: on the benchmark animations the rig's E_RMS "
+    "without refinement was 2.5 % lower to 11 % higher than with 10 rounds, at about 40 % less "
+    "time)",
     "0");
   commandLine.AddOption("json", "FILE", "also write a machine-readable report of figures and times");
   AddCommonOptions(commandLine);
