@@ -663,6 +663,16 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
   }
 }
 
+/// The chains' indices, those that start from the most segments (the longest) first.
+std::vector<int> LongestFirst(const std::vector<RefineChain>& chains)
+{
+  std::vector<int> order(chains.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&chains](int x, int y) { return chains[x].StartCount > chains[y].StartCount; });
+  return order;
+}
+
 /// Checks `tree` for a refinement to N segments and appends its chains (PlanChains) to `chains`.
 Status PlanTreeChains(const MotionMergeTree& tree, int treeIndex,
   const Trajectories& trajectories, int numberOfSegments,
@@ -794,11 +804,7 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   {
     return status;
   }
-  std::vector<int> order(chains.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&chains](int x, int y) {
-    return chains[x].StartCount > chains[y].StartCount;
-  });
+  const std::vector<int> order = LongestFirst(chains);
   const int count = static_cast<int>(chains.size());
   const int outer = std::max(1, std::min(threads, count));
   const int inner = std::max(1, threads / outer);
@@ -898,13 +904,8 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
     builders[job.Tree].Merge(tree, 1);
     planned[job.Tree] = PlanTreeChains(
       tree, job.Tree, trajectories, numberOfSegments, parameters, chains[job.Tree]);
-    std::vector<int> order(chains[job.Tree].size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-      return chains[job.Tree][x].StartCount > chains[job.Tree][y].StartCount;
-    });
     const std::lock_guard<std::mutex> guard(lock);
-    for (const int c : order)
+    for (const int c : LongestFirst(chains[job.Tree]))
     {
       jobs.push_back(Job{ job.Tree, c });
     }
