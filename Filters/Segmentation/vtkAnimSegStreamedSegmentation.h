@@ -20,7 +20,8 @@
  *   NumberOfSegments, or H when NumberOfSegments is 0).
  * - Method DEFAULT: four passes over the poses, so that the largest things are never in memory
  *   together. Pass 1 (per-pose stages) keeps only the over-segmentation (no per-pose labels).
- *   Passes 2 and 3, one per merge cost (animseg::DefaultPresetMergeCosts: affine, rigid), add
+ *   Passes 2 and 3, one per merge cost (animseg::DefaultPresetMergeCosts: affine, rigid; the
+ *   affine one only, and three passes in all, when NumberOfRefinementIterations is 0), add
  *   each pose to the fit statistics of the over-segments (animseg::MotionMergeLeaves, 13 doubles
  *   per over-segment per pose), from which that cost's merge tree is built; the statistics are
  *   then dropped. Both passes make the same statistics (they give the rigid residuals too):
