@@ -835,18 +835,18 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
     return status;
   }
   const int threads = ResolveThreadCount(numberOfThreads);
+  // The refinement mesh first: the trees start from its vertex adjacency.
+  RefinementMesh mesh;
+  status = BuildRefinementMesh(n, triangles, mesh, threads);
   MotionMergeLeaves leaves;
-  status = leaves.Compute(trajectories, initial, threads);
+  if (status)
+  {
+    status = leaves.Compute(trajectories, initial, threads);
+  }
   std::vector<MotionMergeTreeBuilder> builders;
   if (status)
   {
-    status = StartTrees(std::move(leaves), BuildVertexAdjacency(n, triangles), costs, threads,
-      builders);
-  }
-  RefinementMesh mesh;
-  if (status)
-  {
-    status = BuildRefinementMesh(n, triangles, mesh, threads);
+    status = StartTrees(std::move(leaves), mesh.Adjacency, costs, threads, builders);
   }
   if (!status)
   {
