@@ -5,8 +5,8 @@
  * e.g. `xvfb-run -a`, and is skipped with a message without one).
  *
  * Used by `animseg benchmark` (CommandBenchmark.cxx) and by the benchmark program
- * Testing/Benchmarks/AnimSegBenchmark.cxx (which compiles this file into itself). No dependency
- * on the rest of the CLI: errors are thrown as std::runtime_error.
+ * Testing/Benchmarks/AnimSegBenchmark.cxx (which compiles this file and CliProcess.cxx into
+ * itself). No other dependency on the CLI: errors are thrown as std::runtime_error.
  *
  * Timing conventions: wall-clock time (std::chrono::steady_clock) of each call, after reading;
  * "ms/pose" is the time of a stage over all poses divided by the number of poses. Nothing here
@@ -14,6 +14,8 @@
  */
 #ifndef animseg_CliBenchmarkReport_h
 #define animseg_CliBenchmarkReport_h
+
+#include "CliProcess.h"
 
 #include "vtkSmartPointer.h"
 
@@ -104,12 +106,6 @@ struct BenchmarkReportOptions
 /// @return the number of animations reported; throws std::runtime_error on a failure (no data
 ///   found, an unwritable folder, a failing stage).
 int WriteBenchmarkReport(const BenchmarkReportOptions& options);
-
-/// The first three fields of /proc/loadavg ("" when unknown): how busy the machine was.
-std::string LoadAverage();
-
-/// Peak resident memory of this process in MiB (VmHWM of /proc/self/status; -1 when unknown).
-double PeakMemoryMiB();
 } // namespace animseg_cli
 
 #endif

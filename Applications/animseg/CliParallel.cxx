@@ -1,12 +1,12 @@
 #include "CliParallel.h"
 
+#include "CliModules.h"
+
 #include "vtkMultiProcessController.h"
 
-#ifdef ANIMSEG_WITH_MPI
-#include "vtkMPIController.h"
-#endif
-
 #include <cstdlib>
+#include <exception>
+#include <iostream>
 
 namespace animseg_cli
 {
@@ -26,9 +26,11 @@ bool StartedByMPI()
   return false;
 }
 
-#ifdef ANIMSEG_WITH_MPI
-vtkMPIController* TheController = nullptr;
-#endif
+/// MPI's own plugins resolve MPI's symbols globally: the module is loaded RTLD_GLOBAL.
+void* MPIModuleSymbol(const char* symbol)
+{
+  return CliModuleSymbol("AnimSegCliMPI", symbol, true);
+}
 } // namespace
 
 ParallelSession::ParallelSession(int* argc, char*** argv)
@@ -36,9 +38,18 @@ ParallelSession::ParallelSession(int* argc, char*** argv)
 #ifdef ANIMSEG_WITH_MPI
   if (StartedByMPI())
   {
-    TheController = vtkMPIController::New();
-    TheController->Initialize(argc, argv);
-    vtkMultiProcessController::SetGlobalController(TheController);
+    try
+    {
+      using Start = void (*)(int*, char***);
+      reinterpret_cast<Start>(MPIModuleSymbol("AnimSegCliStartMPI"))(argc, argv);
+      this->Started = true;
+    }
+    catch (const std::exception& error)
+    {
+      std::cerr << "animseg: started by mpirun, but MPI cannot be started: " << error.what()
+                << "\n";
+      std::exit(1);
+    }
   }
 #else
   (void)argc;
@@ -48,15 +59,11 @@ ParallelSession::ParallelSession(int* argc, char*** argv)
 
 ParallelSession::~ParallelSession()
 {
-#ifdef ANIMSEG_WITH_MPI
-  if (TheController)
+  if (this->Started)
   {
-    vtkMultiProcessController::SetGlobalController(nullptr);
-    TheController->Finalize();
-    TheController->Delete();
-    TheController = nullptr;
+    using Stop = void (*)();
+    reinterpret_cast<Stop>(MPIModuleSymbol("AnimSegCliStopMPI"))();
   }
-#endif
 }
 
 int NumberOfProcesses()

@@ -1,7 +1,7 @@
 // animseg segment: the whole pipeline on an animation, written as a .pvd series.
-#include "CliBenchmarkReport.h"
 #include "CliInput.h"
 #include "CliParallel.h"
+#include "CliProcess.h"
 #include "CliSupport.h"
 #include "Commands.h"
 

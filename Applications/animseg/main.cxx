@@ -1,4 +1,5 @@
 // animseg: the command-line front end of the AnimSeg filters.
+#include "CliModules.h"
 #include "CliParallel.h"
 #include "CliSupport.h"
 #include "CommandLine.h"
@@ -16,18 +17,28 @@ struct Subcommand
   const char* Summary;
 };
 
+/// A command of the module AnimSegCliRendering, by its C entry point (CliRenderingModule.cxx).
+std::function<int(const animseg_cli::Arguments&)> RenderingCommand(const char* entry)
+{
+  return [entry](const animseg_cli::Arguments& arguments) {
+    using Entry = int (*)(const animseg_cli::Arguments*);
+    return reinterpret_cast<Entry>(animseg_cli::CliModuleSymbol("AnimSegCliRendering", entry))(
+      &arguments);
+  };
+}
+
 const std::map<std::string, Subcommand>& Subcommands()
 {
   static const std::map<std::string, Subcommand> commands = {
-    { "benchmark", { animseg_cli::RunBenchmark, "per-stage times and quality against the baselines" } },
+    { "benchmark", { RenderingCommand("AnimSegCliRunBenchmark"), "per-stage times and quality against the baselines" } },
     { "demo", { animseg_cli::RunDemo, "segment the built-in synthetic animation end to end" } },
     { "evaluate", { animseg_cli::RunEvaluate, "skinning error (E_RMS) of a segmentation" } },
     { "info", { animseg_cli::RunInfo, "describe and validate an animation" } },
-    { "render", { animseg_cli::RunRender, "contact sheet of poses or resolutions, as PNG" } },
+    { "render", { RenderingCommand("AnimSegCliRunRender"), "contact sheet of poses or resolutions, as PNG" } },
     { "rig", { animseg_cli::RunRig, "segment, fit a skinning rig and write it as .glb" } },
     { "segment", { animseg_cli::RunSegment, "segment an animation and write the series" } },
     { "synth", { animseg_cli::RunSynth, "write a large synthetic animation, one pose at a time" } },
-    { "view", { animseg_cli::RunView, "interactive viewer with pose and resolution sliders" } },
+    { "view", { RenderingCommand("AnimSegCliRunView"), "interactive viewer with pose and resolution sliders" } },
   };
   return commands;
 }

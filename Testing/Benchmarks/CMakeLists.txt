@@ -9,10 +9,11 @@ foreach(benchmark_source IN LISTS animseg_benchmarks)
 endforeach()
 
 # AnimSegBenchmark times the viewer (AnimSeg::Rendering) and its --report shares the report of `animseg benchmark` (Applications/animseg/
-# CliBenchmarkReport.cxx), which draws its PNG plots with VTK's charts (off-screen; needs X).
+# CliBenchmarkReport.cxx, with CliProcess.cxx), which draws its PNG plots with VTK's charts (off-screen; needs X).
 if(TARGET AnimSegBenchmark)
   target_sources(AnimSegBenchmark PRIVATE
-    "${PROJECT_SOURCE_DIR}/Applications/animseg/CliBenchmarkReport.cxx")
+    "${PROJECT_SOURCE_DIR}/Applications/animseg/CliBenchmarkReport.cxx"
+    "${PROJECT_SOURCE_DIR}/Applications/animseg/CliProcess.cxx")
   target_include_directories(AnimSegBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Applications/animseg")
   target_link_libraries(AnimSegBenchmark PRIVATE AnimSeg::Rendering VTK::ChartsCore VTK::ViewsContext2D
     VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingOpenGL2
