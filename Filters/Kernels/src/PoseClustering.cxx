@@ -180,21 +180,48 @@ void TopDownSplitter::Project(const std::vector<int>& members, const double* mea
   // at d = 3), each value computed with the operations, in the order, that those expressions use.
   // Only the lower triangle of the covariance: the solver reads nothing else.
   this->Covariance.setZero(d, d);
-  double* t = this->Centred.data();
-  for (int i = 0; i < m; ++i)
+  if (d == 3)
   {
-    const double w = this->P.W[members[i]];
-    const double* f = this->P.Feature(members[i]);
-    for (int k = 0; k < d; ++k)
+    // The rotation vector: the same sums in local variables, which the compiler keeps in
+    // registers (it reloads and stores a matrix entry at every member).
+    double c00 = 0.0, c10 = 0.0, c20 = 0.0, c11 = 0.0, c21 = 0.0, c22 = 0.0;
+    for (int i = 0; i < m; ++i)
     {
-      t[k] = f[k] - mean[k];
+      const double w = this->P.W[members[i]];
+      const double* f = this->P.Feature(members[i]);
+      const double t0 = f[0] - mean[0], t1 = f[1] - mean[1], t2 = f[2] - mean[2];
+      c00 += t0 * (w * t0);
+      c10 += t0 * (w * t1);
+      c20 += t0 * (w * t2);
+      c11 += t1 * (w * t1);
+      c21 += t1 * (w * t2);
+      c22 += t2 * (w * t2);
     }
-    // The outer product (w t) t^T, column by column.
-    for (int c = 0; c < d; ++c)
+    this->Covariance(0, 0) = c00;
+    this->Covariance(1, 0) = c10;
+    this->Covariance(2, 0) = c20;
+    this->Covariance(1, 1) = c11;
+    this->Covariance(2, 1) = c21;
+    this->Covariance(2, 2) = c22;
+  }
+  else
+  {
+    double* t = this->Centred.data();
+    for (int i = 0; i < m; ++i)
     {
-      for (int r = c; r < d; ++r)
+      const double w = this->P.W[members[i]];
+      const double* f = this->P.Feature(members[i]);
+      for (int k = 0; k < d; ++k)
       {
-        this->Covariance(r, c) += t[c] * (w * t[r]);
+        t[k] = f[k] - mean[k];
+      }
+      // The outer product (w t) t^T, column by column.
+      for (int c = 0; c < d; ++c)
+      {
+        for (int r = c; r < d; ++r)
+        {
+          this->Covariance(r, c) += t[c] * (w * t[r]);
+        }
       }
     }
   }
