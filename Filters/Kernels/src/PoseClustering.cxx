@@ -68,30 +68,31 @@ struct ClusterStatistics
 {
   double Weight = 0.0;
   double Sse = 0.0;
-  std::vector<double> Mean; ///< D; the weighted feature sum until Finish
+  std::vector<double> Mean; ///< D
 
-  void Start(int d)
+  /// Sums the members in their order, divides, then sums the squared deviations from the mean
+  /// (a second pass over the set).
+  void Compute(const Problem& problem, const std::vector<int>& members)
   {
+    if (problem.D == 3)
+    {
+      this->ComputeRotationVector(problem, members);
+      return;
+    }
+    const int d = problem.D;
     this->Weight = 0.0;
     this->Mean.assign(static_cast<size_t>(d), 0.0);
-  }
-
-  /// Adds a member to the sums; members are added in the set's order.
-  void Add(const Problem& problem, int v)
-  {
-    const double w = problem.W[v];
-    const double* f = problem.Feature(v);
-    this->Weight += w;
-    for (int k = 0; k < problem.D; ++k)
+    for (const int v : members)
     {
-      this->Mean[k] += w * f[k];
+      const double w = problem.W[v];
+      const double* f = problem.Feature(v);
+      this->Weight += w;
+      for (int k = 0; k < d; ++k)
+      {
+        this->Mean[k] += w * f[k];
+      }
     }
-  }
-
-  /// The mean from the sums, then the squared deviations from it (a second pass over the set).
-  void Finish(const Problem& problem, const std::vector<int>& members)
-  {
-    for (int k = 0; k < problem.D; ++k)
+    for (int k = 0; k < d; ++k)
     {
       this->Mean[k] /= this->Weight;
     }
@@ -102,14 +103,37 @@ struct ClusterStatistics
     }
   }
 
-  void Compute(const Problem& problem, const std::vector<int>& members)
+private:
+  /// Compute for d = 3 (the rotation vector): the same operations in the same order, on local
+  /// variables that stay in registers (the vector's entries were reloaded and stored at every
+  /// member).
+  void ComputeRotationVector(const Problem& problem, const std::vector<int>& members)
   {
-    this->Start(problem.D);
+    double weight = 0.0, s0 = 0.0, s1 = 0.0, s2 = 0.0;
     for (const int v : members)
     {
-      this->Add(problem, v);
+      const double w = problem.W[v];
+      const double* f = problem.Feature(v);
+      weight += w;
+      s0 += w * f[0];
+      s1 += w * f[1];
+      s2 += w * f[2];
     }
-    this->Finish(problem, members);
+    const double m0 = s0 / weight, m1 = s1 / weight, m2 = s2 / weight;
+    double sse = 0.0;
+    for (const int v : members)
+    {
+      const double* f = problem.Feature(v);
+      const double t0 = f[0] - m0, t1 = f[1] - m1, t2 = f[2] - m2;
+      double distance2 = 0.0;
+      distance2 += t0 * t0;
+      distance2 += t1 * t1;
+      distance2 += t2 * t2;
+      sse += problem.W[v] * distance2;
+    }
+    this->Weight = weight;
+    this->Mean.assign({ m0, m1, m2 });
+    this->Sse = sse;
   }
 };
 
@@ -510,14 +534,19 @@ void TopDownSplitter::MergePieces(const std::vector<int>& members, int pieceCoun
     --alive;
     smallest.emplace(area[q], q);
   }
+  // Each piece's final piece once, then each member's by one lookup.
+  for (int p = 0; p < pieceCount; ++p)
+  {
+    int q = p;
+    while (into[q] != q)
+    {
+      q = into[q];
+    }
+    into[p] = q;
+  }
   for (int i = 0; i < m; ++i)
   {
-    int p = this->Piece[i];
-    while (into[p] != p)
-    {
-      p = into[p];
-    }
-    this->Piece[i] = p;
+    this->Piece[i] = into[this->Piece[i]];
   }
 }
 
@@ -538,23 +567,17 @@ void TopDownSplitter::Split(const std::vector<int>& members, const ClusterStatis
   {
     this->MergePieces(members, pieceCount);
   }
-  // The parts' sums while partitioning: each part's members are added in its order, as
-  // ClusterStatistics::Compute adds them.
   first.clear();
   second.clear();
-  firstStatistics.Start(this->P.D);
-  secondStatistics.Start(this->P.D);
   const int firstPiece = this->Piece[0];
   for (int i = 0; i < m; ++i)
   {
     const int v = members[i];
-    const bool inFirst = this->Piece[i] == firstPiece;
-    (inFirst ? first : second).push_back(v);
-    (inFirst ? firstStatistics : secondStatistics).Add(this->P, v);
+    (this->Piece[i] == firstPiece ? first : second).push_back(v);
     this->Member[v] = -1;
   }
-  firstStatistics.Finish(this->P, first);
-  secondStatistics.Finish(this->P, second);
+  firstStatistics.Compute(this->P, first);
+  secondStatistics.Compute(this->P, second);
 }
 
 void ClusterTopDown(const Problem& problem, const PoseClusteringTopology& topology, int k,
