@@ -250,6 +250,70 @@ TEST(SkinningError, SmoothWeights)
   }
 }
 
+TEST(SkinningError, SmoothWeightsWithBonesThatMoveAlike)
+{
+  // Part 0 split into two segments (odd and even vertex ids) whose bones are 1e-7 apart: where
+  // both are free, the weight fit's equality-constrained systems are nearly singular, held off
+  // only by its ridge. The weights must stay valid and fit no worse than each vertex's own bone
+  // alone.
+  const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.3);
+  SkinningErrorOptions ho;
+  ho.Fit = SkinningFit::Rigid;
+  SkinningErrorResult hard;
+  ASSERT_TRUE(ComputeSkinningError(a.Rest, a.Poses, a.TruePartId, ho, hard).IsOk());
+  const int k = static_cast<int>(a.Poses.size());
+  const int parts = a.TruePartId.maxCoeff() + 1;
+  Labels segments = a.TruePartId;
+  for (Eigen::Index v = 0; v < segments.size(); ++v)
+  {
+    if (segments[v] == 0 && v % 2 == 1)
+    {
+      segments[v] = parts;
+    }
+  }
+  std::vector<Transform34> bones = hard.Transforms;
+  for (int f = 0; f < k; ++f)
+  {
+    Transform34 nearby = bones[static_cast<size_t>(f)];
+    nearby(0, 1) += 1e-7;
+    nearby(2, 3) -= 1e-7;
+    bones.push_back(nearby);
+  }
+  for (int threads : { 1, 2 })
+  {
+    SkinningWeights w;
+    FitSkinningWeights(a.Rest, a.Poses, segments, a.Faces, bones, 4, nullptr, threads, w);
+    int blendedAlike = 0;
+    for (Eigen::Index v = 0; v < w.Bones.rows(); ++v)
+    {
+      double sum = 0.0;
+      bool usesFirst = false, usesSecond = false;
+      for (int i = 0; i < 4; ++i)
+      {
+        EXPECT_GE(w.Weights(v, i), 0.0);
+        EXPECT_TRUE(std::isfinite(w.Weights(v, i)));
+        sum += w.Weights(v, i);
+        usesFirst = usesFirst || w.Bones(v, i) == 0;
+        usesSecond = usesSecond || w.Bones(v, i) == parts;
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-12) << v;
+      blendedAlike += usesFirst && usesSecond;
+    }
+    EXPECT_GT(blendedAlike, 0) << "no vertex blends the two bones that move alike";
+    SkinningErrorResult smooth;
+    ASSERT_TRUE(
+      EvaluateLinearBlendSkinning(a.Rest, a.Poses, segments, bones, w, threads, smooth).IsOk());
+    SkinningWeights own;
+    own.Bones.setConstant(segments.size(), 1, -1);
+    own.Weights.setOnes(segments.size(), 1);
+    own.Bones.col(0) = segments;
+    SkinningErrorResult single;
+    ASSERT_TRUE(
+      EvaluateLinearBlendSkinning(a.Rest, a.Poses, segments, bones, own, threads, single).IsOk());
+    EXPECT_LE(smooth.ERMS, single.ERMS * (1.0 + 1e-9));
+  }
+}
+
 TEST(SkinningError, DeterministicForAnyThreadCount)
 {
   const SyntheticAnimation a = MakeSyntheticAnimation(SyntheticShape::Quadruped, 10, 0.15, 0.05);

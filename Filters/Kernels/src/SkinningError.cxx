@@ -141,29 +141,90 @@ Status FitAndEvaluate(const Points& rest, const PoseList& frames, const Labels& 
 }
 
 /// Scratch buffers of SimplexLeastSquares, kept by one thread from vertex to vertex so that the
-/// per-vertex solves allocate only when a system is larger than any before. The KKT systems and
-/// their factorisations are kept per number of free weights (p), as p changes within one solve.
+/// per-vertex solves allocate only when a system is larger than any before.
 struct SimplexWorkspace
 {
   std::vector<char> Free;
   std::vector<int> Index;
-  std::vector<Eigen::MatrixXd> Kkt;    ///< [p]: (p + 1) by (p + 1)
-  std::vector<Eigen::VectorXd> Rhs;    ///< [p]: p + 1
-  std::vector<Eigen::VectorXd> Solution; ///< [p]: p + 1
-  std::vector<Eigen::FullPivLU<Eigen::MatrixXd>> Lu; ///< [p]
+  std::vector<double> Cholesky; ///< p by p, row-major: the lower factor of G on the free set
+  std::vector<double> ForH, ForOnes; ///< p: G^-1 h and G^-1 1 on the free set
+  Eigen::VectorXd Solution; ///< p + 1: the free weights, then the multiplier of sum w = 1
   Eigen::VectorXd Gradient;
+};
 
-  void Reserve(int m)
+/// Solves G_FF x + nu 1 = h_F, 1^T x = 1 on the free set F = `index` (p entries) into
+/// work.Solution = [x; nu]: x = G^-1 h - nu G^-1 1 with nu = (1^T G^-1 h - 1) / (1^T G^-1 1),
+/// through a Cholesky factor of G_FF (a fully pivoted LU of the (p + 1)-square system took most
+/// of the weight fit). G is regularised: its smallest eigenvalue is at least the ridge,
+/// 1e-12 of its largest diagonal entry, a thousand times the rounding of its entries, so every
+/// pivot is positive and the factorisation backward stable however alike two bones move.
+void SolveEqualityConstrained(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
+  const std::vector<int>& index, SimplexWorkspace& work)
+{
+  const int p = static_cast<int>(index.size());
+  work.Cholesky.resize(static_cast<size_t>(p) * p);
+  work.ForH.resize(p);
+  work.ForOnes.resize(p);
+  double* l = work.Cholesky.data();
+  for (int j = 0; j < p; ++j)
   {
-    if (static_cast<int>(this->Kkt.size()) <= m)
+    double pivot = g(index[j], index[j]);
+    for (int k = 0; k < j; ++k)
     {
-      this->Kkt.resize(m + 1);
-      this->Rhs.resize(m + 1);
-      this->Solution.resize(m + 1);
-      this->Lu.resize(m + 1);
+      pivot -= l[j * p + k] * l[j * p + k];
+    }
+    const double root = std::sqrt(std::max(pivot, std::numeric_limits<double>::min()));
+    l[j * p + j] = root;
+    for (int i = j + 1; i < p; ++i)
+    {
+      double entry = g(index[i], index[j]);
+      for (int k = 0; k < j; ++k)
+      {
+        entry -= l[i * p + k] * l[j * p + k];
+      }
+      l[i * p + j] = entry / root;
     }
   }
-};
+  // Forward then back substitution, for h and for the ones together.
+  double* y = work.ForH.data();
+  double* z = work.ForOnes.data();
+  for (int i = 0; i < p; ++i)
+  {
+    double a = h[index[i]], b = 1.0;
+    for (int k = 0; k < i; ++k)
+    {
+      a -= l[i * p + k] * y[k];
+      b -= l[i * p + k] * z[k];
+    }
+    y[i] = a / l[i * p + i];
+    z[i] = b / l[i * p + i];
+  }
+  for (int i = p - 1; i >= 0; --i)
+  {
+    double a = y[i], b = z[i];
+    for (int k = i + 1; k < p; ++k)
+    {
+      a -= l[k * p + i] * y[k];
+      b -= l[k * p + i] * z[k];
+    }
+    y[i] = a / l[i * p + i];
+    z[i] = b / l[i * p + i];
+  }
+  double sumY = 0.0, sumZ = 0.0;
+  for (int i = 0; i < p; ++i)
+  {
+    sumY += y[i];
+    sumZ += z[i];
+  }
+  const double nu = (sumY - 1.0) / sumZ;
+  Eigen::VectorXd& solution = work.Solution;
+  solution.resize(p + 1);
+  for (int i = 0; i < p; ++i)
+  {
+    solution[i] = y[i] - nu * z[i];
+  }
+  solution[p] = nu;
+}
 
 /**
  * min 1/2 w^T G w - h^T w  subject to  w >= 0, sum w = 1, over the `allowed` entries (others 0).
@@ -174,7 +235,6 @@ void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
   const std::vector<char>& allowed, int start, SimplexWorkspace& work, Eigen::VectorXd& w)
 {
   const int m = static_cast<int>(h.size());
-  work.Reserve(m);
   w.setZero(m);
   w[start] = 1.0;
   std::vector<char>& free = work.Free;
@@ -195,22 +255,8 @@ void SimplexLeastSquares(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
       }
     }
     const int p = static_cast<int>(index.size());
-    Eigen::MatrixXd& kkt = work.Kkt[p];
-    Eigen::VectorXd& rhs = work.Rhs[p];
-    kkt.setZero(p + 1, p + 1);
-    rhs.resize(p + 1);
-    for (int i = 0; i < p; ++i)
-    {
-      for (int j = 0; j < p; ++j)
-      {
-        kkt(i, j) = g(index[i], index[j]);
-      }
-      kkt(i, p) = kkt(p, i) = 1.0;
-      rhs[i] = h[index[i]];
-    }
-    rhs[p] = 1.0;
-    Eigen::VectorXd& solution = work.Solution[p];
-    solution = work.Lu[p].compute(kkt).solve(rhs);
+    SolveEqualityConstrained(g, h, index, work);
+    const Eigen::VectorXd& solution = work.Solution;
     bool feasible = true;
     for (int i = 0; i < p; ++i)
     {
