@@ -132,11 +132,26 @@ bool ParseDouble(const char*& p, const char* end, double& value)
 }
 
 /**
+ * The faces of an OBJ file that follow all of its vertices, as text and as parsed. The frames of
+ * an animation repeat the same face lines: a frame whose text from its first face line on is the
+ * reference's, byte for byte, after as many vertices, would parse to the same polygons, and
+ * takes the reference's instead (about 40 % of a frame's parsing).
+ */
+struct OBJFaces
+{
+  std::string Text; ///< from the first face line to the end of the file ("" when not reusable)
+  vtkIdType NumberOfVertices = 0; ///< the vertices before it (relative indices depend on them)
+  vtkSmartPointer<vtkCellArray> Polys;
+};
+
+/**
  * Exact OBJ parser: the `v` statements in file order are the points (double precision), the `f`
  * statements the polygons (vertex indices of `a`, `a/b`, `a//c`, `a/b/c`; negative = relative).
- * Everything else is ignored.
+ * Everything else is ignored. `reuse`: faces of a reference file to take when this file repeats
+ * them; `capture`: receives this file's faces for reuse (either may be null).
  */
-std::string ReadOBJ(const std::string& fileName, vtkPolyData* output)
+std::string ReadOBJ(
+  const std::string& fileName, vtkPolyData* output, const OBJFaces* reuse, OBJFaces* capture)
 {
   std::string text;
   if (!ReadWholeFile(fileName, text))
@@ -152,6 +167,9 @@ std::string ReadOBJ(const std::string& fileName, vtkPolyData* output)
 
   const char* p = text.data();
   const char* const end = p + text.size();
+  const char* firstFace = nullptr; // where the face text starts
+  bool vertexAfterFace = false;    // a vertex after the first face: the faces are not reusable
+  vtkSmartPointer<vtkCellArray> reusedPolys;
   long long line = 0;
   auto malformed = [&](const std::string& what) {
     return "malformed OBJ file " + Quote(fileName) + ", line " + std::to_string(line) + ": " +
@@ -172,6 +190,7 @@ std::string ReadOBJ(const std::string& fileName, vtkPolyData* output)
     }
     if (q + 1 < lineEnd && q[0] == 'v' && IsBlank(q[1]))
     {
+      vertexAfterFace = vertexAfterFace || firstFace;
       q += 1;
       double xyz[3];
       for (double& c : xyz)
@@ -186,6 +205,18 @@ std::string ReadOBJ(const std::string& fileName, vtkPolyData* output)
     }
     else if (q + 1 < lineEnd && q[0] == 'f' && IsBlank(q[1]))
     {
+      if (!firstFace)
+      {
+        firstFace = p;
+        if (reuse && !reuse->Text.empty() &&
+          reuse->NumberOfVertices == static_cast<vtkIdType>(coords.size() / 3) &&
+          static_cast<size_t>(end - p) == reuse->Text.size() &&
+          std::memcmp(p, reuse->Text.data(), reuse->Text.size()) == 0)
+        {
+          reusedPolys = reuse->Polys;
+          break;
+        }
+      }
       q += 1;
       vtkIdType corners = 0;
       const auto numberOfVertices = static_cast<long long>(coords.size() / 3);
@@ -264,6 +295,13 @@ std::string ReadOBJ(const std::string& fileName, vtkPolyData* output)
   vtkNew<vtkPoints> points;
   points->SetData(pointArray);
 
+  output->Initialize();
+  output->SetPoints(points);
+  if (reusedPolys)
+  {
+    output->SetPolys(reusedPolys);
+    return std::string();
+  }
   vtkNew<vtkIdTypeArray> offsetArray;
   offsetArray->SetNumberOfValues(static_cast<vtkIdType>(offsets.size()));
   std::copy(offsets.begin(), offsets.end(), offsetArray->GetPointer(0));
@@ -272,10 +310,13 @@ std::string ReadOBJ(const std::string& fileName, vtkPolyData* output)
   std::copy(connectivity.begin(), connectivity.end(), connectivityArray->GetPointer(0));
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsetArray, connectivityArray);
-
-  output->Initialize();
-  output->SetPoints(points);
   output->SetPolys(polys);
+  if (capture)
+  {
+    capture->Text = firstFace && !vertexAfterFace ? std::string(firstFace, end) : std::string();
+    capture->NumberOfVertices = numberOfVertices;
+    capture->Polys = polys.Get();
+  }
   return std::string();
 }
 
@@ -852,9 +893,12 @@ bool vtkAnimSegSequenceReader::ListFrameFiles(const char* path, vtkStringArray* 
   return true;
 }
 
-//------------------------------------------------------------------------------
-std::string vtkAnimSegSequenceReader::ReadMeshFile(
-  const std::string& fileName, vtkPolyData* output, bool triangulatePolygons)
+namespace
+{
+/// ReadMeshFile, with the faces of a reference OBJ file to reuse and this file's faces to capture
+/// (ReadOBJ; both may be null, and are ignored for other formats).
+std::string ReadMesh(const std::string& fileName, vtkPolyData* output, bool triangulatePolygons,
+  const OBJFaces* reuse, OBJFaces* capture)
 {
   const std::string ext = LowerExtension(fileName);
   if (!IsSupportedExtension(ext))
@@ -881,7 +925,7 @@ std::string vtkAnimSegSequenceReader::ReadMeshFile(
 
   if (ext == ".obj")
   {
-    const std::string error = ReadOBJ(fileName, output);
+    const std::string error = ReadOBJ(fileName, output, reuse, capture);
     if (!error.empty())
     {
       return error;
@@ -957,6 +1001,15 @@ std::string vtkAnimSegSequenceReader::ReadMeshFile(
     FanTriangulate(output);
   }
   return std::string();
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegSequenceReader::ReadMeshFile(
+  const std::string& fileName, vtkPolyData* output, bool triangulatePolygons)
+{
+  return ReadMesh(fileName, output, triangulatePolygons, nullptr, nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -1125,9 +1178,11 @@ int vtkAnimSegSequenceReader::RequestData(
   }
 
   // The first frame on this thread (it initializes VTK's lazy singletons and is the reference
-  // whose cell arrays identical frames share), then the others in parallel.
+  // whose cell arrays identical frames share, and whose OBJ face lines they need not parse
+  // again), then the others in parallel.
   vtkOutputWindow::GetInstance();
-  errors[0] = ReadMeshFile(jobs[0], meshes[0], this->TriangulatePolygons);
+  OBJFaces firstFrameFaces;
+  errors[0] = ReadMesh(jobs[0], meshes[0], this->TriangulatePolygons, nullptr, &firstFrameFaces);
   if (!errors[0].empty())
   {
     vtkErrorMacro(<< errors[0]);
@@ -1141,7 +1196,7 @@ int vtkAnimSegSequenceReader::RequestData(
   auto work = [&](bool reportProgress) {
     for (size_t i = next++; i < count; i = next++)
     {
-      errors[i] = ReadMeshFile(jobs[i], meshes[i], triangulate);
+      errors[i] = ReadMesh(jobs[i], meshes[i], triangulate, &firstFrameFaces, nullptr);
       if (errors[i].empty())
       {
         ShareCells(meshes[i], reference);

@@ -310,6 +310,71 @@ TEST(SequenceReader, FolderOfOBJInNaturalOrderKeepsVerticesExactly)
   EXPECT_EQ(vtkAnimSegPoseSeries::GetPoseTime(reader->GetRestPoseOutput(), -7.0), -7.0);
 }
 
+TEST(SequenceReader, OBJFramesRepeatingTheFaceLinesEqualTheirOwnParse)
+{
+  // Frames whose text from the first face line on repeats the first frame's take its parsed
+  // faces instead of parsing them again. Every frame must still read exactly as its own file read
+  // alone, whichever way it differs from the first frame.
+  const auto vertices = [](int k) {
+    std::string text;
+    for (const auto& p : OctahedronPoints(k))
+    {
+      text += "v " + Num(p[0]) + " " + Num(p[1]) + " " + Num(p[2]) + "\n";
+    }
+    return text;
+  };
+  const auto faces = [](const std::string& separator) {
+    std::string text = "f -6 -4 -2\n"; // relative indices: the first triangle, after 6 vertices
+    for (int t = 1; t < 8; ++t)
+    {
+      text += "f";
+      for (int c = 0; c < 3; ++c)
+      {
+        text += " " + std::to_string(kTriangles[t][c] + 1) + separator;
+      }
+      text += "\n";
+    }
+    return text;
+  };
+  TempDir dir;
+  WriteText(dir / "repeat/0.obj", "# the first frame\n" + vertices(0) + faces(""));
+  WriteText(dir / "repeat/1.obj", "# same faces\n" + vertices(1) + faces(""));
+  WriteText(dir / "repeat/2.obj", vertices(2) + faces("/1")); // same cells, other text
+  WriteText(dir / "repeat/3.obj", vertices(3) + faces("") + "f 1 2 3\n"); // one more face
+  WriteText(dir / "repeat/4.obj", "v 9 9 9\n" + vertices(4) + faces("")); // 7 vertices before
+  // A vertex after the faces: they are not taken, or a frame with one more vertex before the
+  // same text would lose its trailing vertex.
+  WriteText(dir / "interleaved/0.obj", vertices(0) + faces("") + "v 7 7 7\n");
+  WriteText(dir / "interleaved/1.obj", "v 9 9 9\n" + vertices(1) + faces("") + "v 7 7 7\n");
+  for (const char* folder : { "repeat", "interleaved" })
+  {
+    vtkNew<vtkAnimSegSequenceReader> reader;
+    reader->SetFileName((dir / folder).c_str());
+    reader->SetNumberOfThreads(2);
+    std::string errors;
+    ASSERT_TRUE(RunAlgorithm(reader, &errors)) << errors;
+    vtkMultiBlockDataSet* series = reader->GetSeriesOutput();
+    const int count = vtkAnimSegPoseSeries::GetNumberOfPoses(series);
+    ASSERT_EQ(count, std::string(folder) == "repeat" ? 5 : 2);
+    for (int i = 0; i < count; ++i)
+    {
+      vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(series, i);
+      vtkNew<vtkPolyData> alone;
+      const std::string file = (fs::path(dir / folder) / (std::to_string(i) + ".obj")).string();
+      ASSERT_EQ(vtkAnimSegSequenceReader::ReadMeshFile(file, alone), "");
+      EXPECT_EQ(Connectivity(pose), Connectivity(alone)) << folder << " " << i;
+      ASSERT_EQ(pose->GetNumberOfPoints(), alone->GetNumberOfPoints()) << folder << " " << i;
+      for (vtkIdType v = 0; v < pose->GetNumberOfPoints(); ++v)
+      {
+        double a[3], b[3];
+        pose->GetPoint(v, a);
+        alone->GetPoint(v, b);
+        ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << folder << " " << i;
+      }
+    }
+  }
+}
+
 TEST(SequenceReader, OBJParserKeepsFileIndices)
 {
   TempDir dir;
