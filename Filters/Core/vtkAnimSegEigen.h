@@ -95,12 +95,44 @@ inline animseg::Trajectories::Precision ExactPrecision(const std::vector<vtkPoly
   return animseg::Trajectories::Precision::Single;
 }
 
-/// The trajectories of `poses` from the rest pose `rest`, in ExactPrecision(poses).
-inline animseg::Status ToTrajectories(
-  vtkPolyData* rest, const std::vector<vtkPolyData*>& poses, animseg::Trajectories& trajectories)
+/// The trajectories of `poses` from the rest pose `rest`, in ExactPrecision(poses): all at once
+/// (in parallel) when the poses' points are all float32 or all float64, else frame by frame.
+inline animseg::Status ToTrajectories(vtkPolyData* rest, const std::vector<vtkPolyData*>& poses,
+  animseg::Trajectories& trajectories, int numberOfThreads = 0)
 {
   animseg::Status status = trajectories.Reset(
     ToPoints(rest->GetPoints()), static_cast<int>(poses.size()), ExactPrecision(poses));
+  if (!status || poses.empty())
+  {
+    return status;
+  }
+  const vtkIdType n = poses[0]->GetNumberOfPoints();
+  std::vector<const float*> singles;
+  std::vector<const double*> doubles;
+  for (vtkPolyData* pose : poses)
+  {
+    vtkDataArray* data = pose->GetPoints()->GetData();
+    if (pose->GetNumberOfPoints() != n)
+    {
+      break; // SetTrajectoryFrame names the frame
+    }
+    if (auto* f = vtkFloatArray::SafeDownCast(data))
+    {
+      singles.push_back(f->GetPointer(0));
+    }
+    else if (auto* d = vtkDoubleArray::SafeDownCast(data))
+    {
+      doubles.push_back(d->GetPointer(0));
+    }
+  }
+  if (singles.size() == poses.size())
+  {
+    return trajectories.SetFrames(singles, n, numberOfThreads);
+  }
+  if (doubles.size() == poses.size())
+  {
+    return trajectories.SetFrames(doubles, n, numberOfThreads);
+  }
   for (size_t i = 0; status && i < poses.size(); ++i)
   {
     status = SetTrajectoryFrame(trajectories, static_cast<int>(i), poses[i]->GetPoints());

@@ -135,7 +135,8 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     {
       return animseg::Status::Ok();
     }
-    const animseg::Status status = vtkAnimSegEigen::ToTrajectories(rest, poses, trajectories);
+    const animseg::Status status = vtkAnimSegEigen::ToTrajectories(
+      rest, poses, trajectories, this->GetResolvedNumberOfThreads());
     stored = static_cast<bool>(status);
     return status;
   };

@@ -110,6 +110,56 @@ TEST(Trajectories, ADoubleFramePromotesSingleStorageAndBadFramesAreErrors)
   EXPECT_FALSE(t.Assign(tube.Rest, PoseList()));
 }
 
+TEST(Trajectories, AllFramesAtOnceEqualFrameByFrame)
+{
+  const animseg_test::ArticulatedTube tube = FloatTube();
+  const int k = static_cast<int>(tube.Frames.size());
+  using FloatPoints = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  std::vector<FloatPoints> singles;
+  std::vector<const float*> singlePointers;
+  std::vector<const double*> doublePointers;
+  for (const Points& frame : tube.Frames)
+  {
+    singles.push_back(frame.cast<float>());
+    doublePointers.push_back(frame.data());
+  }
+  for (const FloatPoints& frame : singles)
+  {
+    singlePointers.push_back(frame.data());
+  }
+  const auto expectSame = [&](const Trajectories& a, const Trajectories& b) {
+    ASSERT_EQ(a.GetPrecision(), b.GetPrecision());
+    for (int v = 0; v < a.NumberOfVertices(); ++v)
+    {
+      for (int f = 0; f < k; ++f)
+      {
+        ASSERT_EQ(a.Position(v, f), b.Position(v, f)) << v << " " << f;
+      }
+    }
+  };
+  for (int threads : { 1, 2 })
+  {
+    Trajectories single;
+    ASSERT_TRUE(single.Reset(tube.Rest, k, Trajectories::Precision::Single));
+    ASSERT_TRUE(single.SetFrames(singlePointers, tube.Rest.rows(), threads));
+    expectSame(single, Streamed(tube, Trajectories::Precision::Single));
+    // Double frames promote Single storage, as SetFrame does.
+    Trajectories promoted;
+    ASSERT_TRUE(promoted.Reset(tube.Rest, k, Trajectories::Precision::Single));
+    ASSERT_TRUE(promoted.SetFrames(doublePointers, tube.Rest.rows(), threads));
+    Trajectories whole;
+    ASSERT_TRUE(whole.Assign(tube.Rest, tube.Frames, threads));
+    expectSame(promoted, whole);
+  }
+  Trajectories t;
+  ASSERT_TRUE(t.Reset(tube.Rest, k, Trajectories::Precision::Single));
+  Status s = t.SetFrames(std::vector<const float*>(singlePointers.begin(), singlePointers.end() - 1),
+    tube.Rest.rows());
+  EXPECT_NE(s.Message().find("frames for trajectories of"), std::string::npos) << s.Message();
+  s = t.SetFrames(singlePointers, 5);
+  EXPECT_NE(s.Message().find("has 5 vertices"), std::string::npos) << s.Message();
+}
+
 TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
 {
   const animseg_test::ArticulatedTube tube = FloatTube();

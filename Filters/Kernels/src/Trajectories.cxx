@@ -3,6 +3,7 @@
 #include "animseg/Threads.h"
 
 #include <string>
+#include <type_traits>
 
 namespace animseg
 {
@@ -146,6 +147,71 @@ Status Trajectories::SetFrame(int frame, const double* xyz, std::int64_t numberO
   }
   StoreFrame(this->Double, this->Frames, frame, xyz, this->NumberOfVertices());
   return Status::Ok();
+}
+
+template <typename Input>
+Status Trajectories::StoreFrames(
+  const std::vector<const Input*>& xyz, std::int64_t numberOfVertices, int numberOfThreads)
+{
+  const int k = static_cast<int>(xyz.size());
+  if (k != this->Frames)
+  {
+    return Status::Error("there are " + std::to_string(k) + " frames for trajectories of " +
+      std::to_string(this->Frames));
+  }
+  for (int f = 0; f < k; ++f)
+  {
+    Status status = this->CheckFrame(f, numberOfVertices);
+    if (!status)
+    {
+      return status;
+    }
+  }
+  if (std::is_same_v<Input, double> && this->Storage == Precision::Single)
+  {
+    // Promoted (exactly) as SetFrame promotes it.
+    this->Double.assign(this->Single.begin(), this->Single.end());
+    std::vector<float>().swap(this->Single);
+    this->Storage = Precision::Double;
+  }
+  const int n = this->NumberOfVertices();
+  const int threads = ResolveThreadCount(numberOfThreads);
+  auto store = [&](auto* storage) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int v = 0; v < n; ++v)
+    {
+      auto* out = storage + this->Offset(v);
+      for (int f = 0; f < k; ++f)
+      {
+        const Input* in = xyz[static_cast<std::size_t>(f)] + 3 * static_cast<std::size_t>(v);
+        using Value = std::remove_pointer_t<decltype(out)>;
+        out[3 * f + 0] = static_cast<Value>(in[0]);
+        out[3 * f + 1] = static_cast<Value>(in[1]);
+        out[3 * f + 2] = static_cast<Value>(in[2]);
+      }
+    }
+  };
+  if (this->Storage == Precision::Single)
+  {
+    store(this->Single.data());
+  }
+  else
+  {
+    store(this->Double.data());
+  }
+  return Status::Ok();
+}
+
+Status Trajectories::SetFrames(
+  const std::vector<const float*>& xyz, std::int64_t numberOfVertices, int numberOfThreads)
+{
+  return this->StoreFrames(xyz, numberOfVertices, numberOfThreads);
+}
+
+Status Trajectories::SetFrames(
+  const std::vector<const double*>& xyz, std::int64_t numberOfVertices, int numberOfThreads)
+{
+  return this->StoreFrames(xyz, numberOfVertices, numberOfThreads);
 }
 
 Status Trajectories::GetFrame(int frame, float* xyz) const

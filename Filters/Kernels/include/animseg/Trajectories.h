@@ -55,6 +55,17 @@ public:
   ///@}
 
   ///@{
+  /// Every frame at once, frame f from xyz[f] (as SetFrame), copied in parallel over the
+  /// vertices: the storage is vertex-major, so one frame's copy writes one value per cache line
+  /// (and frames copied in parallel would share the lines). The same storage as SetFrame for
+  /// each frame; xyz.size() must be NumberOfFrames().
+  Status SetFrames(
+    const std::vector<const float*>& xyz, std::int64_t numberOfVertices, int numberOfThreads = 0);
+  Status SetFrames(
+    const std::vector<const double*>& xyz, std::int64_t numberOfVertices, int numberOfThreads = 0);
+  ///@}
+
+  ///@{
   /// Copies frame `frame` out (#V × 3, x y z after one another); float32 only from Single
   /// storage (an error otherwise: it would round).
   Status GetFrame(int frame, float* xyz) const;
@@ -96,6 +107,9 @@ public:
 
 private:
   Status CheckFrame(int frame, std::int64_t numberOfVertices) const;
+  template <typename Input>
+  Status StoreFrames(const std::vector<const Input*>& xyz, std::int64_t numberOfVertices,
+    int numberOfThreads);
   std::size_t Offset(int v) const
   {
     return static_cast<std::size_t>(v) * 3 * static_cast<std::size_t>(this->Frames);
