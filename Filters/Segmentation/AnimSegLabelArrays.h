@@ -8,10 +8,12 @@
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkDataArray.h"
+#include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -58,6 +60,18 @@ inline bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const ch
 {
   const vtkIdType n = array->GetNumberOfTuples();
   labels.resize(n);
+  auto* ints = vtkIntArray::SafeDownCast(array);
+  if (ints && ints->GetNumberOfComponents() == 1)
+  {
+    // The stages' own label arrays: read directly (GetComponent is a virtual call per value).
+    const int* values = ints->GetPointer(0);
+    const int* negative = std::find_if(values, values + n, [](int x) { return x < 0; });
+    if (negative == values + n)
+    {
+      std::copy(values, values + n, labels.data());
+      return true;
+    }
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     const double x = array->GetComponent(i, 0);

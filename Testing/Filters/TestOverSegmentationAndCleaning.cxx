@@ -283,6 +283,20 @@ TEST(OverSegmentationFilter, ClearErrors)
     os->Update();
     EXPECT_NE(catcher.Errors.find("point 17"), std::string::npos) << catcher.Errors;
   }
+  {
+    // The same check on an int array (read directly rather than value by value).
+    auto negative = vtkSmartPointer<vtkIntArray>::New();
+    negative->SetName("PoseClusterId");
+    negative->SetNumberOfValues(100);
+    negative->FillValue(0);
+    negative->SetValue(23, -4);
+    vtkAnimSegPoseSeries::GetPose(a.Series, 1)->GetPointData()->AddArray(negative);
+    vtkNew<vtkAnimSegOverSegmentation> os;
+    MessageCatcher catcher(os);
+    os->SetInputData(a.Series);
+    os->Update();
+    EXPECT_NE(catcher.Errors.find("the value -4 at point 23"), std::string::npos) << catcher.Errors;
+  }
   vtkNew<vtkAnimSegCleaning> clean;
   clean->SetH(1.5);
   EXPECT_EQ(clean->GetH(), 1.0);
