@@ -888,16 +888,23 @@ void EvaluateCheckedLinearBlendSkinning(const Points& rest, const PoseList& fram
     {
       double maxValue = -1.0;
       int maxVertex = -1;
+      const Points& frame = frames[f];
       for (int v = first; v < last; ++v)
       {
-        const Eigen::Vector4d r(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-        Vector3 reconstructed = Vector3::Zero();
+        // Plain arithmetic on the transforms' entries (column-major 3 by 4): the expression
+        // templates of the weighted 3x4 products cost twice as much at these sizes.
+        const double x = rest(v, 0), y = rest(v, 1), z = rest(v, 2);
+        double r0 = 0.0, r1 = 0.0, r2 = 0.0;
         for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
         {
-          reconstructed += weights.Weights(v, i) *
-            (bones[static_cast<size_t>(weights.Bones(v, i)) * k + f] * r);
+          const double* t = bones[static_cast<size_t>(weights.Bones(v, i)) * k + f].data();
+          const double w = weights.Weights(v, i);
+          r0 += w * (t[0] * x + t[3] * y + t[6] * z + t[9]);
+          r1 += w * (t[1] * x + t[4] * y + t[7] * z + t[10]);
+          r2 += w * (t[2] * x + t[5] * y + t[8] * z + t[11]);
         }
-        const double e2 = (frames[f].row(v).transpose() - reconstructed).squaredNorm();
+        const double d0 = frame(v, 0) - r0, d1 = frame(v, 1) - r1, d2 = frame(v, 2) - r2;
+        const double e2 = d0 * d0 + d1 * d1 + d2 * d2;
         errorSquared(v, f) = e2;
         if (e2 > maxValue)
         {
