@@ -18,6 +18,7 @@ int RunInfo(const Arguments& arguments);
 int RunSegment(const Arguments& arguments);
 int RunDemo(const Arguments& arguments);
 int RunEvaluate(const Arguments& arguments);
+// These three are in the module AnimSegCliRendering (CliRenderingModule.cxx, CliModules.h).
 int RunBenchmark(const Arguments& arguments);
 int RunRender(const Arguments& arguments);
 int RunView(const Arguments& arguments);
