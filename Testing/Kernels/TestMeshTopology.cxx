@@ -63,4 +63,8 @@ TEST(MeshTopology, UnionFindIsDeterministic)
   labels << 7, 3, 7, 9, 3;
   EXPECT_EQ(CompactLabels(labels), 3);
   EXPECT_EQ(labels, (Labels(5) << 0, 1, 0, 2, 1).finished());
+  // Ids far beyond the count take the hash map instead of a table: the same renumbering.
+  labels << 7, 3000000, 7, 9, 3000000;
+  EXPECT_EQ(CompactLabels(labels), 3);
+  EXPECT_EQ(labels, (Labels(5) << 0, 1, 0, 2, 1).finished());
 }

@@ -82,6 +82,23 @@ int ConnectedComponents(const VertexAdjacency& adjacency, Labels& components)
 
 int CompactLabels(Labels& labels)
 {
+  const Eigen::Index n = labels.size();
+  if (n > 0 && labels.minCoeff() >= 0 && labels.maxCoeff() < 4 * n)
+  {
+    // Ids of at most a few times the count (every stage's own labels): a table, not a hash map.
+    std::vector<int> renumber(static_cast<size_t>(labels.maxCoeff()) + 1, -1);
+    int count = 0;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      int& id = renumber[static_cast<size_t>(labels[i])];
+      if (id < 0)
+      {
+        id = count++;
+      }
+      labels[i] = id;
+    }
+    return count;
+  }
   std::unordered_map<int, int> renumber;
   for (Eigen::Index i = 0; i < labels.size(); ++i)
   {
