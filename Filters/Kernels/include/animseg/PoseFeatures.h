@@ -118,12 +118,32 @@ template <class In, class Out>
 void PoseFeatureRest::TrianglesToVertices(const In& in, Out& out) const
 {
   // One pass over each vertex's triangles for all columns; each column's sum still runs over
-  // the triangles in order from 0.0.
+  // the triangles in order from 0.0, in a local variable for up to 3 columns (the compiler
+  // reloads and stores an output entry at every triangle).
   const int n = this->NumberOfVertices();
   const Eigen::Index columns = in.cols();
   out.resize(n, columns);
+  constexpr Eigen::Index localColumns = 3;
   for (int v = 0; v < n; ++v)
   {
+    if (columns <= localColumns)
+    {
+      double sum[localColumns] = { 0.0, 0.0, 0.0 };
+      for (int k = this->Offsets[v]; k < this->Offsets[v + 1]; ++k)
+      {
+        const double weight = this->Weights[k];
+        const int triangle = this->Incident[k];
+        for (Eigen::Index c = 0; c < columns; ++c)
+        {
+          sum[c] += weight * in(triangle, c);
+        }
+      }
+      for (Eigen::Index c = 0; c < columns; ++c)
+      {
+        out(v, c) = sum[c];
+      }
+      continue;
+    }
     for (Eigen::Index c = 0; c < columns; ++c)
     {
       out(v, c) = 0.0;
