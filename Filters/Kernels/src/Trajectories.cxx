@@ -131,6 +131,16 @@ Status Trajectories::SetFrame(int frame, const float* xyz, std::int64_t numberOf
   return Status::Ok();
 }
 
+void Trajectories::PromoteToDouble()
+{
+  if (this->Storage == Precision::Single)
+  {
+    this->Double.assign(this->Single.begin(), this->Single.end());
+    std::vector<float>().swap(this->Single);
+    this->Storage = Precision::Double;
+  }
+}
+
 Status Trajectories::SetFrame(int frame, const double* xyz, std::int64_t numberOfVertices)
 {
   Status status = this->CheckFrame(frame, numberOfVertices);
@@ -138,13 +148,7 @@ Status Trajectories::SetFrame(int frame, const double* xyz, std::int64_t numberO
   {
     return status;
   }
-  if (this->Storage == Precision::Single)
-  {
-    // Promote (exactly) rather than round the double frame.
-    this->Double.assign(this->Single.begin(), this->Single.end());
-    std::vector<float>().swap(this->Single);
-    this->Storage = Precision::Double;
-  }
+  this->PromoteToDouble();
   StoreFrame(this->Double, this->Frames, frame, xyz, this->NumberOfVertices());
   return Status::Ok();
 }
@@ -167,12 +171,9 @@ Status Trajectories::StoreFrames(
       return status;
     }
   }
-  if (std::is_same_v<Input, double> && this->Storage == Precision::Single)
+  if (std::is_same_v<Input, double>)
   {
-    // Promoted (exactly) as SetFrame promotes it.
-    this->Double.assign(this->Single.begin(), this->Single.end());
-    std::vector<float>().swap(this->Single);
-    this->Storage = Precision::Double;
+    this->PromoteToDouble();
   }
   const int n = this->NumberOfVertices();
   const int threads = ResolveThreadCount(numberOfThreads);

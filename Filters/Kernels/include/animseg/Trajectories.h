@@ -107,6 +107,9 @@ public:
 
 private:
   Status CheckFrame(int frame, std::int64_t numberOfVertices) const;
+  /// Single storage becomes Double, exactly, before double coordinates are stored (rather than
+  /// rounding them); Double storage is left as it is.
+  void PromoteToDouble();
   template <typename Input>
   Status StoreFrames(const std::vector<const Input*>& xyz, std::int64_t numberOfVertices,
     int numberOfThreads);
