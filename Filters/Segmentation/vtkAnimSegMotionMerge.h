@@ -89,7 +89,7 @@ public:
    * RefineResult: the multi-level factor (animseg::MotionMergeRefineParameters::MultiLevelFactor:
    * cut at MultiLevelFactor x NumberOfSegments, then refine and merge by halves down to
    * NumberOfSegments; <= 1 disables it). Default 1 (off); the Default preset of
-   * vtkAnimSegSegmentation sets 8.
+   * vtkAnimSegSegmentation sets 4.
    */
   vtkSetClampMacro(MultiLevelFactor, double, 0.0, 1000.0);
   vtkGetMacro(MultiLevelFactor, double);

@@ -152,7 +152,7 @@ public:
   static int DefaultNumberOfClusters(int method);
 
   /// Sets up `merge` as the Default method's last stage: `numberOfSegments`, both merge costs,
-  /// the two-stage and multi-level (16N) refinement candidates, `refinementIterations` rounds
+  /// the two-stage and multi-level (4N) refinement candidates, `refinementIterations` rounds
   /// (no refinement when `refine` is false or the rounds are 0). Shared with
   /// vtkAnimSegStreamedSegmentation so that both run the same method.
   static void ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge, int numberOfSegments,

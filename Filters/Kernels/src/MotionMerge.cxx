@@ -940,7 +940,7 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIteratio
   MotionMergeRefineParameters parameters;
   parameters.RefinementIterations = refinementIterations;
   parameters.TwoStageFactor = 2.0;
-  parameters.MultiLevelFactor = 16.0;
+  parameters.MultiLevelFactor = 4.0;
   parameters.KeepBetter = true;
   return parameters;
 }

@@ -31,12 +31,12 @@
  * affine one. The two costs give different trees and neither's refined cuts win at every count,
  * so the Default preset builds both, refines one-stage, two-stage and multi-level cuts of each
  * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
- * several trees). Measured with `animseg segment --clusters 20` (multi-level factor 16;
+ * several trees). Measured with `animseg segment --clusters 20` (multi-level factor 4;
  * scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.749 /
- * 5.954 / 4.289 / 3.387 / 2.663, elephant-gallop 7.438 / 5.019 / 3.784 / 3.103 / 2.586 / 2.030,
+ * 5.954 / 4.313 / 3.374 / 2.620, elephant-gallop 7.438 / 5.019 / 3.784 / 3.103 / 2.553 / 2.031,
  * below the bottom-up baseline made connected and refined (11.625 / 7.775 / 5.955 / 4.446 /
  * 3.515 / 2.675 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
- * horse by 1e-5 relative only (every candidate and the baseline reach nearly the same refined
+ * horse by 5e-6 relative only (every candidate and the baseline reach nearly the same refined
  * partition).
  *
  * Memory: 13·(#frames + 1) doubles per live segment (AffineFit.h), i.e. ~5 kB per segment for
@@ -189,11 +189,15 @@ struct MotionMergeRefineParameters
   /// segments, then refine, merge the refined segmentation (a new, small merge with the tree's
   /// cost) to max(N, ⌊L/2⌋), refine, ... until N segments are refined. Run only when L exceeds
   /// the two-stage count (otherwise it would repeat it); ≤ 1 disables it. Default 1 (off, the
-  /// behaviour before the option existed); the Default preset of vtkAnimSegSegmentation uses 16
-  /// (cut 16N, then 8N, 4N, 2N, N): the boundaries of every level are repaired before its merges
-  /// are decided; measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
-  /// segments 2.683 without it, 2.683 with 8, 2.663 with 16 (scale-free E_RMS), where the refined
-  /// bottom-up baseline gets 2.675.
+  /// behaviour before the option existed); the Default preset of vtkAnimSegSegmentation uses 4
+  /// (cut 4N, then 2N, N): the boundaries of every level are repaired before its merges are
+  /// decided. Measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
+  /// segments, scale-free E_RMS: 2.683 without it, 2.620 with 4, 2.683 with 8, 2.663 with 16,
+  /// where the refined bottom-up baseline gets 2.675. With 4 the chain costs less than half of
+  /// 16's (the finest levels have the most boundary vertices), and the Default preset was below
+  /// that baseline at all 12 counts of the benchmark. So it was with 16, but not with 8, nor 16
+  /// with 2 or 3 rounds at each intermediate level: the fine counts are sensitive to every such
+  /// choice, so the margin at 40 on the horse (2 %) is the figure to watch.
   double MultiLevelFactor = 1.0;
   /// Keep whichever of the variants (one-stage = cut N, refine; two-stage; multi-level) has the
   /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
@@ -254,10 +258,11 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
 /// the trees of both costs (neither cost's refined cuts win at every count); without refinement
 /// (refinementIterations ≤ 0) only the affine tree, whose cut is then the result ...
 std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
-/// ... cut and refined one-stage, two-stage (factor 2) and multi-level (factor 16: cut 16N,
+/// ... cut and refined one-stage, two-stage (factor 2) and multi-level (factor 4: cut 4N,
 /// bounded by the leaves, then refine and merge by halves), keeping the lowest exact affine
 /// error. Measured: the multi-level variant is what beats the refined bottom-up baseline at the
-/// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.663 vs 2.675; 2.683 with 8).
+/// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.620 vs 2.675; 2.683 with 8,
+/// 2.663 with 16 at more than twice the time).
 MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
 
 /// The Default preset's cut of given trees (those of DefaultPresetMergeCosts, in order):
