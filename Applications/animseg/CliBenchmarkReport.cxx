@@ -1316,7 +1316,9 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
   const std::string data = FindSharedDataDirectory(options.DataDirectory);
   const std::string loadAtStart = LoadAverage();
   std::vector<AnimationReport> reports;
-  for (const std::string& name : SharedAnimationNames())
+  const std::vector<std::string>& names =
+    options.Animations.empty() ? SharedAnimationNames() : options.Animations;
+  for (const std::string& name : names)
   {
     const std::string path = data + "/" + name;
     if (!PathExists(path))
@@ -1336,8 +1338,13 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
   }
   if (reports.empty())
   {
-    throw std::runtime_error("no shared animation found in '" + data +
-      "' (expected horse-gallop/ and elephant-gallop/; set --data or ANIMSEG_SHARED_DATA)");
+    std::string expected;
+    for (const std::string& name : names)
+    {
+      expected += (expected.empty() ? "" : " and ") + name + "/";
+    }
+    throw std::runtime_error("no animation found in '" + data + "' (expected " + expected +
+      "; set --data or ANIMSEG_SHARED_DATA, or --animations)");
   }
   MakeDirectory(options.OutputDirectory);
   Log(options, "synthetic animation: ground-truth recovery");

@@ -93,6 +93,11 @@ PaperStageTimes MeasurePaperStages(const BenchmarkAnimation& animation, int pose
 struct BenchmarkReportOptions
 {
   std::string DataDirectory;   ///< "" = FindSharedDataDirectory("")
+  /// The animations to report, folders (or .pvd files) under DataDirectory; empty = the shared
+  /// ones (SharedAnimationNames). Any animation can be named, e.g. one written by
+  /// `animseg synth`, to score the methods beyond the shared data; the paper's and the
+  /// prototype's reference figures exist only for the shared ones.
+  std::vector<std::string> Animations;
   std::string OutputDirectory; ///< created when missing
   std::vector<int> Counts = { 10, 14, 18, 24, 30, 40 };
   int NumberOfThreads = 0;     ///< 0 = library default
@@ -101,8 +106,8 @@ struct BenchmarkReportOptions
   std::function<void(const std::string&)> Log;
 };
 
-/// Runs the report on every shared animation found (missing ones are skipped with a message)
-/// and writes report.md, report.json and the PNGs into OutputDirectory.
+/// Runs the report on every animation of options.Animations found (missing ones are skipped with
+/// a message) and writes report.md, report.json and the PNGs into OutputDirectory.
 /// @return the number of animations reported; throws std::runtime_error on a failure (no data
 ///   found, an unwritable folder, a failing stage).
 int WriteBenchmarkReport(const BenchmarkReportOptions& options);

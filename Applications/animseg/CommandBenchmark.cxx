@@ -15,7 +15,7 @@ int RunBenchmark(const Arguments& arguments)
 {
   CommandLine commandLine("benchmark",
     "Runs the benchmark report on the shared animations (horse-gallop, elephant-gallop; a "
-    "missing one is skipped): per-stage times of the paper's Table 1 configurations beside the "
+    "missing one is skipped), or on any others given by --animations: per-stage times of the paper's Table 1 configurations beside the "
     "paper's figures, and the quality table (scale-free and raw E_RMS, connectivity, exact "
     "count, time) of ours (Default and Faithful) against k-means, spectral and bottom-up, each "
     "made connected, and the fair baselines (connected + the same boundary refinement) at every "
@@ -24,6 +24,11 @@ int RunBenchmark(const Arguments& arguments)
   commandLine.AddOption("data", "DIR",
     "folder holding horse-gallop/ and elephant-gallop/ (default: $ANIMSEG_SHARED_DATA, else "
     "../shared/data)");
+  commandLine.AddOption("animations", "NAME",
+    "animation folders (or .pvd files) under DIR to report instead of the shared ones, e.g. "
+    "ones written by `animseg synth` to score the methods on animations with known parts "
+    "(the paper's and the prototype's reference figures exist only for the shared ones)",
+    "", true);
   commandLine.AddOption("counts", "N", "segment counts of the quality table", "10 14 18 24 30 40",
     true);
   commandLine.AddOption("output", "REPORT_DIR", "folder of the report (created when missing)");
@@ -41,6 +46,10 @@ int RunBenchmark(const Arguments& arguments)
   BenchmarkReportOptions options;
   options.DataDirectory = commandLine.Has("data") ? commandLine.Get("data") : std::string();
   options.OutputDirectory = commandLine.Get("output");
+  if (commandLine.Has("animations"))
+  {
+    options.Animations = commandLine.GetAll("animations");
+  }
   options.Counts = commandLine.GetInts("counts");
   for (int count : options.Counts)
   {

@@ -219,3 +219,25 @@ def test_synth_streams_a_series_with_the_triangles_in_the_rest_pose(animseg_exec
         parts = pose.GetPointData().GetArray("TruePartId")
         assert parts is not None and parts.GetRange() == (0.0, 4.0)
     assert 'timestep="3"' in (out / "series.pvd").read_text()
+
+
+def test_benchmark_reports_any_named_animation(animseg_executable, tmp_path):
+    data = tmp_path / "data"
+    data.mkdir()
+    made = run(animseg_executable, "synth", "--vertices", "800", "--poses", "8", "--parts", "6",
+               "--output", data / "quadruped", "--quiet")
+    assert made.returncode == 0, made.stderr
+    report = tmp_path / "report"
+    result = run(animseg_executable, "benchmark", "--data", data, "--animations", "quadruped",
+                 "--counts", "4", "8", "--no-plots", "--output", report, "--quiet")
+    assert result.returncode == 0, result.stderr
+    figures = json.loads((report / "report.json").read_text())
+    [animation] = figures["animations"]
+    assert animation["name"] == "quadruped" and animation["frames"] == 8
+    methods = {(row["method"], row["target"]) for row in animation["quality"]}
+    for method in ("default", "faithful", "kmeans-fair", "spectral-fair", "bottomup-fair"):
+        assert {(method, 4), (method, 8)} <= methods
+    assert "### quadruped" in (report / "report.md").read_text()
+    missing = run(animseg_executable, "benchmark", "--data", data, "--animations", "elsewhere",
+                  "--no-plots", "--output", tmp_path / "none", "--quiet")
+    assert missing.returncode == 2 and "expected elsewhere/" in missing.stderr
