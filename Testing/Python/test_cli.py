@@ -237,7 +237,9 @@ def test_benchmark_reports_any_named_animation(animseg_executable, tmp_path):
     methods = {(row["method"], row["target"]) for row in animation["quality"]}
     for method in ("default", "faithful", "kmeans-fair", "spectral-fair", "bottomup-fair"):
         assert {(method, 4), (method, 8)} <= methods
-    assert "### quadruped" in (report / "report.md").read_text()
+    markdown = (report / "report.md").read_text()
+    assert "### quadruped" in markdown
+    assert "on the animations quadruped (given by --animations)" in markdown
     missing = run(animseg_executable, "benchmark", "--data", data, "--animations", "elsewhere",
                   "--no-plots", "--output", tmp_path / "none", "--quiet")
     assert missing.returncode == 2 and "expected elsewhere/" in missing.stderr
