@@ -15,12 +15,13 @@ int RunBenchmark(const Arguments& arguments)
 {
   CommandLine commandLine("benchmark",
     "Runs the benchmark report on the shared animations (horse-gallop, elephant-gallop; a "
-    "missing one is skipped), or on any others given by --animations: per-stage times of the paper's Table 1 configurations beside the "
-    "paper's figures, and the quality table (scale-free and raw E_RMS, connectivity, exact "
-    "count, time) of ours (Default and Faithful) against k-means, spectral and bottom-up, each "
-    "made connected, and the fair baselines (connected + the same boundary refinement) at every "
-    "count. Writes REPORT_DIR/report.md, report.json and PNG plots (the plots need an X display: "
-    "run under `xvfb-run -a`; without one they are skipped with a message).");
+    "missing one is skipped), or on any others given by --animations: per-stage times of the "
+    "paper's Table 1 configurations beside the paper's figures, and the quality table "
+    "(scale-free and raw E_RMS, connectivity, exact count, time) of ours (Default and Faithful) "
+    "against k-means, spectral and bottom-up, each made connected, and the fair baselines "
+    "(connected + the same boundary refinement) at every count. Writes REPORT_DIR/report.md, "
+    "report.json and PNG plots (the plots need an X display: run under `xvfb-run -a`; without "
+    "one they are skipped with a message).");
   commandLine.AddOption("data", "DIR",
     "folder holding horse-gallop/ and elephant-gallop/ (default: $ANIMSEG_SHARED_DATA, else "
     "../shared/data)");
