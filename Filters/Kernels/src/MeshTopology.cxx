@@ -83,10 +83,11 @@ int ConnectedComponents(const VertexAdjacency& adjacency, Labels& components)
 int CompactLabels(Labels& labels)
 {
   const Eigen::Index n = labels.size();
-  if (n > 0 && labels.minCoeff() >= 0 && labels.maxCoeff() < 4 * n)
+  const int largest = n > 0 ? labels.maxCoeff() : -1;
+  if (n > 0 && labels.minCoeff() >= 0 && largest < 4 * n)
   {
     // Ids of at most a few times the count (every stage's own labels): a table, not a hash map.
-    std::vector<int> renumber(static_cast<size_t>(labels.maxCoeff()) + 1, -1);
+    std::vector<int> renumber(static_cast<size_t>(largest) + 1, -1);
     int count = 0;
     for (Eigen::Index i = 0; i < n; ++i)
     {
