@@ -19,6 +19,7 @@
 #include "animseg/Threads.h"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <tuple>
 
@@ -33,8 +34,11 @@ struct vtkAnimSegMotionMerge::vtkInternals
   const vtkPolyData* Rest = nullptr;
   animseg::Labels Initial;
   int MergeCost = 0;
-  animseg::MotionMergeTree Tree;      ///< the affine-cost tree (the rigid one for RIGID)
-  animseg::MotionMergeTree RigidTree; ///< AFFINE_AND_RIGID only
+  bool WithVertexTrees = false;
+  /// The trees, initial-major (animseg::BuildTreesAndCutAndRefine): per initial segmentation
+  /// (the input's, then single vertices WithVertexTrees), the affine-cost tree then the
+  /// rigid-cost one, as MergeCost selects. Trees.front() is the one a plain cut uses.
+  std::vector<animseg::MotionMergeTree> Trees;
 
   /// A refined result of the cached trees (RefineResult), remembered so that returning to a
   /// count already visited (a viewer's slider going back and forth) costs a copy, not a
@@ -80,12 +84,12 @@ vtkAnimSegMotionMerge::~vtkAnimSegMotionMerge()
 
 int vtkAnimSegMotionMerge::GetNumberOfInitialSegments() const
 {
-  return this->Internals->Valid ? this->Internals->Tree.MaximumNumberOfSegments() : 0;
+  return this->Internals->Valid ? this->Internals->Trees.front().MaximumNumberOfSegments() : 0;
 }
 
 int vtkAnimSegMotionMerge::GetMinimumNumberOfSegments() const
 {
-  return this->Internals->Valid ? this->Internals->Tree.MinimumNumberOfSegments() : 0;
+  return this->Internals->Valid ? this->Internals->Trees.front().MinimumNumberOfSegments() : 0;
 }
 
 int vtkAnimSegMotionMerge::ExecuteSeries(
@@ -147,11 +151,14 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   animseg::Labels labels;
   animseg::MotionMergeRefineResult result;
   bool refined = false; // by the tree build itself (BuildTreesAndCutAndRefine)
+  const bool withVertexTrees = !this->StartFromVertices && this->VertexTreeMemoryLimit > 0.0 &&
+    animseg::VertexTreeStatisticsMiB(static_cast<int>(n), static_cast<int>(poses.size())) <=
+      this->VertexTreeMemoryLimit;
   const bool reuse = cache.Valid && cache.InputTime == inputTime &&
     cache.FromVertices == this->StartFromVertices &&
     cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&
-    cache.Initial.size() == initial.size() &&
-    cache.Initial == initial && cache.MergeCost == this->MergeCost;
+    cache.Initial.size() == initial.size() && cache.Initial == initial &&
+    cache.MergeCost == this->MergeCost && cache.WithVertexTrees == withVertexTrees;
   if (!reuse)
   {
     cache.Valid = false;
@@ -168,25 +175,27 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     {
       costs.push_back(animseg::MotionMergeCost::Rigid);
     }
+    std::vector<animseg::Labels> initials{ initial };
+    if (withVertexTrees)
+    {
+      initials.push_back(animseg::SingleVertexLabels(static_cast<int>(n)));
+    }
     animseg::Status status = storeTrajectories();
     this->UpdateProgress(0.2);
-    std::vector<animseg::MotionMergeTree> trees;
+    cache.Trees.clear();
     if (status && this->RefineResult)
     {
       // Trees and refinement overlapped: a tree's refinements start as soon as it is built.
-      status = animseg::BuildTreesAndCutAndRefine(trajectories, triangles, initial, costs,
-        this->NumberOfSegments, parameters, trees, labels, result, threads);
+      status = animseg::BuildTreesAndCutAndRefine(trajectories, triangles, initials, costs,
+        this->NumberOfSegments, parameters, cache.Trees, labels, result, threads);
       refined = static_cast<bool>(status);
     }
-    else if (status)
+    for (size_t i = 0; i < initials.size() && status && !this->RefineResult; ++i)
     {
+      std::vector<animseg::MotionMergeTree> trees;
       status = animseg::BuildMotionMergeTrees(
-        trajectories, triangles, initial, costs, trees, threads);
-    }
-    if (status)
-    {
-      cache.Tree = std::move(trees.front());
-      cache.RigidTree = costs.size() > 1 ? std::move(trees.back()) : animseg::MotionMergeTree();
+        trajectories, triangles, initials[i], costs, trees, threads);
+      std::move(trees.begin(), trees.end(), std::back_inserter(cache.Trees));
     }
     if (!status)
     {
@@ -200,6 +209,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     cache.Rest = rest;
     cache.Initial = initial;
     cache.MergeCost = this->MergeCost;
+    cache.WithVertexTrees = withVertexTrees;
     ++this->TreeBuildCount;
   }
   this->UpdateProgress(0.9);
@@ -221,10 +231,10 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     animseg::Status status = refined ? animseg::Status::Ok() : storeTrajectories();
     if (status && !refined)
     {
-      std::vector<const animseg::MotionMergeTree*> trees = { &cache.Tree };
-      if (this->MergeCost == AFFINE_AND_RIGID)
+      std::vector<const animseg::MotionMergeTree*> trees;
+      for (const animseg::MotionMergeTree& tree : cache.Trees)
       {
-        trees.push_back(&cache.RigidTree);
+        trees.push_back(&tree);
       }
       status = animseg::CutAndRefine(trees, trajectories, vtkAnimSegEigen::ToTriangles(poses[0]),
         this->NumberOfSegments, parameters, labels, result, this->GetResolvedNumberOfThreads());
@@ -244,13 +254,14 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   }
   else
   {
-    const animseg::Status status = cache.Tree.Cut(this->NumberOfSegments, labels);
+    const animseg::MotionMergeTree& tree = cache.Trees.front();
+    const animseg::Status status = tree.Cut(this->NumberOfSegments, labels);
     if (!status)
     {
       vtkErrorMacro(<< status.Message());
       return 0;
     }
-    residual = cache.Tree.TotalResidual(this->NumberOfSegments);
+    residual = tree.TotalResidual(this->NumberOfSegments);
   }
   vtkSmartPointer<vtkIntArray> segments =
     vtkAnimSegEigen::ToIntArray(labels, this->SegmentArrayName);
@@ -291,6 +302,7 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
      << this->MaximumNumberOfRefinementIterations << "\n";
   os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
   os << indent << "MultiLevelFactor: " << this->MultiLevelFactor << "\n";
+  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
   os << indent << "MergeCost: "
      << (this->MergeCost == RIGID ? "Rigid"
            : this->MergeCost == AFFINE_AND_RIGID ? "AffineAndRigid"

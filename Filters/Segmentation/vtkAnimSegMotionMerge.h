@@ -95,6 +95,23 @@ public:
   vtkGetMacro(MultiLevelFactor, double);
   ///@}
 
+  ///@{
+  /**
+   * Also build the merge trees (of the same MergeCost) from single vertices, besides those of
+   * the input segmentation, when their statistics take at most this many MiB per tree
+   * (animseg::VertexTreeStatisticsMiB: about 0.85 kB per vertex per pose, e.g. 41 MiB for
+   * 8.4k vertices and 48 poses). With RefineResult every tree is cut and refined and the labels
+   * of lowest affine error are kept (ties: the input segmentation's trees), so the result is
+   * never worse than without them; without RefineResult they are built (for a refined run that
+   * follows) but the cut is the input segmentation's. Default 0: never. The Default preset of
+   * vtkAnimSegSegmentation sets animseg::DefaultPresetVertexTreeMiB (64). Ignored with
+   * StartFromVertices. The merges from single vertices cost time too: about 2.5x the whole
+   * filter's on the horse.
+   */
+  vtkSetClampMacro(VertexTreeMemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VertexTreeMemoryLimit, double);
+  ///@}
+
   enum MergeCostType
   {
     AFFINE = 0,          ///< merges by the affine-fit residual (animseg::MotionMergeCost::Affine)
@@ -156,6 +173,7 @@ protected:
   int MaximumNumberOfRefinementIterations = 10;
   double TwoStageFactor = 2.0;
   double MultiLevelFactor = 1.0;
+  double VertexTreeMemoryLimit = 0.0;
   int MergeCost = AFFINE;
   char* InputArrayName = nullptr;
   char* SegmentArrayName = nullptr;

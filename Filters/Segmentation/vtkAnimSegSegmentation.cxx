@@ -259,6 +259,10 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
   const bool bothCosts = animseg::DefaultPresetMergeCosts(refinementIterations).size() == 2;
   merge->SetMergeCost(bothCosts ? vtkAnimSegMotionMerge::AFFINE_AND_RIGID
                                 : vtkAnimSegMotionMerge::AFFINE);
+  // Trees from single vertices too on small meshes (animseg::DefaultPresetUsesVertexTrees);
+  // also in preview, so that the refined result that follows reuses them.
+  merge->SetVertexTreeMemoryLimit(
+    refinementIterations > 0 ? animseg::DefaultPresetVertexTreeMiB : 0.0);
 }
 
 //------------------------------------------------------------------------------

@@ -6,7 +6,10 @@
  *   vtkAnimSegPoseFeature (RotationVector) -> vtkAnimSegPoseClustering (NumberOfClusters)
  *   -> vtkAnimSegOverSegmentation -> vtkAnimSegMotionMerge (NumberOfSegments, with RefineResult:
  *   boundary refinement of the cut, NumberOfRefinementIterations rounds; see animseg::CutAndRefine)
- * With UsePoseStage off, the motion merge starts from single vertices (small meshes only).
+ * The motion merge builds the trees of both costs (affine and rigid) from the over-segmentation
+ * and, on small meshes (animseg::DefaultPresetUsesVertexTrees: up to about 13k vertices at 48
+ * poses), from single vertices too, and keeps the refined result of lowest error.
+ * With UsePoseStage off, the motion merge starts from single vertices only (small meshes only).
  *
  * Method Faithful (the paper's method, exactly):
  *   vtkAnimSegPoseFeature (RotationAngle) -> vtkAnimSegPoseClustering (ClusteringMethod, TopDown by default)

@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -596,10 +597,26 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
     in.Result = result.VertexLabels;
     return true;
   }
-  // The Default method's merge stage (the one vtkAnimSegSegmentation's pipeline runs).
+  // The Default method's merge stage (the one vtkAnimSegSegmentation's pipeline runs). On
+  // small meshes the preset's trees from single vertices too, from the stored trajectories (no
+  // further pass over the poses: their statistics are small by DefaultPresetUsesVertexTrees's
+  // bound).
+  animseg::Status status = animseg::Status::Ok();
+  const std::vector<animseg::Labels> initials = animseg::DefaultPresetInitialSegmentations(
+    segments, in.Motion.NumberOfFrames(), this->NumberOfRefinementIterations);
+  for (size_t i = 1; i < initials.size() && status; ++i)
+  {
+    std::vector<animseg::MotionMergeTree> trees;
+    status = animseg::BuildMotionMergeTrees(in.Motion, in.Faces, initials[i],
+      animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations), trees, in.Threads);
+    std::move(trees.begin(), trees.end(), std::back_inserter(in.Trees));
+  }
   animseg::Labels labels;
-  const animseg::Status status = animseg::DefaultPresetCutAndRefine(in.Trees, in.Motion,
-    in.Faces, this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads);
+  if (status)
+  {
+    status = animseg::DefaultPresetCutAndRefine(in.Trees, in.Motion, in.Faces,
+      this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads);
+  }
   in.Motion = animseg::Trajectories();
   in.Trees.clear();
   if (!status)

@@ -31,7 +31,9 @@
  *   6 GB for a million vertices and 500 poses; 24 for double), which the cuts' boundary
  *   refinement reads (it moves single vertices, so it needs their positions in every pose).
  *   The trees, cuts and refinement are those of vtkAnimSegSegmentation's Default method
- *   (animseg::DefaultPresetMergeCosts, DefaultPresetCutAndRefine).
+ *   (animseg::DefaultPresetMergeCosts, DefaultPresetCutAndRefine); on small meshes
+ *   (animseg::DefaultPresetUsesVertexTrees) its trees from single vertices are built at the end
+ *   from the stored trajectories, with no further pass.
  * The SegmentId is identical to that of vtkAnimSegSegmentation with the same settings on the
  * whole series (OverSegmentationMode offline; the feature chosen by the method).
  *

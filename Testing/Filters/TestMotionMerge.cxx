@@ -337,6 +337,74 @@ TEST(MotionMergeFilter, AffineAndRigidTreesKeepTheLowerError)
   EXPECT_EQ(both->GetTreeBuildCount(), 2) << "a new cost rebuilds the tree";
 }
 
+// With VertexTreeMemoryLimit the trees from single vertices join those of the input
+// segmentation: the result is the lower of the two filters' that have either alone.
+TEST(MotionMergeFilter, TreesFromSingleVerticesTooWithinTheMemoryLimit)
+{
+  auto source = MakeSource(4, 0.2);
+  vtkSmartPointer<vtkMultiBlockDataSet> series = source->GetOutput();
+  const int poses = static_cast<int>(vtkAnimSegPoseSeries::CollectPoses(series).size());
+  // Atoms of 7 consecutive vertices: they straddle the parts' boundaries.
+  const int n = static_cast<int>(vtkAnimSegPoseSeries::GetPose(series, 0)->GetNumberOfPoints());
+  animseg::Labels atoms(n);
+  for (int v = 0; v < n; ++v)
+  {
+    atoms[v] = v / 7;
+  }
+  vtkSmartPointer<vtkIntArray> array = vtkAnimSegEigen::ToIntArray(atoms, "Atoms");
+  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
+  {
+    pose->GetPointData()->AddArray(array);
+  }
+  const double needed = animseg::VertexTreeStatisticsMiB(n, poses);
+  auto makeMerge = [&](double limit, bool fromVertices) {
+    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
+    merge->SetInputData(series);
+    merge->SetRestPoseData(source->GetRestPoseOutput());
+    merge->SetInputArrayName("Atoms");
+    merge->SetStartFromVertices(fromVertices);
+    merge->RefineResultOn();
+    merge->SetMultiLevelFactor(4.0);
+    merge->SetMergeCostToAffineAndRigid();
+    merge->SetVertexTreeMemoryLimit(limit);
+    return merge;
+  };
+  auto atomsOnly = makeMerge(0.0, false);
+  auto verticesOnly = makeMerge(0.0, true);
+  auto both = makeMerge(needed, false);
+  auto belowTheLimit = makeMerge(std::nextafter(needed, 0.0), false);
+  int lowerFromVertices = 0;
+  for (int count : { 3, 4, 6 })
+  {
+    for (vtkAnimSegMotionMerge* m :
+      { atomsOnly.Get(), verticesOnly.Get(), both.Get(), belowTheLimit.Get() })
+    {
+      m->SetNumberOfSegments(count);
+      m->Update();
+    }
+    const double fromAtoms = FieldDouble(atomsOnly->GetOutput(), "MotionMergeResidual");
+    const double fromVertices = FieldDouble(verticesOnly->GetOutput(), "MotionMergeResidual");
+    EXPECT_EQ(FieldDouble(both->GetOutput(), "MotionMergeResidual"),
+      std::min(fromAtoms, fromVertices))
+      << count;
+    const bool vertices = fromVertices < fromAtoms;
+    lowerFromVertices += vertices ? 1 : 0;
+    EXPECT_EQ(PointLabels(both->GetOutput(), 0, "SegmentId"),
+      PointLabels((vertices ? verticesOnly : atomsOnly)->GetOutput(), 0, "SegmentId"))
+      << count;
+    EXPECT_EQ(PointLabels(belowTheLimit->GetOutput(), 0, "SegmentId"),
+      PointLabels(atomsOnly->GetOutput(), 0, "SegmentId"))
+      << "no trees from vertices above the limit, " << count;
+  }
+  EXPECT_GT(lowerFromVertices, 0) << "the atoms straddle the parts: vertices must win somewhere";
+  EXPECT_EQ(both->GetTreeBuildCount(), 1) << "re-targeting must not rebuild the trees";
+  both->SetVertexTreeMemoryLimit(0.0);
+  both->Update();
+  EXPECT_EQ(both->GetTreeBuildCount(), 2) << "without the trees from vertices: a new build";
+  EXPECT_EQ(PointLabels(both->GetOutput(), 0, "SegmentId"),
+    PointLabels(atomsOnly->GetOutput(), 0, "SegmentId"));
+}
+
 TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
 {
   auto source = MakeSource(3);

@@ -220,7 +220,10 @@ TEST(StreamedSegmentation, SharedAnimationsEqualTheInMemoryRun)
     {
       Settings settings;
       settings.Method = method;
-      settings.Segments = 18;
+      // On the horse at 24 the Default result comes from a tree of single vertices (its mesh
+      // is small enough for them, animseg::DefaultPresetUsesVertexTrees, and at this count they
+      // win), which the streamed run builds from its stored trajectories.
+      settings.Segments = name == "horse-gallop" ? 24 : 18;
       const animseg::Labels expected = InMemory(path, settings);
       const animseg::Labels streamed = Streamed(path, settings);
       ASSERT_EQ(streamed.size(), expected.size()) << name;

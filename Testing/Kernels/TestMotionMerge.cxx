@@ -435,6 +435,30 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
     none, noneResult));
 }
 
+// The Default preset merges from single vertices too exactly when refinement is on and one
+// such tree's leaf statistics fit DefaultPresetVertexTreeMiB.
+TEST(MotionMerge, DefaultPresetAddsTreesFromSingleVerticesOnSmallMeshesOnly)
+{
+  const double perVertex48 = 13.0 * 49.0 * sizeof(double) / (1024.0 * 1024.0);
+  EXPECT_DOUBLE_EQ(VertexTreeStatisticsMiB(1, 48), perVertex48);
+  EXPECT_DOUBLE_EQ(VertexTreeStatisticsMiB(1000, 48), 1000 * perVertex48);
+  EXPECT_EQ(VertexTreeStatisticsMiB(0, 48), 0.0);
+  const int largest48 = static_cast<int>(DefaultPresetVertexTreeMiB / perVertex48);
+  EXPECT_TRUE(DefaultPresetUsesVertexTrees(8431, 48, 10));     // horse-gallop
+  EXPECT_FALSE(DefaultPresetUsesVertexTrees(42321, 48, 10));   // elephant-gallop
+  EXPECT_TRUE(DefaultPresetUsesVertexTrees(largest48, 48, 1));
+  EXPECT_FALSE(DefaultPresetUsesVertexTrees(largest48 + 1, 48, 1));
+  EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 48, 0));     // no refinement: no comparison
+  EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 480, 10));   // more poses, more memory
+
+  const Labels initial = Labels::Constant(5, 3);
+  const std::vector<Labels> refined = DefaultPresetInitialSegmentations(initial, 48, 10);
+  ASSERT_EQ(refined.size(), 2u);
+  EXPECT_EQ(refined[0], initial);
+  EXPECT_EQ(refined[1], SingleVertexLabels(5));
+  EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 0).size(), 1u);
+}
+
 // Leaves filled frame by frame (in any order, as the streamed segmentation does) give the trees
 // that the leaves computed at once give.
 TEST(MotionMerge, LeavesFilledFrameByFrameGiveTheSameTrees)

@@ -210,35 +210,55 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
   EXPECT_EQ(refinedPoses, refinedSingle);
   EXPECT_EQ(r1.Errors, r2.Errors);
 
-  // The preset's merge stage is CutAndRefine over both trees with the preset's parameters.
-  Labels preset, byHand;
+  // The preset's merge stage is CutAndRefine with the preset's parameters over both trees of
+  // the initial segmentation and, the tube being small, both trees from single vertices.
+  const int n = static_cast<int>(tube.Rest.rows());
+  ASSERT_TRUE(DefaultPresetUsesVertexTrees(n, single.NumberOfFrames(), 10));
+  std::vector<MotionMergeTree> vertexTrees;
+  ASSERT_TRUE(BuildMotionMergeTrees(
+    single, tube.Faces, SingleVertexLabels(n), DefaultPresetMergeCosts(10), vertexTrees, 2));
+  Labels preset, byHand, overSegmentsOnly;
   ASSERT_TRUE(DefaultPresetMotionMerge(single, tube.Faces, initial, 4, 10, preset, 2));
-  MotionMergeRefineResult result;
-  ASSERT_TRUE(CutAndRefine({ &trees[0], &trees[1] }, tube.Rest, tube.Frames, tube.Faces, 4,
-    DefaultPresetRefineParameters(10), byHand, result, 1));
+  MotionMergeRefineResult result, allTrees;
+  ASSERT_TRUE(CutAndRefine({ &trees[0], &trees[1], &vertexTrees[0], &vertexTrees[1] }, tube.Rest,
+    tube.Frames, tube.Faces, 4, DefaultPresetRefineParameters(10), byHand, allTrees, 1));
   EXPECT_EQ(preset, byHand);
   EXPECT_EQ(animseg_test::CountLabels(preset), 4);
-  // Trees and refinement overlapped give the same trees and labels, for any thread count.
+  ASSERT_TRUE(CutAndRefine({ &trees[0], &trees[1] }, tube.Rest, tube.Frames, tube.Faces, 4,
+    DefaultPresetRefineParameters(10), overSegmentsOnly, result, 1));
+  EXPECT_LE(allTrees.Error, result.Error);
+  // Trees and refinement overlapped give the same trees and labels, for any thread count, from
+  // one initial segmentation or several.
+  const std::vector<const std::vector<MotionMergeTree>*> treesOfInitial = { &trees, &vertexTrees };
   for (const int threads : { 1, 2 })
   {
-    std::vector<MotionMergeTree> overlapped;
-    Labels combined;
-    MotionMergeRefineResult combinedResult;
-    ASSERT_TRUE(BuildTreesAndCutAndRefine(single, tube.Faces, initial, DefaultPresetMergeCosts(10),
-      4, DefaultPresetRefineParameters(10), overlapped, combined, combinedResult, threads));
-    ASSERT_EQ(overlapped.size(), trees.size());
-    for (size_t t = 0; t < trees.size(); ++t)
+    for (const size_t initials : { 1, 2 })
     {
-      ASSERT_EQ(overlapped[t].Steps.size(), trees[t].Steps.size());
-      for (size_t i = 0; i < trees[t].Steps.size(); ++i)
+      const std::vector<Labels> starts =
+        initials == 1 ? std::vector<Labels>{ initial }
+                      : std::vector<Labels>{ initial, SingleVertexLabels(n) };
+      std::vector<MotionMergeTree> overlapped;
+      Labels combined;
+      MotionMergeRefineResult combinedResult;
+      ASSERT_TRUE(BuildTreesAndCutAndRefine(single, tube.Faces, starts,
+        DefaultPresetMergeCosts(10), 4, DefaultPresetRefineParameters(10), overlapped, combined,
+        combinedResult, threads));
+      ASSERT_EQ(overlapped.size(), 2 * initials);
+      for (size_t t = 0; t < overlapped.size(); ++t)
       {
-        EXPECT_EQ(overlapped[t].Steps[i].Result, trees[t].Steps[i].Result);
-        EXPECT_EQ(overlapped[t].Steps[i].Cost, trees[t].Steps[i].Cost);
+        const MotionMergeTree& alone = (*treesOfInitial[t / 2])[t % 2];
+        ASSERT_EQ(overlapped[t].Steps.size(), alone.Steps.size());
+        for (size_t i = 0; i < alone.Steps.size(); ++i)
+        {
+          EXPECT_EQ(overlapped[t].Steps[i].Result, alone.Steps[i].Result);
+          EXPECT_EQ(overlapped[t].Steps[i].Cost, alone.Steps[i].Cost);
+        }
       }
+      const MotionMergeRefineResult& expected = initials == 1 ? result : allTrees;
+      EXPECT_EQ(combined, initials == 1 ? overSegmentsOnly : byHand) << threads << " threads";
+      EXPECT_EQ(combinedResult.Error, expected.Error);
+      EXPECT_EQ(combinedResult.UsedTree, expected.UsedTree);
     }
-    EXPECT_EQ(combined, byHand) << threads << " threads";
-    EXPECT_EQ(combinedResult.Error, result.Error);
-    EXPECT_EQ(combinedResult.UsedTree, result.UsedTree);
   }
   Labels unreachable;
   std::vector<MotionMergeTree> unused;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -823,10 +824,21 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
   const MotionMergeRefineParameters& parameters, std::vector<MotionMergeTree>& trees,
   Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
 {
+  return BuildTreesAndCutAndRefine(trajectories, triangles, std::vector<Labels>{ initial }, costs,
+    numberOfSegments, parameters, trees, labels, result, numberOfThreads);
+}
+
+Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangles& triangles,
+  const std::vector<Labels>& initials, const std::vector<MotionMergeCost>& costs,
+  int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  std::vector<MotionMergeTree>& trees, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads)
+{
   result = MotionMergeRefineResult();
-  if (costs.empty())
+  if (costs.empty() || initials.empty())
   {
-    return Status::Error("BuildTreesAndCutAndRefine needs at least one merge cost");
+    return Status::Error(
+      "BuildTreesAndCutAndRefine needs at least one initial segmentation and one merge cost");
   }
   const int n = trajectories.NumberOfVertices();
   Status status = CheckMesh(n, triangles);
@@ -838,15 +850,18 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
   // The refinement mesh first: the trees start from its vertex adjacency.
   RefinementMesh mesh;
   status = BuildRefinementMesh(n, triangles, mesh, threads);
-  MotionMergeLeaves leaves;
-  if (status)
-  {
-    status = leaves.Compute(trajectories, initial, threads);
-  }
+  // Trees initial-major: every cost of the first initial segmentation, then of the next.
   std::vector<MotionMergeTreeBuilder> builders;
-  if (status)
+  for (size_t i = 0; i < initials.size() && status; ++i)
   {
-    status = StartTrees(std::move(leaves), mesh.Adjacency, costs, threads, builders);
+    MotionMergeLeaves leaves;
+    status = leaves.Compute(trajectories, initials[i], threads);
+    std::vector<MotionMergeTreeBuilder> started;
+    if (status)
+    {
+      status = StartTrees(std::move(leaves), mesh.Adjacency, costs, threads, started);
+    }
+    std::move(started.begin(), started.end(), std::back_inserter(builders));
   }
   if (!status)
   {
@@ -855,10 +870,10 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
   // One work list for every thread: the trees' merges first, then each tree's chains (the
   // longest first) as soon as that tree is built, so that no thread idles while the slower
   // tree (the rigid one) is still merging. Every job is the same for any thread count.
-  const int count = static_cast<int>(costs.size());
-  trees.assign(costs.size(), MotionMergeTree());
-  std::vector<std::vector<RefineChain>> chains(costs.size());
-  std::vector<Status> planned(costs.size(), Status::Ok());
+  const int count = static_cast<int>(builders.size());
+  trees.assign(builders.size(), MotionMergeTree());
+  std::vector<std::vector<RefineChain>> chains(builders.size());
+  std::vector<Status> planned(builders.size(), Status::Ok());
   struct Job
   {
     int Tree;
@@ -945,6 +960,31 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIteratio
   return parameters;
 }
 
+double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames)
+{
+  return AffineFitStatistics::SizeInBytes(numberOfFrames) * std::max(0, numberOfVertices) /
+    (1024.0 * 1024.0);
+}
+
+bool DefaultPresetUsesVertexTrees(
+  int numberOfVertices, int numberOfFrames, int refinementIterations)
+{
+  return refinementIterations > 0 &&
+    VertexTreeStatisticsMiB(numberOfVertices, numberOfFrames) <= DefaultPresetVertexTreeMiB;
+}
+
+std::vector<Labels> DefaultPresetInitialSegmentations(
+  const Labels& initial, int numberOfFrames, int refinementIterations)
+{
+  const int n = static_cast<int>(initial.size());
+  std::vector<Labels> initials{ initial };
+  if (DefaultPresetUsesVertexTrees(n, numberOfFrames, refinementIterations))
+  {
+    initials.push_back(SingleVertexLabels(n));
+  }
+  return initials;
+}
+
 Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
   const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
   int refinementIterations, Labels& labels, int numberOfThreads)
@@ -980,8 +1020,11 @@ Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangle
     return status ? trees.front().Cut(numberOfSegments, labels) : status;
   }
   MotionMergeRefineResult result;
-  return BuildTreesAndCutAndRefine(trajectories, triangles, initial, costs, numberOfSegments,
-    DefaultPresetRefineParameters(refinementIterations), trees, labels, result, numberOfThreads);
+  return BuildTreesAndCutAndRefine(trajectories, triangles,
+    DefaultPresetInitialSegmentations(
+      initial, trajectories.NumberOfFrames(), refinementIterations),
+    costs, numberOfSegments, DefaultPresetRefineParameters(refinementIterations), trees, labels,
+    result, numberOfThreads);
 }
 
 Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,

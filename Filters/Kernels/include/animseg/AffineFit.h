@@ -34,6 +34,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <vector>
 
 namespace animseg
@@ -137,6 +138,13 @@ public:
   static void AddSegmentsTrajectories(const Trajectories& trajectories, const Labels& labels,
     std::vector<AffineFitStatistics>& statistics, int numberOfThreads = 0);
   ///@}
+
+  /// The memory of one set's statistics for `numberOfFrames` frames, in bytes: 13 doubles per
+  /// frame and 13 for the rest part (weight, mean, Sxx), without the vector's own few bytes.
+  static double SizeInBytes(int numberOfFrames)
+  {
+    return static_cast<double>(sizeof(double)) * Stride * (std::max(0, numberOfFrames) + 1.0);
+  }
 
   /// The per-frame entries (13 doubles per frame), for sums over processes of statistics whose
   /// frames were added on different processes (zero where not added); the rest part must agree.

@@ -254,6 +254,43 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
   const MotionMergeRefineParameters& parameters, std::vector<MotionMergeTree>& trees,
   Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
 
+/// The same with the trees of several initial segmentations (e.g. the over-segmentation and
+/// SingleVertexLabels): one tree per initial segmentation and cost, initial-major (every cost of
+/// the first, then of the next), all cut, refined and compared as above (ties: the earlier tree).
+/// Memory: each tree merges its own copy of its leaves' statistics.
+Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangles& triangles,
+  const std::vector<Labels>& initials, const std::vector<MotionMergeCost>& costs,
+  int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  std::vector<MotionMergeTree>& trees, Labels& labels, MotionMergeRefineResult& result,
+  int numberOfThreads = 0);
+
+/// The memory of the leaves' statistics of one tree from single vertices, in MiB
+/// (AffineFitStatistics::SizeInBytes per vertex; each such tree holds a copy while it merges).
+double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames);
+
+/// The Default preset also merges from single vertices, besides the over-segmentation, when
+/// refinement is on and VertexTreeStatisticsMiB is at most this: horse-gallop (8,431 vertices,
+/// 48 poses) needs 41 MiB, elephant-gallop (42,321) 206 MiB, so the bound admits about 13k
+/// vertices at 48 poses. Why: the over-segmentation fixes the atoms the merges start from, and
+/// on some animations the trees from single vertices reach lower refined errors. Measured
+/// (scale-free E_RMS, `animseg benchmark` on four `animseg synth` animations of 8.3-9.0k
+/// vertices and 48 poses, 6 counts each, against the connected and refined baselines): the
+/// preset without them was above the best baseline at 7 of the 24 counts, with them at 2 (the
+/// spectral baseline at the coarsest counts of two of them). On horse-gallop at 24 segments
+/// 4.2895 instead of 4.3131; the other 5 counts are unchanged. Every tree's refined result is
+/// compared by its exact error, so the result is never worse than without them; the price is
+/// time (horse-gallop at 18 segments: 1.3 s instead of 0.37 s) and memory, hence the bound.
+constexpr double DefaultPresetVertexTreeMiB = 64.0;
+
+/// DefaultPresetVertexTreeMiB's rule: refinement on and the statistics within the bound.
+bool DefaultPresetUsesVertexTrees(
+  int numberOfVertices, int numberOfFrames, int refinementIterations);
+
+/// The Default preset's initial segmentations: `initial` (the over-segmentation), and
+/// SingleVertexLabels when DefaultPresetUsesVertexTrees.
+std::vector<Labels> DefaultPresetInitialSegmentations(
+  const Labels& initial, int numberOfFrames, int refinementIterations);
+
 /// The Default preset's merge stage (vtkAnimSegSegmentation, vtkAnimSegStreamedSegmentation):
 /// the trees of both costs (neither cost's refined cuts win at every count); without refinement
 /// (refinementIterations ≤ 0) only the affine tree, whose cut is then the result ...
@@ -265,7 +302,8 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
 /// 2.663 with 16 at more than twice the time).
 MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
 
-/// The Default preset's cut of given trees (those of DefaultPresetMergeCosts, in order):
+/// The Default preset's cut of given trees (those of DefaultPresetMergeCosts, in order, for
+/// each of DefaultPresetInitialSegmentations):
 /// CutAndRefine with DefaultPresetRefineParameters, or with refinementIterations = 0 the cut of
 /// the first tree, exactly `numberOfSegments` segments.
 Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
@@ -273,7 +311,8 @@ Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
   int refinementIterations, Labels& labels, int numberOfThreads = 0);
 
 /// The Default preset's merge stage on stored trajectories: the trees of
-/// DefaultPresetMergeCosts, then DefaultPresetCutAndRefine.
+/// DefaultPresetMergeCosts for each of DefaultPresetInitialSegmentations, then
+/// DefaultPresetCutAndRefine.
 Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
   int numberOfThreads = 0);
