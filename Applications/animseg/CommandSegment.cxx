@@ -44,8 +44,9 @@ void AddSegmentationOptions(CommandLine& commandLine)
   commandLine.AddOption("feature", "auto|angle|vector|stretch|displacement",
     "per-pose feature (auto: vector for default, angle for faithful)", "auto");
   commandLine.AddOption("clustering", "topdown|region", "per-pose clustering method", "topdown");
-  commandLine.AddOption(
-    "no-pose-stage", "", "default method: merge from single vertices (small meshes only)");
+  commandLine.AddOption("no-pose-stage", "",
+    "default method: merge from single vertices only, without the per-pose stages (small "
+    "meshes only)");
   commandLine.AddOption("refine-iters", "N", "default method: boundary refinement rounds", "10");
 }
 

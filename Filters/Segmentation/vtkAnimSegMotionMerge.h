@@ -14,7 +14,8 @@
  * animseg/MotionMerge.h. The whole merge tree is kept: when only NumberOfSegments changes, the
  * filter re-targets by cutting the cached tree (O(#V)) without re-running the merges. The cache is
  * keyed on the modification times of the input series, its poses and the rest pose, the
- * StartFromVertices flag and the values of the initial segmentation. With RefineResult, the
+ * StartFromVertices flag, the values of the initial segmentation, the MergeCost and whether the
+ * trees from single vertices are built (VertexTreeMemoryLimit). With RefineResult, the
  * refined results of the cached trees are remembered too (the last 64 counts and refinement
  * settings), so that going back to a count already visited costs a copy, not a refinement.
  *
@@ -105,8 +106,8 @@ public:
    * never worse than without them; without RefineResult they are built (for a refined run that
    * follows) but the cut is the input segmentation's. Default 0: never. The Default preset of
    * vtkAnimSegSegmentation sets animseg::DefaultPresetVertexTreeMiB (64). Ignored with
-   * StartFromVertices. The merges from single vertices cost time too: about 2.5x the whole
-   * filter's on the horse.
+   * StartFromVertices. The merges from single vertices cost time too: on horse-gallop at 18
+   * segments the Default preset's motion merge takes 1.03-1.08 s instead of 0.18-0.21 s.
    */
   vtkSetClampMacro(VertexTreeMemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VertexTreeMemoryLimit, double);

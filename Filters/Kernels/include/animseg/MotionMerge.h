@@ -31,9 +31,11 @@
  * affine one. The two costs give different trees and neither's refined cuts win at every count,
  * so the Default preset builds both, refines one-stage, two-stage and multi-level cuts of each
  * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
- * several trees). Measured with `animseg segment --clusters 20` (multi-level factor 4;
- * scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.749 /
- * 5.954 / 4.313 / 3.374 / 2.620, elephant-gallop 7.438 / 5.019 / 3.784 / 3.103 / 2.553 / 2.031,
+ * several trees); on small meshes it builds both from single vertices too
+ * (DefaultPresetVertexTreeMiB). Measured with `animseg segment --clusters 20` (multi-level
+ * factor 4; scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 /
+ * 7.749 / 5.954 / 4.290 / 3.374 / 2.620 (4.313 at 24 without the trees from single vertices),
+ * elephant-gallop 7.438 / 5.019 / 3.784 / 3.103 / 2.553 / 2.031,
  * below the bottom-up baseline made connected and refined (11.625 / 7.775 / 5.955 / 4.446 /
  * 3.515 / 2.675 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
  * horse by 5e-6 relative only (every candidate and the baseline reach nearly the same refined
@@ -279,7 +281,8 @@ double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames);
 /// spectral baseline at the coarsest counts of two of them). On horse-gallop at 24 segments
 /// 4.2895 instead of 4.3131; the other 5 counts are unchanged. Every tree's refined result is
 /// compared by its exact error, so the result is never worse than without them; the price is
-/// time (horse-gallop at 18 segments: 1.3 s instead of 0.37 s) and memory, hence the bound.
+/// time (horse-gallop at 18 segments, paired runs: 1.17-1.24 s instead of 0.31-0.38 s after
+/// reading, the motion merge 1.03-1.08 s instead of 0.18-0.21 s) and memory, hence the bound.
 constexpr double DefaultPresetVertexTreeMiB = 64.0;
 
 /// DefaultPresetVertexTreeMiB's rule: refinement on and the statistics within the bound.
