@@ -13,6 +13,8 @@
 #include "vtkNew.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "animseg/MotionMerge.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -48,6 +50,14 @@ void AddSegmentationOptions(CommandLine& commandLine)
     "default method: merge from single vertices only, without the per-pose stages (small "
     "meshes only)");
   commandLine.AddOption("refine-iters", "N", "default method: boundary refinement rounds", "10");
+  std::ostringstream vertexTreeLimit;
+  vertexTreeLimit << animseg::DefaultPresetVertexTreeMiB;
+  commandLine.AddOption("vertex-tree-limit", "MIB",
+    "default method: also merge from single vertices when one such merge tree's statistics "
+    "take at most MIB MiB (" + vertexTreeLimit.str() +
+      ": meshes up to about 13k vertices at 48 poses; 0: never, about 3.5 times faster on the "
+      "horse)",
+    vertexTreeLimit.str());
 }
 
 void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation)
@@ -107,6 +117,13 @@ void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentatio
     throw UsageError("--refine-iters must be 0 or more, got " + std::to_string(refine));
   }
   segmentation->SetNumberOfRefinementIterations(refine);
+  const double limit = commandLine.GetDouble("vertex-tree-limit");
+  if (!(limit >= 0.0))
+  {
+    throw UsageError("--vertex-tree-limit must be 0 or more MiB, got " +
+      commandLine.Get("vertex-tree-limit"));
+  }
+  segmentation->SetVertexTreeMemoryLimit(limit);
 }
 
 JsonObject StageTimes(vtkAnimSegSegmentation* segmentation)
@@ -193,6 +210,7 @@ int RunStreamedSegment(const CommandLine& commandLine)
   segmentation->SetNumberOfSegments(settings->GetNumberOfSegments());
   segmentation->SetH(settings->GetH());
   segmentation->SetNumberOfRefinementIterations(settings->GetNumberOfRefinementIterations());
+  segmentation->SetVertexTreeMemoryLimit(settings->GetVertexTreeMemoryLimit());
 
   // Under mpirun every process reads its share of the poses; process 0 reports and writes.
   const int processes = NumberOfProcesses();

@@ -151,9 +151,9 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   animseg::Labels labels;
   animseg::MotionMergeRefineResult result;
   bool refined = false; // by the tree build itself (BuildTreesAndCutAndRefine)
-  const bool withVertexTrees = !this->StartFromVertices && this->VertexTreeMemoryLimit > 0.0 &&
-    animseg::VertexTreeStatisticsMiB(static_cast<int>(n), static_cast<int>(poses.size())) <=
-      this->VertexTreeMemoryLimit;
+  const bool withVertexTrees = !this->StartFromVertices &&
+    animseg::VertexTreesFit(
+      static_cast<int>(n), static_cast<int>(poses.size()), this->VertexTreeMemoryLimit);
   const bool reuse = cache.Valid && cache.InputTime == inputTime &&
     cache.FromVertices == this->StartFromVertices &&
     cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&

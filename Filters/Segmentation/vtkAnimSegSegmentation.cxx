@@ -111,6 +111,7 @@ vtkAnimSegSegmentation::vtkAnimSegSegmentation()
   : Stages(new Internals)
 {
   this->UseRestPosePort();
+  this->VertexTreeMemoryLimit = animseg::DefaultPresetVertexTreeMiB;
 }
 
 //------------------------------------------------------------------------------
@@ -186,7 +187,7 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     }
     s.MotionMerge->SetStartFromVertices(!this->UsePoseStage);
     ConfigureDefaultMotionMerge(s.MotionMerge, this->NumberOfSegments,
-      this->NumberOfRefinementIterations, !this->Preview, threads);
+      this->NumberOfRefinementIterations, !this->Preview, this->VertexTreeMemoryLimit, threads);
     stages.push_back(4);
     last = s.MotionMerge;
   }
@@ -241,7 +242,8 @@ int vtkAnimSegSegmentation::DefaultNumberOfClusters(int method)
 
 //------------------------------------------------------------------------------
 void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge,
-  int numberOfSegments, int refinementIterations, bool refine, int numberOfThreads)
+  int numberOfSegments, int refinementIterations, bool refine, double vertexTreeMemoryLimit,
+  int numberOfThreads)
 {
   merge->SetNumberOfThreads(numberOfThreads);
   merge->SetNumberOfSegments(numberOfSegments);
@@ -261,8 +263,7 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
                                 : vtkAnimSegMotionMerge::AFFINE);
   // Trees from single vertices too on small meshes (animseg::DefaultPresetUsesVertexTrees);
   // also in preview, so that the refined result that follows reuses them.
-  merge->SetVertexTreeMemoryLimit(
-    refinementIterations > 0 ? animseg::DefaultPresetVertexTreeMiB : 0.0);
+  merge->SetVertexTreeMemoryLimit(refinementIterations > 0 ? vertexTreeMemoryLimit : 0.0);
 }
 
 //------------------------------------------------------------------------------
@@ -303,5 +304,6 @@ void vtkAnimSegSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OverSegmentationMode: " << this->OverSegmentationMode << "\n";
   os << indent << "UsePoseStage: " << this->UsePoseStage << "\n";
   os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
+  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
   os << indent << "Preview: " << this->Preview << "\n";
 }

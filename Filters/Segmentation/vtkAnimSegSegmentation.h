@@ -132,6 +132,15 @@ public:
   ///@}
 
   ///@{
+  /// Default method with refinement: also merge from single vertices when one such tree's
+  /// statistics take at most this many MiB (vtkAnimSegMotionMerge::VertexTreeMemoryLimit; 0:
+  /// never, which on the horse is about 3.5 times faster). Default
+  /// animseg::DefaultPresetVertexTreeMiB (64: about 13k vertices at 48 poses).
+  vtkSetClampMacro(VertexTreeMemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VertexTreeMemoryLimit, double);
+  ///@}
+
+  ///@{
   /**
    * Default method: return the motion merge tree's cut without the boundary refinement, a
    * re-target of a few milliseconds instead of a refinement of seconds on a 40k-vertex mesh.
@@ -156,10 +165,10 @@ public:
 
   /// Sets up `merge` as the Default method's last stage: `numberOfSegments`, both merge costs,
   /// the two-stage and multi-level (4N) refinement candidates, `refinementIterations` rounds
-  /// (no refinement when `refine` is false or the rounds are 0). Shared with
-  /// vtkAnimSegStreamedSegmentation so that both run the same method.
+  /// (no refinement when `refine` is false or the rounds are 0), the trees from single vertices
+  /// within `vertexTreeMemoryLimit` MiB (with refinement rounds).
   static void ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge, int numberOfSegments,
-    int refinementIterations, bool refine, int numberOfThreads);
+    int refinementIterations, bool refine, double vertexTreeMemoryLimit, int numberOfThreads);
   ///@}
 
   /// Segments of the last result (for Variable mode: of the last pose).
@@ -191,6 +200,7 @@ protected:
   int OverSegmentationMode = 0;
   bool UsePoseStage = true;
   int NumberOfRefinementIterations = 10;
+  double VertexTreeMemoryLimit = 0.0; ///< the constructor sets animseg::DefaultPresetVertexTreeMiB
   bool Preview = false;
   int ReachedSegments = 0;
   double UsedH = -1.0;

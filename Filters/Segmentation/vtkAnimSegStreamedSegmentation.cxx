@@ -124,6 +124,7 @@ vtkAnimSegStreamedSegmentation::vtkAnimSegStreamedSegmentation()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
   this->Internals->Controller = vtkMultiProcessController::GetGlobalController();
+  this->VertexTreeMemoryLimit = animseg::DefaultPresetVertexTreeMiB;
 }
 
 //------------------------------------------------------------------------------
@@ -603,7 +604,8 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
   // bound).
   animseg::Status status = animseg::Status::Ok();
   const std::vector<animseg::Labels> initials = animseg::DefaultPresetInitialSegmentations(
-    segments, in.Motion.NumberOfFrames(), this->NumberOfRefinementIterations);
+    segments, in.Motion.NumberOfFrames(), this->NumberOfRefinementIterations,
+    this->VertexTreeMemoryLimit);
   for (size_t i = 1; i < initials.size() && status; ++i)
   {
     std::vector<animseg::MotionMergeTree> trees;
@@ -795,5 +797,6 @@ void vtkAnimSegStreamedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "H: " << this->H << "\n";
   os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
+  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

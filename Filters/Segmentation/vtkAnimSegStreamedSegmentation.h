@@ -112,6 +112,14 @@ public:
   ///@}
 
   ///@{
+  /// Default method: the bound in MiB on the trees from single vertices, as
+  /// vtkAnimSegSegmentation::VertexTreeMemoryLimit (0: never). Default
+  /// animseg::DefaultPresetVertexTreeMiB.
+  vtkSetClampMacro(VertexTreeMemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VertexTreeMemoryLimit, double);
+  ///@}
+
+  ///@{
   /// Threads (0: the library default); also the number of poses computed at once.
   vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
   vtkGetMacro(NumberOfThreads, int);
@@ -164,6 +172,7 @@ protected:
   int NumberOfSegments = 18;
   double H = 0.1;
   int NumberOfRefinementIterations = 10;
+  double VertexTreeMemoryLimit = 0.0; ///< the constructor sets animseg::DefaultPresetVertexTreeMiB
   int NumberOfThreads = 0;
 
   int ReachedSegments = 0;

@@ -29,6 +29,7 @@ struct Settings
   int Method = vtkAnimSegSegmentation::DEFAULT;
   int Segments = 10;
   int Threads = 2;
+  double VertexTreeMemoryLimit = -1.0; ///< < 0: the filters' default
 };
 
 /// SegmentId of the in-memory segmentation of the whole series at `path`.
@@ -42,6 +43,10 @@ animseg::Labels InMemory(const std::string& path, const Settings& settings)
   segmentation->SetMethod(settings.Method);
   segmentation->SetNumberOfSegments(settings.Segments);
   segmentation->SetNumberOfThreads(settings.Threads);
+  if (settings.VertexTreeMemoryLimit >= 0.0)
+  {
+    segmentation->SetVertexTreeMemoryLimit(settings.VertexTreeMemoryLimit);
+  }
   segmentation->Update();
   vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(segmentation->GetOutputDataObject(0), 0);
   vtkDataArray* array = pose ? pose->GetPointData()->GetArray("SegmentId") : nullptr;
@@ -61,6 +66,10 @@ animseg::Labels Streamed(const std::string& path, const Settings& settings,
   segmentation->SetMethod(settings.Method);
   segmentation->SetNumberOfSegments(settings.Segments);
   segmentation->SetNumberOfThreads(settings.Threads);
+  if (settings.VertexTreeMemoryLimit >= 0.0)
+  {
+    segmentation->SetVertexTreeMemoryLimit(settings.VertexTreeMemoryLimit);
+  }
   vtkNew<MessageCollector> collector;
   segmentation->AddObserver(vtkCommand::ErrorEvent, collector);
   segmentation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collector);
@@ -228,6 +237,14 @@ TEST(StreamedSegmentation, SharedAnimationsEqualTheInMemoryRun)
       const animseg::Labels streamed = Streamed(path, settings);
       ASSERT_EQ(streamed.size(), expected.size()) << name;
       EXPECT_TRUE(streamed == expected) << name << ", method " << method;
+      if (name == "horse-gallop" && method == vtkAnimSegSegmentation::DEFAULT)
+      {
+        // Without the trees from single vertices: both agree, on another result.
+        settings.VertexTreeMemoryLimit = 0.0;
+        const animseg::Labels overSegmentsOnly = InMemory(path, settings);
+        EXPECT_TRUE(Streamed(path, settings) == overSegmentsOnly);
+        EXPECT_FALSE(overSegmentsOnly == expected);
+      }
     }
   }
   if (!any)

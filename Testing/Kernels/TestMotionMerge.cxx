@@ -450,6 +450,12 @@ TEST(MotionMerge, DefaultPresetAddsTreesFromSingleVerticesOnSmallMeshesOnly)
   EXPECT_FALSE(DefaultPresetUsesVertexTrees(largest48 + 1, 48, 1));
   EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 48, 0));     // no refinement: no comparison
   EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 480, 10));   // more poses, more memory
+  // Another bound: 0 turns them off, a larger one admits the elephant.
+  EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 48, 10, 0.0));
+  EXPECT_TRUE(DefaultPresetUsesVertexTrees(42321, 48, 10, 256.0));
+  EXPECT_TRUE(VertexTreesFit(42321, 48, 256.0));
+  EXPECT_FALSE(VertexTreesFit(1, 48, 0.0));
+  EXPECT_FALSE(VertexTreesFit(1, 48, -1.0));
 
   const Labels initial = Labels::Constant(5, 3);
   const std::vector<Labels> refined = DefaultPresetInitialSegmentations(initial, 48, 10);
@@ -457,6 +463,7 @@ TEST(MotionMerge, DefaultPresetAddsTreesFromSingleVerticesOnSmallMeshesOnly)
   EXPECT_EQ(refined[0], initial);
   EXPECT_EQ(refined[1], SingleVertexLabels(5));
   EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 0).size(), 1u);
+  EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 10, 0.0).size(), 1u);
 }
 
 // Leaves filled frame by frame (in any order, as the streamed segmentation does) give the trees

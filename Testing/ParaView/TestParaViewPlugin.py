@@ -77,6 +77,8 @@ def main():
     segmentation = pv.AnimSegSegmentation(Input=group, RestPose=rest)
     check(segmentation.NumberOfSegments == 18 and segmentation.Method == "Default",
           "Segmentation defaults: Default method, 18 segments")
+    check(segmentation.VertexTreeMemoryLimit == 64,
+          "Segmentation default: trees from single vertices within 64 MiB")
     segmentation.NumberOfSegments = 12
     start = time.time()
     segmentation.UpdatePipeline()

@@ -76,6 +76,8 @@ def test_segment_writes_the_series_and_a_json_report(animseg_executable, demo_ou
     (["segment", "IN", "--h", "0.5", "--output", "x"], "faithful"),
     (["segment", "IN"], "--output DIR is required"),
     (["segment", "IN", "--mode", "sideways", "--output", "x"], "--mode must be one of"),
+    (["segment", "IN", "--vertex-tree-limit", "-1", "--output", "x"],
+     "--vertex-tree-limit must be 0 or more"),
     (["info"], "missing INPUT"),
     (["info", "IN", "--bogus"], "unknown option --bogus"),
     (["demo", "--threads", "-1"], "--threads"),
@@ -169,16 +171,17 @@ def _segment_ids(vtp):
     return vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("SegmentId")).tolist()
 
 
-@pytest.mark.parametrize("method", ["default", "faithful"])
+@pytest.mark.parametrize("method, options", [
+    ("default", []), ("default", ["--vertex-tree-limit", "0"]), ("faithful", [])])
 def test_streamed_segment_equals_the_in_memory_run(animseg_executable, demo_output, tmp_path,
-                                                   method):
+                                                   method, options):
     out, _ = demo_output
     whole = run(animseg_executable, "segment", out, "--method", method, "--segments", "8",
-                "--output", tmp_path / "whole", "--quiet")
+                *options, "--output", tmp_path / "whole", "--quiet")
     assert whole.returncode == 0, whole.stderr
     report = tmp_path / "streamed.json"
     streamed = run(animseg_executable, "segment", out, "--method", method, "--segments", "8",
-                   "--stream", "--output", tmp_path / "streamed", "--json", report)
+                   *options, "--stream", "--output", tmp_path / "streamed", "--json", report)
     assert streamed.returncode == 0, streamed.stderr
     assert "poses 12/12" in streamed.stderr
     data = json.loads(report.read_text())

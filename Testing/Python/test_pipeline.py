@@ -36,6 +36,28 @@ def test_default_method_recovers_the_true_parts(synthetic):
     assert agreeing >= 0.95 * len(truth)
 
 
+def _skinning_error(result, rest):
+    scorer = animseg.vtkAnimSegSkinningError()
+    scorer.SetInputDataObject(0, result)
+    scorer.SetRestPoseData(rest)
+    scorer.Update()
+    return scorer.GetOutputDataObject(0).GetFieldData().GetArray("ERMS").GetValue(0)
+
+
+def test_vertex_tree_limit(synthetic):
+    """The trees from single vertices (on by default for this small mesh) never raise the error;
+    a limit of 0 turns them off; a negative limit is an error."""
+    frames, rest, parts = synthetic
+    for count in (parts, parts + 3):
+        with_trees = animseg.segment(frames, rest, segments=count, colors=False)
+        without = animseg.segment(frames, rest, segments=count, colors=False, vertex_tree_limit=0)
+        assert len(set(_labels(without))) == count
+        assert _skinning_error(with_trees, rest) <= _skinning_error(without, rest) * (1 + 1e-12)
+    assert animseg.vtkAnimSegSegmentation().GetVertexTreeMemoryLimit() == 64.0
+    with pytest.raises(ValueError, match="vertex_tree_limit"):
+        animseg.segment(frames, rest, vertex_tree_limit=-1)
+
+
 def test_faithful_method_with_h(synthetic):
     frames, rest, _ = synthetic
     result = animseg.segment(frames, rest, method="faithful", h=0.4, colors=False)

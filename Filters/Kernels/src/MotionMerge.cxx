@@ -966,19 +966,23 @@ double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames)
     (1024.0 * 1024.0);
 }
 
-bool DefaultPresetUsesVertexTrees(
-  int numberOfVertices, int numberOfFrames, int refinementIterations)
+bool VertexTreesFit(int numberOfVertices, int numberOfFrames, double limitMiB)
 {
-  return refinementIterations > 0 &&
-    VertexTreeStatisticsMiB(numberOfVertices, numberOfFrames) <= DefaultPresetVertexTreeMiB;
+  return limitMiB > 0.0 && VertexTreeStatisticsMiB(numberOfVertices, numberOfFrames) <= limitMiB;
+}
+
+bool DefaultPresetUsesVertexTrees(
+  int numberOfVertices, int numberOfFrames, int refinementIterations, double limitMiB)
+{
+  return refinementIterations > 0 && VertexTreesFit(numberOfVertices, numberOfFrames, limitMiB);
 }
 
 std::vector<Labels> DefaultPresetInitialSegmentations(
-  const Labels& initial, int numberOfFrames, int refinementIterations)
+  const Labels& initial, int numberOfFrames, int refinementIterations, double limitMiB)
 {
   const int n = static_cast<int>(initial.size());
   std::vector<Labels> initials{ initial };
-  if (DefaultPresetUsesVertexTrees(n, numberOfFrames, refinementIterations))
+  if (DefaultPresetUsesVertexTrees(n, numberOfFrames, refinementIterations, limitMiB))
   {
     initials.push_back(SingleVertexLabels(n));
   }

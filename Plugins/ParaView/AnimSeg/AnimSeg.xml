@@ -109,6 +109,10 @@
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>Default method: rounds of boundary refinement (default 10; 0: none).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="VertexTreeMemoryLimit" command="SetVertexTreeMemoryLimit" number_of_elements="1" default_values="64" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Default method with refinement: also merge from single vertices when one such merge tree's statistics take at most this many MiB (default 64: meshes up to about 13k vertices at 48 poses; 0: never, faster on small meshes).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="RestPoseIndex" command="SetRestPoseIndex" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>The pose used as the rest pose when no RestPose input is given (default 0, the first pose).</Documentation>
@@ -599,6 +603,10 @@
         </EnumerationDomain>
         <Documentation>Merge by the affine-fit residual (default), the rigid-fit residual, or both trees (RefineResult keeps the lower affine error).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="VertexTreeMemoryLimit" command="SetVertexTreeMemoryLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Also build the merge trees from single vertices when their statistics take at most this many MiB per tree; with RefineResult the lowest error over all trees is kept (default 0: never).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="InputArrayName" command="SetInputArrayName" number_of_elements="1" default_values="SegmentId" panel_visibility="advanced">
         <Documentation>Name of the initial segmentation array (default SegmentId).</Documentation>
       </StringVectorProperty>

@@ -25,7 +25,8 @@ def _choice(name, value, table):
     return table[value]
 
 
-def _configure(seg, method, segments, clusters, h, clustering, refine_iterations):
+def _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
+               vertex_tree_limit):
     """The settings both segmentation filters share, checked."""
     if method not in ("default", "faithful"):
         raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
@@ -45,20 +46,28 @@ def _configure(seg, method, segments, clusters, h, clustering, refine_iterations
         seg.SetNumberOfSegments(int(segments))
     seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
     seg.SetNumberOfRefinementIterations(int(refine_iterations))
+    if vertex_tree_limit is not None:
+        if not vertex_tree_limit >= 0:
+            raise ValueError(f"vertex_tree_limit must be 0 or more MiB, got {vertex_tree_limit}")
+        seg.SetVertexTreeMemoryLimit(float(vertex_tree_limit))
 
 
 def segment(series, rest=None, method="default", segments=18, clusters=0, h=None,
             mode="offline", feature="auto", clustering="topdown", pose_stage=True,
-            refine_iterations=10, colors=True):
+            refine_iterations=10, colors=True, vertex_tree_limit=None):
     """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).
 
     ``method="default"`` (per-pose clusters -> over-segmentation -> motion merge -> boundary
     refinement) always reaches ``segments`` exactly; ``method="faithful"`` is the paper's method
     (angle feature, top-down clusters, p2p-cleaning) with ``h`` or the ``segments`` count nearest
     reachable. ``rest`` is the rest pose (default: the first pose). The input is not modified.
+    ``vertex_tree_limit`` (MiB) bounds the default method's merge trees from single vertices
+    (``VertexTreeMemoryLimit``; None: the preset's 64, about 13k vertices at 48 poses; 0: never,
+    faster on small meshes).
     """
     seg = vtkAnimSegSegmentation()
-    _configure(seg, method, segments, clusters, h, clustering, refine_iterations)
+    _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
+               vertex_tree_limit)
     seg.SetOverSegmentationMode(_choice("mode", mode, _MODES))
     seg.SetFeature(_choice("feature", feature, _FEATURES))
     seg.SetUsePoseStage(bool(pose_stage))
@@ -75,7 +84,8 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
 
 
 def segment_streamed(path, rest=None, method="default", segments=18, clusters=0, h=None,
-                     clustering="topdown", refine_iterations=10, controller=None):
+                     clustering="topdown", refine_iterations=10, controller=None,
+                     vertex_tree_limit=None):
     """Segments the animation at ``path`` (a folder of frames or a .pvd) reading one pose at a
     time, and returns the rest pose (``vtkPolyData``) with ``SegmentId``.
 
@@ -89,7 +99,8 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     ``animseg.mpi_controller``); every process returns the same result.
     """
     seg = vtkAnimSegStreamedSegmentation()
-    _configure(seg, method, segments, clusters, h, clustering, refine_iterations)
+    _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
+               vertex_tree_limit)
     if controller is not None:
         seg.SetController(controller)
     reader = vtkAnimSegSequenceReader()

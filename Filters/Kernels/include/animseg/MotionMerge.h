@@ -270,6 +270,9 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
 /// (AffineFitStatistics::SizeInBytes per vertex; each such tree holds a copy while it merges).
 double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames);
 
+/// True when `limitMiB` > 0 and VertexTreeStatisticsMiB is at most `limitMiB`.
+bool VertexTreesFit(int numberOfVertices, int numberOfFrames, double limitMiB);
+
 /// The Default preset also merges from single vertices, besides the over-segmentation, when
 /// refinement is on and VertexTreeStatisticsMiB is at most this: horse-gallop (8,431 vertices,
 /// 48 poses) needs 41 MiB, elephant-gallop (42,321) 206 MiB, so the bound admits about 13k
@@ -285,14 +288,16 @@ double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames);
 /// reading, the motion merge 1.03-1.08 s instead of 0.18-0.21 s) and memory, hence the bound.
 constexpr double DefaultPresetVertexTreeMiB = 64.0;
 
-/// DefaultPresetVertexTreeMiB's rule: refinement on and the statistics within the bound.
-bool DefaultPresetUsesVertexTrees(
-  int numberOfVertices, int numberOfFrames, int refinementIterations);
+/// The Default preset's rule for the trees from single vertices: refinement on and
+/// VertexTreesFit within `limitMiB` (DefaultPresetVertexTreeMiB unless the caller chose another
+/// bound; 0 turns them off).
+bool DefaultPresetUsesVertexTrees(int numberOfVertices, int numberOfFrames,
+  int refinementIterations, double limitMiB = DefaultPresetVertexTreeMiB);
 
 /// The Default preset's initial segmentations: `initial` (the over-segmentation), and
 /// SingleVertexLabels when DefaultPresetUsesVertexTrees.
-std::vector<Labels> DefaultPresetInitialSegmentations(
-  const Labels& initial, int numberOfFrames, int refinementIterations);
+std::vector<Labels> DefaultPresetInitialSegmentations(const Labels& initial, int numberOfFrames,
+  int refinementIterations, double limitMiB = DefaultPresetVertexTreeMiB);
 
 /// The Default preset's merge stage (vtkAnimSegSegmentation, vtkAnimSegStreamedSegmentation):
 /// the trees of both costs (neither cost's refined cuts win at every count); without refinement
