@@ -55,7 +55,7 @@ void AddSegmentationOptions(CommandLine& commandLine)
   commandLine.AddOption("vertex-tree-limit", "MIB",
     "default method: also merge from single vertices when one such merge tree's statistics "
     "take at most MIB MiB (" + vertexTreeLimit.str() +
-      ": meshes up to about 13k vertices at 48 poses; 0: never, about 3.5 times faster on the "
+      ": meshes up to about 13k vertices at 48 poses; 0: never, about 3 times faster on the "
       "horse)",
     vertexTreeLimit.str());
 }

@@ -134,7 +134,7 @@ public:
   ///@{
   /// Default method with refinement: also merge from single vertices when one such tree's
   /// statistics take at most this many MiB (vtkAnimSegMotionMerge::VertexTreeMemoryLimit; 0:
-  /// never, which on the horse is about 3.5 times faster). Default
+  /// never, which on the horse is about 3 times faster). Default
   /// animseg::DefaultPresetVertexTreeMiB (64: about 13k vertices at 48 poses).
   vtkSetClampMacro(VertexTreeMemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VertexTreeMemoryLimit, double);
