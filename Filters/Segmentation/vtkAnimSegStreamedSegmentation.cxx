@@ -600,8 +600,7 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
   }
   // The Default method's merge stage (the one vtkAnimSegSegmentation's pipeline runs). On
   // small meshes the preset's trees from single vertices too, from the stored trajectories (no
-  // further pass over the poses: their statistics are small by DefaultPresetUsesVertexTrees's
-  // bound).
+  // further pass over the poses: VertexTreeMemoryLimit bounds their statistics).
   animseg::Status status = animseg::Status::Ok();
   const std::vector<animseg::Labels> initials = animseg::DefaultPresetInitialSegmentations(
     segments, in.Motion.NumberOfFrames(), this->NumberOfRefinementIterations,

@@ -96,7 +96,8 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     names a rest-pose file (default: the ``rest.<ext>`` file beside the frames, else the first
     frame). Under mpirun the poses are
     shared among the processes of ``controller`` (default: VTK's global controller, see
-    ``animseg.mpi_controller``); every process returns the same result.
+    ``animseg.mpi_controller``); every process returns the same result. ``vertex_tree_limit``
+    is as in ``segment``.
     """
     seg = vtkAnimSegStreamedSegmentation()
     _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
