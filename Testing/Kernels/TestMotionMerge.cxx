@@ -458,10 +458,10 @@ TEST(MotionMerge, DefaultPresetAddsTreesFromSingleVerticesOnSmallMeshesOnly)
   EXPECT_FALSE(VertexTreesFit(1, 48, -1.0));
 
   const Labels initial = Labels::Constant(5, 3);
-  const std::vector<Labels> refined = DefaultPresetInitialSegmentations(initial, 48, 10);
-  ASSERT_EQ(refined.size(), 2u);
-  EXPECT_EQ(refined[0], initial);
-  EXPECT_EQ(refined[1], SingleVertexLabels(5));
+  const std::vector<Labels> initials = DefaultPresetInitialSegmentations(initial, 48, 10);
+  ASSERT_EQ(initials.size(), 2u);
+  EXPECT_EQ(initials[0], initial);
+  EXPECT_EQ(initials[1], SingleVertexLabels(5));
   EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 0).size(), 1u);
   EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 10, 0.0).size(), 1u);
 }
