@@ -190,12 +190,15 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
         this->NumberOfSegments, parameters, cache.Trees, labels, result, threads);
       refined = static_cast<bool>(status);
     }
-    for (size_t i = 0; i < initials.size() && status && !this->RefineResult; ++i)
+    else
     {
-      std::vector<animseg::MotionMergeTree> trees;
-      status = animseg::BuildMotionMergeTrees(
-        trajectories, triangles, initials[i], costs, trees, threads);
-      std::move(trees.begin(), trees.end(), std::back_inserter(cache.Trees));
+      for (size_t i = 0; i < initials.size() && status; ++i)
+      {
+        std::vector<animseg::MotionMergeTree> trees;
+        status = animseg::BuildMotionMergeTrees(
+          trajectories, triangles, initials[i], costs, trees, threads);
+        std::move(trees.begin(), trees.end(), std::back_inserter(cache.Trees));
+      }
     }
     if (!status)
     {

@@ -602,13 +602,12 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
   // small meshes the preset's trees from single vertices too, from the stored trajectories (no
   // further pass over the poses: VertexTreeMemoryLimit bounds their statistics).
   animseg::Status status = animseg::Status::Ok();
-  const std::vector<animseg::Labels> initials = animseg::DefaultPresetInitialSegmentations(
-    segments, in.Motion.NumberOfFrames(), this->NumberOfRefinementIterations,
-    this->VertexTreeMemoryLimit);
-  for (size_t i = 1; i < initials.size() && status; ++i)
+  const int n = static_cast<int>(segments.size());
+  if (animseg::DefaultPresetUsesVertexTrees(n, in.Motion.NumberOfFrames(),
+        this->NumberOfRefinementIterations, this->VertexTreeMemoryLimit))
   {
     std::vector<animseg::MotionMergeTree> trees;
-    status = animseg::BuildMotionMergeTrees(in.Motion, in.Faces, initials[i],
+    status = animseg::BuildMotionMergeTrees(in.Motion, in.Faces, animseg::SingleVertexLabels(n),
       animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations), trees, in.Threads);
     std::move(trees.begin(), trees.end(), std::back_inserter(in.Trees));
   }
