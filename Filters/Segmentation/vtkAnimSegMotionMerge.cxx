@@ -49,11 +49,13 @@ struct vtkAnimSegMotionMerge::vtkInternals
     int Iterations;
     double TwoStageFactor;
     double MultiLevelFactor;
+    bool RegroupLastMerge;
     bool operator<(const RefinedKey& other) const
     {
       return std::tie(this->NumberOfSegments, this->Iterations, this->TwoStageFactor,
-               this->MultiLevelFactor) < std::tie(other.NumberOfSegments, other.Iterations,
-                                           other.TwoStageFactor, other.MultiLevelFactor);
+               this->MultiLevelFactor, this->RegroupLastMerge) <
+        std::tie(other.NumberOfSegments, other.Iterations, other.TwoStageFactor,
+          other.MultiLevelFactor, other.RegroupLastMerge);
     }
   };
   struct RefinedResult
@@ -148,6 +150,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
   parameters.TwoStageFactor = this->TwoStageFactor;
   parameters.MultiLevelFactor = this->MultiLevelFactor;
+  parameters.RegroupLastMerge = this->RegroupLastMerge;
   animseg::Labels labels;
   animseg::MotionMergeRefineResult result;
   bool refined = false; // by the tree build itself (BuildTreesAndCutAndRefine)
@@ -220,7 +223,8 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   double residual = 0.0;
   int usedTwoStage = -1;
   const vtkInternals::RefinedKey key{ this->NumberOfSegments,
-    this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor };
+    this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor,
+    this->RegroupLastMerge };
   const auto remembered = this->RefineResult ? cache.Refined.find(key) : cache.Refined.end();
   if (remembered != cache.Refined.end())
   {
@@ -305,6 +309,7 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
      << this->MaximumNumberOfRefinementIterations << "\n";
   os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
   os << indent << "MultiLevelFactor: " << this->MultiLevelFactor << "\n";
+  os << indent << "RegroupLastMerge: " << this->RegroupLastMerge << "\n";
   os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
   os << indent << "MergeCost: "
      << (this->MergeCost == RIGID ? "Rigid"

@@ -98,6 +98,18 @@ public:
 
   ///@{
   /**
+   * RefineResult: also regroup the last merge of the two-stage and multi-level variants
+   * (animseg::MotionMergeRefineParameters::RegroupLastMerge: whole refined segments exchanged
+   * between the groups while that lowers the affine error, then refined too; the lower error is
+   * kept). Default off; the Default preset of vtkAnimSegSegmentation turns it on.
+   */
+  vtkSetMacro(RegroupLastMerge, bool);
+  vtkGetMacro(RegroupLastMerge, bool);
+  vtkBooleanMacro(RegroupLastMerge, bool);
+  ///@}
+
+  ///@{
+  /**
    * Also build the merge trees (of the same MergeCost) from single vertices, besides those of
    * the input segmentation, when their statistics take at most this many MiB per tree
    * (animseg::VertexTreeStatisticsMiB: about 0.85 kB per vertex per pose, e.g. 41 MiB for
@@ -174,6 +186,7 @@ protected:
   int MaximumNumberOfRefinementIterations = 10;
   double TwoStageFactor = 2.0;
   double MultiLevelFactor = 1.0;
+  bool RegroupLastMerge = false;
   double VertexTreeMemoryLimit = 0.0;
   int MergeCost = AFFINE;
   char* InputArrayName = nullptr;

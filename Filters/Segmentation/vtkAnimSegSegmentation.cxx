@@ -257,6 +257,7 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
   merge->SetMaximumNumberOfRefinementIterations(preset.RefinementIterations);
   merge->SetTwoStageFactor(preset.TwoStageFactor);
   merge->SetMultiLevelFactor(preset.MultiLevelFactor);
+  merge->SetRegroupLastMerge(preset.RegroupLastMerge);
   // Both trees also in preview (refine off): the refined result that follows reuses them.
   const bool bothCosts = animseg::DefaultPresetMergeCosts(refinementIterations).size() == 2;
   merge->SetMergeCost(bothCosts ? vtkAnimSegMotionMerge::AFFINE_AND_RIGID

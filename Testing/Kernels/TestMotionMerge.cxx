@@ -435,6 +435,53 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
     none, noneResult));
 }
 
+// RegroupLastMerge: every variant's error is at most the one without it (the variant keeps the
+// lower of its greedy and regrouped last merges), the labels are what a plain run of the same
+// variant gives unless the regrouped merge won, the result is the same for 1 and 2 threads, and
+// it is reported.
+TEST(MotionMerge, RegroupingTheLastMergeNeverRaisesTheError)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(7, 4, 12, 8, 0.08);
+  const Labels initial = Patches(tube, 12);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(
+    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, tree));
+  MotionMergeRefineParameters plain;
+  plain.MultiLevelFactor = 4.0;
+  MotionMergeRefineParameters regroup = plain;
+  regroup.RegroupLastMerge = true;
+  int used = 0;
+  for (int count : { 2, 3, 4, 5, 6, 8 })
+  {
+    Labels without, with, with2;
+    MotionMergeRefineResult r0, r1, r2;
+    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, plain, without, r0, 1));
+    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, regroup, with, r1, 1));
+    ASSERT_TRUE(
+      CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, regroup, with2, r2, 2));
+    EXPECT_EQ(with, with2) << "thread independent";
+    EXPECT_FALSE(r0.UsedRegrouping);
+    EXPECT_EQ(r1.OneStageError, r0.OneStageError) << "the one-stage variant has no merge";
+    EXPECT_LE(r1.TwoStageError, r0.TwoStageError);
+    EXPECT_LE(r1.MultiLevelError, r0.MultiLevelError);
+    EXPECT_LE(r1.Error, r0.Error);
+    EXPECT_EQ(animseg_test::CountLabels(with), count);
+    EXPECT_EQ(animseg_test::CountDisconnected(with, tube.Faces), 0);
+    EXPECT_NEAR(r1.Error, animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, with),
+      1e-9 * (1.0 + r1.Error));
+    if (r1.UsedRegrouping)
+    {
+      ++used;
+      EXPECT_LT(r1.Error, r0.Error);
+    }
+    else
+    {
+      EXPECT_EQ(with, without);
+    }
+  }
+  EXPECT_GT(used, 0) << "no regrouped merge won: the test would not test it";
+}
+
 // The Default preset merges from single vertices too exactly when refinement is on and one
 // such tree's leaf statistics fit DefaultPresetVertexTreeMiB.
 TEST(MotionMerge, DefaultPresetAddsTreesFromSingleVerticesOnSmallMeshesOnly)

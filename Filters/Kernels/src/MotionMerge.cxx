@@ -4,6 +4,7 @@
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
+#include "animseg/Regrouping.h"
 #include "animseg/Threads.h"
 #include "animseg/Trajectories.h"
 
@@ -529,11 +530,11 @@ Status CutAndRefine(const MotionMergeTree& tree, const Trajectories& trajectorie
 namespace
 {
 /// The motion merge of refined segments `segments` (ids 0..S−1) given their statistics (S, by
-/// id) down to `count` segments with `cost`: `merged` (0..count−1, in order of first
-/// appearance) and `statistics` becomes theirs (each the sum of its refined segments').
+/// id) down to `count` segments with `cost`: `groupOf` (S) is the merged segment of each
+/// refined one (0..count−1, in order of first appearance by vertex).
 Status MergeRefined(const Labels& segments, const VertexAdjacency& adjacency, int count,
-  MotionMergeCost cost, Labels& merged, std::vector<AffineFitStatistics>& statistics,
-  int numberOfThreads)
+  MotionMergeCost cost, const std::vector<AffineFitStatistics>& statistics,
+  std::vector<int>& groupOf, int numberOfThreads)
 {
   const int n = static_cast<int>(segments.size());
   MotionMergeLeaves leaves; // the tree reads neither Rest nor Frames
@@ -550,6 +551,7 @@ Status MergeRefined(const Labels& segments, const VertexAdjacency& adjacency, in
     leaves.Affine.push_back(statistics[segment]);
   }
   MotionMergeTree tree;
+  Labels merged;
   Status status = BuildMotionMergeTree(std::move(leaves), adjacency, cost, tree, numberOfThreads);
   if (status)
   {
@@ -559,19 +561,35 @@ Status MergeRefined(const Labels& segments, const VertexAdjacency& adjacency, in
   {
     return status;
   }
-  std::vector<int> mergedOfLeaf(segmentOfLeaf.size(), 0);
+  groupOf.assign(statistics.size(), 0);
   for (int v = 0; v < n; ++v)
   {
-    mergedOfLeaf[tree.LeafOfVertex[v]] = merged[v];
+    groupOf[segments[v]] = merged[v];
   }
-  std::vector<AffineFitStatistics> sums(
-    static_cast<size_t>(count), AffineFitStatistics(statistics.front().NumberOfFrames()));
-  for (size_t leaf = 0; leaf < segmentOfLeaf.size(); ++leaf)
-  {
-    sums[mergedOfLeaf[leaf]].Merge(statistics[segmentOfLeaf[leaf]]);
-  }
-  statistics.swap(sums);
   return Status::Ok();
+}
+
+/// The segmentation into `count` groups of refined segments (`groupOf`, by segment id) and the
+/// groups' statistics, each the sum of its segments' (added in order of first appearance by
+/// vertex, the order of the merge tree's leaves).
+void GroupSegments(const Labels& segments, const std::vector<int>& groupOf, int count,
+  const std::vector<AffineFitStatistics>& statistics, Labels& grouped,
+  std::vector<AffineFitStatistics>& sums)
+{
+  grouped.resize(segments.size());
+  sums.assign(
+    static_cast<size_t>(count), AffineFitStatistics(statistics.front().NumberOfFrames()));
+  std::vector<char> added(statistics.size(), 0);
+  for (Eigen::Index v = 0; v < segments.size(); ++v)
+  {
+    const int segment = segments[v];
+    grouped[v] = groupOf[segment];
+    if (!added[segment])
+    {
+      added[segment] = 1;
+      sums[groupOf[segment]].Merge(statistics[segment]);
+    }
+  }
 }
 
 /// The variants of CutAndRefine, in the order in which KeepBetter prefers them on ties.
@@ -590,6 +608,7 @@ struct RefineChain
   int StartCount = 0; ///< segments of the first cut
   Labels Refined;     ///< the refined N segments
   double Error = 0.0; ///< their total squared affine-fit error
+  bool Regrouped = false; ///< whether Refined came from the regrouped last merge
   Status Outcome = Status::Ok();
 };
 
@@ -633,9 +652,11 @@ std::vector<RefineChain> PlanChains(const MotionMergeTree& tree, int treeIndex,
 /// Runs a chain: cut the tree at its start count, refine, then merge (by halves for the
 /// multi-level variant, else straight to N) and refine, until N segments are refined. The
 /// statistics of the refined segments are carried through the merges into the next refinement.
+/// With `regroup`, the last merge's grouping is also regrouped (Regrouping.h) and, when that
+/// moved anything, refined too; the lower error of the two is kept (ties: the merge's own).
 void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
-  const RefinementMesh& mesh, int numberOfSegments, int refinementIterations, RefineChain& chain,
-  int numberOfThreads)
+  const RefinementMesh& mesh, int numberOfSegments, int refinementIterations, bool regroup,
+  RefineChain& chain, int numberOfThreads)
 {
   BoundaryRefinementParameters refine;
   refine.MaximumIterations = refinementIterations;
@@ -644,6 +665,8 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
   Labels current;
   chain.Outcome = tree.Cut(count, current);
   std::vector<AffineFitStatistics> statistics; // computed by the first refinement
+  Labels regrouped;                            // the regrouped last merge, if it differs
+  std::vector<AffineFitStatistics> regroupedStatistics;
   while (chain.Outcome)
   {
     BoundaryRefinementResult refined;
@@ -656,11 +679,44 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
     chain.Error = refined.FinalError();
     if (count == numberOfSegments)
     {
-      return;
+      break;
     }
     count = halve ? std::max(numberOfSegments, count / 2) : numberOfSegments;
+    std::vector<int> groupOf;
     chain.Outcome = MergeRefined(
-      chain.Refined, mesh.Adjacency, count, tree.Cost, current, statistics, numberOfThreads);
+      chain.Refined, mesh.Adjacency, count, tree.Cost, statistics, groupOf, numberOfThreads);
+    if (chain.Outcome && regroup && count == numberOfSegments)
+    {
+      std::vector<int> regroupedOf = groupOf;
+      RegroupingResult moves;
+      chain.Outcome = RegroupSegments(mesh.Adjacency, chain.Refined, statistics,
+        RegroupingParameters(), regroupedOf, moves);
+      if (chain.Outcome && moves.Moves > 0)
+      {
+        GroupSegments(
+          chain.Refined, regroupedOf, count, statistics, regrouped, regroupedStatistics);
+      }
+    }
+    if (chain.Outcome)
+    {
+      std::vector<AffineFitStatistics> sums;
+      GroupSegments(chain.Refined, groupOf, count, statistics, current, sums);
+      statistics.swap(sums);
+    }
+  }
+  if (!chain.Outcome || regrouped.size() == 0)
+  {
+    return;
+  }
+  Labels alternative;
+  BoundaryRefinementResult refined;
+  chain.Outcome = RefineBoundaries(trajectories, mesh, regrouped, refine, alternative, refined,
+    regroupedStatistics, numberOfThreads);
+  if (chain.Outcome && refined.FinalError() < chain.Error)
+  {
+    chain.Refined.swap(alternative);
+    chain.Error = refined.FinalError();
+    chain.Regrouped = true;
   }
 }
 
@@ -732,6 +788,7 @@ Status ChooseRefined(std::vector<RefineChain>& chains, int numberOfTrees,
       r.Error = chain.Error;
       r.UsedTwoStage = chain.Variant == RefineVariant::TwoStage;
       r.UsedMultiLevel = chain.Variant == RefineVariant::MultiLevel;
+      r.UsedRegrouping = chain.Regrouped;
     }
   }
   int best = 0;
@@ -814,7 +871,7 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   {
     RefineChain& chain = chains[order[i]];
     RunChain(*trees[chain.Tree], trajectories, mesh, numberOfSegments,
-      parameters.RefinementIterations, chain, inner);
+      parameters.RefinementIterations, parameters.RegroupLastMerge, chain, inner);
   }
   return ChooseRefined(chains, static_cast<int>(trees.size()), parameters, labels, result);
 }
@@ -912,7 +969,8 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
     if (job.Chain >= 0)
     {
       RunChain(trees[job.Tree], trajectories, mesh, numberOfSegments,
-        parameters.RefinementIterations, chains[job.Tree][job.Chain], 1);
+        parameters.RefinementIterations, parameters.RegroupLastMerge,
+        chains[job.Tree][job.Chain], 1);
       continue;
     }
     MotionMergeTree& tree = trees[job.Tree];
@@ -957,6 +1015,7 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIteratio
   parameters.TwoStageFactor = 2.0;
   parameters.MultiLevelFactor = 4.0;
   parameters.KeepBetter = true;
+  parameters.RegroupLastMerge = true;
   return parameters;
 }
 

@@ -205,6 +205,17 @@ struct MotionMergeRefineParameters
   /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
   /// Off: the last variant that ran is returned.
   bool KeepBetter = true;
+  /// Two-stage and multi-level variants: also regroup the refined segments of the last merge
+  /// (RegroupSegments, Regrouping.h: whole refined segments exchanged between the N groups, a
+  /// pair of groups re-partitioned or merged while another is split, whenever that lowers the
+  /// total affine-fit error) and, when that moved anything, refine that grouping too; the
+  /// variant keeps the lower error of the two (ties: the greedy merge's). The greedy merge never
+  /// undoes a merge, and its last ones decide the coarse grouping. Default off (the behaviour
+  /// before the option existed); the Default preset turns it on. Measured with it, scale-free
+  /// E_RMS: elephant-gallop at 30 / 40 segments 2.553 → 2.518 / 2.031 → 1.987, horse-gallop at 24
+  /// 4.290 → 4.241; never higher (the variant keeps the lower error), at the cost of at most one
+  /// more refinement at N per variant.
+  bool RegroupLastMerge = false;
 };
 
 /// What CutAndRefine did.
@@ -215,6 +226,7 @@ struct MotionMergeRefineResult
   double MultiLevelError = -1.0; ///< of the multi-level variant (−1 when not run)
   bool UsedTwoStage = false;
   bool UsedMultiLevel = false;
+  bool UsedRegrouping = false; ///< the labels came from a regrouped last merge
   /// The tree the returned labels came from (the overload over several trees; 0 otherwise).
   int UsedTree = 0;
   double Error = 0.0; ///< of the returned labels
