@@ -405,6 +405,53 @@ TEST(MotionMergeFilter, TreesFromSingleVerticesTooWithinTheMemoryLimit)
     PointLabels(atomsOnly->GetOutput(), 0, "SegmentId"));
 }
 
+// RegroupLastMerge never raises the refined result's error, is part of the remembered results'
+// key (switching it re-refines, or recalls, without rebuilding the trees), and is off by default.
+TEST(MotionMergeFilter, RegroupingTheLastMergeWithoutRebuildingTheTrees)
+{
+  auto source = MakeSource(4, 0.2);
+  auto makeMerge = [&](bool regroup) {
+    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
+    merge->SetInputConnection(source->GetOutputPort(0));
+    merge->SetRestPoseConnection(source->GetOutputPort(1));
+    merge->StartFromVerticesOn();
+    merge->RefineResultOn();
+    merge->SetMultiLevelFactor(4.0);
+    merge->SetMergeCostToAffineAndRigid();
+    merge->SetRegroupLastMerge(regroup);
+    return merge;
+  };
+  EXPECT_FALSE(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetRegroupLastMerge());
+  auto plain = makeMerge(false);
+  auto regrouped = makeMerge(true);
+  auto switched = makeMerge(false);
+  int lower = 0;
+  for (int count : { 3, 4, 5, 6, 8 })
+  {
+    for (vtkAnimSegMotionMerge* m : { plain.Get(), regrouped.Get(), switched.Get() })
+    {
+      m->SetNumberOfSegments(count);
+      m->Update();
+    }
+    const double without = FieldDouble(plain->GetOutput(), "MotionMergeResidual");
+    const double with = FieldDouble(regrouped->GetOutput(), "MotionMergeResidual");
+    EXPECT_LE(with, without) << count;
+    lower += with < without ? 1 : 0;
+    switched->RegroupLastMergeOn();
+    switched->Update();
+    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
+      PointLabels(regrouped->GetOutput(), 0, "SegmentId"))
+      << count;
+    switched->RegroupLastMergeOff();
+    switched->Update();
+    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
+      PointLabels(plain->GetOutput(), 0, "SegmentId"))
+      << count;
+  }
+  EXPECT_GT(lower, 0) << "the regrouped last merge must win somewhere, or the test tests nothing";
+  EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the regrouping must not rebuild";
+}
+
 TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
 {
   auto source = MakeSource(3);

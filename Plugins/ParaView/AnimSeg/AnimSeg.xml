@@ -595,6 +595,10 @@
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>RefineResult: cap on the rounds of each refinement (default 10).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RegroupLastMerge" command="SetRegroupLastMerge" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>RefineResult: also regroup the last merge of the two-stage and multi-level variants (whole refined segments exchanged between the groups while the affine error drops), refine that too and keep the lower error (default off; the AnimSegSegmentation default method turns it on).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MergeCost" command="SetMergeCost" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Affine"/>
