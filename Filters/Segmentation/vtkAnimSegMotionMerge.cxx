@@ -63,6 +63,7 @@ struct vtkAnimSegMotionMerge::vtkInternals
     animseg::Labels Labels;
     double Residual = 0.0;
     bool UsedTwoStage = false;
+    bool UsedRegrouping = false;
   };
   std::map<RefinedKey, RefinedResult> Refined;
   /// Bound on the remembered results (each holds #V labels).
@@ -222,6 +223,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
 
   double residual = 0.0;
   int usedTwoStage = -1;
+  int usedRegrouping = -1;
   const vtkInternals::RefinedKey key{ this->NumberOfSegments,
     this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor,
     this->RegroupLastMerge };
@@ -231,6 +233,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     labels = remembered->second.Labels;
     residual = remembered->second.Residual;
     usedTwoStage = remembered->second.UsedTwoStage ? 1 : 0;
+    usedRegrouping = remembered->second.UsedRegrouping ? 1 : 0;
     ++this->RememberedResultCount;
   }
   else if (this->RefineResult)
@@ -253,11 +256,12 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     }
     residual = result.Error;
     usedTwoStage = result.UsedTwoStage ? 1 : 0;
+    usedRegrouping = result.UsedRegrouping ? 1 : 0;
     if (cache.Refined.size() >= vtkInternals::MaximumRefinedResults)
     {
       cache.Refined.clear();
     }
-    cache.Refined[key] = { labels, residual, result.UsedTwoStage };
+    cache.Refined[key] = { labels, residual, result.UsedTwoStage, result.UsedRegrouping };
   }
   else
   {
@@ -290,6 +294,13 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     two->SetName("MotionMergeUsedTwoStage");
     two->InsertNextValue(usedTwoStage);
     output->GetFieldData()->AddArray(two);
+  }
+  if (usedRegrouping >= 0)
+  {
+    vtkNew<vtkIntArray> regrouping;
+    regrouping->SetName("MotionMergeUsedRegrouping");
+    regrouping->InsertNextValue(usedRegrouping);
+    output->GetFieldData()->AddArray(regrouping);
   }
   return 1;
 }

@@ -23,7 +23,7 @@
  * values 0..N−1 numbered in the order of first appearance by vertex index, shared by all poses;
  * field data "NumberOfSegments" (1 tuple) and "MotionMergeResidual" (the total squared residual
  * of the affine fits of the result; with RefineResult, of the refined result, and also
- * "MotionMergeUsedTwoStage" 0/1). Segments of different mesh components are never merged, so
+ * "MotionMergeUsedTwoStage" and "MotionMergeUsedRegrouping" 0/1). Segments of different mesh components are never merged, so
  * NumberOfSegments below the number of components of the segment adjacency graph is an error, as
  * is a count above the number of initial segments.
  */

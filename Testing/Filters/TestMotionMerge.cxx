@@ -437,11 +437,16 @@ TEST(MotionMergeFilter, RegroupingTheLastMergeWithoutRebuildingTheTrees)
     const double with = FieldDouble(regrouped->GetOutput(), "MotionMergeResidual");
     EXPECT_LE(with, without) << count;
     lower += with < without ? 1 : 0;
+    EXPECT_EQ(FieldInt(plain->GetOutput(), "MotionMergeUsedRegrouping"), 0);
+    EXPECT_EQ(FieldInt(regrouped->GetOutput(), "MotionMergeUsedRegrouping"), with < without)
+      << count;
     switched->RegroupLastMergeOn();
     switched->Update();
     EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
       PointLabels(regrouped->GetOutput(), 0, "SegmentId"))
       << count;
+    EXPECT_EQ(FieldInt(switched->GetOutput(), "MotionMergeUsedRegrouping"),
+      FieldInt(regrouped->GetOutput(), "MotionMergeUsedRegrouping"));
     switched->RegroupLastMergeOff();
     switched->Update();
     EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
