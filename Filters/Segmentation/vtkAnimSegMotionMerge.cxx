@@ -50,12 +50,13 @@ struct vtkAnimSegMotionMerge::vtkInternals
     double TwoStageFactor;
     double MultiLevelFactor;
     bool RegroupLastMerge;
+    double SpectralGroupingFactor;
     bool operator<(const RefinedKey& other) const
     {
       return std::tie(this->NumberOfSegments, this->Iterations, this->TwoStageFactor,
-               this->MultiLevelFactor, this->RegroupLastMerge) <
+               this->MultiLevelFactor, this->RegroupLastMerge, this->SpectralGroupingFactor) <
         std::tie(other.NumberOfSegments, other.Iterations, other.TwoStageFactor,
-          other.MultiLevelFactor, other.RegroupLastMerge);
+          other.MultiLevelFactor, other.RegroupLastMerge, other.SpectralGroupingFactor);
     }
   };
   struct RefinedResult
@@ -64,6 +65,7 @@ struct vtkAnimSegMotionMerge::vtkInternals
     double Residual = 0.0;
     bool UsedTwoStage = false;
     bool UsedRegrouping = false;
+    bool UsedSpectralGrouping = false;
   };
   std::map<RefinedKey, RefinedResult> Refined;
   /// Bound on the remembered results (each holds #V labels).
@@ -152,6 +154,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   parameters.TwoStageFactor = this->TwoStageFactor;
   parameters.MultiLevelFactor = this->MultiLevelFactor;
   parameters.RegroupLastMerge = this->RegroupLastMerge;
+  parameters.SpectralGroupingFactor = this->SpectralGroupingFactor;
   animseg::Labels labels;
   animseg::MotionMergeRefineResult result;
   bool refined = false; // by the tree build itself (BuildTreesAndCutAndRefine)
@@ -224,9 +227,10 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   double residual = 0.0;
   int usedTwoStage = -1;
   int usedRegrouping = -1;
+  int usedSpectralGrouping = -1;
   const vtkInternals::RefinedKey key{ this->NumberOfSegments,
     this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor,
-    this->RegroupLastMerge };
+    this->RegroupLastMerge, this->SpectralGroupingFactor };
   const auto remembered = this->RefineResult ? cache.Refined.find(key) : cache.Refined.end();
   if (remembered != cache.Refined.end())
   {
@@ -234,6 +238,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     residual = remembered->second.Residual;
     usedTwoStage = remembered->second.UsedTwoStage ? 1 : 0;
     usedRegrouping = remembered->second.UsedRegrouping ? 1 : 0;
+    usedSpectralGrouping = remembered->second.UsedSpectralGrouping ? 1 : 0;
     ++this->RememberedResultCount;
   }
   else if (this->RefineResult)
@@ -257,11 +262,13 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     residual = result.Error;
     usedTwoStage = result.UsedTwoStage ? 1 : 0;
     usedRegrouping = result.UsedRegrouping ? 1 : 0;
+    usedSpectralGrouping = result.UsedSpectralGrouping ? 1 : 0;
     if (cache.Refined.size() >= vtkInternals::MaximumRefinedResults)
     {
       cache.Refined.clear();
     }
-    cache.Refined[key] = { labels, residual, result.UsedTwoStage, result.UsedRegrouping };
+    cache.Refined[key] = { labels, residual, result.UsedTwoStage, result.UsedRegrouping,
+      result.UsedSpectralGrouping };
   }
   else
   {
@@ -295,12 +302,16 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     two->InsertNextValue(usedTwoStage);
     output->GetFieldData()->AddArray(two);
   }
-  if (usedRegrouping >= 0)
+  for (const auto& [name, used] : { std::make_pair("MotionMergeUsedRegrouping", usedRegrouping),
+         std::make_pair("MotionMergeUsedSpectralGrouping", usedSpectralGrouping) })
   {
-    vtkNew<vtkIntArray> regrouping;
-    regrouping->SetName("MotionMergeUsedRegrouping");
-    regrouping->InsertNextValue(usedRegrouping);
-    output->GetFieldData()->AddArray(regrouping);
+    if (used >= 0)
+    {
+      vtkNew<vtkIntArray> flag;
+      flag->SetName(name);
+      flag->InsertNextValue(used);
+      output->GetFieldData()->AddArray(flag);
+    }
   }
   return 1;
 }
@@ -321,6 +332,7 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
   os << indent << "MultiLevelFactor: " << this->MultiLevelFactor << "\n";
   os << indent << "RegroupLastMerge: " << this->RegroupLastMerge << "\n";
+  os << indent << "SpectralGroupingFactor: " << this->SpectralGroupingFactor << "\n";
   os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
   os << indent << "MergeCost: "
      << (this->MergeCost == RIGID ? "Rigid"

@@ -23,7 +23,8 @@
  * values 0..N−1 numbered in the order of first appearance by vertex index, shared by all poses;
  * field data "NumberOfSegments" (1 tuple) and "MotionMergeResidual" (the total squared residual
  * of the affine fits of the result; with RefineResult, of the refined result, and also
- * "MotionMergeUsedTwoStage" and "MotionMergeUsedRegrouping" 0/1). Segments of different mesh components are never merged, so
+ * "MotionMergeUsedTwoStage", "MotionMergeUsedRegrouping" and "MotionMergeUsedSpectralGrouping"
+ * 0/1). Segments of different mesh components are never merged, so
  * NumberOfSegments below the number of components of the segment adjacency graph is an error, as
  * is a count above the number of initial segments.
  */
@@ -110,6 +111,18 @@ public:
 
   ///@{
   /**
+   * RefineResult: the spectral grouping factor of the one-stage variant
+   * (animseg::MotionMergeRefineParameters::SpectralGroupingFactor: the tree's cut at
+   * Factor x NumberOfSegments grouped spectrally into NumberOfSegments connected groups, then
+   * refined too; the lower error is kept; <= 1 disables it). Default 1 (off); the Default preset
+   * of vtkAnimSegSegmentation sets 8.
+   */
+  vtkSetClampMacro(SpectralGroupingFactor, double, 0.0, 1000.0);
+  vtkGetMacro(SpectralGroupingFactor, double);
+  ///@}
+
+  ///@{
+  /**
    * Also build the merge trees (of the same MergeCost) from single vertices, besides those of
    * the input segmentation, when their statistics take at most this many MiB per tree
    * (animseg::VertexTreeStatisticsMiB: about 0.85 kB per vertex per pose, e.g. 41 MiB for
@@ -187,6 +200,7 @@ protected:
   double TwoStageFactor = 2.0;
   double MultiLevelFactor = 1.0;
   bool RegroupLastMerge = false;
+  double SpectralGroupingFactor = 1.0;
   double VertexTreeMemoryLimit = 0.0;
   int MergeCost = AFFINE;
   char* InputArrayName = nullptr;

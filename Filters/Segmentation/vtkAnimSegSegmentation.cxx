@@ -258,6 +258,7 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
   merge->SetTwoStageFactor(preset.TwoStageFactor);
   merge->SetMultiLevelFactor(preset.MultiLevelFactor);
   merge->SetRegroupLastMerge(preset.RegroupLastMerge);
+  merge->SetSpectralGroupingFactor(preset.SpectralGroupingFactor);
   // Both trees also in preview (refine off): the refined result that follows reuses them.
   const bool bothCosts = animseg::DefaultPresetMergeCosts(refinementIterations).size() == 2;
   merge->SetMergeCost(bothCosts ? vtkAnimSegMotionMerge::AFFINE_AND_RIGID

@@ -5,6 +5,7 @@
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
 #include "animseg/Regrouping.h"
+#include "animseg/SpectralGrouping.h"
 #include "animseg/Threads.h"
 #include "animseg/Trajectories.h"
 
@@ -600,6 +601,14 @@ enum class RefineVariant
   MultiLevel, ///< cut Factor·N, then refine and merge by halves down to N
 };
 
+/// The grouping a chain's result came from, when not its own cuts and merges.
+enum class RefineAlternative
+{
+  None,
+  Regrouped, ///< the regrouped last merge (two-stage, multi-level)
+  Spectral,  ///< the spectral grouping of a finer cut (one-stage)
+};
+
 /// One variant of one tree: an independent chain of refinements and merges.
 struct RefineChain
 {
@@ -608,7 +617,7 @@ struct RefineChain
   int StartCount = 0; ///< segments of the first cut
   Labels Refined;     ///< the refined N segments
   double Error = 0.0; ///< their total squared affine-fit error
-  bool Regrouped = false; ///< whether Refined came from the regrouped last merge
+  RefineAlternative Alternative = RefineAlternative::None; ///< where Refined came from
   Status Outcome = Status::Ok();
 };
 
@@ -649,14 +658,50 @@ std::vector<RefineChain> PlanChains(const MotionMergeTree& tree, int treeIndex,
   return chains;
 }
 
+/// The spectral grouping of the one-stage variant (MotionMergeRefineParameters::
+/// SpectralGroupingFactor): the tree's cut at M = min(#leaves, round(factor·N)) segments grouped
+/// into N by GroupSegmentsSpectrally, as labels and summed statistics; `grouped` stays empty when
+/// M is not above N or above MaximumSpectralGroupingUnits.
+Status SpectralAlternative(const MotionMergeTree& tree, const Trajectories& trajectories,
+  const RefinementMesh& mesh, int numberOfSegments, double factor, Labels& grouped,
+  std::vector<AffineFitStatistics>& sums)
+{
+  const int units = static_cast<int>(std::min<double>(
+    tree.MaximumNumberOfSegments(), std::round(factor * numberOfSegments)));
+  if (units <= numberOfSegments || units > MaximumSpectralGroupingUnits)
+  {
+    return Status::Ok();
+  }
+  Labels cut;
+  std::vector<AffineFitStatistics> statistics;
+  std::vector<int> groupOf;
+  Status status = tree.Cut(units, cut);
+  if (status)
+  {
+    status = AffineFitStatistics::ComputeSegments(trajectories, cut, units, statistics, 1);
+  }
+  if (status)
+  {
+    status =
+      GroupSegmentsSpectrally(mesh.Adjacency, cut, statistics, numberOfSegments, groupOf);
+  }
+  if (status)
+  {
+    GroupSegments(cut, groupOf, numberOfSegments, statistics, grouped, sums);
+  }
+  return status;
+}
+
 /// Runs a chain: cut the tree at its start count, refine, then merge (by halves for the
 /// multi-level variant, else straight to N) and refine, until N segments are refined. The
 /// statistics of the refined segments are carried through the merges into the next refinement.
-/// With `regroup`, the last merge's grouping is also regrouped (Regrouping.h) and, when that
-/// moved anything, refined too; the lower error of the two is kept (ties: the merge's own).
+/// A chain may also refine an alternative grouping into N and keep the lower error of the two
+/// (ties: its own): with `regroup`, the regrouped last merge (Regrouping.h) when that moved
+/// anything; for the one-stage variant with `spectralFactor` > 1, the spectral grouping
+/// (SpectralAlternative).
 void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
   const RefinementMesh& mesh, int numberOfSegments, int refinementIterations, bool regroup,
-  RefineChain& chain, int numberOfThreads)
+  double spectralFactor, RefineChain& chain, int numberOfThreads)
 {
   BoundaryRefinementParameters refine;
   refine.MaximumIterations = refinementIterations;
@@ -665,8 +710,15 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
   Labels current;
   chain.Outcome = tree.Cut(count, current);
   std::vector<AffineFitStatistics> statistics; // computed by the first refinement
-  Labels regrouped;                            // the regrouped last merge, if it differs
-  std::vector<AffineFitStatistics> regroupedStatistics;
+  Labels alternative;                          // an alternative grouping into N, if any
+  std::vector<AffineFitStatistics> alternativeStatistics;
+  RefineAlternative kind = RefineAlternative::None;
+  if (chain.Outcome && chain.Variant == RefineVariant::OneStage && spectralFactor > 1.0)
+  {
+    chain.Outcome = SpectralAlternative(tree, trajectories, mesh, numberOfSegments,
+      spectralFactor, alternative, alternativeStatistics);
+    kind = RefineAlternative::Spectral;
+  }
   while (chain.Outcome)
   {
     BoundaryRefinementResult refined;
@@ -694,7 +746,8 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
       if (chain.Outcome && moves.Moves > 0)
       {
         GroupSegments(
-          chain.Refined, regroupedOf, count, statistics, regrouped, regroupedStatistics);
+          chain.Refined, regroupedOf, count, statistics, alternative, alternativeStatistics);
+        kind = RefineAlternative::Regrouped;
       }
     }
     if (chain.Outcome)
@@ -704,19 +757,19 @@ void RunChain(const MotionMergeTree& tree, const Trajectories& trajectories,
       statistics.swap(sums);
     }
   }
-  if (!chain.Outcome || regrouped.size() == 0)
+  if (!chain.Outcome || alternative.size() == 0)
   {
     return;
   }
-  Labels alternative;
+  Labels refinedAlternative;
   BoundaryRefinementResult refined;
-  chain.Outcome = RefineBoundaries(trajectories, mesh, regrouped, refine, alternative, refined,
-    regroupedStatistics, numberOfThreads);
+  chain.Outcome = RefineBoundaries(trajectories, mesh, alternative, refine, refinedAlternative,
+    refined, alternativeStatistics, numberOfThreads);
   if (chain.Outcome && refined.FinalError() < chain.Error)
   {
-    chain.Refined.swap(alternative);
+    chain.Refined.swap(refinedAlternative);
     chain.Error = refined.FinalError();
-    chain.Regrouped = true;
+    chain.Alternative = kind;
   }
 }
 
@@ -788,7 +841,8 @@ Status ChooseRefined(std::vector<RefineChain>& chains, int numberOfTrees,
       r.Error = chain.Error;
       r.UsedTwoStage = chain.Variant == RefineVariant::TwoStage;
       r.UsedMultiLevel = chain.Variant == RefineVariant::MultiLevel;
-      r.UsedRegrouping = chain.Regrouped;
+      r.UsedRegrouping = chain.Alternative == RefineAlternative::Regrouped;
+      r.UsedSpectralGrouping = chain.Alternative == RefineAlternative::Spectral;
     }
   }
   int best = 0;
@@ -871,7 +925,8 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
   {
     RefineChain& chain = chains[order[i]];
     RunChain(*trees[chain.Tree], trajectories, mesh, numberOfSegments,
-      parameters.RefinementIterations, parameters.RegroupLastMerge, chain, inner);
+      parameters.RefinementIterations, parameters.RegroupLastMerge,
+      parameters.SpectralGroupingFactor, chain, inner);
   }
   return ChooseRefined(chains, static_cast<int>(trees.size()), parameters, labels, result);
 }
@@ -970,7 +1025,7 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
     {
       RunChain(trees[job.Tree], trajectories, mesh, numberOfSegments,
         parameters.RefinementIterations, parameters.RegroupLastMerge,
-        chains[job.Tree][job.Chain], 1);
+        parameters.SpectralGroupingFactor, chains[job.Tree][job.Chain], 1);
       continue;
     }
     MotionMergeTree& tree = trees[job.Tree];
@@ -1016,6 +1071,7 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIteratio
   parameters.MultiLevelFactor = 4.0;
   parameters.KeepBetter = true;
   parameters.RegroupLastMerge = true;
+  parameters.SpectralGroupingFactor = 8.0;
   return parameters;
 }
 

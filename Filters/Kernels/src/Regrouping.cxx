@@ -1,5 +1,7 @@
 #include "animseg/Regrouping.h"
 
+#include "SegmentUnits.h"
+
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -11,32 +13,6 @@ namespace animseg
 {
 namespace
 {
-/// The segment adjacency (CSR, sorted, unique) of `segments` on the mesh.
-VertexAdjacency SegmentAdjacency(const VertexAdjacency& adjacency, const Labels& segments, int count)
-{
-  std::vector<std::vector<int>> lists(static_cast<size_t>(count));
-  for (int u = 0; u < adjacency.NumberOfVertices(); ++u)
-  {
-    for (const int* it = adjacency.Begin(u); it != adjacency.End(u); ++it)
-    {
-      if (segments[u] != segments[*it])
-      {
-        lists[segments[u]].push_back(segments[*it]);
-      }
-    }
-  }
-  VertexAdjacency graph;
-  graph.Offsets.assign(1, 0);
-  for (std::vector<int>& list : lists)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    graph.Neighbors.insert(graph.Neighbors.end(), list.begin(), list.end());
-    graph.Offsets.push_back(static_cast<int>(graph.Neighbors.size()));
-  }
-  return graph;
-}
-
 /// A split of a set of units into two connected parts; Delta = R(First) + R(Second) − R(set).
 struct Split
 {
@@ -346,18 +322,16 @@ Status RegroupSegments(const VertexAdjacency& adjacency, const Labels& segments,
   std::vector<int>& groupOf, RegroupingResult& result)
 {
   result = RegroupingResult();
-  const int n = adjacency.NumberOfVertices();
   const int count = static_cast<int>(statistics.size());
-  if (segments.size() != n)
+  Status status = CheckSegmentUnits(adjacency, segments, statistics);
+  if (!status)
   {
-    return Status::Error("the segmentation has " + std::to_string(segments.size()) +
-      " labels but the mesh has " + std::to_string(n) + " vertices");
+    return status;
   }
-  if (count < 1 || groupOf.size() != statistics.size())
+  if (groupOf.size() != statistics.size())
   {
-    return Status::Error("regrouping needs one statistics and one group per segment, got " +
-      std::to_string(statistics.size()) + " statistics and " + std::to_string(groupOf.size()) +
-      " groups");
+    return Status::Error("regrouping needs one group per segment, got " +
+      std::to_string(groupOf.size()) + " groups for " + std::to_string(count) + " segments");
   }
   if (parameters.MaximumEnumeratedUnits < 1 || parameters.MaximumEnumeratedUnits > 20 ||
     !(parameters.RelativeImprovement >= 0.0) || parameters.MaximumMoves < 0)
@@ -365,32 +339,14 @@ Status RegroupSegments(const VertexAdjacency& adjacency, const Labels& segments,
     return Status::Error("regrouping parameters out of range: MaximumEnumeratedUnits must be "
                          "in [1, 20], RelativeImprovement and MaximumMoves non-negative");
   }
-  std::vector<char> present(static_cast<size_t>(count), 0);
-  for (int v = 0; v < n; ++v)
-  {
-    if (segments[v] < 0 || segments[v] >= count)
-    {
-      return Status::Error("vertex " + std::to_string(v) + " has segment id " +
-        std::to_string(segments[v]) + ", outside 0.." + std::to_string(count - 1));
-    }
-    present[segments[v]] = 1;
-  }
   const int groups = *std::max_element(groupOf.begin(), groupOf.end()) + 1;
   std::vector<char> used(static_cast<size_t>(std::max(groups, 0)), 0);
   for (int s = 0; s < count; ++s)
   {
-    if (!present[s])
-    {
-      return Status::Error("segment " + std::to_string(s) + " has no vertex");
-    }
     if (groupOf[s] < 0)
     {
       return Status::Error(
         "segment " + std::to_string(s) + " has a negative group " + std::to_string(groupOf[s]));
-    }
-    if (statistics[s].NumberOfFrames() != statistics.front().NumberOfFrames())
-    {
-      return Status::Error("the segments' statistics have different frame counts");
     }
     used[groupOf[s]] = 1;
   }
@@ -401,7 +357,7 @@ Status RegroupSegments(const VertexAdjacency& adjacency, const Labels& segments,
       return Status::Error("group " + std::to_string(g) + " has no segment");
     }
   }
-  const VertexAdjacency units = SegmentAdjacency(adjacency, segments, count);
+  const VertexAdjacency units = BuildSegmentAdjacency(adjacency, segments, count);
   Regrouper regrouper(units, statistics, parameters, groupOf, groups);
   std::vector<std::vector<int>> members(static_cast<size_t>(groups));
   for (int s = 0; s < count; ++s)

@@ -599,6 +599,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>RefineResult: also regroup the last merge of the two-stage and multi-level variants (whole refined segments exchanged between the groups while the affine error drops), refine that too and keep the lower error (default off; the AnimSegSegmentation default method turns it on).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpectralGroupingFactor" command="SetSpectralGroupingFactor" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>RefineResult: also group the cut at this factor times the count spectrally into the count's connected groups, refine that too and keep the lower error (default 1: off; the AnimSegSegmentation default method uses 8).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MergeCost" command="SetMergeCost" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Affine"/>

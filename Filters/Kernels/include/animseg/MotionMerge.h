@@ -217,6 +217,16 @@ struct MotionMergeRefineParameters
   /// 4.290 → 4.241; never higher (the variant keeps the lower error), at the cost of at most one
   /// more refinement at N per variant.
   bool RegroupLastMerge = false;
+  /// One-stage variant: also group the tree's cut at M = min(#leaves, round(Factor·N)) segments
+  /// spectrally into N connected groups (GroupSegmentsSpectrally, SpectralGrouping.h: a
+  /// normalised spectral clustering of the segments' adjacency weighted by their merge costs,
+  /// then regrouped), refine that too and keep the lower error (ties: the cut's). The greedy
+  /// merges decide the coarse grouping one pair at a time; the spectral clustering from every
+  /// pair's cost at once. Skipped when M ≤ N or M > MaximumSpectralGroupingUnits (512: its
+  /// eigen-decomposition is dense). ≤ 1 disables it. Default 1 (off); the Default preset uses 8,
+  /// measured on the synthetic animations of the benchmark: with 4 the chain at 14 segments
+  /// stays above the spectral baseline (2.3506 against 2.3426), with 8 it is below (2.3380).
+  double SpectralGroupingFactor = 1.0;
 };
 
 /// What CutAndRefine did.
@@ -228,6 +238,7 @@ struct MotionMergeRefineResult
   bool UsedTwoStage = false;
   bool UsedMultiLevel = false;
   bool UsedRegrouping = false; ///< the labels came from a regrouped last merge
+  bool UsedSpectralGrouping = false; ///< the labels came from the spectral grouping
   /// The tree the returned labels came from (the overload over several trees; 0 otherwise).
   int UsedTree = 0;
   double Error = 0.0; ///< of the returned labels
