@@ -457,6 +457,50 @@ TEST(MotionMergeFilter, RegroupingTheLastMergeWithoutRebuildingTheTrees)
   EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the regrouping must not rebuild";
 }
 
+// SpectralGroupingFactor never raises the refined result's error, is reported in the field
+// data, is part of the remembered results' key, and is off (1) by default.
+TEST(MotionMergeFilter, SpectralGroupingOfTheOneStageCut)
+{
+  auto source = MakeSource(8, 0.3);
+  auto makeMerge = [&](double factor) {
+    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
+    merge->SetInputConnection(source->GetOutputPort(0));
+    merge->SetRestPoseConnection(source->GetOutputPort(1));
+    merge->StartFromVerticesOn();
+    merge->RefineResultOn();
+    merge->SetMergeCostToAffineAndRigid();
+    merge->SetTwoStageFactor(1.0); // the one-stage cut alone, which the grouping joins
+    merge->SetSpectralGroupingFactor(factor);
+    return merge;
+  };
+  EXPECT_EQ(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetSpectralGroupingFactor(), 1.0);
+  auto plain = makeMerge(1.0);
+  auto spectral = makeMerge(8.0);
+  int lower = 0;
+  for (int count : { 2, 3, 4, 5, 6, 8 })
+  {
+    plain->SetNumberOfSegments(count);
+    spectral->SetNumberOfSegments(count);
+    plain->Update();
+    spectral->Update();
+    const double without = FieldDouble(plain->GetOutput(), "MotionMergeResidual");
+    const double with = FieldDouble(spectral->GetOutput(), "MotionMergeResidual");
+    EXPECT_LE(with, without) << count;
+    lower += with < without ? 1 : 0;
+    EXPECT_EQ(FieldInt(plain->GetOutput(), "MotionMergeUsedSpectralGrouping"), 0);
+    EXPECT_EQ(FieldInt(spectral->GetOutput(), "MotionMergeUsedSpectralGrouping"), with < without)
+      << count;
+    spectral->SetSpectralGroupingFactor(1.0);
+    spectral->Update();
+    EXPECT_EQ(PointLabels(spectral->GetOutput(), 0, "SegmentId"),
+      PointLabels(plain->GetOutput(), 0, "SegmentId"))
+      << count;
+    spectral->SetSpectralGroupingFactor(8.0);
+  }
+  EXPECT_GT(lower, 0) << "the spectral grouping must win somewhere, or the test tests nothing";
+  EXPECT_EQ(spectral->GetTreeBuildCount(), 1) << "the factor must not rebuild the trees";
+}
+
 TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
 {
   auto source = MakeSource(3);

@@ -2,6 +2,7 @@
 
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
+#include "animseg/SpectralGrouping.h"
 #include "animseg/Trajectories.h"
 
 #include "KernelTestUtilities.h"
@@ -480,6 +481,61 @@ TEST(MotionMerge, RegroupingTheLastMergeNeverRaisesTheError)
     }
   }
   EXPECT_GT(used, 0) << "no regrouped merge won: the test would not test it";
+}
+
+// SpectralGroupingFactor: the one-stage variant's error is at most the one without it, the
+// other variants are unaffected, the flag is reported, the result is the same for 1 and 2
+// threads, and counts whose finer cut exceeds MaximumSpectralGroupingUnits skip it.
+TEST(MotionMerge, SpectralGroupingNeverRaisesTheOneStageError)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(7, 4, 12, 8, 0.08);
+  MotionMergeTree tree;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces,
+    SingleVertexLabels(static_cast<int>(tube.Rest.rows())), tree));
+  MotionMergeRefineParameters plain;
+  plain.MultiLevelFactor = 4.0;
+  MotionMergeRefineParameters spectral = plain;
+  spectral.SpectralGroupingFactor = 8.0;
+  int used = 0;
+  for (int count : { 2, 3, 4, 5, 7, 9 })
+  {
+    Labels without, with, with2;
+    MotionMergeRefineResult r0, r1, r2;
+    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, plain, without, r0, 1));
+    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, spectral, with, r1, 1));
+    ASSERT_TRUE(
+      CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, spectral, with2, r2, 2));
+    EXPECT_EQ(with, with2) << "thread independent";
+    EXPECT_FALSE(r0.UsedSpectralGrouping);
+    EXPECT_LE(r1.OneStageError, r0.OneStageError);
+    EXPECT_EQ(r1.TwoStageError, r0.TwoStageError);
+    EXPECT_EQ(r1.MultiLevelError, r0.MultiLevelError);
+    EXPECT_LE(r1.Error, r0.Error);
+    EXPECT_EQ(animseg_test::CountLabels(with), count);
+    EXPECT_EQ(animseg_test::CountDisconnected(with, tube.Faces), 0);
+    EXPECT_NEAR(r1.Error, animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, with),
+      1e-9 * (1.0 + r1.Error));
+    used += r1.OneStageError < r0.OneStageError ? 1 : 0;
+    EXPECT_EQ(r1.UsedSpectralGrouping, !r1.UsedTwoStage && !r1.UsedMultiLevel &&
+        r1.OneStageError < r0.OneStageError);
+  }
+  EXPECT_GT(used, 0) << "the spectral grouping never won: the test would not test it";
+  // 8 x 65 segments exceed MaximumSpectralGroupingUnits: the plain result.
+  const ArticulatedTube longTube = MakeArticulatedTube(4, 60, 4, 3, 0.05);
+  MotionMergeTree longTree;
+  ASSERT_TRUE(BuildMotionMergeTree(longTube.Rest, longTube.Frames, longTube.Faces,
+    SingleVertexLabels(static_cast<int>(longTube.Rest.rows())), longTree));
+  const int count = MaximumSpectralGroupingUnits / 8 + 1;
+  ASSERT_GT(8 * count, MaximumSpectralGroupingUnits);
+  ASSERT_LE(8 * count, longTree.MaximumNumberOfSegments());
+  Labels without, with;
+  MotionMergeRefineResult r0, r1;
+  ASSERT_TRUE(CutAndRefine(
+    longTree, longTube.Rest, longTube.Frames, longTube.Faces, count, plain, without, r0, 1));
+  ASSERT_TRUE(CutAndRefine(
+    longTree, longTube.Rest, longTube.Frames, longTube.Faces, count, spectral, with, r1, 1));
+  EXPECT_EQ(with, without);
+  EXPECT_EQ(r1.OneStageError, r0.OneStageError);
 }
 
 // The Default preset merges from single vertices too exactly when refinement is on and one
