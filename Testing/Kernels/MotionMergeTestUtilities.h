@@ -10,6 +10,7 @@
 #include "animseg/Types.h"
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
@@ -191,6 +192,42 @@ inline double DirectSegmentationError(
     total += animseg::VertexResidual(static_cast<int>(v), rest, frames, transforms[labels[v]]);
   }
   return total;
+}
+
+/// Units of `ringsPerUnit` consecutive rings of each tube of `ringsPerTube` rings of `around`
+/// vertices (each unit connected; ids ascend along x, tube by tube).
+inline animseg::Labels RingUnits(
+  const ArticulatedTube& tube, int around, int ringsPerUnit, int ringsPerTube)
+{
+  const int unitsPerTube = (ringsPerTube + ringsPerUnit - 1) / ringsPerUnit;
+  animseg::Labels units(tube.Rest.rows());
+  for (Eigen::Index v = 0; v < units.size(); ++v)
+  {
+    const int ring = static_cast<int>(v) / around;
+    units[v] = ring / ringsPerTube * unitsPerTube + ring % ringsPerTube / ringsPerUnit;
+  }
+  return units;
+}
+
+/// The affine-fit statistics of each unit (ids 0..max).
+inline std::vector<animseg::AffineFitStatistics> UnitStatistics(
+  const ArticulatedTube& tube, const animseg::Labels& units)
+{
+  std::vector<animseg::AffineFitStatistics> statistics;
+  EXPECT_TRUE(animseg::AffineFitStatistics::ComputeSegments(
+    tube.Rest, tube.Frames, units, units.maxCoeff() + 1, statistics, 1));
+  return statistics;
+}
+
+/// The vertex labels of a grouping of units: groupOf[unit] per vertex.
+inline animseg::Labels Grouped(const animseg::Labels& units, const std::vector<int>& groupOf)
+{
+  animseg::Labels grouped(units.size());
+  for (Eigen::Index v = 0; v < units.size(); ++v)
+  {
+    grouped[v] = groupOf[units[v]];
+  }
+  return grouped;
 }
 
 /// Scale-free E_RMS (Kavan et al. 2010 ×2/d) of a total squared error over n vertices, k frames.

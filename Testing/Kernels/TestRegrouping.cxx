@@ -11,43 +11,13 @@
 
 using namespace animseg;
 using animseg_test::ArticulatedTube;
+using animseg_test::Grouped;
 using animseg_test::MakeArticulatedTube;
+using animseg_test::UnitStatistics;
 
 namespace
 {
 constexpr int Around = 8;
-
-/// Units of `ringsPerUnit` consecutive rings of each tube of `ringsPerTube` rings (each unit
-/// connected; ids ascend along x, tube by tube).
-Labels RingUnits(const ArticulatedTube& tube, int ringsPerUnit, int ringsPerTube)
-{
-  const int unitsPerTube = (ringsPerTube + ringsPerUnit - 1) / ringsPerUnit;
-  Labels units(tube.Rest.rows());
-  for (Eigen::Index v = 0; v < units.size(); ++v)
-  {
-    const int ring = static_cast<int>(v) / Around;
-    units[v] = ring / ringsPerTube * unitsPerTube + ring % ringsPerTube / ringsPerUnit;
-  }
-  return units;
-}
-
-std::vector<AffineFitStatistics> UnitStatistics(const ArticulatedTube& tube, const Labels& units)
-{
-  std::vector<AffineFitStatistics> statistics;
-  EXPECT_TRUE(AffineFitStatistics::ComputeSegments(
-    tube.Rest, tube.Frames, units, units.maxCoeff() + 1, statistics, 1));
-  return statistics;
-}
-
-Labels Grouped(const Labels& units, const std::vector<int>& groupOf)
-{
-  Labels grouped(units.size());
-  for (Eigen::Index v = 0; v < units.size(); ++v)
-  {
-    grouped[v] = groupOf[units[v]];
-  }
-  return grouped;
-}
 
 /// Σ over groups of the affine residual, computed from the vertices (independent of the sums of
 /// unit statistics that the search uses).
@@ -83,7 +53,7 @@ Regrouped Regroup(const ArticulatedTube& tube, const Labels& units, std::vector<
 TEST(Regrouping, RepartitionsRecoverShiftedParts)
 {
   const ArticulatedTube tube = MakeArticulatedTube(4, 4, Around, 8);
-  const Labels units = RingUnits(tube, 2, 16);
+  const Labels units = animseg_test::RingUnits(tube, Around, 2, 16);
   const Regrouped out = Regroup(tube, units, { 0, 1, 1, 2, 2, 3, 3, 3 });
   EXPECT_TRUE(animseg_test::SamePartition(Grouped(units, out.GroupOf), tube.Parts));
   EXPECT_GE(out.Result.Moves, 1);
@@ -96,7 +66,7 @@ TEST(Regrouping, RepartitionsRecoverShiftedParts)
 TEST(Regrouping, MergeAndSplitRecoversParts)
 {
   const ArticulatedTube tube = MakeArticulatedTube(4, 4, Around, 8);
-  const Labels units = RingUnits(tube, 2, 16);
+  const Labels units = animseg_test::RingUnits(tube, Around, 2, 16);
   const Regrouped out = Regroup(tube, units, { 0, 0, 0, 0, 1, 1, 2, 3 });
   EXPECT_TRUE(animseg_test::SamePartition(Grouped(units, out.GroupOf), tube.Parts));
   EXPECT_EQ(out.Result.Moves, 1);
@@ -111,7 +81,8 @@ TEST(Regrouping, KeepsTheCountAndConnectivityAndNeverRaisesTheError)
   for (const bool twoTubes : { false, true })
   {
     const ArticulatedTube tube = MakeArticulatedTube(5, 5, Around, 10, 0.02, twoTubes);
-    const Labels units = RingUnits(tube, 3, 25); // 9 units per tube, across the joints
+    // 9 units per tube, across the joints
+    const Labels units = animseg_test::RingUnits(tube, Around, 3, 25);
     const int count = units.maxCoeff() + 1;
     const int perTube = 9;
     int improved = 0;
@@ -161,7 +132,7 @@ TEST(Regrouping, KeepsTheCountAndConnectivityAndNeverRaisesTheError)
 TEST(Regrouping, RejectsBadInput)
 {
   const ArticulatedTube tube = MakeArticulatedTube(4, 4, Around, 8);
-  const Labels units = RingUnits(tube, 2, 16);
+  const Labels units = animseg_test::RingUnits(tube, Around, 2, 16);
   const std::vector<AffineFitStatistics> statistics = UnitStatistics(tube, units);
   const VertexAdjacency adjacency =
     BuildVertexAdjacency(static_cast<int>(tube.Rest.rows()), tube.Faces);

@@ -11,42 +11,13 @@
 
 using namespace animseg;
 using animseg_test::ArticulatedTube;
+using animseg_test::Grouped;
 using animseg_test::MakeArticulatedTube;
+using animseg_test::UnitStatistics;
 
 namespace
 {
 constexpr int Around = 8;
-
-/// Units of `ringsPerUnit` consecutive rings of each tube of `ringsPerTube` rings.
-Labels RingUnits(const ArticulatedTube& tube, int ringsPerUnit, int ringsPerTube)
-{
-  const int unitsPerTube = (ringsPerTube + ringsPerUnit - 1) / ringsPerUnit;
-  Labels units(tube.Rest.rows());
-  for (Eigen::Index v = 0; v < units.size(); ++v)
-  {
-    const int ring = static_cast<int>(v) / Around;
-    units[v] = ring / ringsPerTube * unitsPerTube + ring % ringsPerTube / ringsPerUnit;
-  }
-  return units;
-}
-
-std::vector<AffineFitStatistics> UnitStatistics(const ArticulatedTube& tube, const Labels& units)
-{
-  std::vector<AffineFitStatistics> statistics;
-  EXPECT_TRUE(AffineFitStatistics::ComputeSegments(
-    tube.Rest, tube.Frames, units, units.maxCoeff() + 1, statistics, 1));
-  return statistics;
-}
-
-Labels Grouped(const Labels& units, const std::vector<int>& groupOf)
-{
-  Labels grouped(units.size());
-  for (Eigen::Index v = 0; v < units.size(); ++v)
-  {
-    grouped[v] = groupOf[units[v]];
-  }
-  return grouped;
-}
 } // namespace
 
 // Exactly rigid parts of several units each: the units of one part merge at no cost, so the
@@ -56,7 +27,7 @@ TEST(SpectralGrouping, RecoversRigidParts)
   for (const int parts : { 3, 5 })
   {
     const ArticulatedTube tube = MakeArticulatedTube(parts, 6, Around, 8);
-    const Labels units = RingUnits(tube, 2, 6 * parts);
+    const Labels units = animseg_test::RingUnits(tube, Around, 2, 6 * parts);
     const VertexAdjacency adjacency =
       BuildVertexAdjacency(static_cast<int>(tube.Rest.rows()), tube.Faces);
     std::vector<int> groupOf;
@@ -73,7 +44,7 @@ TEST(SpectralGrouping, EveryCountIsExactConnectedAndDeterministic)
   for (const bool twoTubes : { false, true })
   {
     const ArticulatedTube tube = MakeArticulatedTube(5, 5, Around, 10, 0.02, twoTubes);
-    const Labels units = RingUnits(tube, 3, 25);
+    const Labels units = animseg_test::RingUnits(tube, Around, 3, 25);
     const std::vector<AffineFitStatistics> statistics = UnitStatistics(tube, units);
     const VertexAdjacency adjacency =
       BuildVertexAdjacency(static_cast<int>(tube.Rest.rows()), tube.Faces);
@@ -95,7 +66,7 @@ TEST(SpectralGrouping, EveryCountIsExactConnectedAndDeterministic)
 TEST(SpectralGrouping, RejectsBadInput)
 {
   const ArticulatedTube two = MakeArticulatedTube(3, 4, Around, 6, 0.0, true);
-  const Labels units = RingUnits(two, 2, 12);
+  const Labels units = animseg_test::RingUnits(two, Around, 2, 12);
   const std::vector<AffineFitStatistics> statistics = UnitStatistics(two, units);
   const VertexAdjacency adjacency =
     BuildVertexAdjacency(static_cast<int>(two.Rest.rows()), two.Faces);

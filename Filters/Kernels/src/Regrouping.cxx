@@ -47,11 +47,13 @@ public:
     }
   }
 
-  bool Connected(const std::vector<int>& set);
+  /// The first group that is not connected, or −1.
+  int FirstDisconnectedGroup();
   double Total() const;
   int Run(int maximumMoves);
 
 private:
+  bool Connected(const std::vector<int>& set);
   AffineFitStatistics Sum(const std::vector<int>& set) const;
   Split BestSplit(const std::vector<int>& set, double cost);
   void Refresh(int group);
@@ -117,6 +119,18 @@ bool Regrouper::Connected(const std::vector<int>& set)
     }
   }
   return this->Queue.size() == set.size();
+}
+
+int Regrouper::FirstDisconnectedGroup()
+{
+  for (size_t g = 0; g < this->Members.size(); ++g)
+  {
+    if (!this->Connected(this->Members[g]))
+    {
+      return static_cast<int>(g);
+    }
+  }
+  return -1;
 }
 
 Split Regrouper::BestSplit(const std::vector<int>& set, double cost)
@@ -359,17 +373,10 @@ Status RegroupSegments(const VertexAdjacency& adjacency, const Labels& segments,
   }
   const VertexAdjacency units = BuildSegmentAdjacency(adjacency, segments, count);
   Regrouper regrouper(units, statistics, parameters, groupOf, groups);
-  std::vector<std::vector<int>> members(static_cast<size_t>(groups));
-  for (int s = 0; s < count; ++s)
+  const int disconnected = regrouper.FirstDisconnectedGroup();
+  if (disconnected >= 0)
   {
-    members[groupOf[s]].push_back(s);
-  }
-  for (int g = 0; g < groups; ++g)
-  {
-    if (!regrouper.Connected(members[g]))
-    {
-      return Status::Error("group " + std::to_string(g) + " is not connected");
-    }
+    return Status::Error("group " + std::to_string(disconnected) + " is not connected");
   }
   result.InitialError = regrouper.Total();
   result.Moves = regrouper.Run(parameters.MaximumMoves > 0 ? parameters.MaximumMoves : 4 * count);
