@@ -32,11 +32,12 @@
  * so the Default preset builds both, refines one-stage, two-stage and multi-level cuts of each
  * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
  * several trees); on small meshes it builds both from single vertices too
- * (DefaultPresetVertexTreeMiB), and it regroups the last merge of the two-stage and multi-level
- * cuts (RegroupLastMerge). Measured with `animseg segment --clusters 20` (multi-level factor 4;
- * scale-free E_RMS at 10 / 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.749 /
- * 5.954 / 4.241 / 3.371 / 2.620 (4.290 at 24 without the regrouping, 4.313 without the trees
- * from single vertices too), elephant-gallop 7.438 / 4.996 / 3.784 / 3.103 / 2.515 / 1.987,
+ * (DefaultPresetVertexTreeMiB), it regroups the last merge of the two-stage and multi-level
+ * cuts (RegroupLastMerge) and groups the one-stage cut spectrally too (SpectralGroupingFactor).
+ * Measured with `animseg segment --clusters 20` (multi-level factor 4; scale-free E_RMS at 10 /
+ * 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.747 / 5.954 / 4.241 / 3.371 / 2.620
+ * (4.290 at 24 without the regrouping, 4.313 without the trees from single vertices too),
+ * elephant-gallop 7.438 / 4.996 / 3.784 / 3.103 / 2.515 / 1.987,
  * below the bottom-up baseline made connected and refined (11.625 / 7.775 / 5.955 / 4.446 /
  * 3.515 / 2.675 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
  * horse by 5e-6 relative only (every candidate and the baseline reach nearly the same refined
