@@ -58,6 +58,10 @@ void AddSegmentationOptions(CommandLine& commandLine)
       ": meshes up to about 13k vertices at 48 poses; 0: never, about 3 times faster on the "
       "horse)",
     vertexTreeLimit.str());
+  commandLine.AddOption("no-alternative-groupings", "",
+    "default method: do not also try the regrouped last merge and the spectral grouping of the "
+    "one-stage cut (faster, never better: on the elephant the motion merge takes about a sixth "
+    "less time at 18 segments and a quarter less at 40)");
 }
 
 void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation)
@@ -124,6 +128,7 @@ void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentatio
       commandLine.Get("vertex-tree-limit"));
   }
   segmentation->SetVertexTreeMemoryLimit(limit);
+  segmentation->SetAlternativeGroupings(!commandLine.Has("no-alternative-groupings"));
 }
 
 JsonObject StageTimes(vtkAnimSegSegmentation* segmentation)
@@ -211,6 +216,7 @@ int RunStreamedSegment(const CommandLine& commandLine)
   segmentation->SetH(settings->GetH());
   segmentation->SetNumberOfRefinementIterations(settings->GetNumberOfRefinementIterations());
   segmentation->SetVertexTreeMemoryLimit(settings->GetVertexTreeMemoryLimit());
+  segmentation->SetAlternativeGroupings(settings->GetAlternativeGroupings());
 
   // Under mpirun every process reads its share of the poses; process 0 reports and writes.
   const int processes = NumberOfProcesses();

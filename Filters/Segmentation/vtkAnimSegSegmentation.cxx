@@ -187,7 +187,8 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     }
     s.MotionMerge->SetStartFromVertices(!this->UsePoseStage);
     ConfigureDefaultMotionMerge(s.MotionMerge, this->NumberOfSegments,
-      this->NumberOfRefinementIterations, !this->Preview, this->VertexTreeMemoryLimit, threads);
+      this->NumberOfRefinementIterations, !this->Preview, this->VertexTreeMemoryLimit,
+      this->AlternativeGroupings, threads);
     stages.push_back(4);
     last = s.MotionMerge;
   }
@@ -243,7 +244,7 @@ int vtkAnimSegSegmentation::DefaultNumberOfClusters(int method)
 //------------------------------------------------------------------------------
 void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge,
   int numberOfSegments, int refinementIterations, bool refine, double vertexTreeMemoryLimit,
-  int numberOfThreads)
+  bool alternativeGroupings, int numberOfThreads)
 {
   merge->SetNumberOfThreads(numberOfThreads);
   merge->SetNumberOfSegments(numberOfSegments);
@@ -253,7 +254,7 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
   // The preset's trees and variants (animseg::DefaultPresetMotionMerge, which the streamed
   // segmentation runs: the two must agree).
   const animseg::MotionMergeRefineParameters preset =
-    animseg::DefaultPresetRefineParameters(refinementIterations);
+    animseg::DefaultPresetRefineParameters(refinementIterations, alternativeGroupings);
   merge->SetMaximumNumberOfRefinementIterations(preset.RefinementIterations);
   merge->SetTwoStageFactor(preset.TwoStageFactor);
   merge->SetMultiLevelFactor(preset.MultiLevelFactor);
@@ -307,5 +308,6 @@ void vtkAnimSegSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UsePoseStage: " << this->UsePoseStage << "\n";
   os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
   os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
+  os << indent << "AlternativeGroupings: " << this->AlternativeGroupings << "\n";
   os << indent << "Preview: " << this->Preview << "\n";
 }

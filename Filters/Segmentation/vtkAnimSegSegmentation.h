@@ -141,6 +141,16 @@ public:
   ///@}
 
   ///@{
+  /// Default method with refinement: also try the regrouped last merge and the spectral
+  /// grouping of the one-stage cut, keeping the lowest error (animseg::
+  /// DefaultPresetRefineParameters). Off is faster (elephant-gallop, one thread, motion merge at
+  /// 18 segments: 1.26 s instead of 1.50 s) and never better. Default on.
+  vtkSetMacro(AlternativeGroupings, bool);
+  vtkGetMacro(AlternativeGroupings, bool);
+  vtkBooleanMacro(AlternativeGroupings, bool);
+  ///@}
+
+  ///@{
   /**
    * Default method: return the motion merge tree's cut without the boundary refinement, a
    * re-target of a few milliseconds instead of a refinement of seconds on a 40k-vertex mesh.
@@ -166,9 +176,11 @@ public:
   /// Sets up `merge` as the Default method's last stage: `numberOfSegments`, both merge costs,
   /// the two-stage and multi-level (4N) refinement candidates, `refinementIterations` rounds
   /// (no refinement when `refine` is false or the rounds are 0), the trees from single vertices
-  /// within `vertexTreeMemoryLimit` MiB (with refinement rounds).
+  /// within `vertexTreeMemoryLimit` MiB (with refinement rounds), and the alternative groupings
+  /// when `alternativeGroupings`.
   static void ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge, int numberOfSegments,
-    int refinementIterations, bool refine, double vertexTreeMemoryLimit, int numberOfThreads);
+    int refinementIterations, bool refine, double vertexTreeMemoryLimit,
+    bool alternativeGroupings, int numberOfThreads);
   ///@}
 
   /// Segments of the last result (for Variable mode: of the last pose).
@@ -201,6 +213,7 @@ protected:
   bool UsePoseStage = true;
   int NumberOfRefinementIterations = 10;
   double VertexTreeMemoryLimit = 0.0; ///< the constructor sets animseg::DefaultPresetVertexTreeMiB
+  bool AlternativeGroupings = true;
   bool Preview = false;
   int ReachedSegments = 0;
   double UsedH = -1.0;

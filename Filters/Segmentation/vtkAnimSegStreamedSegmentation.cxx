@@ -615,7 +615,8 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
   if (status)
   {
     status = animseg::DefaultPresetCutAndRefine(in.Trees, in.Motion, in.Faces,
-      this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads);
+      this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads,
+      this->AlternativeGroupings);
   }
   in.Motion = animseg::Trajectories();
   in.Trees.clear();
@@ -796,5 +797,6 @@ void vtkAnimSegStreamedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "H: " << this->H << "\n";
   os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
   os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
+  os << indent << "AlternativeGroupings: " << this->AlternativeGroupings << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -120,6 +120,14 @@ public:
   ///@}
 
   ///@{
+  /// Default method: the alternative groupings, as vtkAnimSegSegmentation::AlternativeGroupings.
+  /// Default on.
+  vtkSetMacro(AlternativeGroupings, bool);
+  vtkGetMacro(AlternativeGroupings, bool);
+  vtkBooleanMacro(AlternativeGroupings, bool);
+  ///@}
+
+  ///@{
   /// Threads (0: the library default); also the number of poses computed at once.
   vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
   vtkGetMacro(NumberOfThreads, int);
@@ -173,6 +181,7 @@ protected:
   double H = 0.1;
   int NumberOfRefinementIterations = 10;
   double VertexTreeMemoryLimit = 0.0; ///< the constructor sets animseg::DefaultPresetVertexTreeMiB
+  bool AlternativeGroupings = true;
   int NumberOfThreads = 0;
 
   int ReachedSegments = 0;

@@ -79,6 +79,8 @@ def main():
           "Segmentation defaults: Default method, 18 segments")
     check(segmentation.VertexTreeMemoryLimit == 64,
           "Segmentation default: trees from single vertices within 64 MiB")
+    check(segmentation.AlternativeGroupings == 1,
+          "Segmentation default: the alternative groupings on")
     segmentation.NumberOfSegments = 12
     start = time.time()
     segmentation.UpdatePipeline()

@@ -172,7 +172,8 @@ def _segment_ids(vtp):
 
 
 @pytest.mark.parametrize("method, options", [
-    ("default", []), ("default", ["--vertex-tree-limit", "0"]), ("faithful", [])])
+    ("default", []), ("default", ["--vertex-tree-limit", "0"]),
+    ("default", ["--no-alternative-groupings"]), ("faithful", [])])
 def test_streamed_segment_equals_the_in_memory_run(animseg_executable, demo_output, tmp_path,
                                                    method, options):
     out, _ = demo_output

@@ -58,6 +58,20 @@ def test_vertex_tree_limit(synthetic):
         animseg.segment(frames, rest, vertex_tree_limit=-1)
 
 
+def test_alternative_groupings(synthetic):
+    """The regrouped last merge and the spectral grouping (on by default) never raise the error;
+    alternative_groupings=False turns them off, in the in-memory and the streamed filters."""
+    frames, rest, parts = synthetic
+    for count in (parts - 1, parts, parts + 3):
+        with_them = animseg.segment(frames, rest, segments=count, colors=False)
+        without = animseg.segment(frames, rest, segments=count, colors=False,
+                                  alternative_groupings=False)
+        assert len(set(_labels(without))) == count
+        assert _skinning_error(with_them, rest) <= _skinning_error(without, rest) * (1 + 1e-12)
+    assert animseg.vtkAnimSegSegmentation().GetAlternativeGroupings()
+    assert animseg.vtkAnimSegStreamedSegmentation().GetAlternativeGroupings()
+
+
 def test_faithful_method_with_h(synthetic):
     frames, rest, _ = synthetic
     result = animseg.segment(frames, rest, method="faithful", h=0.4, colors=False)

@@ -1063,15 +1063,16 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations)
   return { MotionMergeCost::Affine, MotionMergeCost::Rigid };
 }
 
-MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations)
+MotionMergeRefineParameters DefaultPresetRefineParameters(
+  int refinementIterations, bool alternativeGroupings)
 {
   MotionMergeRefineParameters parameters;
   parameters.RefinementIterations = refinementIterations;
   parameters.TwoStageFactor = 2.0;
   parameters.MultiLevelFactor = 4.0;
   parameters.KeepBetter = true;
-  parameters.RegroupLastMerge = true;
-  parameters.SpectralGroupingFactor = 8.0;
+  parameters.RegroupLastMerge = alternativeGroupings;
+  parameters.SpectralGroupingFactor = alternativeGroupings ? 8.0 : 1.0;
   return parameters;
 }
 
@@ -1106,7 +1107,7 @@ std::vector<Labels> DefaultPresetInitialSegmentations(
 
 Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
   const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
-  int refinementIterations, Labels& labels, int numberOfThreads)
+  int refinementIterations, Labels& labels, int numberOfThreads, bool alternativeGroupings)
 {
   if (trees.empty())
   {
@@ -1123,12 +1124,13 @@ Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
   }
   MotionMergeRefineResult result;
   return CutAndRefine(candidates, trajectories, triangles, numberOfSegments,
-    DefaultPresetRefineParameters(refinementIterations), labels, result, numberOfThreads);
+    DefaultPresetRefineParameters(refinementIterations, alternativeGroupings), labels, result,
+    numberOfThreads);
 }
 
 Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
-  int numberOfThreads)
+  int numberOfThreads, bool alternativeGroupings)
 {
   std::vector<MotionMergeTree> trees;
   const std::vector<MotionMergeCost> costs = DefaultPresetMergeCosts(refinementIterations);
@@ -1142,7 +1144,8 @@ Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangle
   return BuildTreesAndCutAndRefine(trajectories, triangles,
     DefaultPresetInitialSegmentations(
       initial, trajectories.NumberOfFrames(), refinementIterations),
-    costs, numberOfSegments, DefaultPresetRefineParameters(refinementIterations), trees, labels,
+    costs, numberOfSegments,
+    DefaultPresetRefineParameters(refinementIterations, alternativeGroupings), trees, labels,
     result, numberOfThreads);
 }
 

@@ -113,6 +113,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Default method with refinement: also merge from single vertices when one such merge tree's statistics take at most this many MiB (default 64: meshes up to about 13k vertices at 48 poses; 0: never, faster on small meshes).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="AlternativeGroupings" command="SetAlternativeGroupings" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Default method: also try the regrouped last merge and the spectral grouping of the one-stage cut, keeping the lowest error (default on; off is faster and never better).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RestPoseIndex" command="SetRestPoseIndex" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>The pose used as the rest pose when no RestPose input is given (default 0, the first pose).</Documentation>

@@ -26,7 +26,7 @@ def _choice(name, value, table):
 
 
 def _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
-               vertex_tree_limit):
+               vertex_tree_limit, alternative_groupings):
     """The settings both segmentation filters share, checked."""
     if method not in ("default", "faithful"):
         raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
@@ -50,11 +50,13 @@ def _configure(seg, method, segments, clusters, h, clustering, refine_iterations
         if not vertex_tree_limit >= 0:
             raise ValueError(f"vertex_tree_limit must be 0 or more MiB, got {vertex_tree_limit}")
         seg.SetVertexTreeMemoryLimit(float(vertex_tree_limit))
+    seg.SetAlternativeGroupings(bool(alternative_groupings))
 
 
 def segment(series, rest=None, method="default", segments=18, clusters=0, h=None,
             mode="offline", feature="auto", clustering="topdown", pose_stage=True,
-            refine_iterations=10, colors=True, vertex_tree_limit=None):
+            refine_iterations=10, colors=True, vertex_tree_limit=None,
+            alternative_groupings=True):
     """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).
 
     ``method="default"`` (per-pose clusters -> over-segmentation -> motion merge -> boundary
@@ -63,11 +65,12 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
     reachable. ``rest`` is the rest pose (default: the first pose). The input is not modified.
     ``vertex_tree_limit`` (MiB) bounds the default method's merge trees from single vertices
     (``VertexTreeMemoryLimit``; None: the preset's 64, about 13k vertices at 48 poses; 0: never,
-    faster on small meshes).
+    faster on small meshes). ``alternative_groupings=False`` skips the default method's
+    regrouped last merge and spectral grouping (``AlternativeGroupings``): faster, never better.
     """
     seg = vtkAnimSegSegmentation()
     _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
-               vertex_tree_limit)
+               vertex_tree_limit, alternative_groupings)
     seg.SetOverSegmentationMode(_choice("mode", mode, _MODES))
     seg.SetFeature(_choice("feature", feature, _FEATURES))
     seg.SetUsePoseStage(bool(pose_stage))
@@ -85,7 +88,7 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
 
 def segment_streamed(path, rest=None, method="default", segments=18, clusters=0, h=None,
                      clustering="topdown", refine_iterations=10, controller=None,
-                     vertex_tree_limit=None):
+                     vertex_tree_limit=None, alternative_groupings=True):
     """Segments the animation at ``path`` (a folder of frames or a .pvd) reading one pose at a
     time, and returns the rest pose (``vtkPolyData``) with ``SegmentId``.
 
@@ -97,11 +100,11 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     frame). Under mpirun the poses are
     shared among the processes of ``controller`` (default: VTK's global controller, see
     ``animseg.mpi_controller``); every process returns the same result. ``vertex_tree_limit``
-    is as in ``segment``.
+    and ``alternative_groupings`` are as in ``segment``.
     """
     seg = vtkAnimSegStreamedSegmentation()
     _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
-               vertex_tree_limit)
+               vertex_tree_limit, alternative_groupings)
     if controller is not None:
         seg.SetController(controller)
     reader = vtkAnimSegSequenceReader()

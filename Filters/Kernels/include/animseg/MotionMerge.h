@@ -332,8 +332,13 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
 /// bounded by the leaves, then refine and merge by halves), keeping the lowest exact affine
 /// error. Measured: the multi-level variant is what beats the refined bottom-up baseline at the
 /// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.620 vs 2.675; 2.683 with 8,
-/// 2.663 with 16 at more than twice the time).
-MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIterations);
+/// 2.663 with 16 at more than twice the time). With `alternativeGroupings` (the default) also
+/// the regrouped last merge (RegroupLastMerge) and the spectral grouping of the one-stage cut
+/// (SpectralGroupingFactor 8); without them the motion merge is faster (elephant-gallop, one
+/// thread: 1.26 s instead of 1.50 s at 18 segments, 1.83 s instead of 2.54 s at 40) and never
+/// better.
+MotionMergeRefineParameters DefaultPresetRefineParameters(
+  int refinementIterations, bool alternativeGroupings = true);
 
 /// The Default preset's cut of given trees (those of DefaultPresetMergeCosts, in order, for
 /// each of DefaultPresetInitialSegmentations):
@@ -341,14 +346,15 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(int refinementIteratio
 /// the first tree, exactly `numberOfSegments` segments.
 Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
   const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
-  int refinementIterations, Labels& labels, int numberOfThreads = 0);
+  int refinementIterations, Labels& labels, int numberOfThreads = 0,
+  bool alternativeGroupings = true);
 
 /// The Default preset's merge stage on stored trajectories: the trees of
 /// DefaultPresetMergeCosts for each of DefaultPresetInitialSegmentations, then
 /// DefaultPresetCutAndRefine.
 Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
   const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
-  int numberOfThreads = 0);
+  int numberOfThreads = 0, bool alternativeGroupings = true);
 
 /// Convenience: BuildMotionMergeTree then Cut(numberOfSegments). Fails when the count exceeds the
 /// number of initial segments or is below the number of components of the segment graph.
