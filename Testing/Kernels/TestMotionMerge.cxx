@@ -436,6 +436,41 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
     none, noneResult));
 }
 
+namespace
+{
+/// CutAndRefine of `tree` at `count` with `plain` and with `other` parameters (the latter at 1
+/// and 2 threads, which must agree), and the checks every alternative grouping must pass: the
+/// error at most the plain one, the exact count, connected segments, an error that is the
+/// labels' own.
+struct AlternativeRun
+{
+  Labels Without, With;
+  MotionMergeRefineResult Plain, Other;
+};
+
+AlternativeRun RunWithAlternative(const MotionMergeTree& tree, const ArticulatedTube& tube,
+  int count, const MotionMergeRefineParameters& plain, const MotionMergeRefineParameters& other)
+{
+  AlternativeRun run;
+  Labels twoThreads;
+  MotionMergeRefineResult twoThreadsResult;
+  EXPECT_TRUE(CutAndRefine(
+    tree, tube.Rest, tube.Frames, tube.Faces, count, plain, run.Without, run.Plain, 1));
+  EXPECT_TRUE(CutAndRefine(
+    tree, tube.Rest, tube.Frames, tube.Faces, count, other, run.With, run.Other, 1));
+  EXPECT_TRUE(CutAndRefine(
+    tree, tube.Rest, tube.Frames, tube.Faces, count, other, twoThreads, twoThreadsResult, 2));
+  EXPECT_EQ(run.With, twoThreads) << "thread independent";
+  EXPECT_LE(run.Other.Error, run.Plain.Error);
+  EXPECT_EQ(animseg_test::CountLabels(run.With), count);
+  EXPECT_EQ(animseg_test::CountDisconnected(run.With, tube.Faces), 0);
+  EXPECT_NEAR(run.Other.Error,
+    animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, run.With),
+    1e-9 * (1.0 + run.Other.Error));
+  return run;
+}
+} // namespace
+
 // RegroupLastMerge: every variant's error is at most the one without it (the variant keeps the
 // lower of its greedy and regrouped last merges), the labels are what a plain run of the same
 // variant gives unless the regrouped merge won, the result is the same for 1 and 2 threads, and
@@ -454,22 +489,12 @@ TEST(MotionMerge, RegroupingTheLastMergeNeverRaisesTheError)
   int used = 0;
   for (int count : { 2, 3, 4, 5, 6, 8 })
   {
-    Labels without, with, with2;
-    MotionMergeRefineResult r0, r1, r2;
-    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, plain, without, r0, 1));
-    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, regroup, with, r1, 1));
-    ASSERT_TRUE(
-      CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, regroup, with2, r2, 2));
-    EXPECT_EQ(with, with2) << "thread independent";
+    const AlternativeRun run = RunWithAlternative(tree, tube, count, plain, regroup);
+    const MotionMergeRefineResult &r0 = run.Plain, &r1 = run.Other;
     EXPECT_FALSE(r0.UsedRegrouping);
     EXPECT_EQ(r1.OneStageError, r0.OneStageError) << "the one-stage variant has no merge";
     EXPECT_LE(r1.TwoStageError, r0.TwoStageError);
     EXPECT_LE(r1.MultiLevelError, r0.MultiLevelError);
-    EXPECT_LE(r1.Error, r0.Error);
-    EXPECT_EQ(animseg_test::CountLabels(with), count);
-    EXPECT_EQ(animseg_test::CountDisconnected(with, tube.Faces), 0);
-    EXPECT_NEAR(r1.Error, animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, with),
-      1e-9 * (1.0 + r1.Error));
     if (r1.UsedRegrouping)
     {
       ++used;
@@ -477,7 +502,7 @@ TEST(MotionMerge, RegroupingTheLastMergeNeverRaisesTheError)
     }
     else
     {
-      EXPECT_EQ(with, without);
+      EXPECT_EQ(run.With, run.Without);
     }
   }
   EXPECT_GT(used, 0) << "no regrouped merge won: the test would not test it";
@@ -499,22 +524,12 @@ TEST(MotionMerge, SpectralGroupingNeverRaisesTheOneStageError)
   int used = 0;
   for (int count : { 2, 3, 4, 5, 7, 9 })
   {
-    Labels without, with, with2;
-    MotionMergeRefineResult r0, r1, r2;
-    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, plain, without, r0, 1));
-    ASSERT_TRUE(CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, spectral, with, r1, 1));
-    ASSERT_TRUE(
-      CutAndRefine(tree, tube.Rest, tube.Frames, tube.Faces, count, spectral, with2, r2, 2));
-    EXPECT_EQ(with, with2) << "thread independent";
+    const AlternativeRun run = RunWithAlternative(tree, tube, count, plain, spectral);
+    const MotionMergeRefineResult &r0 = run.Plain, &r1 = run.Other;
     EXPECT_FALSE(r0.UsedSpectralGrouping);
     EXPECT_LE(r1.OneStageError, r0.OneStageError);
     EXPECT_EQ(r1.TwoStageError, r0.TwoStageError);
     EXPECT_EQ(r1.MultiLevelError, r0.MultiLevelError);
-    EXPECT_LE(r1.Error, r0.Error);
-    EXPECT_EQ(animseg_test::CountLabels(with), count);
-    EXPECT_EQ(animseg_test::CountDisconnected(with, tube.Faces), 0);
-    EXPECT_NEAR(r1.Error, animseg_test::DirectSegmentationError(tube.Rest, tube.Frames, with),
-      1e-9 * (1.0 + r1.Error));
     used += r1.OneStageError < r0.OneStageError ? 1 : 0;
     EXPECT_EQ(r1.UsedSpectralGrouping, !r1.UsedTwoStage && !r1.UsedMultiLevel &&
         r1.OneStageError < r0.OneStageError);

@@ -214,9 +214,9 @@ struct MotionMergeRefineParameters
   /// variant keeps the lower error of the two (ties: the greedy merge's). The greedy merge never
   /// undoes a merge, and its last ones decide the coarse grouping. Default off (the behaviour
   /// before the option existed); the Default preset turns it on. Measured with it, scale-free
-  /// E_RMS: elephant-gallop at 30 / 40 segments 2.553 → 2.515 / 2.031 → 1.987, horse-gallop at 24
-  /// 4.290 → 4.241; never higher (the variant keeps the lower error), at the cost of at most one
-  /// more refinement at N per variant.
+  /// E_RMS: elephant-gallop at 30 / 40 segments 2.553 → 2.515 / 2.031 → 1.987, horse-gallop at
+  /// 24 4.290 → 4.241; never higher (the variant keeps the lower error), at the cost of at most
+  /// one more refinement at N per variant.
   bool RegroupLastMerge = false;
   /// One-stage variant: also group the tree's cut at M = min(#leaves, round(Factor·N)) segments
   /// spectrally into N connected groups (GroupSegmentsSpectrally, SpectralGrouping.h: a

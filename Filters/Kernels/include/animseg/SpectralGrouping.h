@@ -6,11 +6,11 @@
  * The greedy merge (MotionMerge.h) decides the coarse grouping of the parts by its last merges,
  * one pair at a time; a spectral clustering decides it at once, from every pair's cost. Given S
  * segments (the units: each connected on the mesh, with their affine-fit statistics), the
- * affinity of two adjacent units i, j is exp(−Δ_ij / σ), Δ_ij = R(i ∪ j) − R(i) − R(j) the
- * increase of the affine-fit residual their merge would cost and σ the median Δ over the
- * adjacent pairs, at least 1e-12 of the largest Δ (non-adjacent units: 0). The G leading eigenvectors of D^−1/2 W D^−1/2 (rows
- * normalised, Ng-Jordan-Weiss) are clustered by k-means (k-means++ seeding, 10 runs of fixed
- * seeds, the lowest inertia wins). Each cluster's connected pieces (in the unit adjacency) are
+ * affinity of two adjacent units i, j is exp(−Δ_ij / σ), with Δ_ij = R(i ∪ j) − R(i) − R(j)
+ * the increase of the affine-fit residual their merge would cost and σ the median Δ over the
+ * adjacent pairs, at least 1e-12 of the largest Δ (non-adjacent units: 0). The G leading
+ * eigenvectors of D^−1/2 W D^−1/2 (rows normalised, Ng-Jordan-Weiss) are clustered by k-means
+ * (k-means++ seeding, 10 runs of fixed seeds, the lowest inertia wins). Each cluster's connected pieces (in the unit adjacency) are
  * then groups; while there are more than G, the piece with the fewest units (ties: the smaller
  * id) joins the adjacent piece whose union with it raises the residual least. Finally
  * RegroupSegments (Regrouping.h) improves the grouping by local search.
