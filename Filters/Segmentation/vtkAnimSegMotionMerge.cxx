@@ -22,6 +22,7 @@
 #include <iterator>
 #include <map>
 #include <tuple>
+#include <utility>
 
 vtkStandardNewMacro(vtkAnimSegMotionMerge);
 
@@ -62,10 +63,7 @@ struct vtkAnimSegMotionMerge::vtkInternals
   struct RefinedResult
   {
     animseg::Labels Labels;
-    double Residual = 0.0;
-    bool UsedTwoStage = false;
-    bool UsedRegrouping = false;
-    bool UsedSpectralGrouping = false;
+    animseg::MotionMergeRefineResult Result; ///< its error and the variant it came from
   };
   std::map<RefinedKey, RefinedResult> Refined;
   /// Bound on the remembered results (each holds #V labels).
@@ -225,9 +223,6 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   this->UpdateProgress(0.9);
 
   double residual = 0.0;
-  int usedTwoStage = -1;
-  int usedRegrouping = -1;
-  int usedSpectralGrouping = -1;
   const vtkInternals::RefinedKey key{ this->NumberOfSegments,
     this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor,
     this->RegroupLastMerge, this->SpectralGroupingFactor };
@@ -235,10 +230,8 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   if (remembered != cache.Refined.end())
   {
     labels = remembered->second.Labels;
-    residual = remembered->second.Residual;
-    usedTwoStage = remembered->second.UsedTwoStage ? 1 : 0;
-    usedRegrouping = remembered->second.UsedRegrouping ? 1 : 0;
-    usedSpectralGrouping = remembered->second.UsedSpectralGrouping ? 1 : 0;
+    result = remembered->second.Result;
+    residual = result.Error;
     ++this->RememberedResultCount;
   }
   else if (this->RefineResult)
@@ -260,15 +253,11 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
       return 0;
     }
     residual = result.Error;
-    usedTwoStage = result.UsedTwoStage ? 1 : 0;
-    usedRegrouping = result.UsedRegrouping ? 1 : 0;
-    usedSpectralGrouping = result.UsedSpectralGrouping ? 1 : 0;
     if (cache.Refined.size() >= vtkInternals::MaximumRefinedResults)
     {
       cache.Refined.clear();
     }
-    cache.Refined[key] = { labels, residual, result.UsedTwoStage, result.UsedRegrouping,
-      result.UsedSpectralGrouping };
+    cache.Refined[key] = { labels, result };
   }
   else
   {
@@ -295,21 +284,19 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   residualArray->SetName("MotionMergeResidual");
   residualArray->InsertNextValue(residual);
   output->GetFieldData()->AddArray(residualArray);
-  if (usedTwoStage >= 0)
+  if (this->RefineResult)
   {
-    vtkNew<vtkIntArray> two;
-    two->SetName("MotionMergeUsedTwoStage");
-    two->InsertNextValue(usedTwoStage);
-    output->GetFieldData()->AddArray(two);
-  }
-  for (const auto& [name, used] : { std::make_pair("MotionMergeUsedRegrouping", usedRegrouping),
-         std::make_pair("MotionMergeUsedSpectralGrouping", usedSpectralGrouping) })
-  {
-    if (used >= 0)
+    // Which variant the refined result came from.
+    const std::pair<const char*, bool> flags[] = {
+      { "MotionMergeUsedTwoStage", result.UsedTwoStage },
+      { "MotionMergeUsedRegrouping", result.UsedRegrouping },
+      { "MotionMergeUsedSpectralGrouping", result.UsedSpectralGrouping },
+    };
+    for (const auto& [name, used] : flags)
     {
       vtkNew<vtkIntArray> flag;
       flag->SetName(name);
-      flag->InsertNextValue(used);
+      flag->InsertNextValue(used ? 1 : 0);
       output->GetFieldData()->AddArray(flag);
     }
   }
