@@ -14,6 +14,12 @@ target_include_directories(AnimSegKernels PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels>")
 target_link_libraries(AnimSegKernels PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# The kernels never read errno: without it, std::sqrt compiles to one instruction (no branch to
+# the library call that sets errno) and loops over it can be vectorised. Results are unchanged
+# (sqrt is correctly rounded either way).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(AnimSegKernels PRIVATE -fno-math-errno)
+endif()
 
 # Installed in the export set of the VTK modules (AnimSegTargets, written by vtk_module_build),
 # which link it.

@@ -198,3 +198,58 @@ TEST(DeformationGradient, DegeneratePoseTriangleDoesNotCrash)
   EXPECT_TRUE(std::isfinite(stretch));
   EXPECT_NEAR(R.determinant(), 1.0, 1e-9);
 }
+
+TEST(DeformationGradient, RotationMeasuresMatchThePerTriangleFunctions)
+{
+  // 140 triangles: two whole batches and a partial one. Some rotations above 120 degrees (the
+  // quaternion path), and two degenerate pose triangles (a collapsed edge, a collapsed triangle).
+  Points rest;
+  Triangles F;
+  animseg_test::MakeBumpyGrid(11, 8, rest, F);
+  DeformationGradientRest gradients;
+  ASSERT_TRUE(gradients.Build(rest, F).IsOk());
+  Points pose = Deformed(rest, 5, 0.3);
+  const Eigen::Matrix3d flip = Eigen::AngleAxisd(2.9, Eigen::Vector3d(0.3, -0.5, 0.8).normalized())
+                                 .toRotationMatrix();
+  for (Eigen::Index v = 0; v < pose.rows(); v += 3)
+  {
+    pose.row(v) = (flip * Eigen::Vector3d(pose.row(v))).transpose();
+  }
+  pose.row(F(70, 1)) = pose.row(F(70, 0));
+  pose.row(F(100, 1)) = pose.row(F(100, 0));
+  pose.row(F(100, 2)) = pose.row(F(100, 0));
+  const int nf = static_cast<int>(F.rows());
+  int largeAngles = 0;
+  for (const auto& [first, last] : { std::pair<int, int>(0, nf), { 37, 101 }, { 64, 65 } })
+  {
+    const int count = last - first;
+    std::vector<double> vectors(3 * count), angles(count), stretches(count);
+    DeformationGradientRest::MeasureOutput all;
+    all.Vector = vectors.data();
+    all.Angle = angles.data();
+    all.Stretch = stretches.data();
+    gradients.RotationMeasures(pose, first, last, all);
+    std::vector<double> vectorsOnly(3 * count), anglesOnly(count);
+    DeformationGradientRest::MeasureOutput vectorOutput, angleOutput;
+    vectorOutput.Vector = vectorsOnly.data();
+    angleOutput.Angle = anglesOnly.data();
+    gradients.RotationMeasures(pose, first, last, vectorOutput);
+    gradients.RotationMeasures(pose, first, last, angleOutput);
+    for (int f = first; f < last; ++f)
+    {
+      Eigen::Matrix3d R;
+      double stretch;
+      gradients.Decompose(pose, f, R, stretch);
+      const Eigen::Vector3d expected = RotationVector(R);
+      const int i = f - first;
+      const Eigen::Map<const Eigen::Vector3d> vector(vectors.data() + 3 * i);
+      EXPECT_LT((vector - expected).norm(), 1e-12) << "triangle " << f;
+      EXPECT_EQ(vector, Eigen::Map<const Eigen::Vector3d>(vectorsOnly.data() + 3 * i));
+      EXPECT_NEAR(angles[i], RotationAngle(R), 1e-12) << "triangle " << f;
+      EXPECT_EQ(angles[i], anglesOnly[i]);
+      EXPECT_NEAR(stretches[i], stretch, 1e-12 * (1.0 + stretch)) << "triangle " << f;
+      largeAngles += RotationAngle(R) > 2.0 * M_PI / 3.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(largeAngles, 0); // the quaternion path was taken
+}

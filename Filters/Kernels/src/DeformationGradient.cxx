@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -103,7 +104,17 @@ Status DeformationGradientRest::Build(const Points& rest, const Triangles& trian
   this->Faces = triangles;
   this->RestPoints = rest;
   this->Areas.resize(triangles.rows());
-  this->Frames.resize(static_cast<size_t>(triangles.rows()));
+  // Padded to whole batches of RotationMeasures with frames of a unit right triangle, so that a
+  // batch's lanes past the last triangle read defined values.
+  const Eigen::Index padded = (triangles.rows() + MeasureBatch - 1) / MeasureBatch * MeasureBatch;
+  this->RestFrames.setZero(padded, FrameColumns);
+  for (Eigen::Index f = triangles.rows(); f < padded; ++f)
+  {
+    for (const int column : { Basis + 0, Basis + 4, Basis + 8, int(InvU00), int(InvU11), int(InvTwiceArea) })
+    {
+      this->RestFrames(f, column) = 1.0;
+    }
+  }
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
     const Eigen::Vector3d p1 = rest.row(triangles(f, 0));
@@ -118,35 +129,47 @@ Status DeformationGradientRest::Build(const Points& rest, const Triangles& trian
       msg << "rest pose: triangle " << f << " (vertices " << triangles(f, 0) << ", "
           << triangles(f, 1) << ", " << triangles(f, 2)
           << ") has zero area, its deformation gradient is undefined";
-      this->Frames.clear();
+      this->RestFrames.resize(0, FrameColumns);
       this->VertexCount = 0;
       return Status::Error(msg.str());
     }
-    Frame& frame = this->Frames[static_cast<size_t>(f)];
     const Eigen::Vector3d t1 = e1 / length;
     const Eigen::Vector3d nn = normal / twiceArea;
     const Eigen::Vector3d t2 = nn.cross(t1);
-    frame.Basis.col(0) = t1;
-    frame.Basis.col(1) = t2;
-    frame.Basis.col(2) = nn;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->RestFrames(f, Basis + c) = t1[c];
+      this->RestFrames(f, Basis + 3 + c) = t2[c];
+      this->RestFrames(f, Basis + 6 + c) = nn[c];
+    }
     // U = [[|e1|, e2.t1], [0, e2.t2]], e2.t2 = |n| / |e1|.
     const double u00 = length;
     const double u01 = e2.dot(t1);
     const double u11 = twiceArea / length;
-    frame.InvU00 = 1.0 / u00;
-    frame.InvU01 = -u01 / (u00 * u11);
-    frame.InvU11 = 1.0 / u11;
-    frame.InvTwiceArea = 1.0 / twiceArea;
+    this->RestFrames(f, InvU00) = 1.0 / u00;
+    this->RestFrames(f, InvU01) = -u01 / (u00 * u11);
+    this->RestFrames(f, InvU11) = 1.0 / u11;
+    this->RestFrames(f, InvTwiceArea) = 1.0 / twiceArea;
     this->Areas[f] = 0.5 * twiceArea;
   }
   return Status::Ok();
 }
 
 //------------------------------------------------------------------------------
+Eigen::Matrix3d DeformationGradientRest::RestBasis(int f) const
+{
+  Eigen::Matrix3d basis;
+  for (int k = 0; k < 9; ++k)
+  {
+    basis.data()[k] = this->RestFrames(f, Basis + k);
+  }
+  return basis;
+}
+
+//------------------------------------------------------------------------------
 void DeformationGradientRest::PosePlanar(
   const Points& pose, int f, Eigen::Matrix3d& poseBasis, double M[4], double& s) const
 {
-  const Frame& frame = this->Frames[static_cast<size_t>(f)];
   const int i0 = this->Faces(f, 0), i1 = this->Faces(f, 1), i2 = this->Faces(f, 2);
   const Eigen::Vector3d p1 = pose.row(i0);
   const Eigen::Vector3d e1 = Eigen::Vector3d(pose.row(i1)) - p1;
@@ -179,11 +202,12 @@ void DeformationGradientRest::PosePlanar(
   // U' (full 2 by 2: its lower-left entry is 0 unless the triangle is degenerate), M = U' U^-1.
   const double v00 = e1.dot(t1), v01 = e2.dot(t1);
   const double v10 = e1.dot(t2), v11 = e2.dot(t2);
-  M[0] = v00 * frame.InvU00;
-  M[1] = v00 * frame.InvU01 + v01 * frame.InvU11;
-  M[2] = v10 * frame.InvU00;
-  M[3] = v10 * frame.InvU01 + v11 * frame.InvU11;
-  s = std::sqrt(twiceArea * frame.InvTwiceArea);
+  const auto frame = this->RestFrames.row(f);
+  M[0] = v00 * frame[InvU00];
+  M[1] = v00 * frame[InvU01] + v01 * frame[InvU11];
+  M[2] = v10 * frame[InvU00];
+  M[3] = v10 * frame[InvU01] + v11 * frame[InvU11];
+  s = std::sqrt(twiceArea * frame[InvTwiceArea]);
 }
 
 //------------------------------------------------------------------------------
@@ -199,7 +223,7 @@ Eigen::Matrix3d DeformationGradientRest::Gradient(const Points& pose, int f) con
   D(1, 0) = M[2];
   D(1, 1) = M[3];
   D(2, 2) = s;
-  return poseBasis * D * this->Frames[static_cast<size_t>(f)].Basis.transpose();
+  return poseBasis * D * this->RestBasis(f).transpose();
 }
 
 namespace
@@ -250,11 +274,157 @@ void DeformationGradientRest::Decompose(
   double M[4];
   double s;
   this->PosePlanar(pose, f, B, M, s);
-  const Eigen::Matrix3d& A = this->Frames[static_cast<size_t>(f)].Basis;
+  const Eigen::Matrix3d A = this->RestBasis(f);
   double S2[3];
   PolarRotation(A, B, M, R, S2);
   const double d0 = S2[0] - 1.0, d1 = S2[2] - 1.0, d2 = s - 1.0;
   stretch = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S2[1] * S2[1] + d2 * d2);
+}
+
+//------------------------------------------------------------------------------
+void DeformationGradientRest::RotationMeasures(
+  const Points& pose, int first, int last, const MeasureOutput& out) const
+{
+  if (out.Stretch)
+  {
+    this->MeasureTriangles<true>(pose, first, last, out);
+  }
+  else
+  {
+    this->MeasureTriangles<false>(pose, first, last, out);
+  }
+}
+
+template <bool WithStretch>
+void DeformationGradientRest::MeasureTriangles(
+  const Points& pose, int first, int last, const MeasureOutput& out) const
+{
+  // A batch's values in lanes (structure of arrays): one loop without branches or calls does
+  // the arithmetic of PosePlanar, Polar2 and the trace and skew part of PolarRotation's R over
+  // the batch, which the compiler vectorises. The arctangent and the few exceptions follow per
+  // triangle. (Without the stretch, two of the loop's square roots are skipped.)
+  constexpr int batch = MeasureBatch;
+  // Initialised: the arithmetic runs over whole batches, the last one's unused lanes included.
+  alignas(64) double e1[3][batch] = {}, e2[3][batch] = {};
+  alignas(64) double lengths[batch], twiceAreas[batch], cosines[batch], sines[batch];
+  alignas(64) double vees[3][batch], stretches[batch];
+  const double* points = pose.data(); // row-major #V by 3
+  const Eigen::Index rows = this->RestFrames.rows();
+  for (int start = first; start < last; start += batch)
+  {
+    const int count = std::min(batch, last - start);
+    for (int i = 0; i < count; ++i)
+    {
+      const double* p0 = points + 3 * static_cast<size_t>(this->Faces(start + i, 0));
+      const double* p1 = points + 3 * static_cast<size_t>(this->Faces(start + i, 1));
+      const double* p2 = points + 3 * static_cast<size_t>(this->Faces(start + i, 2));
+      for (int c = 0; c < 3; ++c)
+      {
+        e1[c][i] = p1[c] - p0[c];
+        e2[c][i] = p2[c] - p0[c];
+      }
+    }
+    // The rest frames of the batch: column k of RestFrames from row `start` (padded).
+    const double* rest = this->RestFrames.data() + start;
+    auto restValue = [&](int column, int i) { return rest[column * rows + i]; };
+    for (int i = 0; i < batch; ++i) // the whole batch: a fixed trip count vectorises best
+    {
+      const double a0 = e1[0][i], a1 = e1[1][i], a2 = e1[2][i];
+      const double b0 = e2[0][i], b1 = e2[1][i], b2 = e2[2][i];
+      // Pose frame: t = e1 / |e1|, n = e1 x e2 / |e1 x e2|, u = n x t (one division for both
+      // reciprocals).
+      const double n0 = a1 * b2 - a2 * b1, n1 = a2 * b0 - a0 * b2, n2 = a0 * b1 - a1 * b0;
+      const double length = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2);
+      const double twiceArea = std::sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+      const double inverseProduct = 1.0 / (length * twiceArea);
+      const double invLength = twiceArea * inverseProduct;
+      const double invTwiceArea = length * inverseProduct;
+      const double t0 = a0 * invLength, t1 = a1 * invLength, t2 = a2 * invLength;
+      const double m0 = n0 * invTwiceArea, m1 = n1 * invTwiceArea, m2 = n2 * invTwiceArea;
+      const double u0 = m1 * t2 - m2 * t1, u1 = m2 * t0 - m0 * t2, u2 = m0 * t1 - m1 * t0;
+      // The in-plane map M = U' U^-1 and its polar rotation (c, s) and stretch (Polar2).
+      const double v00 = a0 * t0 + a1 * t1 + a2 * t2, v01 = b0 * t0 + b1 * t1 + b2 * t2;
+      const double v10 = a0 * u0 + a1 * u1 + a2 * u2, v11 = b0 * u0 + b1 * u1 + b2 * u2;
+      const double i00 = restValue(InvU00, i), i01 = restValue(InvU01, i);
+      const double i11 = restValue(InvU11, i);
+      const double M0 = v00 * i00, M1 = v00 * i01 + v01 * i11;
+      const double M2 = v10 * i00, M3 = v10 * i01 + v11 * i11;
+      const double x = M0 + M3, y = M2 - M1;
+      const double invR = 1.0 / std::sqrt(x * x + y * y);
+      const double c = x * invR, sn = y * invR;
+      if (WithStretch)
+      {
+        const double S0 = c * M0 + sn * M2;
+        const double S1 = 0.5 * ((c * M1 + sn * M3) + (-sn * M0 + c * M2));
+        const double S2 = -sn * M1 + c * M3;
+        const double normalStretch = std::sqrt(twiceArea * restValue(InvTwiceArea, i));
+        const double d0 = S0 - 1.0, d1 = S2 - 1.0, d2 = normalStretch - 1.0;
+        stretches[i] = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S1 * S1 + d2 * d2);
+      }
+      // R = r A0^T + q A1^T + n A2^T (PolarRotation), with A the rest frame; only its trace
+      // and skew part are needed: R(j, k) = r_j A_k0 + q_j A_k1 + n_j A_k2.
+      const double r[3] = { c * t0 + sn * u0, c * t1 + sn * u1, c * t2 + sn * u2 };
+      const double q[3] = { c * u0 - sn * t0, c * u1 - sn * t1, c * u2 - sn * t2 };
+      const double n[3] = { m0, m1, m2 };
+      auto R = [&](int j, int k) {
+        return r[j] * restValue(Basis + k, i) + q[j] * restValue(Basis + 3 + k, i) +
+          n[j] * restValue(Basis + 6 + k, i);
+      };
+      cosines[i] = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
+      const double w0 = R(2, 1) - R(1, 2);
+      const double w1 = R(0, 2) - R(2, 0);
+      const double w2 = R(1, 0) - R(0, 1);
+      vees[0][i] = w0;
+      vees[1][i] = w1;
+      vees[2][i] = w2;
+      sines[i] = 0.5 * std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+      lengths[i] = length;
+      twiceAreas[i] = twiceArea;
+    }
+    for (int i = 0; i < count; ++i)
+    {
+      const int f = start + i;
+      const size_t at = static_cast<size_t>(f - first);
+      const double cosine = cosines[i], sine = sines[i];
+      if (!(lengths[i] > 0.0 && twiceAreas[i] > 0.0 && cosine > -0.5))
+      {
+        // A degenerate pose triangle (its frame is completed otherwise) or a large angle.
+        Eigen::Matrix3d R;
+        double stretch;
+        this->Decompose(pose, f, R, stretch);
+        if (out.Vector)
+        {
+          Eigen::Map<Eigen::Vector3d>(out.Vector + 3 * at) = RotationVector(R);
+        }
+        if (out.Angle)
+        {
+          out.Angle[at] = RotationAngle(R);
+        }
+        if (WithStretch)
+        {
+          out.Stretch[at] = stretch;
+        }
+        continue;
+      }
+      // atan2(sine, cosine) in half-angle form, as RotationAngle and RotationVector take it.
+      const double angle = 2.0 * std::atan(sine / (1.0 + cosine));
+      if (out.Vector)
+      {
+        const double scale = sine == 0.0 ? 0.0 : 0.5 * angle / sine;
+        out.Vector[3 * at + 0] = vees[0][i] * scale;
+        out.Vector[3 * at + 1] = vees[1][i] * scale;
+        out.Vector[3 * at + 2] = vees[2][i] * scale;
+      }
+      if (out.Angle)
+      {
+        out.Angle[at] = angle;
+      }
+      if (WithStretch)
+      {
+        out.Stretch[at] = stretches[i];
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -265,7 +435,7 @@ void DeformationGradientRest::Decompose(
   double M[4];
   double s;
   this->PosePlanar(pose, f, B, M, s);
-  const Eigen::Matrix3d& A = this->Frames[static_cast<size_t>(f)].Basis;
+  const Eigen::Matrix3d A = this->RestBasis(f);
   double S2[3];
   PolarRotation(A, B, M, R, S2);
   Eigen::Matrix3d D = Eigen::Matrix3d::Zero();

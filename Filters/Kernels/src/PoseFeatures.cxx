@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -102,34 +103,22 @@ Status ComputePoseFeatures(const PoseFeatureRest& rest, const Points& pose,
     values.TriangleRotationAngle.resize(angle ? nf : 0);
     values.TriangleRotationVector.resize(vector ? nf : 0, 3);
     values.TriangleStretch.resize(stretch ? nf : 0);
-    double* angleOut = values.TriangleRotationAngle.data();
-    double* vectorOut = values.TriangleRotationVector.data();
-    double* stretchOut = values.TriangleStretch.data();
+    DeformationGradientRest::MeasureOutput out;
+    out.Angle = angle ? values.TriangleRotationAngle.data() : nullptr;
+    out.Vector = vector ? values.TriangleRotationVector.data() : nullptr;
+    out.Stretch = stretch ? values.TriangleStretch.data() : nullptr;
+    // Runs of triangles, each measured in batches (DeformationGradientRest::RotationMeasures).
+    constexpr int run = 1024;
+    const int runs = (nf + run - 1) / run;
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-    for (int f = 0; f < nf; ++f)
+    for (int r = 0; r < runs; ++r)
     {
-      Eigen::Matrix3d R;
-      double s;
-      gradients.Decompose(pose, f, R, s);
-      if (vector)
-      {
-        const Eigen::Vector3d w = RotationVector(R);
-        vectorOut[3 * f + 0] = w[0];
-        vectorOut[3 * f + 1] = w[1];
-        vectorOut[3 * f + 2] = w[2];
-        if (angle)
-        {
-          angleOut[f] = w.norm();
-        }
-      }
-      else if (angle)
-      {
-        angleOut[f] = RotationAngle(R);
-      }
-      if (stretch)
-      {
-        stretchOut[f] = s;
-      }
+      const int first = r * run;
+      DeformationGradientRest::MeasureOutput at;
+      at.Angle = out.Angle ? out.Angle + first : nullptr;
+      at.Vector = out.Vector ? out.Vector + 3 * static_cast<size_t>(first) : nullptr;
+      at.Stretch = out.Stretch ? out.Stretch + first : nullptr;
+      gradients.RotationMeasures(pose, first, std::min(nf, first + run), at);
     }
   }
   else

@@ -97,21 +97,51 @@ public:
   /// Same, returning S as well (S = B diag(S2, s) B^T, symmetric positive definite).
   void Decompose(const Points& pose, int f, Eigen::Matrix3d& R, Eigen::Matrix3d& S) const;
 
-private:
-  struct Frame
+  /// Where RotationMeasures writes, per triangle from the first one measured (null: not wanted).
+  struct MeasureOutput
   {
-    Eigen::Matrix3d Basis; ///< columns t1, t2, n^ of the rest triangle
-    double InvU00, InvU01, InvU11; ///< U^-1, upper triangular
-    double InvTwiceArea;           ///< 1 / |n| of the rest triangle
+    double* Vector = nullptr;  ///< 3 per triangle: RotationVector(R)
+    double* Angle = nullptr;   ///< 1 per triangle: RotationAngle(R)
+    double* Stretch = nullptr; ///< 1 per triangle: ||S - I||_F
   };
+
+  /**
+   * The rotation vector, angle and stretch of triangles [first, last) of `pose`: the values of
+   * Decompose followed by RotationVector / RotationAngle, equal to them to rounding. The
+   * triangles are taken a batch at a time, so that the arithmetic of a batch runs in SIMD lanes
+   * and its square roots and divisions overlap (the per-triangle functions wait on each in
+   * turn); the rare triangles the batch formula does not cover (a degenerate pose triangle, or
+   * a rotation above 120 degrees, where the axis comes from the quaternion) go through the
+   * per-triangle functions.
+   */
+  void RotationMeasures(const Points& pose, int first, int last, const MeasureOutput& out) const;
+
+private:
+  /// Triangles per batch of RotationMeasures.
+  static constexpr int MeasureBatch = 64;
+  /// The columns of RestFrames.
+  enum FrameColumn
+  {
+    Basis = 0,         ///< 9 columns: t1, t2, n^ of the rest triangle (its frame B, column-major)
+    InvU00 = 9,        ///< U^-1, upper triangular
+    InvU01 = 10,
+    InvU11 = 11,
+    InvTwiceArea = 12, ///< 1 / |n| of the rest triangle
+    FrameColumns = 13
+  };
+  Eigen::Matrix3d RestBasis(int f) const;
   void PosePlanar(const Points& pose, int f, Eigen::Matrix3d& poseBasis, double M[4],
     double& s) const;
+  template <bool WithStretch>
+  void MeasureTriangles(const Points& pose, int first, int last, const MeasureOutput& out) const;
 
   int VertexCount = 0;
   Triangles Faces;
   Points RestPoints;
   Eigen::VectorXd Areas;
-  std::vector<Frame> Frames;
+  /// #F (padded to whole batches) by FrameColumns, one quantity per column: contiguous over the
+  /// triangles, so that the batches of RotationMeasures read them straight into SIMD lanes.
+  Eigen::Matrix<double, Eigen::Dynamic, FrameColumns> RestFrames;
 };
 } // namespace animseg
 
