@@ -50,14 +50,17 @@ struct vtkAnimSegMotionMerge::vtkInternals
     int Iterations;
     double TwoStageFactor;
     double MultiLevelFactor;
+    bool MultiLevelRigidTreesOnly;
     bool RegroupLastMerge;
     double SpectralGroupingFactor;
     bool operator<(const RefinedKey& other) const
     {
       return std::tie(this->NumberOfSegments, this->Iterations, this->TwoStageFactor,
-               this->MultiLevelFactor, this->RegroupLastMerge, this->SpectralGroupingFactor) <
+               this->MultiLevelFactor, this->MultiLevelRigidTreesOnly, this->RegroupLastMerge,
+               this->SpectralGroupingFactor) <
         std::tie(other.NumberOfSegments, other.Iterations, other.TwoStageFactor,
-          other.MultiLevelFactor, other.RegroupLastMerge, other.SpectralGroupingFactor);
+          other.MultiLevelFactor, other.MultiLevelRigidTreesOnly, other.RegroupLastMerge,
+          other.SpectralGroupingFactor);
     }
   };
   struct RefinedResult
@@ -151,6 +154,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
   parameters.TwoStageFactor = this->TwoStageFactor;
   parameters.MultiLevelFactor = this->MultiLevelFactor;
+  parameters.MultiLevelRigidTreesOnly = this->MultiLevelRigidTreesOnly;
   parameters.RegroupLastMerge = this->RegroupLastMerge;
   parameters.SpectralGroupingFactor = this->SpectralGroupingFactor;
   animseg::Labels labels;
@@ -225,7 +229,7 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
   double residual = 0.0;
   const vtkInternals::RefinedKey key{ this->NumberOfSegments,
     this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor,
-    this->RegroupLastMerge, this->SpectralGroupingFactor };
+    this->MultiLevelRigidTreesOnly, this->RegroupLastMerge, this->SpectralGroupingFactor };
   const auto remembered = this->RefineResult ? cache.Refined.find(key) : cache.Refined.end();
   if (remembered != cache.Refined.end())
   {
@@ -318,6 +322,7 @@ void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
      << this->MaximumNumberOfRefinementIterations << "\n";
   os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
   os << indent << "MultiLevelFactor: " << this->MultiLevelFactor << "\n";
+  os << indent << "MultiLevelRigidTreesOnly: " << this->MultiLevelRigidTreesOnly << "\n";
   os << indent << "RegroupLastMerge: " << this->RegroupLastMerge << "\n";
   os << indent << "SpectralGroupingFactor: " << this->SpectralGroupingFactor << "\n";
   os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";

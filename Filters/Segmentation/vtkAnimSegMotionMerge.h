@@ -99,6 +99,17 @@ public:
 
   ///@{
   /**
+   * RefineResult: run the multi-level variant only for the rigid-cost tree(s)
+   * (animseg::MotionMergeRefineParameters::MultiLevelRigidTreesOnly). Default off; the Default
+   * preset of vtkAnimSegSegmentation turns it on with its alternative groupings.
+   */
+  vtkSetMacro(MultiLevelRigidTreesOnly, bool);
+  vtkGetMacro(MultiLevelRigidTreesOnly, bool);
+  vtkBooleanMacro(MultiLevelRigidTreesOnly, bool);
+  ///@}
+
+  ///@{
+  /**
    * RefineResult: also regroup the last merge of the two-stage and multi-level variants
    * (animseg::MotionMergeRefineParameters::RegroupLastMerge: whole refined segments exchanged
    * between the groups while that lowers the affine error, then refined too; the lower error is
@@ -199,6 +210,7 @@ protected:
   int MaximumNumberOfRefinementIterations = 10;
   double TwoStageFactor = 2.0;
   double MultiLevelFactor = 1.0;
+  bool MultiLevelRigidTreesOnly = false;
   bool RegroupLastMerge = false;
   double SpectralGroupingFactor = 1.0;
   double VertexTreeMemoryLimit = 0.0;

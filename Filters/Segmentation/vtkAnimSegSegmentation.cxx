@@ -258,6 +258,7 @@ void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* 
   merge->SetMaximumNumberOfRefinementIterations(preset.RefinementIterations);
   merge->SetTwoStageFactor(preset.TwoStageFactor);
   merge->SetMultiLevelFactor(preset.MultiLevelFactor);
+  merge->SetMultiLevelRigidTreesOnly(preset.MultiLevelRigidTreesOnly);
   merge->SetRegroupLastMerge(preset.RegroupLastMerge);
   merge->SetSpectralGroupingFactor(preset.SpectralGroupingFactor);
   // Both trees also in preview (refine off): the refined result that follows reuses them.

@@ -457,6 +457,52 @@ TEST(MotionMergeFilter, RegroupingTheLastMergeWithoutRebuildingTheTrees)
   EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the regrouping must not rebuild";
 }
 
+// MultiLevelRigidTreesOnly: on an affine-cost merge it is the same as no multi-level variant;
+// it is part of the remembered results' key (switching it recalls or re-refines without
+// rebuilding the trees) and off by default.
+TEST(MotionMergeFilter, MultiLevelForRigidTreesOnly)
+{
+  auto source = MakeSource(4, 0.2);
+  auto makeMerge = [&](double multiLevel, bool rigidOnly) {
+    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
+    merge->SetInputConnection(source->GetOutputPort(0));
+    merge->SetRestPoseConnection(source->GetOutputPort(1));
+    merge->StartFromVerticesOn();
+    merge->RefineResultOn();
+    merge->SetMultiLevelFactor(multiLevel);
+    merge->SetMultiLevelRigidTreesOnly(rigidOnly);
+    return merge;
+  };
+  EXPECT_FALSE(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetMultiLevelRigidTreesOnly());
+  auto withoutMultiLevel = makeMerge(1.0, false);
+  auto withMultiLevel = makeMerge(4.0, false);
+  auto switched = makeMerge(4.0, true);
+  int differ = 0;
+  for (int count : { 3, 4, 6 })
+  {
+    for (vtkAnimSegMotionMerge* m : { withoutMultiLevel.Get(), withMultiLevel.Get(), switched.Get() })
+    {
+      m->SetNumberOfSegments(count);
+      m->Update();
+    }
+    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
+      PointLabels(withoutMultiLevel->GetOutput(), 0, "SegmentId"))
+      << count;
+    switched->MultiLevelRigidTreesOnlyOff();
+    switched->Update();
+    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
+      PointLabels(withMultiLevel->GetOutput(), 0, "SegmentId"))
+      << count;
+    differ += PointLabels(withMultiLevel->GetOutput(), 0, "SegmentId") !=
+        PointLabels(withoutMultiLevel->GetOutput(), 0, "SegmentId")
+      ? 1
+      : 0;
+    switched->MultiLevelRigidTreesOnlyOn();
+  }
+  EXPECT_GT(differ, 0) << "the multi-level variant must change a result, or the test tests nothing";
+  EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the option must not rebuild";
+}
+
 // SpectralGroupingFactor never raises the refined result's error, is reported in the field
 // data, is part of the remembered results' key, and is off (1) by default.
 TEST(MotionMergeFilter, SpectralGroupingOfTheOneStageCut)

@@ -436,6 +436,51 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
     none, noneResult));
 }
 
+// MultiLevelRigidTreesOnly: an affine-cost tree gets the one- and two-stage variants only
+// (the same result as without the multi-level variant), a rigid-cost tree all three (the same
+// result as without the option), also when both trees are cut together.
+TEST(MotionMerge, MultiLevelForRigidTreesOnly)
+{
+  const ArticulatedTube tube = MakeArticulatedTube(5, 4, 12, 8, 0.05);
+  const Labels initial = Patches(tube, 12);
+  MotionMergeTree affine, rigid;
+  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, affine));
+  ASSERT_TRUE(BuildMotionMergeTree(
+    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, rigid));
+  MotionMergeRefineParameters every, rigidOnly, none;
+  every.MultiLevelFactor = rigidOnly.MultiLevelFactor = 8.0;
+  rigidOnly.MultiLevelRigidTreesOnly = true;
+  for (int count : { 2, 5 })
+  {
+    Labels a, b;
+    MotionMergeRefineResult ra, rb;
+    ASSERT_TRUE(CutAndRefine(affine, tube.Rest, tube.Frames, tube.Faces, count, rigidOnly, a, ra, 1));
+    ASSERT_TRUE(CutAndRefine(affine, tube.Rest, tube.Frames, tube.Faces, count, none, b, rb, 1));
+    EXPECT_EQ(ra.MultiLevelError, -1.0) << "no multi-level chain for the affine tree";
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(ra.Error, rb.Error);
+    ASSERT_TRUE(CutAndRefine(rigid, tube.Rest, tube.Frames, tube.Faces, count, rigidOnly, a, ra, 1));
+    ASSERT_TRUE(CutAndRefine(rigid, tube.Rest, tube.Frames, tube.Faces, count, every, b, rb, 1));
+    EXPECT_GE(ra.MultiLevelError, 0.0) << "the rigid tree's multi-level chain ran";
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(ra.MultiLevelError, rb.MultiLevelError);
+    Labels both;
+    MotionMergeRefineResult bothResult;
+    ASSERT_TRUE(CutAndRefine({ &affine, &rigid }, tube.Rest, tube.Frames, tube.Faces, count,
+      rigidOnly, both, bothResult, 2));
+    Labels affineOnly;
+    MotionMergeRefineResult affineResult;
+    ASSERT_TRUE(CutAndRefine(
+      affine, tube.Rest, tube.Frames, tube.Faces, count, none, affineOnly, affineResult, 1));
+    EXPECT_EQ(bothResult.Error, std::min(affineResult.Error, ra.Error));
+    EXPECT_EQ(both, affineResult.Error <= ra.Error ? affineOnly : a);
+  }
+  EXPECT_FALSE(MotionMergeRefineParameters().MultiLevelRigidTreesOnly) << "off by default";
+  EXPECT_TRUE(DefaultPresetRefineParameters(10).MultiLevelRigidTreesOnly);
+  EXPECT_FALSE(DefaultPresetRefineParameters(10, false).MultiLevelRigidTreesOnly)
+    << "without the alternative groupings, the results of the release before them";
+}
+
 namespace
 {
 /// CutAndRefine of `tree` at `count` with `plain` and with `other` parameters (the latter at 1

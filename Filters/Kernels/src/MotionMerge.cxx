@@ -634,7 +634,8 @@ std::vector<RefineChain> PlanChains(const MotionMergeTree& tree, int treeIndex,
   const bool twoStage = parameters.TwoStageFactor > 1.0 && finer > numberOfSegments;
   const int finest = level(parameters.MultiLevelFactor);
   const bool multiLevel = parameters.MultiLevelFactor > 1.0 && finest > numberOfSegments &&
-    finest > (twoStage ? finer : numberOfSegments);
+    finest > (twoStage ? finer : numberOfSegments) &&
+    (!parameters.MultiLevelRigidTreesOnly || tree.Cost == MotionMergeCost::Rigid);
   std::vector<RefineChain> chains;
   auto add = [&](RefineVariant variant, int startCount) {
     RefineChain chain;
@@ -1070,6 +1071,7 @@ MotionMergeRefineParameters DefaultPresetRefineParameters(
   parameters.RefinementIterations = refinementIterations;
   parameters.TwoStageFactor = 2.0;
   parameters.MultiLevelFactor = 4.0;
+  parameters.MultiLevelRigidTreesOnly = alternativeGroupings;
   parameters.KeepBetter = true;
   parameters.RegroupLastMerge = alternativeGroupings;
   parameters.SpectralGroupingFactor = alternativeGroupings ? 8.0 : 1.0;

@@ -203,6 +203,18 @@ struct MotionMergeRefineParameters
   /// with 2 or 3 rounds at each intermediate level: the fine counts are sensitive to every such
   /// choice, so the margin at 40 on the horse (2 %) is the figure to watch.
   double MultiLevelFactor = 1.0;
+  /// Run the multi-level variant only for the trees of the rigid merge cost
+  /// (MotionMergeCost::Rigid). Default off (every tree, the behaviour before the option
+  /// existed); the Default preset turns it on together with its alternative groupings. Measured
+  /// over the benchmark's 36 cases (horse- and elephant-gallop and the 4 synthetic animations,
+  /// at 10 to 40 segments each), Default preset: the multi-level chain of an affine-cost tree
+  /// never gave the lowest error once the regrouped last merges were there (without them it did,
+  /// e.g. elephant-gallop at 30 segments: 2.553 against 2.595), so every result is the same
+  /// without it, and it is a seventh of the motion merge's work on the elephant (the cuts at 4N,
+  /// 2N and N refined: 0.26 s of 1.9 s single-threaded at 18 segments). The rigid trees'
+  /// multi-level chain did give the lowest error in 7 of the cases (horse-gallop at 24 segments:
+  /// 4.241 against 4.288 without it).
+  bool MultiLevelRigidTreesOnly = false;
   /// Keep whichever of the variants (one-stage = cut N, refine; two-stage; multi-level) has the
   /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
   /// Off: the last variant that ran is returned.
@@ -334,8 +346,11 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
 /// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.620 vs 2.675; 2.683 with 8,
 /// 2.663 with 16 at more than twice the time). With `alternativeGroupings` (the default) also
 /// the regrouped last merge (RegroupLastMerge) and the spectral grouping of the one-stage cut
-/// (SpectralGroupingFactor 8); without them the motion merge is faster (elephant-gallop, one
-/// thread: 1.26 s instead of 1.50 s at 18 segments, 1.83 s instead of 2.54 s at 40) and never
+/// (SpectralGroupingFactor 8), and the multi-level variant for the rigid trees only
+/// (MultiLevelRigidTreesOnly: the affine trees' never won beside the regrouped merges); without
+/// them the results are those of the release before the alternatives, and the motion merge
+/// costs about as much as with them (elephant-gallop, one thread, at 18 segments: 1.26 s
+/// without, 1.50 s with every multi-level chain, less with the rigid trees' only) and is never
 /// better.
 MotionMergeRefineParameters DefaultPresetRefineParameters(
   int refinementIterations, bool alternativeGroupings = true);
