@@ -570,17 +570,18 @@ void AffineFitStatistics::AddSegmentsTrajectories(const Trajectories& trajectori
   {
     const int first = static_cast<int>(static_cast<long long>(k) * t / threads);
     const int last = static_cast<int>(static_cast<long long>(k) * (t + 1) / threads);
-    std::vector<double> scratch;
+    // The trajectories in their stored precision (Read): each thread converts only its frames.
     for (int v = 0; v < n; ++v)
     {
-      const double* y = trajectories.Of(v, scratch);
       double* d = statistics[labels[v]].Data.data();
-      for (int f = first; f < last; ++f)
-      {
-        d[Stride * f] += y[3 * f];
-        d[Stride * f + 1] += y[3 * f + 1];
-        d[Stride * f + 2] += y[3 * f + 2];
-      }
+      trajectories.Read(v, [&](const auto* y) {
+        for (int f = first; f < last; ++f)
+        {
+          d[Stride * f] += static_cast<double>(y[3 * f]);
+          d[Stride * f + 1] += static_cast<double>(y[3 * f + 1]);
+          d[Stride * f + 2] += static_cast<double>(y[3 * f + 2]);
+        }
+      });
     }
     for (int s = 0; s < segments; ++s)
     {
@@ -598,18 +599,20 @@ void AffineFitStatistics::AddSegmentsTrajectories(const Trajectories& trajectori
     }
     for (int v = 0; v < n; ++v)
     {
-      const double* y = trajectories.Of(v, scratch);
       AffineFitStatistics& segment = statistics[labels[v]];
       const Eigen::Vector3d dx = rest.row(v).transpose() - segment.MeanX;
-      for (int f = first; f < last; ++f)
-      {
-        double* d = segment.Data.data() + Stride * f;
-        const Eigen::Vector3d dy =
-          Eigen::Map<const Eigen::Vector3d>(y + 3 * f) - Eigen::Map<const Eigen::Vector3d>(d);
-        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
-        sxy.noalias() += dx * dy.transpose();
-        d[12] += dy.squaredNorm();
-      }
+      trajectories.Read(v, [&](const auto* y) {
+        for (int f = first; f < last; ++f)
+        {
+          double* d = segment.Data.data() + Stride * f;
+          const Eigen::Vector3d position(static_cast<double>(y[3 * f]),
+            static_cast<double>(y[3 * f + 1]), static_cast<double>(y[3 * f + 2]));
+          const Eigen::Vector3d dy = position - Eigen::Map<const Eigen::Vector3d>(d);
+          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
+          sxy.noalias() += dx * dy.transpose();
+          d[12] += dy.squaredNorm();
+        }
+      });
     }
   }
 }
