@@ -442,7 +442,27 @@ Status StartTrees(MotionMergeLeaves&& leaves, const VertexAdjacency& adjacency,
   Status status = Status::Ok();
   for (int t = 0; t < count && status; ++t)
   {
-    MotionMergeLeaves start = t == count - 1 ? std::move(leaves) : MotionMergeLeaves(leaves);
+    MotionMergeLeaves start;
+    if (t == count - 1)
+    {
+      start = std::move(leaves);
+    }
+    else
+    {
+      // Each tree merges its own copy of the leaves' statistics (tens of MiB on a large mesh):
+      // copied in parallel.
+      start.Rest = leaves.Rest;
+      start.LeafOfVertex = leaves.LeafOfVertex;
+      start.NumberOfLeaves = leaves.NumberOfLeaves;
+      start.Frames = leaves.Frames;
+      start.Affine.resize(leaves.Affine.size());
+      const int leafCount = static_cast<int>(leaves.Affine.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (int s = 0; s < leafCount; ++s)
+      {
+        start.Affine[s] = leaves.Affine[s];
+      }
+    }
     status = builders[t].Start(std::move(start), adjacency, costs[t], threads);
   }
   return status;
