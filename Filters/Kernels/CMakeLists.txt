@@ -14,11 +14,12 @@ target_include_directories(AnimSegKernels PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/animseg-kernels>")
 target_link_libraries(AnimSegKernels PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-# The kernels never read errno: without it, std::sqrt compiles to one instruction (no branch to
-# the library call that sets errno) and loops over it can be vectorised. Results are unchanged
-# (sqrt is correctly rounded either way).
+# The kernels never read errno nor the floating-point exception flags: without errno, std::sqrt
+# compiles to one instruction (no branch to the library call that sets it); without traps, a
+# comparison or a division under a condition may be evaluated in every lane. Both let loops be
+# vectorised; results are unchanged (IEEE arithmetic with the exceptions masked, the default).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(AnimSegKernels PRIVATE -fno-math-errno)
+  target_compile_options(AnimSegKernels PRIVATE -fno-math-errno -fno-trapping-math)
 endif()
 
 # Installed in the export set of the VTK modules (AnimSegTargets, written by vtk_module_build),

@@ -253,3 +253,34 @@ TEST(DeformationGradient, RotationMeasuresMatchThePerTriangleFunctions)
   }
   EXPECT_GT(largeAngles, 0); // the quaternion path was taken
 }
+
+TEST(DeformationGradient, RotationMeasuresOfRigidRotationsAreTheirAngleAndAxis)
+{
+  // Rotations from 0 to 179 degrees (both sides of the arctangent's reduction at 45 degrees and
+  // of the quaternion path above 120): every triangle measures the rotation itself.
+  Points rest;
+  Triangles F;
+  animseg_test::MakeBumpyGrid(5, 4, rest, F);
+  DeformationGradientRest gradients;
+  ASSERT_TRUE(gradients.Build(rest, F).IsOk());
+  const int nf = static_cast<int>(F.rows());
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, -0.7, 0.4).normalized();
+  std::vector<double> vectors(3 * nf), angles(nf);
+  DeformationGradientRest::MeasureOutput out;
+  out.Vector = vectors.data();
+  out.Angle = angles.data();
+  for (int degrees = 0; degrees < 180; ++degrees)
+  {
+    const double theta = degrees * M_PI / 180.0;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(theta, axis).toRotationMatrix();
+    const Points pose = (rest * R.transpose()).rowwise() + Eigen::RowVector3d(0.3, 1.0, -2.0);
+    gradients.RotationMeasures(pose, 0, nf, out);
+    for (int f = 0; f < nf; ++f)
+    {
+      EXPECT_NEAR(angles[f], theta, 1e-13) << degrees << " degrees, triangle " << f;
+      EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(vectors.data() + 3 * f) - theta * axis).norm(),
+        1e-13)
+        << degrees << " degrees, triangle " << f;
+    }
+  }
+}

@@ -281,6 +281,37 @@ void DeformationGradientRest::Decompose(
   stretch = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S2[1] * S2[1] + d2 * d2);
 }
 
+namespace
+{
+/// atan(sine / onePlusCosine) for sine >= 0 and onePlusCosine > 1/2 (a rotation angle below 120
+/// degrees in half-angle form), without calls so that a loop over it vectorises (its conditions
+/// become selects: the kernels are built without floating-point traps, CMakeLists.txt);
+/// within 5e-16 relative of std::atan. Above tan(pi/8) the argument is reduced by
+/// atan(z) = pi/4 + atan((z - 1) / (z + 1)) (one division either way); on |u| <= tan(pi/8),
+/// atan(u) = u + u t Q(t), t = u^2, with Q of degree 10 interpolating (atan(sqrt t)/sqrt t - 1)/t
+/// at the Chebyshev nodes of [0, tan^2(pi/8)] (computed in 50-digit arithmetic).
+inline double HalfAngleArctangent(double sine, double onePlusCosine)
+{
+  constexpr double tanPiOver8 = 0.41421356237309503;
+  const bool reduced = sine > tanPiOver8 * onePlusCosine;
+  const double u = reduced ? (sine - onePlusCosine) / (sine + onePlusCosine) : sine / onePlusCosine;
+  const double t = u * u;
+  // Horner, written out: a loop over the coefficients would keep the caller's loop scalar.
+  const double q = -0.3333333333333312 +
+    t * (0.19999999999940893 +
+      t * (-0.14285714279250245 +
+        t * (0.11111110744919658 +
+          t * (-0.09090896809064027 +
+            t * (0.07692045330902225 +
+              t * (-0.06662951813629191 +
+                t * (0.05846878297330872 +
+                  t * (-0.05035102456601552 +
+                    t * (0.03796525745386593 + t * -0.017805397205419446)))))))));
+  const double arctangent = u + (u * t) * q;
+  return reduced ? 0.78539816339744831 + arctangent : arctangent;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 void DeformationGradientRest::RotationMeasures(
   const Points& pose, int first, int last, const MeasureOutput& out) const
@@ -300,14 +331,14 @@ void DeformationGradientRest::MeasureTriangles(
   const Points& pose, int first, int last, const MeasureOutput& out) const
 {
   // A batch's values in lanes (structure of arrays): one loop without branches or calls does
-  // the arithmetic of PosePlanar, Polar2 and the trace and skew part of PolarRotation's R over
-  // the batch, which the compiler vectorises. The arctangent and the few exceptions follow per
-  // triangle. (Without the stretch, two of the loop's square roots are skipped.)
+  // the arithmetic of PosePlanar, Polar2, the trace and skew part of PolarRotation's R and the
+  // angle over the batch, which the compiler vectorises; the few exceptions follow per triangle.
+  // (Without the stretch, two of the loop's square roots are skipped.)
   constexpr int batch = MeasureBatch;
   // Initialised: the arithmetic runs over whole batches, the last one's unused lanes included.
   alignas(64) double e1[3][batch] = {}, e2[3][batch] = {};
-  alignas(64) double lengths[batch], twiceAreas[batch], cosines[batch], sines[batch];
-  alignas(64) double vees[3][batch], stretches[batch];
+  alignas(64) double lengths[batch], twiceAreas[batch], cosines[batch], halfAngles[batch];
+  alignas(64) double scales[batch], vees[3][batch], stretches[batch];
   const double* points = pose.data(); // row-major #V by 3
   const Eigen::Index rows = this->RestFrames.rows();
   for (int start = first; start < last; start += batch)
@@ -370,14 +401,21 @@ void DeformationGradientRest::MeasureTriangles(
         return r[j] * restValue(Basis + k, i) + q[j] * restValue(Basis + 3 + k, i) +
           n[j] * restValue(Basis + 6 + k, i);
       };
-      cosines[i] = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
+      const double cosine = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
       const double w0 = R(2, 1) - R(1, 2);
       const double w1 = R(0, 2) - R(2, 0);
       const double w2 = R(1, 0) - R(0, 1);
       vees[0][i] = w0;
       vees[1][i] = w1;
       vees[2][i] = w2;
-      sines[i] = 0.5 * std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+      // The angle atan2(sine, cosine) = 2 atan(sine / (1 + cosine)), as RotationAngle and
+      // RotationVector take it, and the vector's scale angle / (2 sine) (0 at the identity).
+      // Lanes of a large angle or a degenerate triangle compute values that are not used.
+      const double sine = 0.5 * std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+      const double halfAngle = HalfAngleArctangent(sine, 1.0 + cosine);
+      cosines[i] = cosine;
+      halfAngles[i] = halfAngle;
+      scales[i] = sine > 0.0 ? halfAngle / sine : 0.0;
       lengths[i] = length;
       twiceAreas[i] = twiceArea;
     }
@@ -385,8 +423,7 @@ void DeformationGradientRest::MeasureTriangles(
     {
       const int f = start + i;
       const size_t at = static_cast<size_t>(f - first);
-      const double cosine = cosines[i], sine = sines[i];
-      if (!(lengths[i] > 0.0 && twiceAreas[i] > 0.0 && cosine > -0.5))
+      if (!(lengths[i] > 0.0 && twiceAreas[i] > 0.0 && cosines[i] > -0.5))
       {
         // A degenerate pose triangle (its frame is completed otherwise) or a large angle.
         Eigen::Matrix3d R;
@@ -406,18 +443,15 @@ void DeformationGradientRest::MeasureTriangles(
         }
         continue;
       }
-      // atan2(sine, cosine) in half-angle form, as RotationAngle and RotationVector take it.
-      const double angle = 2.0 * std::atan(sine / (1.0 + cosine));
       if (out.Vector)
       {
-        const double scale = sine == 0.0 ? 0.0 : 0.5 * angle / sine;
-        out.Vector[3 * at + 0] = vees[0][i] * scale;
-        out.Vector[3 * at + 1] = vees[1][i] * scale;
-        out.Vector[3 * at + 2] = vees[2][i] * scale;
+        out.Vector[3 * at + 0] = vees[0][i] * scales[i];
+        out.Vector[3 * at + 1] = vees[1][i] * scales[i];
+        out.Vector[3 * at + 2] = vees[2][i] * scales[i];
       }
       if (out.Angle)
       {
-        out.Angle[at] = angle;
+        out.Angle[at] = 2.0 * halfAngles[i];
       }
       if (WithStretch)
       {
