@@ -158,7 +158,8 @@ public:
     ClusterStatistics& secondStatistics);
 
 private:
-  void Project(const std::vector<int>& members, const double* mean);
+  /// X: the members' projections; returns whether they vary (false: all equal).
+  bool Project(const std::vector<int>& members, const double* mean);
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
   void TwoMeans(const std::vector<int>& members, double weight);
@@ -187,18 +188,23 @@ private:
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> Solver;
 };
 
-void TopDownSplitter::Project(const std::vector<int>& members, const double* mean)
+bool TopDownSplitter::Project(const std::vector<int>& members, const double* mean)
 {
   const int m = static_cast<int>(members.size());
   const int d = this->P.D;
   this->X.resize(static_cast<size_t>(m));
+  // The range as the projections are written (no second pass over them).
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   if (d == 1)
   {
     for (int i = 0; i < m; ++i)
     {
-      this->X[i] = this->P.F[members[i]];
+      const double x = this->P.F[members[i]];
+      this->X[i] = x;
+      lowest = std::min(lowest, x);
+      highest = std::max(highest, x);
     }
-    return;
+    return lowest < highest;
   }
   // Plain loops rather than dynamic-size Eigen expressions (which cost more than the arithmetic
   // at d = 3), each value computed with the operations, in the order, that those expressions use.
@@ -260,7 +266,10 @@ void TopDownSplitter::Project(const std::vector<int>& members, const double* mea
       x += (f[k] - mean[k]) * axis[k];
     }
     this->X[i] = x;
+    lowest = std::min(lowest, x);
+    highest = std::max(highest, x);
   }
+  return lowest < highest;
 }
 
 int TopDownSplitter::Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance)
@@ -555,9 +564,7 @@ void TopDownSplitter::Split(const std::vector<int>& members, const ClusterStatis
   ClusterStatistics& secondStatistics)
 {
   const int m = static_cast<int>(members.size());
-  this->Project(members, statistics.Mean.data());
-  const auto range = std::minmax_element(this->X.begin(), this->X.end());
-  if (!(*range.first < *range.second))
+  if (!this->Project(members, statistics.Mean.data()))
   {
     this->GeometricProjection(members);
   }
