@@ -39,34 +39,26 @@ struct PoseResult
 };
 using CacheKey = std::pair<vtkPoints*, vtkDataArray*>;
 
-/// Whether ToFeatureMatrix reads `feature` through its pointer (safe on any thread).
+/// Whether ToVertexMajor reads `feature` through its pointer (safe on any thread).
 bool IsReadDirectly(vtkDataArray* feature)
 {
   return vtkDoubleArray::SafeDownCast(feature) || vtkFloatArray::SafeDownCast(feature);
 }
 
-/// The #V by d matrix of a feature array.
-void ToFeatureMatrix(vtkDataArray* feature, Eigen::MatrixXd& matrix)
+/// A feature array's values as doubles, vertex after vertex (its own layout): a pointer to a
+/// vtkDoubleArray's values, else `copy` filled.
+const double* ToVertexMajor(vtkDataArray* feature, std::vector<double>& copy)
 {
-  const vtkIdType n = feature->GetNumberOfTuples();
-  const int d = feature->GetNumberOfComponents();
-  matrix.resize(n, d);
-  auto copy = [&](const auto* values) {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (int c = 0; c < d; ++c)
-      {
-        matrix(i, c) = static_cast<double>(values[i * d + c]);
-      }
-    }
-  };
   if (auto* doubles = vtkDoubleArray::SafeDownCast(feature))
   {
-    copy(doubles->GetPointer(0));
+    return doubles->GetPointer(0);
   }
-  else if (auto* floats = vtkFloatArray::SafeDownCast(feature))
+  const vtkIdType n = feature->GetNumberOfTuples();
+  const int d = feature->GetNumberOfComponents();
+  copy.resize(static_cast<size_t>(n) * d);
+  if (auto* floats = vtkFloatArray::SafeDownCast(feature))
   {
-    copy(floats->GetPointer(0));
+    std::copy(floats->GetPointer(0), floats->GetPointer(0) + copy.size(), copy.begin());
   }
   else
   {
@@ -74,10 +66,11 @@ void ToFeatureMatrix(vtkDataArray* feature, Eigen::MatrixXd& matrix)
     {
       for (int c = 0; c < d; ++c)
       {
-        matrix(i, c) = feature->GetComponent(i, c);
+        copy[static_cast<size_t>(i) * d + c] = feature->GetComponent(i, c);
       }
     }
   }
+  return copy.data();
 }
 } // namespace
 
@@ -228,16 +221,17 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
   }
   in.Cache.clear();
 
-  // Features to Eigen: float and double arrays by each pose's thread, other arrays here,
-  // serially (generic vtkDataArray reads); then cluster in parallel.
+  // Features as vertex-major doubles: double arrays read in place, float arrays converted by
+  // each pose's thread, other arrays here, serially (generic vtkDataArray reads); then cluster in
+  // parallel.
   const int jobs = static_cast<int>(todo.size());
-  std::vector<Eigen::MatrixXd> matrices(todo.size());
+  std::vector<std::vector<double>> copies(todo.size());
   for (int j = 0; j < jobs; ++j)
   {
     vtkDataArray* feature = features[static_cast<size_t>(todo[j])];
     if (!IsReadDirectly(feature))
     {
-      ToFeatureMatrix(feature, matrices[static_cast<size_t>(j)]);
+      ToVertexMajor(feature, copies[static_cast<size_t>(j)]);
     }
   }
   this->UpdateProgress(0.1);
@@ -255,16 +249,14 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
   for (int j = 0; j < jobs; ++j)
   {
     vtkDataArray* feature = features[static_cast<size_t>(todo[j])];
-    if (IsReadDirectly(feature))
-    {
-      ToFeatureMatrix(feature, matrices[j]);
-    }
+    const double* values =
+      IsReadDirectly(feature) ? ToVertexMajor(feature, copies[j]) : copies[j].data();
     const animseg::Points points =
       vtkAnimSegEigen::ToPoints(poses[static_cast<size_t>(todo[j])]->GetPoints());
     const Eigen::VectorXd weights = animseg::VertexAreas(points, in.Faces);
-    statuses[j] = animseg::ClusterPose(
-      in.Topology, matrices[j], weights, parameters, labels[j], clusterCounts[j]);
-    matrices[j].resize(0, 0); // its memory back before the next pose's
+    statuses[j] = animseg::ClusterPose(in.Topology, values, feature->GetNumberOfComponents(),
+      weights, parameters, labels[j], clusterCounts[j]);
+    std::vector<double>().swap(copies[j]); // its memory back before the next pose's
   }
   this->UpdateProgress(0.9);
   for (int j = 0; j < jobs; ++j)

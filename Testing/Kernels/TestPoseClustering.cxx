@@ -290,6 +290,44 @@ TEST(PoseClustering, DeterministicForSeedAndThreads)
   }
 }
 
+// The vertex-major overload (a VTK array's layout, read in place) gives the Eigen overload's
+// clusters, for a scalar and a vector feature and both methods, and names bad input.
+TEST(PoseClustering, VertexMajorFeatureGivesTheSameClusters)
+{
+  const FoldedStrip strip = MakeFoldedStrip({ 0.5, -0.8, 1.1 });
+  PoseClusteringTopology topology;
+  ASSERT_TRUE(topology.Build(static_cast<int>(strip.Rest.rows()), strip.F).IsOk());
+  const Eigen::VectorXd weights = VertexAreas(strip.Pose, strip.F);
+  const Eigen::MatrixXd vector = strip.Values.RotationVector; // #V by 3, column-major
+  const Eigen::MatrixXd scalar = vector.rowwise().norm();
+  for (const Eigen::MatrixXd* feature : { &scalar, &vector })
+  {
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> vertexMajor =
+      *feature;
+    for (const PoseClusteringMethod method : Methods)
+    {
+      Labels expected, found;
+      int expectedCount = 0, foundCount = 0;
+      ASSERT_TRUE(ClusterPose(
+        topology, *feature, weights, Parameters(method, 7), expected, expectedCount).IsOk());
+      ASSERT_TRUE(ClusterPose(topology, vertexMajor.data(), static_cast<int>(feature->cols()),
+        weights, Parameters(method, 7), found, foundCount).IsOk());
+      EXPECT_EQ(found, expected) << Name(method) << ", d = " << feature->cols();
+      EXPECT_EQ(foundCount, expectedCount);
+    }
+  }
+  Labels labels;
+  int m = 0;
+  const PoseClusteringParameters parameters = Parameters(PoseClusteringMethod::TopDown, 2);
+  EXPECT_FALSE(ClusterPose(topology, nullptr, 3, weights, parameters, labels, m).IsOk());
+  EXPECT_FALSE(ClusterPose(topology, vector.data(), 0, weights, parameters, labels, m).IsOk());
+  std::vector<double> withNan(static_cast<size_t>(vector.size()), 0.25);
+  withNan[3 * 5 + 1] = std::nan("");
+  const Status status = ClusterPose(topology, withNan.data(), 3, weights, parameters, labels, m);
+  ASSERT_FALSE(status.IsOk());
+  EXPECT_NE(status.Message().find("vertex 5 is not finite"), std::string::npos) << status.Message();
+}
+
 TEST(PoseClustering, Errors)
 {
   Points points;

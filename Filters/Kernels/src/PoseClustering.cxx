@@ -46,10 +46,11 @@ struct Problem
   const VertexAdjacency* Adjacency = nullptr;
   int N = 0;
   int D = 0;
-  std::vector<double> F; ///< N*D, vertex-major
-  std::vector<double> W; ///< N
+  const double* F = nullptr; ///< N*D, vertex-major: the caller's, or Copy's
+  std::vector<double> Copy;  ///< the feature in that layout, when the caller's is not
+  std::vector<double> W;     ///< N
 
-  const double* Feature(int v) const { return this->F.data() + static_cast<size_t>(v) * this->D; }
+  const double* Feature(int v) const { return this->F + static_cast<size_t>(v) * this->D; }
   double Distance2(int v, const double* reference) const
   {
     const double* f = this->Feature(v);
@@ -947,9 +948,9 @@ void ClusterRegionGrowing(const Problem& problem, const PoseClusteringTopology& 
   }
 }
 
-Status CheckInputs(const PoseClusteringTopology& topology,
-  const Eigen::Ref<const Eigen::MatrixXd>& feature, const Eigen::VectorXd& weights,
-  const PoseClusteringParameters& parameters)
+template <class Feature>
+Status CheckInputs(const PoseClusteringTopology& topology, const Feature& feature,
+  const Eigen::VectorXd& weights, const PoseClusteringParameters& parameters)
 {
   const int n = topology.NumberOfVertices();
   std::ostringstream msg;
@@ -1024,28 +1025,15 @@ Status CheckPoseClusteringParameters(
   return Status::Ok();
 }
 
-//------------------------------------------------------------------------------
-Status ClusterPose(const PoseClusteringTopology& topology,
-  const Eigen::Ref<const Eigen::MatrixXd>& feature, const Eigen::VectorXd& weights,
-  const PoseClusteringParameters& parameters, Labels& clusters, int& numberOfClusters)
+namespace
 {
-  Status status = CheckInputs(topology, feature, weights, parameters);
-  if (!status)
-  {
-    return status;
-  }
-  Problem problem;
+/// ClusterPose on checked inputs, `problem` holding the feature (F and D).
+Status Cluster(const PoseClusteringTopology& topology, Problem& problem,
+  const Eigen::VectorXd& weights, const PoseClusteringParameters& parameters, Labels& clusters,
+  int& numberOfClusters)
+{
   problem.Adjacency = &topology.GetAdjacency();
   problem.N = topology.NumberOfVertices();
-  problem.D = static_cast<int>(feature.cols());
-  problem.F.resize(static_cast<size_t>(problem.N) * problem.D);
-  for (int v = 0; v < problem.N; ++v)
-  {
-    for (int k = 0; k < problem.D; ++k)
-    {
-      problem.F[static_cast<size_t>(v) * problem.D + k] = feature(v, k);
-    }
-  }
   if (weights.size() == 0)
   {
     problem.W.assign(static_cast<size_t>(problem.N), 1.0);
@@ -1066,6 +1054,54 @@ Status ClusterPose(const PoseClusteringTopology& topology,
   }
   numberOfClusters = CompactLabels(clusters);
   return Status::Ok();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+Status ClusterPose(const PoseClusteringTopology& topology,
+  const Eigen::Ref<const Eigen::MatrixXd>& feature, const Eigen::VectorXd& weights,
+  const PoseClusteringParameters& parameters, Labels& clusters, int& numberOfClusters)
+{
+  Status status = CheckInputs(topology, feature, weights, parameters);
+  if (!status)
+  {
+    return status;
+  }
+  Problem problem;
+  problem.D = static_cast<int>(feature.cols());
+  const int n = topology.NumberOfVertices();
+  problem.Copy.resize(static_cast<size_t>(n) * problem.D);
+  for (int v = 0; v < n; ++v)
+  {
+    for (int k = 0; k < problem.D; ++k)
+    {
+      problem.Copy[static_cast<size_t>(v) * problem.D + k] = feature(v, k);
+    }
+  }
+  problem.F = problem.Copy.data();
+  return Cluster(topology, problem, weights, parameters, clusters, numberOfClusters);
+}
+
+//------------------------------------------------------------------------------
+Status ClusterPose(const PoseClusteringTopology& topology, const double* feature, int dimension,
+  const Eigen::VectorXd& weights, const PoseClusteringParameters& parameters, Labels& clusters,
+  int& numberOfClusters)
+{
+  if (!feature || dimension < 1)
+  {
+    return Status::Error("the feature is missing or has fewer than 1 component per vertex");
+  }
+  using VertexMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const VertexMajor> matrix(feature, topology.NumberOfVertices(), dimension);
+  Status status = CheckInputs(topology, matrix, weights, parameters);
+  if (!status)
+  {
+    return status;
+  }
+  Problem problem;
+  problem.D = dimension;
+  problem.F = feature; // read in place
+  return Cluster(topology, problem, weights, parameters, clusters, numberOfClusters);
 }
 
 //------------------------------------------------------------------------------

@@ -117,6 +117,14 @@ Status ClusterPose(const PoseClusteringTopology& topology,
   const Eigen::Ref<const Eigen::MatrixXd>& feature, const Eigen::VectorXd& weights,
   const PoseClusteringParameters& parameters, Labels& clusters, int& numberOfClusters);
 
+/// The same with the feature given vertex after vertex (#V × `dimension` values, the layout of a
+/// VTK array), read in place rather than copied; the same results. The caller guarantees the
+/// #V × dimension values (a pointer carries no size); a null pointer or a dimension below 1 is
+/// an error.
+Status ClusterPose(const PoseClusteringTopology& topology, const double* feature, int dimension,
+  const Eigen::VectorXd& weights, const PoseClusteringParameters& parameters, Labels& clusters,
+  int& numberOfClusters);
+
 /**
  * Clusters many poses, OpenMP over poses (one thread per pose: identical results for any
  * thread count). `weights` holds one vector per pose, or a single vector shared by all poses, or
