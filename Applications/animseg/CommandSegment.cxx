@@ -60,8 +60,9 @@ void AddSegmentationOptions(CommandLine& commandLine)
     vertexTreeLimit.str());
   commandLine.AddOption("no-alternative-groupings", "",
     "default method: do not also try the regrouped last merge and the spectral grouping of the "
-    "one-stage cut (faster, never better: on the elephant the motion merge takes about a sixth "
-    "less time at 18 segments and a quarter less at 40)");
+    "one-stage cut, and run the multi-level cuts for every merge tree (the release before them; "
+    "never better, and on the elephant the motion merge takes about as long at 18 segments and "
+    "a tenth less at 40)");
 }
 
 void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation)

@@ -142,9 +142,11 @@ public:
 
   ///@{
   /// Default method with refinement: also try the regrouped last merge and the spectral
-  /// grouping of the one-stage cut, keeping the lowest error (animseg::
-  /// DefaultPresetRefineParameters). Off is faster (elephant-gallop, one thread, motion merge at
-  /// 18 segments: 1.26 s instead of 1.50 s) and never better. Default on.
+  /// grouping of the one-stage cut, keeping the lowest error, and run the multi-level cuts for
+  /// the rigid-cost trees only (animseg::DefaultPresetRefineParameters). Off gives the results
+  /// of the release before them, never better, and is a little faster at fine counts
+  /// (elephant-gallop, one thread, motion merge: about the same at 18 segments, a tenth less at
+  /// 40). Default on.
   vtkSetMacro(AlternativeGroupings, bool);
   vtkGetMacro(AlternativeGroupings, bool);
   vtkBooleanMacro(AlternativeGroupings, bool);

@@ -115,7 +115,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="AlternativeGroupings" command="SetAlternativeGroupings" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Default method: also try the regrouped last merge and the spectral grouping of the one-stage cut, keeping the lowest error (default on; off is faster and never better).</Documentation>
+        <Documentation>Default method: also try the regrouped last merge and the spectral grouping of the one-stage cut, keeping the lowest error, and run the multi-level cuts for the rigid-cost trees only (default on; off gives the results of the release before them, never better, a little faster at fine counts).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RestPoseIndex" command="SetRestPoseIndex" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>

@@ -66,7 +66,8 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
     ``vertex_tree_limit`` (MiB) bounds the default method's merge trees from single vertices
     (``VertexTreeMemoryLimit``; None: the preset's 64, about 13k vertices at 48 poses; 0: never,
     faster on small meshes). ``alternative_groupings=False`` skips the default method's
-    regrouped last merge and spectral grouping (``AlternativeGroupings``): faster, never better.
+    regrouped last merge and spectral grouping and runs its multi-level cuts for every merge
+    tree (``AlternativeGroupings``): never better, a little faster at fine counts.
     """
     seg = vtkAnimSegSegmentation()
     _configure(seg, method, segments, clusters, h, clustering, refine_iterations,

@@ -348,10 +348,9 @@ std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
 /// the regrouped last merge (RegroupLastMerge) and the spectral grouping of the one-stage cut
 /// (SpectralGroupingFactor 8), and the multi-level variant for the rigid trees only
 /// (MultiLevelRigidTreesOnly: the affine trees' never won beside the regrouped merges); without
-/// them the results are those of the release before the alternatives, and the motion merge
-/// costs about as much as with them (elephant-gallop, one thread, at 18 segments: 1.26 s
-/// without, 1.50 s with every multi-level chain, less with the rigid trees' only) and is never
-/// better.
+/// them the results are those of the release before the alternatives, never better, and the
+/// motion merge takes about as long (elephant-gallop, one thread, paired runs: 1.09-1.18 s
+/// without and 1.11-1.14 s with them at 18 segments, 1.44-1.56 s against 1.61-1.72 s at 40).
 MotionMergeRefineParameters DefaultPresetRefineParameters(
   int refinementIterations, bool alternativeGroupings = true);
 
