@@ -30,6 +30,21 @@ Labels Patches(const ArticulatedTube& tube, int around)
   return labels;
 }
 
+/// The affine- and the rigid-cost tree of a 5-part tube from its Patches (12 around).
+struct TubeTrees
+{
+  ArticulatedTube Tube = MakeArticulatedTube(5, 4, 12, 8, 0.05);
+  MotionMergeTree Affine, Rigid;
+  TubeTrees()
+  {
+    const Labels initial = Patches(this->Tube, 12);
+    EXPECT_TRUE(BuildMotionMergeTree(
+      this->Tube.Rest, this->Tube.Frames, this->Tube.Faces, initial, this->Affine));
+    EXPECT_TRUE(BuildMotionMergeTree(this->Tube.Rest, this->Tube.Frames, this->Tube.Faces,
+      initial, MotionMergeCost::Rigid, this->Rigid));
+  }
+};
+
 double SumOfResiduals(const ArticulatedTube& tube, const Labels& labels)
 {
   std::vector<AffineFitStatistics> stats;
@@ -372,12 +387,9 @@ TEST(MotionMerge, RigidCostOrdersTheMergesByTheRigidResidual)
 // the tie rule picks the earlier tree, and 1 vs 2 threads agree.
 TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
 {
-  const ArticulatedTube tube = MakeArticulatedTube(5, 4, 12, 8, 0.05);
-  const Labels initial = Patches(tube, 12);
-  MotionMergeTree affine, rigid;
-  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, affine));
-  ASSERT_TRUE(BuildMotionMergeTree(
-    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, rigid));
+  const TubeTrees trees;
+  const ArticulatedTube& tube = trees.Tube;
+  const MotionMergeTree &affine = trees.Affine, &rigid = trees.Rigid;
   MotionMergeRefineParameters parameters;
   parameters.MultiLevelFactor = 8.0;
   for (int count : { 2, 3, 5, 8 })
@@ -441,12 +453,9 @@ TEST(MotionMerge, CutAndRefineOverTreesAndLevelsKeepsTheLowest)
 // result as without the option), also when both trees are cut together.
 TEST(MotionMerge, MultiLevelForRigidTreesOnly)
 {
-  const ArticulatedTube tube = MakeArticulatedTube(5, 4, 12, 8, 0.05);
-  const Labels initial = Patches(tube, 12);
-  MotionMergeTree affine, rigid;
-  ASSERT_TRUE(BuildMotionMergeTree(tube.Rest, tube.Frames, tube.Faces, initial, affine));
-  ASSERT_TRUE(BuildMotionMergeTree(
-    tube.Rest, tube.Frames, tube.Faces, initial, MotionMergeCost::Rigid, rigid));
+  const TubeTrees trees;
+  const ArticulatedTube& tube = trees.Tube;
+  const MotionMergeTree &affine = trees.Affine, &rigid = trees.Rigid;
   MotionMergeRefineParameters every, rigidOnly, none;
   every.MultiLevelFactor = rigidOnly.MultiLevelFactor = 8.0;
   rigidOnly.MultiLevelRigidTreesOnly = true;
