@@ -220,7 +220,8 @@ TEST(DeformationGradient, RotationMeasuresMatchThePerTriangleFunctions)
   pose.row(F(100, 2)) = pose.row(F(100, 0));
   const int nf = static_cast<int>(F.rows());
   int largeAngles = 0;
-  for (const auto& [first, last] : { std::pair<int, int>(0, nf), { 37, 101 }, { 64, 65 } })
+  for (const auto& [first, last] : { std::pair<int, int>(0, nf), { 37, 101 }, { 64, 65 },
+         { nf - 3, nf } })
   {
     const int count = last - first;
     std::vector<double> vectors(3 * count), angles(count), stretches(count);

@@ -104,13 +104,14 @@ Status DeformationGradientRest::Build(const Points& rest, const Triangles& trian
   this->Faces = triangles;
   this->RestPoints = rest;
   this->Areas.resize(triangles.rows());
-  // Padded to whole batches of RotationMeasures with frames of a unit right triangle, so that a
-  // batch's lanes past the last triangle read defined values.
-  const Eigen::Index padded = (triangles.rows() + MeasureBatch - 1) / MeasureBatch * MeasureBatch;
+  // One batch of RotationMeasures more, with the frames of a unit right triangle: a batch that
+  // starts at any triangle reads defined values in its lanes past the last one.
+  const Eigen::Index padded = triangles.rows() + MeasureBatch;
   this->RestFrames.setZero(padded, FrameColumns);
+  const int unitFrame[] = { Basis + 0, Basis + 4, Basis + 8, InvU00, InvU11, InvTwiceArea };
   for (Eigen::Index f = triangles.rows(); f < padded; ++f)
   {
-    for (const int column : { Basis + 0, Basis + 4, Basis + 8, int(InvU00), int(InvU11), int(InvTwiceArea) })
+    for (const int column : unitFrame)
     {
       this->RestFrames(f, column) = 1.0;
     }
@@ -355,7 +356,7 @@ void DeformationGradientRest::MeasureTriangles(
         e2[c][i] = p2[c] - p0[c];
       }
     }
-    // The rest frames of the batch: column k of RestFrames from row `start` (padded).
+    // The rest frames of the batch: column k of RestFrames from row `start` (padded by a batch).
     const double* rest = this->RestFrames.data() + start;
     auto restValue = [&](int column, int i) { return rest[column * rows + i]; };
     for (int i = 0; i < batch; ++i) // the whole batch: a fixed trip count vectorises best

@@ -139,8 +139,9 @@ private:
   Triangles Faces;
   Points RestPoints;
   Eigen::VectorXd Areas;
-  /// #F (padded to whole batches) by FrameColumns, one quantity per column: contiguous over the
-  /// triangles, so that the batches of RotationMeasures read them straight into SIMD lanes.
+  /// #F + MeasureBatch (a padding batch) by FrameColumns, one quantity per column: contiguous
+  /// over the triangles, so that the batches of RotationMeasures read them straight into SIMD
+  /// lanes.
   Eigen::Matrix<double, Eigen::Dynamic, FrameColumns> RestFrames;
 };
 } // namespace animseg
