@@ -480,7 +480,8 @@ TEST(MotionMergeFilter, MultiLevelForRigidTreesOnly)
   int differ = 0;
   for (int count : { 3, 4, 6 })
   {
-    for (vtkAnimSegMotionMerge* m : { withoutMultiLevel.Get(), withMultiLevel.Get(), switched.Get() })
+    for (vtkAnimSegMotionMerge* m :
+      { withoutMultiLevel.Get(), withMultiLevel.Get(), switched.Get() })
     {
       m->SetNumberOfSegments(count);
       m->Update();

@@ -463,12 +463,14 @@ TEST(MotionMerge, MultiLevelForRigidTreesOnly)
   {
     Labels a, b;
     MotionMergeRefineResult ra, rb;
-    ASSERT_TRUE(CutAndRefine(affine, tube.Rest, tube.Frames, tube.Faces, count, rigidOnly, a, ra, 1));
+    ASSERT_TRUE(
+      CutAndRefine(affine, tube.Rest, tube.Frames, tube.Faces, count, rigidOnly, a, ra, 1));
     ASSERT_TRUE(CutAndRefine(affine, tube.Rest, tube.Frames, tube.Faces, count, none, b, rb, 1));
     EXPECT_EQ(ra.MultiLevelError, -1.0) << "no multi-level chain for the affine tree";
     EXPECT_EQ(a, b);
     EXPECT_EQ(ra.Error, rb.Error);
-    ASSERT_TRUE(CutAndRefine(rigid, tube.Rest, tube.Frames, tube.Faces, count, rigidOnly, a, ra, 1));
+    ASSERT_TRUE(
+      CutAndRefine(rigid, tube.Rest, tube.Frames, tube.Faces, count, rigidOnly, a, ra, 1));
     ASSERT_TRUE(CutAndRefine(rigid, tube.Rest, tube.Frames, tube.Faces, count, every, b, rb, 1));
     EXPECT_GE(ra.MultiLevelError, 0.0) << "the rigid tree's multi-level chain ran";
     EXPECT_EQ(a, b);
