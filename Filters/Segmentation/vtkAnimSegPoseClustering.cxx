@@ -18,9 +18,11 @@
 #include "animseg/MeshTopology.h"
 #include "animseg/PoseClustering.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <utility>
 #include <vector>
 

@@ -3,8 +3,6 @@
 #include "AnimationChecks.h"
 #include "animseg/Threads.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
