@@ -2,6 +2,7 @@
 
 #include "KernelTestUtilities.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <random>
@@ -77,6 +78,62 @@ double DirectResidual(const Points& rest, const PoseList& frames, const std::vec
     {
       transforms->push_back(sol.transpose());
     }
+  }
+  return total;
+}
+
+/// Rigid motion: each frame a random rotation, after a mirror in every fifth frame (so that
+/// the best rotation faces a negative determinant), plus a translation and noise.
+void RandomRigidAnimation(const Points& rest, int k, double noise, unsigned seed, PoseList& frames)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  frames.assign(k, Points(rest.rows(), 3));
+  for (int f = 0; f < k; ++f)
+  {
+    Eigen::Matrix3d rotation =
+      Eigen::Quaterniond(Eigen::Vector4d(g(rng), g(rng), g(rng), g(rng)).normalized())
+        .toRotationMatrix();
+    if (f % 5 == 4)
+    {
+      rotation.col(0) = -rotation.col(0);
+    }
+    const Eigen::Vector3d t(g(rng), g(rng), g(rng));
+    for (Eigen::Index v = 0; v < rest.rows(); ++v)
+    {
+      const Eigen::Vector3d y = rotation * rest.row(v).transpose() + t;
+      frames[f].row(v) = (y + noise * Eigen::Vector3d(g(rng), g(rng), g(rng))).transpose();
+    }
+  }
+}
+
+/// Σ over frames of the residual of the best rotation and translation of the vertices (Kabsch,
+/// from the SVD of the centred points' cross-covariance, the rotation applied to the points).
+double DirectRigidResidual(
+  const Points& rest, const PoseList& frames, const std::vector<int>& vertices)
+{
+  const int m = static_cast<int>(vertices.size());
+  Eigen::MatrixXd x(m, 3);
+  for (int i = 0; i < m; ++i)
+  {
+    x.row(i) = rest.row(vertices[i]);
+  }
+  x.rowwise() -= x.colwise().mean();
+  double total = 0.0;
+  for (const Points& frame : frames)
+  {
+    Eigen::MatrixXd y(m, 3);
+    for (int i = 0; i < m; ++i)
+    {
+      y.row(i) = frame.row(vertices[i]);
+    }
+    y.rowwise() -= y.colwise().mean();
+    const Eigen::Matrix3d h = x.transpose() * y;
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Vector3d d(1.0, 1.0, 1.0);
+    d[2] = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+    const Eigen::Matrix3d rotation = svd.matrixV() * d.asDiagonal() * svd.matrixU().transpose();
+    total += (x * rotation.transpose() - y).squaredNorm();
   }
   return total;
 }
@@ -293,6 +350,57 @@ TEST(AffineFit, FarFromOriginStaysAccurate)
   }
   const double expected = DirectResidual(rest, frames, Range(0, 25));
   EXPECT_NEAR(n.Residual(), expected, 1e-6 * expected);
+}
+
+TEST(AffineFit, RigidResidualIsTheKabschResidualOfEachFrame)
+{
+  // More frames than one batch of rotation traces (64), every fifth one mirrored; 40 vertices
+  // in general position, then a planar set (rank-2 cross-covariances).
+  constexpr int frameCount = 150;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Points rest(40, 3);
+  for (int v = 0; v < 40; ++v)
+  {
+    rest.row(v) << g(rng), g(rng), v < 20 ? g(rng) : 0.0;
+  }
+  PoseList frames;
+  RandomRigidAnimation(rest, frameCount, 0.05, 12, frames);
+  AffineFitStatistics first(frameCount), second(frameCount), all(frameCount), planar(frameCount);
+  for (int v = 0; v < 40; ++v)
+  {
+    (v < 13 ? first : second).AddVertex(v, rest, frames);
+    all.AddVertex(v, rest, frames);
+    if (v >= 20)
+    {
+      planar.AddVertex(v, rest, frames);
+    }
+  }
+  const double expected = DirectRigidResidual(rest, frames, Range(0, 40));
+  const double scale = all.SquaredNorm();
+  EXPECT_NEAR(all.RigidResidual(), expected, 1e-10 * scale);
+  EXPECT_NEAR(AffineFitStatistics::MergedRigidResidual(first, second), expected, 1e-10 * scale);
+  EXPECT_NEAR(first.RigidResidual(), DirectRigidResidual(rest, frames, Range(0, 13)),
+    1e-10 * first.SquaredNorm());
+  EXPECT_NEAR(planar.RigidResidual(), DirectRigidResidual(rest, frames, Range(20, 40)),
+    1e-10 * planar.SquaredNorm());
+  // A rotation is an affine map: the rigid fit is never the better one. Without the noise and
+  // the mirrored frames (each replaced by the frame before it), the motion fits exactly.
+  EXPECT_GE(all.RigidResidual(), all.Residual());
+  PoseList rotated;
+  RandomRigidAnimation(rest, frameCount, 0.0, 13, rotated);
+  for (int f = 4; f < frameCount; f += 5)
+  {
+    rotated[f] = rotated[f - 1];
+  }
+  AffineFitStatistics exact(frameCount);
+  for (int v = 0; v < 40; ++v)
+  {
+    exact.AddVertex(v, rest, rotated);
+  }
+  EXPECT_LT(exact.RigidResidual(), 1e-10 * exact.SquaredNorm()) << "a rigid motion fits exactly";
+  EXPECT_EQ(AffineFitStatistics::MergedRigidResidual(first, AffineFitStatistics(frameCount)),
+    first.RigidResidual());
 }
 
 TEST(AffineFit, ComputeSegmentsMatchesIncrementalAndIsThreadIndependent)

@@ -39,6 +39,40 @@ int PseudoInverseFactor(const Eigen::Matrix3d& sxx, Eigen::Matrix3d& factor)
   }
   return rank;
 }
+
+/// Σ over frames f = 0..frames−1, in order, of the rigid residual
+/// max(0, syy + restSpread − 2 max_R trace(Rᵀ Sxy)) of the centred moments that
+/// `moments(f, Sxy)` writes (returning syy): the traces in batches (MaxRotationTraces).
+template <class Moments>
+double SumOfRigidResiduals(int frames, double restSpread, Moments&& moments)
+{
+  constexpr int capacity = RotationTraceBatch::Capacity;
+  RotationTraceBatch batch;
+  double syy[capacity];
+  double total = 0.0;
+  for (int first = 0; first < frames; first += capacity)
+  {
+    const int count = std::min(capacity, frames - first);
+    for (int i = 0; i < count; ++i)
+    {
+      Eigen::Matrix3d sxy;
+      syy[i] = moments(first + i, sxy);
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          batch.H[3 * r + c][i] = sxy(r, c);
+        }
+      }
+    }
+    MaxRotationTraces(batch, count);
+    for (int i = 0; i < count; ++i)
+    {
+      total += std::max(0.0, syy[i] + restSpread - 2.0 * batch.Trace[i]);
+    }
+  }
+  return total;
+}
 } // namespace
 
 /// Internal access for the bulk builder.
@@ -306,15 +340,11 @@ double AffineFitStatistics::RigidResidual() const
   {
     return 0.0;
   }
-  const double restSpread = this->Sxx.trace();
-  double total = 0.0;
-  for (int f = 0; f < this->Frames; ++f)
-  {
+  return SumOfRigidResiduals(this->Frames, this->Sxx.trace(), [this](int f, Eigen::Matrix3d& sxy) {
     const double* d = this->Data.data() + Stride * f;
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sxy(d + 3);
-    total += std::max(0.0, d[12] + restSpread - 2.0 * MaxRotationTrace(sxy));
-  }
-  return total;
+    sxy = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d + 3);
+    return d[12];
+  });
 }
 
 double AffineFitStatistics::MergedRigidResidual(
@@ -333,13 +363,16 @@ double AffineFitStatistics::MergedRigidResidual(
   Eigen::Vector3d dx;
   AffineFitAccess::MergeWeights(a, b, c, dx);
   const double restSpread = a.Sxx.trace() + b.Sxx.trace() + c * dx.squaredNorm();
-  return AffineFitAccess::SumOverFrames(
-    a, b, [&](const double* da, const double* db, const Eigen::Vector3d& dy) {
-      Eigen::Matrix3d sxy = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(da + 3);
+  return SumOfRigidResiduals(
+    std::min(a.Frames, b.Frames), restSpread, [&](int f, Eigen::Matrix3d& sxy) {
+      const double* da = a.Data.data() + Stride * f;
+      const double* db = b.Data.data() + Stride * f;
+      const Eigen::Vector3d dy =
+        Eigen::Map<const Eigen::Vector3d>(db) - Eigen::Map<const Eigen::Vector3d>(da);
+      sxy = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(da + 3);
       sxy += Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(db + 3);
       sxy.noalias() += c * dx * dy.transpose();
-      const double syy = da[12] + db[12] + c * dy.squaredNorm();
-      return std::max(0.0, syy + restSpread - 2.0 * MaxRotationTrace(sxy));
+      return da[12] + db[12] + c * dy.squaredNorm();
     });
 }
 

@@ -1,6 +1,8 @@
 #include "animseg/DeformationGradient.h"
 
 #include "AnimationChecks.h"
+#include "AvxCopy.h"
+#include "PolynomialTrig.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -282,53 +284,9 @@ void DeformationGradientRest::Decompose(
   stretch = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S2[1] * S2[1] + d2 * d2);
 }
 
-namespace
-{
-/// atan(sine / onePlusCosine) for sine >= 0 and onePlusCosine > 1/2 (a rotation angle below 120
-/// degrees in half-angle form), without calls so that a loop over it vectorises (its conditions
-/// become selects: the kernels are built without floating-point traps, CMakeLists.txt);
-/// within 5e-16 relative of std::atan. Above tan(pi/8) the argument is reduced by
-/// atan(z) = pi/4 + atan((z - 1) / (z + 1)) (one division either way); on |u| <= tan(pi/8),
-/// atan(u) = u + u t Q(t), t = u^2, with Q of degree 10 interpolating (atan(sqrt t)/sqrt t - 1)/t
-/// at the Chebyshev nodes of [0, tan^2(pi/8)] (computed in 50-digit arithmetic).
-inline double HalfAngleArctangent(double sine, double onePlusCosine)
-{
-  constexpr double tanPiOver8 = 0.41421356237309503;
-  const bool reduced = sine > tanPiOver8 * onePlusCosine;
-  const double u = reduced ? (sine - onePlusCosine) / (sine + onePlusCosine) : sine / onePlusCosine;
-  const double t = u * u;
-  // Horner, written out: a loop over the coefficients would keep the caller's loop scalar.
-  const double q = -0.3333333333333312 +
-    t * (0.19999999999940893 +
-      t * (-0.14285714279250245 +
-        t * (0.11111110744919658 +
-          t * (-0.09090896809064027 +
-            t * (0.07692045330902225 +
-              t * (-0.06662951813629191 +
-                t * (0.05846878297330872 +
-                  t * (-0.05035102456601552 +
-                    t * (0.03796525745386593 + t * -0.017805397205419446)))))))));
-  const double arctangent = u + (u * t) * q;
-  return reduced ? 0.78539816339744831 + arctangent : arctangent;
-}
-} // namespace
-
 //------------------------------------------------------------------------------
-void DeformationGradientRest::RotationMeasures(
-  const Points& pose, int first, int last, const MeasureOutput& out) const
-{
-  if (out.Stretch)
-  {
-    this->MeasureTriangles<true>(pose, first, last, out);
-  }
-  else
-  {
-    this->MeasureTriangles<false>(pose, first, last, out);
-  }
-}
-
 template <bool WithStretch>
-void DeformationGradientRest::MeasureTriangles(
+ANIMSEG_INLINE_INTO_COPY void DeformationGradientRest::MeasureTriangles(
   const Points& pose, int first, int last, const MeasureOutput& out) const
 {
   // A batch's values in lanes (structure of arrays): one loop without branches or calls does
@@ -459,6 +417,21 @@ void DeformationGradientRest::MeasureTriangles(
         out.Stretch[at] = stretches[i];
       }
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Each copy of ANIMSEG_AVX_COPY has both MeasureTriangles inlined, vectorised for its width.
+ANIMSEG_AVX_COPY void DeformationGradientRest::RotationMeasures(
+  const Points& pose, int first, int last, const MeasureOutput& out) const
+{
+  if (out.Stretch)
+  {
+    this->MeasureTriangles<true>(pose, first, last, out);
+  }
+  else
+  {
+    this->MeasureTriangles<false>(pose, first, last, out);
   }
 }
 
