@@ -70,6 +70,9 @@ struct ClusterStatistics
   double Weight = 0.0;
   double Sse = 0.0;
   std::vector<double> Mean; ///< D
+  /// For D = 3: the lower triangle of the weighted covariance Σ w (f − mean)(f − mean)ᵀ, summed
+  /// in member order (00, 10, 20, 11, 21, 22), for the projection of a split.
+  double Covariance[6] = {};
 
   /// Sums the members in their order, divides, then sums the squared deviations from the mean
   /// (a second pass over the set).
@@ -107,7 +110,8 @@ struct ClusterStatistics
 private:
   /// Compute for d = 3 (the rotation vector): the same operations in the same order, on local
   /// variables that stay in registers (the vector's entries were reloaded and stored at every
-  /// member).
+  /// member). The second pass also sums the covariance that a split of the set projects on, with
+  /// the same deviations: a split's own pass for it cost a tenth of the clustering.
   void ComputeRotationVector(const Problem& problem, const std::vector<int>& members)
   {
     double weight = 0.0, s0 = 0.0, s1 = 0.0, s2 = 0.0;
@@ -122,19 +126,33 @@ private:
     }
     const double m0 = s0 / weight, m1 = s1 / weight, m2 = s2 / weight;
     double sse = 0.0;
+    double c00 = 0.0, c10 = 0.0, c20 = 0.0, c11 = 0.0, c21 = 0.0, c22 = 0.0;
     for (const int v : members)
     {
       const double* f = problem.Feature(v);
+      const double w = problem.W[v];
       const double t0 = f[0] - m0, t1 = f[1] - m1, t2 = f[2] - m2;
       double distance2 = 0.0;
       distance2 += t0 * t0;
       distance2 += t1 * t1;
       distance2 += t2 * t2;
-      sse += problem.W[v] * distance2;
+      sse += w * distance2;
+      c00 += t0 * (w * t0);
+      c10 += t0 * (w * t1);
+      c20 += t0 * (w * t2);
+      c11 += t1 * (w * t1);
+      c21 += t1 * (w * t2);
+      c22 += t2 * (w * t2);
     }
     this->Weight = weight;
     this->Mean.assign({ m0, m1, m2 });
     this->Sse = sse;
+    this->Covariance[0] = c00;
+    this->Covariance[1] = c10;
+    this->Covariance[2] = c20;
+    this->Covariance[3] = c11;
+    this->Covariance[4] = c21;
+    this->Covariance[5] = c22;
   }
 };
 
@@ -160,7 +178,7 @@ public:
 
 private:
   /// X: the members' projections; returns whether they vary (false: all equal).
-  bool Project(const std::vector<int>& members, const double* mean);
+  bool Project(const std::vector<int>& members, const ClusterStatistics& statistics);
   void GeometricProjection(const std::vector<int>& members);
   int Bfs(const std::vector<int>& members, int sourceLocal, std::vector<int>& distance);
   void TwoMeans(const std::vector<int>& members, double weight);
@@ -189,8 +207,10 @@ private:
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> Solver;
 };
 
-bool TopDownSplitter::Project(const std::vector<int>& members, const double* mean)
+bool TopDownSplitter::Project(
+  const std::vector<int>& members, const ClusterStatistics& statistics)
 {
+  const double* mean = statistics.Mean.data();
   const int m = static_cast<int>(members.size());
   const int d = this->P.D;
   this->X.resize(static_cast<size_t>(m));
@@ -213,27 +233,13 @@ bool TopDownSplitter::Project(const std::vector<int>& members, const double* mea
   this->Covariance.setZero(d, d);
   if (d == 3)
   {
-    // The rotation vector: the same sums in local variables, which the compiler keeps in
-    // registers (it reloads and stores a matrix entry at every member).
-    double c00 = 0.0, c10 = 0.0, c20 = 0.0, c11 = 0.0, c21 = 0.0, c22 = 0.0;
-    for (int i = 0; i < m; ++i)
-    {
-      const double w = this->P.W[members[i]];
-      const double* f = this->P.Feature(members[i]);
-      const double t0 = f[0] - mean[0], t1 = f[1] - mean[1], t2 = f[2] - mean[2];
-      c00 += t0 * (w * t0);
-      c10 += t0 * (w * t1);
-      c20 += t0 * (w * t2);
-      c11 += t1 * (w * t1);
-      c21 += t1 * (w * t2);
-      c22 += t2 * (w * t2);
-    }
-    this->Covariance(0, 0) = c00;
-    this->Covariance(1, 0) = c10;
-    this->Covariance(2, 0) = c20;
-    this->Covariance(1, 1) = c11;
-    this->Covariance(2, 1) = c21;
-    this->Covariance(2, 2) = c22;
+    // The rotation vector: the covariance that ClusterStatistics summed with its deviations.
+    this->Covariance(0, 0) = statistics.Covariance[0];
+    this->Covariance(1, 0) = statistics.Covariance[1];
+    this->Covariance(2, 0) = statistics.Covariance[2];
+    this->Covariance(1, 1) = statistics.Covariance[3];
+    this->Covariance(2, 1) = statistics.Covariance[4];
+    this->Covariance(2, 2) = statistics.Covariance[5];
   }
   else
   {
@@ -565,7 +571,7 @@ void TopDownSplitter::Split(const std::vector<int>& members, const ClusterStatis
   ClusterStatistics& secondStatistics)
 {
   const int m = static_cast<int>(members.size());
-  if (!this->Project(members, statistics.Mean.data()))
+  if (!this->Project(members, statistics))
   {
     this->GeometricProjection(members);
   }
