@@ -31,6 +31,18 @@ set(ANIMSEG_PARAVIEW_DIR "" CACHE PATH
 set(ANIMSEG_PARAVIEW_PYTHONPATH "" CACHE PATH
   "Where pvbatch finds ParaView's Python modules when python3-paraview is not installed (Utilities/paraview-sdk.sh)")
 
+# A build whose tests run under AddressSanitizer and UndefinedBehaviorSanitizer (Utilities/test.sh
+# runs its C++ tests, label "cxx", and the fuzz and data-safety tests; the Python tests preload
+# the ASan runtime, since the interpreter is not instrumented).
+option(ANIMSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ANIMSEG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE ANIMSEG_ASAN_LIBRARY OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(NOT ANIMSEG_BUILD_VTK)

@@ -10,6 +10,7 @@
 
 #include "animseg/Threads.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -62,10 +63,7 @@ public:
   }
   void DisplayWarningText(const char* text) override
   {
-    if (!QuietMode)
-    {
-      std::cerr << "animseg: warning: " << CleanVTKText(text) << "\n";
-    }
+    Warning(CleanVTKText(text));
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayDebugText(const char*) override {}
@@ -102,8 +100,13 @@ void ApplyCommonOptions(const CommandLine& commandLine)
   {
     throw UsageError("--threads must be 0 (all cores) or positive, got " + std::to_string(threads));
   }
-  animseg::SetNumberOfThreads(threads);
   InstallOutputWindow(commandLine.Has("quiet"));
+  if (threads > animseg::MaximumThreadCount)
+  {
+    Warning("--threads " + std::to_string(threads) + " is more than the most AnimSeg runs; using " +
+      std::to_string(animseg::MaximumThreadCount));
+  }
+  animseg::SetNumberOfThreads(std::min(threads, animseg::MaximumThreadCount));
 }
 
 void SetQuiet(bool quiet)
@@ -121,6 +124,14 @@ void Progress(const std::string& text)
   if (!QuietMode)
   {
     std::cerr << "animseg: " << text << "\n";
+  }
+}
+
+void Warning(const std::string& text)
+{
+  if (!QuietMode)
+  {
+    std::cerr << "animseg: warning: " << text << "\n";
   }
 }
 
@@ -148,7 +159,7 @@ double RunStage(vtkAlgorithm* algorithm, const std::string& stage, int port)
     throw UsageError(stage + ": " + message);
   }
   std::ostringstream line;
-  line << std::left << std::setw(22) << stage << std::fixed << std::setprecision(3) << seconds
+  line << std::left << std::setw(21) << stage << " " << std::fixed << std::setprecision(3) << seconds
        << " s";
   Progress(line.str());
   return seconds;

@@ -31,6 +31,8 @@ bool IsQuiet();
 
 /// Prints "animseg: <text>" on stderr unless quiet.
 void Progress(const std::string& text);
+/// Prints "animseg: warning: <text>" on stderr unless quiet.
+void Warning(const std::string& text);
 
 /// Updates `algorithm` (port `port`), printing "<stage> ..." and its time on stderr; throws
 /// UsageError with the stage's own error message when it fails. @return seconds taken.

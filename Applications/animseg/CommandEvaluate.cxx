@@ -13,9 +13,13 @@
 #include "vtkPolyData.h"
 
 #include "animseg/GlobalSegmentation.h"
+#include "animseg/MeshTopology.h"
 #include "animseg/SkinningError.h"
 
 #include <cctype>
+#include <cerrno>
+#include <climits>
+#include <cmath>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -74,11 +78,12 @@ animseg::Labels ReadLabelFile(const std::string& path)
     for (std::string word; words >> word;)
     {
       char* end = nullptr;
+      errno = 0;
       const long value = std::strtol(word.c_str(), &end, 10);
-      if (*end != '\0')
+      if (*end != '\0' || errno == ERANGE || value < 0 || value > INT_MAX)
       {
         throw UsageError(path + ", line " + std::to_string(lineNumber) + ": '" + word +
-          "' is not an integer label");
+          "' is not a segment id (a non-negative integer up to " + std::to_string(INT_MAX) + ")");
       }
       values.push_back(static_cast<int>(value));
     }
@@ -118,7 +123,25 @@ animseg::Labels ReadLabelArray(const std::string& path, const std::string& array
     throw UsageError("'" + path + "' has no point array '" + arrayName +
       "' (choose one with --array NAME)");
   }
-  return vtkAnimSegEigen::ToLabels(array);
+  if (array->GetNumberOfComponents() != 1)
+  {
+    throw UsageError("'" + path + "': array '" + arrayName + "' has " +
+      std::to_string(array->GetNumberOfComponents()) + " components, expected 1");
+  }
+  animseg::Labels labels(array->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    const double x = array->GetComponent(i, 0);
+    if (!(x >= 0.0) || x != std::floor(x) || x > INT_MAX)
+    {
+      std::ostringstream message;
+      message << "'" << path << "': array '" << arrayName << "' has the value " << x
+              << " at vertex " << i << " (segment ids are non-negative integers)";
+      throw UsageError(message.str());
+    }
+    labels[i] = static_cast<int>(x);
+  }
+  return labels;
 }
 } // namespace
 
@@ -155,7 +178,7 @@ int RunEvaluate(const Arguments& arguments)
     throw UsageError(commandLine.Positional("INPUT") + ": " + fault);
   }
   const std::string segmentationPath = commandLine.Positional("SEGMENTATION");
-  const animseg::Labels labels = EndsWith(segmentationPath, ".txt")
+  animseg::Labels labels = EndsWith(segmentationPath, ".txt")
     ? ReadLabelFile(segmentationPath)
     : ReadLabelArray(segmentationPath, commandLine.Get("array"));
 
@@ -172,13 +195,11 @@ int RunEvaluate(const Arguments& arguments)
     throw UsageError("the segmentation has " + std::to_string(labels.size()) +
       " labels but the animation has " + std::to_string(rest.rows()) + " vertices");
   }
-  for (Eigen::Index v = 0; v < labels.size(); ++v)
+  // Sparse ids (e.g. 0 and 20000000) renumbered, so that nothing is sized by an id's value.
+  const int largestId = labels.size() > 0 ? labels.maxCoeff() : -1;
+  if (largestId >= labels.size())
   {
-    if (labels[v] < 0)
-    {
-      throw UsageError("vertex " + std::to_string(v) + " has the negative segment id " +
-        std::to_string(labels[v]));
-    }
+    animseg::CompactLabels(labels);
   }
 
   auto check = [](const animseg::Status& status) {
@@ -202,8 +223,8 @@ int RunEvaluate(const Arguments& arguments)
   std::cout << "vertices:              " << rest.rows() << "\n";
   std::cout << "frames:                " << frames.size() << " (rest pose: "
             << reader->GetRestPoseSource() << ")\n";
-  std::cout << "segments:              " << distinct.size() << " (ids up to "
-            << affine.NumberOfSegments - 1 << ")\n";
+  std::cout << "segments:              " << distinct.size() << " (ids up to " << largestId
+            << ")\n";
   std::cout << "connected:             "
             << (disconnected == 0 ? std::string("yes, every segment")
                                   : "no, " + std::to_string(disconnected) + " segment(s) in pieces")

@@ -58,9 +58,10 @@ int RunRender(const Arguments& arguments)
     throw UsageError("--output FILE is required (see animseg render --help)");
   }
   const int size = commandLine.GetInt("size");
-  if (size < 16)
+  if (size < 16 || size > vtkAnimSegRenderer::MAXIMUM_IMAGE_SIDE)
   {
-    throw UsageError("--size must be at least 16 pixels");
+    throw UsageError("--size must be 16 to " + std::to_string(vtkAnimSegRenderer::MAXIMUM_IMAGE_SIDE) +
+      " pixels, got " + std::to_string(size));
   }
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   vtkNew<vtkAnimSegRenderer> renderer;

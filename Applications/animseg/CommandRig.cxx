@@ -79,9 +79,10 @@ int RunRig(const Arguments& arguments)
     throw UsageError("--root must be -1 or a segment id, got " + std::to_string(root));
   }
   const double fps = commandLine.GetDouble("fps");
-  if (!(fps >= 0.0))
+  if (!(fps == 0.0 || (fps >= 1e-3 && fps <= 1e6)))
   {
-    throw UsageError("--fps must be 0 or positive, got " + commandLine.Get("fps"));
+    throw UsageError("--fps must be 0 (the series' times) or 0.001 to 1000000, got " +
+      commandLine.Get("fps"));
   }
 
   const int clusters = commandLine.GetInt("clusters");

@@ -65,6 +65,12 @@ int vtkAnimSegPoseSeriesAlgorithm::GetGlobalNumberOfThreads()
 }
 
 //------------------------------------------------------------------------------
+int vtkAnimSegPoseSeriesAlgorithm::GetMaximumNumberOfThreads()
+{
+  return animseg::MaximumThreadCount;
+}
+
+//------------------------------------------------------------------------------
 int vtkAnimSegPoseSeriesAlgorithm::GetResolvedNumberOfThreads() const
 {
   return animseg::ResolveThreadCount(this->NumberOfThreads);

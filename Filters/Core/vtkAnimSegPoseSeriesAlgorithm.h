@@ -33,7 +33,8 @@ public:
   /**
    * Number of threads of this filter's kernels; 0 (the default) uses the library-wide default
    * (animseg::SetNumberOfThreads, the command line's --threads), which defaults to all cores.
-   * Results are identical for any thread count.
+   * Counts above GetMaximumNumberOfThreads() run that many. Results are identical for any
+   * thread count.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
   vtkGetMacro(NumberOfThreads, int);
@@ -56,6 +57,9 @@ public:
   static void SetGlobalNumberOfThreads(int numberOfThreads);
   static int GetGlobalNumberOfThreads();
   ///@}
+
+  /// The most threads a kernel runs (animseg::MaximumThreadCount); larger counts are clamped.
+  static int GetMaximumNumberOfThreads();
 
   /// Connects a rest pose (a vtkPolyData producer) to port 1, for stages that use one.
   void SetRestPoseConnection(vtkAlgorithmOutput* output);

@@ -13,6 +13,8 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include "animseg/MeshTopology.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -54,7 +56,18 @@ inline vtkDataArray* GetLabelArray(vtkPolyData* pose, int index, const char* nam
   return array;
 }
 
-/// Labels of an array, checking that every value is a non-negative integer.
+/// Renumbers labels whose largest value is not below their count (an array from outside the
+/// pipeline, e.g. ids 0 and 20000000), so that nothing downstream is sized by a label's value.
+inline void CompactSparseLabels(animseg::Labels& labels)
+{
+  if (labels.size() > 0 && labels.maxCoeff() >= labels.size())
+  {
+    animseg::CompactLabels(labels);
+  }
+}
+
+/// Labels of an array, checking that every value is a non-negative integer; sparse ids are
+/// compacted (CompactSparseLabels).
 inline bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const char* name,
   animseg::Labels& labels, std::string& error)
 {
@@ -69,6 +82,7 @@ inline bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const ch
     if (negative == values + n)
     {
       std::copy(values, values + n, labels.data());
+      CompactSparseLabels(labels);
       return true;
     }
   }
@@ -85,6 +99,7 @@ inline bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const ch
     }
     labels[i] = static_cast<int>(x);
   }
+  CompactSparseLabels(labels);
   return true;
 }
 

@@ -1,5 +1,6 @@
 #include "vtkAnimSegBoundaryRefinement.h"
 
+#include "AnimSegLabelArrays.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 
@@ -57,7 +58,13 @@ int vtkAnimSegBoundaryRefinement::ExecuteSeries(
                   << " points");
     return 0;
   }
-  const animseg::Labels labels = vtkAnimSegEigen::ToLabels(array);
+  animseg::Labels labels;
+  std::string error;
+  if (!AnimSegLabelArrays::ToLabels(array, poses[0], 0, this->InputArrayName, labels, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
   const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
   const int threads = this->GetResolvedNumberOfThreads();
   const animseg::PoseList frames = vtkAnimSegEigen::ToPoseList(poses, threads);

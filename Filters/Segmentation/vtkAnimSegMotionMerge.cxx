@@ -1,5 +1,6 @@
 #include "vtkAnimSegMotionMerge.h"
 
+#include "AnimSegLabelArrays.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 
@@ -132,7 +133,12 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
                     << " points");
       return 0;
     }
-    initial = vtkAnimSegEigen::ToLabels(array);
+    std::string error;
+    if (!AnimSegLabelArrays::ToLabels(array, poses[0], 0, this->InputArrayName, initial, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
   }
 
   vtkInternals& cache = *this->Internals;

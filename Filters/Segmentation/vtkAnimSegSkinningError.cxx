@@ -1,5 +1,7 @@
 #include "vtkAnimSegSkinningError.h"
 
+#include "AnimSegLabelArrays.h"
+
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkDataArray.h"
@@ -109,37 +111,14 @@ int vtkAnimSegSkinningError::ExecuteSeries(
   // Labels: the first pose's array.
   vtkPolyData* first = poses[0];
   const vtkIdType n = first->GetNumberOfPoints();
-  vtkDataArray* array = first->GetPointData()->GetArray(this->SegmentArrayName);
-  if (!array)
+  std::string fault;
+  vtkDataArray* array =
+    AnimSegLabelArrays::GetLabelArray(first, 0, this->SegmentArrayName, fault);
+  animseg::Labels labels;
+  if (!array || !AnimSegLabelArrays::ToLabels(array, first, 0, this->SegmentArrayName, labels, fault))
   {
-    vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(first, 0) << " has no point array '"
-                  << this->SegmentArrayName << "' with the segmentation to score");
+    vtkErrorMacro(<< fault);
     return 0;
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro(<< "the segment array '" << this->SegmentArrayName << "' has "
-                  << array->GetNumberOfComponents() << " components, expected 1");
-    return 0;
-  }
-  if (array->GetNumberOfTuples() != n)
-  {
-    vtkErrorMacro(<< "the segment array '" << this->SegmentArrayName << "' has "
-                  << array->GetNumberOfTuples() << " values but the poses have " << n
-                  << " points");
-    return 0;
-  }
-  animseg::Labels labels(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double x = array->GetComponent(i, 0);
-    if (!(x >= 0.0) || x != std::floor(x) || x > 2147483647.0)
-    {
-      vtkErrorMacro(<< "the segment array '" << this->SegmentArrayName << "' has the value " << x
-                    << " at point " << i << " (segment ids must be non-negative integers)");
-      return 0;
-    }
-    labels[i] = static_cast<int>(x);
   }
 
   // Geometry.

@@ -442,6 +442,17 @@ int vtkAnimSegRenderer::Render()
   const int columns =
     this->Columns > 0 ? this->Columns : static_cast<int>(std::ceil(std::sqrt(double(count))));
   const int rows = (count + columns - 1) / columns;
+  const double width = double(columns) * this->PanelSize[0];
+  const double height = double(rows) * this->PanelSize[1];
+  if (this->PanelSize[0] < 1 || this->PanelSize[1] < 1 || width > MAXIMUM_IMAGE_SIDE ||
+    height > MAXIMUM_IMAGE_SIDE)
+  {
+    vtkErrorMacro(<< "the image would be " << width << " x " << height << " pixels (" << columns
+                  << " x " << rows << " panels of " << this->PanelSize[0] << " x "
+                  << this->PanelSize[1] << "); each side must be 1 to " << MAXIMUM_IMAGE_SIDE
+                  << " pixels");
+    return 0;
+  }
   vtkRenderWindow* window = this->GetRenderWindow();
   for (auto& renderer : this->Internal->Renderers)
   {

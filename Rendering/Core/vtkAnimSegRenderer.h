@@ -75,6 +75,9 @@ public:
   vtkGetMacro(Columns, int);
   ///@}
 
+  /// The largest width and height of the whole image, in pixels: Render() fails beyond it.
+  enum { MAXIMUM_IMAGE_SIDE = 8192 };
+
   ///@{
   /// Size of one panel in pixels. Default 400 x 400.
   vtkSetVector2Macro(PanelSize, int);

@@ -11,7 +11,7 @@ foreach(test_source IN LISTS animseg_filter_tests)
     AnimSeg::Core AnimSeg::Segmentation AnimSeg::IO GTest::gtest_main
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
   gtest_discover_tests(Filter${test_name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA}")
+    PROPERTIES LABELS cxx ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA}")
 endforeach()
 target_link_libraries(FilterTestRigFit PRIVATE AnimSeg::IOGLTF VTK::IOGeometry TinyGLTF::TinyGLTF
   Eigen3::Eigen)

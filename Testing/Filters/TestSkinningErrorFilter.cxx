@@ -194,13 +194,61 @@ TEST(SkinningErrorFilter, RejectsBadLabels)
   shortArray->SetName("SegmentId");
   shortArray->SetNumberOfValues(n - 1);
   shortArray->FillValue(0);
-  run(shortArray, "values but the poses have");
+  run(shortArray, "values for");
   vtkNew<vtkIntArray> negative;
   negative->SetName("SegmentId");
   negative->SetNumberOfValues(n);
   negative->FillValue(0);
   negative->SetValue(5, -1);
   run(negative, "at point 5");
+}
+
+TEST(SkinningErrorFilter, SparseIdsAreCompactedAndFractionsRefused)
+{
+  auto source = MakeSource(6);
+  vtkMultiBlockDataSet* input = source->GetOutput();
+  const vtkIdType n = vtkAnimSegPoseSeries::GetPose(input, 0)->GetNumberOfPoints();
+  const animseg::Labels truth = PointLabels(input, 0, "TruePartId");
+  auto score = [&](vtkDataArray* labels, std::string* errorText) {
+    vtkNew<vtkMultiBlockDataSet> series;
+    series->ShallowCopy(input);
+    vtkNew<vtkPolyData> first;
+    first->DeepCopy(vtkAnimSegPoseSeries::GetPose(input, 0));
+    first->GetPointData()->AddArray(labels);
+    series->SetBlock(0, first);
+    vtkNew<vtkAnimSegSkinningError> filter;
+    ErrorCatcher errors(filter);
+    filter->SetInputData(series);
+    filter->SetRestPoseConnection(source->GetRestPoseOutputPort());
+    filter->Update();
+    if (errorText)
+    {
+      *errorText = errors.Text;
+    }
+    return filter->GetERMS();
+  };
+  // The true parts, once as 0..5 and once spread up to 2e9: the same score, no huge allocation.
+  vtkNew<vtkIntArray> dense, sparse;
+  dense->SetName("SegmentId");
+  sparse->SetName("SegmentId");
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    dense->InsertNextValue(truth[i]);
+    sparse->InsertNextValue(truth[i] * 400000000);
+  }
+  const double expected = score(dense, nullptr);
+  EXPECT_GT(expected, 0.0);
+  EXPECT_EQ(score(sparse, nullptr), expected);
+
+  vtkNew<vtkDoubleArray> fractional;
+  fractional->SetName("SegmentId");
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    fractional->InsertNextValue(i == 7 ? 0.5 : truth[i]);
+  }
+  std::string text;
+  EXPECT_EQ(score(fractional, &text), 0.0);
+  EXPECT_NE(text.find("value 0.5 at point 7"), std::string::npos) << text;
 }
 
 TEST(GlobalSegmentationFilter, MethodsConnectedAndShared)

@@ -5,7 +5,7 @@ foreach(test_source IN LISTS animseg_kernel_tests)
   add_executable(Kernel${test_name} "${test_source}" "${CMAKE_CURRENT_SOURCE_DIR}/KernelTestUtilities.h")
   target_link_libraries(Kernel${test_name} PRIVATE AnimSeg::Kernels GTest::gtest_main)
   gtest_discover_tests(Kernel${test_name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA}")
+    PROPERTIES LABELS cxx ENVIRONMENT "ANIMSEG_SHARED_DATA=${ANIMSEG_SHARED_DATA}")
 endforeach()
 
 # The kernel layer must stay free of VTK: any '#include <vtk...>' there fails this test.

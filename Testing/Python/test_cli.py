@@ -247,3 +247,49 @@ def test_benchmark_reports_any_named_animation(animseg_executable, tmp_path):
     missing = run(animseg_executable, "benchmark", "--data", data, "--animations", "elsewhere",
                   "--no-plots", "--output", tmp_path / "none", "--quiet")
     assert missing.returncode == 2 and "expected elsewhere/" in missing.stderr
+
+
+def _vertex_count(executable, animation):
+    info = run(executable, "info", animation, "--quiet")
+    return int(next(l for l in info.stdout.splitlines() if l.startswith("vertices:")).split()[1])
+
+
+def test_out_of_range_numbers_are_one_line_usage_errors(animseg_executable, demo_output, tmp_path):
+    out, _ = demo_output
+    for arguments in (["render", out, "--output", tmp_path / "a.png", "--size", "40000"],
+                      ["rig", out, "--bones", "3", "--output", tmp_path / "r.glb",
+                       "--fps", "1e-300"]):
+        result = run(animseg_executable, *arguments)
+        assert result.returncode == 2, result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert not (tmp_path / "a.png").exists() and not (tmp_path / "r.glb").exists()
+
+
+def test_a_huge_thread_count_is_clamped_and_said(animseg_executable, demo_output, tmp_path):
+    out, _ = demo_output
+    result = run(animseg_executable, "segment", out, "--segments", "3", "--threads", "100000",
+                 "--output", tmp_path / "seg")
+    assert result.returncode == 0, result.stderr
+    assert "warning: --threads 100000" in result.stderr
+
+
+def test_evaluate_compacts_sparse_ids_and_refuses_fractions(animseg_executable, demo_output,
+                                                            tmp_path):
+    out, _ = demo_output
+    n = _vertex_count(animseg_executable, out)
+
+    def evaluate(values):
+        labels = tmp_path / "labels.txt"
+        labels.write_text("\n".join(values) + "\n")
+        return run(animseg_executable, "evaluate", out, labels)
+
+    dense = evaluate(["0" if i < n // 2 else "1" for i in range(n)])
+    sparse = evaluate(["0" if i < n // 2 else "20000000" for i in range(n)])
+    assert dense.returncode == 0 and sparse.returncode == 0, sparse.stderr
+    erms = [next(l for l in r.stdout.splitlines() if l.startswith("E_RMS affine"))
+            for r in (dense, sparse)]
+    assert erms[0] == erms[1]
+    assert "ids up to 20000000" in sparse.stdout
+    for bad in ("0.5", "-1", "99999999999"):
+        result = evaluate([bad] + ["0"] * (n - 1))
+        assert result.returncode == 2 and "is not a segment id" in result.stderr, result.stderr

@@ -41,7 +41,7 @@ def test_write_then_read_round_trip(tmp_path, synthetic):
 
 
 def test_read_errors_name_the_file(tmp_path):
-    with pytest.raises(animseg.series.AnimSegError, match="does not exist"):
+    with pytest.raises(animseg.AnimSegError, match="does not exist"):
         animseg.read(tmp_path / "missing")
 
 
@@ -58,3 +58,54 @@ def test_thread_count_is_global():
         assert animseg.get_number_of_threads() == 1
     finally:
         animseg.set_number_of_threads(before)
+
+
+def test_huge_thread_counts_are_clamped_with_a_warning():
+    before = animseg.get_number_of_threads()
+    most = animseg.vtkAnimSegPoseSeriesAlgorithm.GetMaximumNumberOfThreads()
+    try:
+        with pytest.warns(RuntimeWarning, match="using %d" % most):
+            animseg.set_number_of_threads(100000)
+        assert animseg.get_number_of_threads() == most
+        with pytest.raises(ValueError):
+            animseg.set_number_of_threads(-1)
+    finally:
+        animseg.set_number_of_threads(before)
+
+
+def _failing_segmentations(frames, rest):
+    """Calls that must raise, with the text the error must contain."""
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet, vtkPolyData
+
+    small_rest = vtkPolyData()
+    small_rest.DeepCopy(rest)
+    points = small_rest.GetPoints()
+    points.SetNumberOfPoints(points.GetNumberOfPoints() - 1)
+    nan_series = vtkMultiBlockDataSet()
+    nan_series.SetNumberOfBlocks(frames.GetNumberOfBlocks())
+    for i, pose in enumerate(animseg.poses(frames)):
+        copy = vtkPolyData()
+        copy.DeepCopy(pose)
+        nan_series.SetBlock(i, copy)
+    animseg.poses(nan_series)[3].GetPoints().SetPoint(9, float("nan"), 0.0, 0.0)
+    return [
+        (dict(series=frames, rest=rest, segments=0), animseg.AnimSegError, "NumberOfSegments"),
+        (dict(series=frames, rest=rest, segments=10**6), animseg.AnimSegError, "1000000"),
+        (dict(series=frames, rest=small_rest), animseg.AnimSegError, "points"),
+        (dict(series=nan_series, rest=rest), animseg.AnimSegError, "non-finite"),
+        (dict(series=None), TypeError, "vtkMultiBlockDataSet"),
+        (dict(series=frames, rest="rest.obj"), TypeError, "vtkPolyData"),
+    ]
+
+
+def test_failing_calls_raise_one_line_and_print_nothing(synthetic, capfd):
+    frames, rest, _ = synthetic
+    for arguments, error, text in _failing_segmentations(frames, rest):
+        with pytest.raises(error, match=text) as raised:
+            animseg.segment(**arguments)
+        assert "\n" not in str(raised.value), str(raised.value)
+    with pytest.raises(animseg.AnimSegError, match="does not exist"):
+        animseg.read("nothere")
+    printed = capfd.readouterr()
+    # VTK's own error log is captured into the exceptions.
+    assert "ERROR" not in printed.err and "vtkInformation" not in printed.err, printed.err

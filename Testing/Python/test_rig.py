@@ -6,7 +6,7 @@ import subprocess
 
 import animseg
 import pytest
-from animseg.series import AnimSegError
+from animseg import AnimSegError
 
 
 def run(executable, *args):

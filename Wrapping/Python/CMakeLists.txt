@@ -27,6 +27,7 @@ vtk_module_wrap_python(
 
 set(animseg_python_files
   animseg/__init__.py
+  animseg/errors.py
   animseg/series.py
   animseg/parallel.py
   animseg/pipeline.py

@@ -1,5 +1,6 @@
 #include "animseg/Threads.h"
 
+#include <algorithm>
 #include <atomic>
 
 #include <omp.h>
@@ -23,16 +24,9 @@ int GetNumberOfThreads()
 
 int ResolveThreadCount(int requested)
 {
-  if (requested > 0)
-  {
-    return requested;
-  }
   const int global = GlobalNumberOfThreads;
-  if (global > 0)
-  {
-    return global;
-  }
   const int hardware = omp_get_max_threads();
-  return hardware > 0 ? hardware : 1;
+  const int chosen = requested > 0 ? requested : global > 0 ? global : hardware;
+  return std::max(1, std::min(chosen, MaximumThreadCount));
 }
 } // namespace animseg

@@ -18,8 +18,8 @@ from animseg.AnimSegIOGLTF import *  # noqa: F401,F403
 from animseg.AnimSegRendering import *  # noqa: F401,F403
 from animseg.AnimSegSegmentation import *  # noqa: F401,F403
 
+from animseg.errors import AnimSegError  # noqa: F401
 from animseg.series import (  # noqa: F401
-    AnimSegError,
     get_number_of_threads,
     number_of_poses,
     poses,

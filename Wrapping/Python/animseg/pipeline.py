@@ -6,7 +6,7 @@ from animseg.AnimSegSegmentation import (
     vtkAnimSegSegmentation,
     vtkAnimSegStreamedSegmentation,
 )
-from animseg.series import _update
+from animseg.errors import require_pose, require_series, run_stage
 
 _MODES = {"offline": 0, "realtime": 1, "variable": 2}
 _CLUSTERINGS = {"topdown": 0, "region": 1}
@@ -69,6 +69,8 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
     regrouped last merge and spectral grouping and runs its multi-level cuts for every merge
     tree (``AlternativeGroupings``): never better, a little faster at fine counts.
     """
+    require_series(series)
+    require_pose(rest)
     seg = vtkAnimSegSegmentation()
     _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
                vertex_tree_limit, alternative_groupings)
@@ -83,7 +85,7 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
         painter = vtkAnimSegColorPropagation()
         painter.SetInputConnection(seg.GetOutputPort())
         last = painter
-    _update(last, "segmentation")
+    run_stage(last, "segmentation")
     return last.GetOutputDataObject(0)
 
 
@@ -113,8 +115,8 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     if rest is not None:
         reader.SetRestPoseFileName(str(rest))
     reader.StreamPosesOn()
-    _update(reader, f"reading {path}")  # the first pose and the rest pose only
+    run_stage(reader, f"reading {path}")  # the first pose and the rest pose only
     seg.SetInputConnection(0, reader.GetOutputPort(0))
     seg.SetRestPoseConnection(reader.GetOutputPort(1))
-    _update(seg, "streamed segmentation")
+    run_stage(seg, "streamed segmentation")
     return seg.GetOutputDataObject(0)

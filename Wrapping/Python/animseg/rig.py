@@ -2,7 +2,7 @@
 
 from animseg.AnimSegIOGLTF import vtkAnimSegGLTFRigWriter
 from animseg.AnimSegSegmentation import vtkAnimSegRigFit, vtkAnimSegSegmentation
-from animseg.series import _update
+from animseg.errors import require_pose, require_series, run_stage
 
 
 def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=-1, fps=0.0,
@@ -28,6 +28,8 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
         raise ValueError(f"iterations must be 0 or more, got {iterations}")
     if int(refine_iterations) < 0:
         raise ValueError(f"refine_iterations must be 0 or more, got {refine_iterations}")
+    require_series(series)
+    require_pose(rest)
     fit = vtkAnimSegRigFit()
     if segment_id is None:
         seg = vtkAnimSegSegmentation()
@@ -36,7 +38,7 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
             seg.SetRestPoseData(rest)
         seg.SetNumberOfSegments(int(bones))
         seg.SetNumberOfRefinementIterations(int(refine_iterations))
-        _update(seg, "segmentation")
+        run_stage(seg, "segmentation")
         fit.SetInputDataObject(0, seg.GetOutputDataObject(0))
     else:
         fit.SetInputDataObject(0, series)
@@ -47,11 +49,11 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
     fit.SetMaxInfluences(int(influences))
     fit.SetNumberOfIterations(int(iterations))
     fit.SetRootSegment(int(root))
-    _update(fit, "rig fit")
+    run_stage(fit, "rig fit")
     if output is not None:
         writer = vtkAnimSegGLTFRigWriter()
         writer.SetRigConnection(fit)
         writer.SetFileName(str(output))
         writer.SetFramesPerSecond(float(fps))
-        _update(writer, f"writing {output}")
+        run_stage(writer, f"writing {output}")
     return fit

@@ -1,28 +1,10 @@
 """Reading, writing and inspecting pose series with plain VTK objects."""
 
+import warnings
+
 from animseg.AnimSegCore import vtkAnimSegPoseSeries, vtkAnimSegPoseSeriesAlgorithm
 from animseg.AnimSegIO import vtkAnimSegSequenceReader, vtkAnimSegSeriesWriter
-
-
-class AnimSegError(RuntimeError):
-    """A stage failed; the message is the stage's own error."""
-
-
-def _update(algorithm, what):
-    """Runs `algorithm`, raising AnimSegError with its error message when it fails."""
-    messages = []
-
-    def on_error(caller, event, calldata=None):
-        messages.append(str(calldata) if calldata is not None else "failed")
-
-    on_error.CallDataType = "string0"
-    tag = algorithm.AddObserver("ErrorEvent", on_error)
-    try:
-        algorithm.Update()
-    finally:
-        algorithm.RemoveObserver(tag)
-    if messages:
-        raise AnimSegError(f"{what}: {messages[0]}")
+from animseg.errors import require_pose, require_series, run_stage
 
 
 def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
@@ -39,7 +21,7 @@ def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
     reader.SetFirstFrame(first)
     reader.SetLastFrame(last)
     reader.SetStride(stride)
-    _update(reader, f"reading {path}")
+    run_stage(reader, f"reading {path}")
     frames = reader.GetOutputDataObject(0)
     if with_rest:
         return frames, reader.GetOutputDataObject(1)
@@ -48,12 +30,14 @@ def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
 
 def write(series, directory, rest=None):
     """Writes `series` atomically as ``directory/series.pvd`` plus one .vtp per pose."""
+    require_series(series)
+    require_pose(rest)
     writer = vtkAnimSegSeriesWriter()
     writer.SetInputDataObject(0, series)
     if rest is not None:
         writer.SetInputDataObject(1, rest)
     writer.SetFileName(str(directory))
-    _update(writer, f"writing {directory}")
+    run_stage(writer, f"writing {directory}")
 
 
 def validate(series, rest=None, minimum_poses=1):
@@ -71,7 +55,16 @@ def poses(series):
 
 
 def set_number_of_threads(count):
-    """Library-wide default thread count of every kernel (0: all cores)."""
+    """Library-wide default thread count of every kernel (0: all cores); counts above
+    ``vtkAnimSegPoseSeriesAlgorithm.GetMaximumNumberOfThreads()`` are clamped, with a warning."""
+    count = int(count)
+    if count < 0:
+        raise ValueError(f"the thread count must be 0 (all cores) or positive, got {count}")
+    most = vtkAnimSegPoseSeriesAlgorithm.GetMaximumNumberOfThreads()
+    if count > most:
+        warnings.warn(f"{count} threads is more than the most AnimSeg runs; using {most}",
+                      RuntimeWarning, stacklevel=2)
+        count = most
     vtkAnimSegPoseSeriesAlgorithm.SetGlobalNumberOfThreads(count)
 
 

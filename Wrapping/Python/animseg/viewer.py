@@ -2,7 +2,7 @@
 
 from animseg.AnimSegRendering import vtkAnimSegViewer
 from animseg.AnimSegSegmentation import vtkAnimSegSegmentation
-from animseg.series import _update
+from animseg.errors import require_pose, require_series, run_stage
 
 
 def view(series, rest=None, segments=18, method="default", clusters=0, max_segments=60,
@@ -13,6 +13,8 @@ def view(series, rest=None, segments=18, method="default", clusters=0, max_segme
     With ``screenshot="file.png"`` it renders once off-screen, saves the file and returns the
     viewer instead of entering the event loop (for scripts and tests).
     """
+    require_series(series)
+    require_pose(rest)
     segmentation = vtkAnimSegSegmentation()
     segmentation.SetInputDataObject(0, series)
     if rest is not None:
@@ -23,7 +25,7 @@ def view(series, rest=None, segments=18, method="default", clusters=0, max_segme
         raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
     segmentation.SetNumberOfClusters(int(clusters))
     segmentation.SetNumberOfSegments(int(segments))
-    _update(segmentation, "segmentation")
+    run_stage(segmentation, "segmentation")
 
     viewer = vtkAnimSegViewer()
     viewer.SetInputConnection(segmentation.GetOutputPort())

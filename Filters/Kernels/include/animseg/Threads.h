@@ -8,8 +8,12 @@ namespace animseg
 void SetNumberOfThreads(int numberOfThreads);
 int GetNumberOfThreads();
 
+/// The most threads a kernel runs: larger counts are clamped to it (a runtime asked for
+/// thousands of threads fails to create them).
+constexpr int MaximumThreadCount = 256;
+
 /// The thread count a kernel should use: `requested` when positive, else the global default,
-/// else all hardware threads. Always >= 1.
+/// else all hardware threads; at most MaximumThreadCount. Always >= 1.
 int ResolveThreadCount(int requested);
 } // namespace animseg
 
