@@ -6,4 +6,11 @@ foreach(source IN LISTS class_sources)
   list(APPEND classes "${class}")
 endforeach()
 list(SORT classes)
-vtk_module_add_module(AnimSeg::IO CLASSES ${classes})
+# The output-safety helpers (plain C++, not wrapped): what every writer of AnimSeg, the command
+# line and the other modules use to never remove or overwrite what AnimSeg did not write.
+set(output_safety AnimSegOutputManifest AnimSegOutputMarks AnimSegOutputSafety AnimSegStagedFile
+  AnimSegStagedFolder AnimSegTemporaryRegistry)
+vtk_module_add_module(AnimSeg::IO CLASSES ${classes} NOWRAP_CLASSES ${output_safety}
+  SOURCES AnimSegStagedNames.cxx PRIVATE_HEADERS AnimSegStagedNames.h AnimSegIOUtilities.h)
+# The generator name that marks AnimSeg's files (AnimSegOutputMarks.h).
+vtk_module_definitions(AnimSeg::IO PRIVATE "ANIMSEG_VERSION=\"${PROJECT_VERSION}\"")

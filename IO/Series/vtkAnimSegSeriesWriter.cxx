@@ -1,6 +1,8 @@
 #include "vtkAnimSegSeriesWriter.h"
 
 #include "AnimSegIOUtilities.h"
+#include "AnimSegOutputSafety.h"
+#include "AnimSegStagedFolder.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegPoseStreaming.h"
 #include "vtkAnimSegPoseStreamingExecutive.h"
@@ -25,8 +27,6 @@
 #include "animseg/Threads.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +34,6 @@
 #include <thread>
 #include <vector>
 
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -44,56 +43,6 @@ namespace
 {
 using AnimSegIOUtilities::ErrorCollector;
 using AnimSegIOUtilities::Quote;
-
-/// A name for a new sibling of `target` that does not exist yet.
-fs::path UniqueSibling(const fs::path& target, const char* tag)
-{
-  static std::atomic<unsigned long> counter(0);
-  const auto stamp = static_cast<unsigned long long>(
-    std::chrono::steady_clock::now().time_since_epoch().count());
-  for (int attempt = 0;; ++attempt)
-  {
-    std::ostringstream name;
-    name << "." << target.filename().string() << "." << tag << "-" << ::getpid() << "-"
-         << std::hex << stamp << "-" << counter++;
-    fs::path candidate = target.parent_path() / name.str();
-    std::error_code ec;
-    if (!fs::exists(candidate, ec) || attempt > 100)
-    {
-      return candidate;
-    }
-  }
-}
-
-/// "" when `dir` may be replaced: empty, or only .pvd files, rest.vtp and a frames folder.
-std::string CheckReplaceable(const fs::path& dir)
-{
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; it != end; it.increment(ec))
-  {
-    if (ec)
-    {
-      break;
-    }
-    const std::string name = it->path().filename().string();
-    std::error_code typeEc;
-    const bool isFile = it->is_regular_file(typeEc);
-    const bool isDir = it->is_directory(typeEc);
-    const bool ok = (isFile && it->path().extension() == ".pvd") ||
-      (isFile && name == "rest.vtp") || (isDir && name == "frames");
-    if (!ok)
-    {
-      return Quote(dir.string()) + " exists and does not look like a series folder written by " +
-        "vtkAnimSegSeriesWriter (it holds " + Quote(name) +
-        "); not replacing it: choose another folder or remove it";
-    }
-  }
-  if (ec)
-  {
-    return "cannot list the existing folder " + Quote(dir.string()) + ": " + ec.message();
-  }
-  return std::string();
-}
 
 std::string WritePolyData(
   vtkPolyData* pd, const fs::path& file, int compressor, int compressionLevel)
@@ -209,63 +158,36 @@ std::string CheckRestCarriesCells(vtkDataObject* series, vtkPolyData* rest, cons
   return std::string();
 }
 
+/// The inputs of `poses` and `rest` (vtkAnimSegPoseSeries::GetPoseFileName): each pose's file
+/// and its folder, the rest pose's file.
+AnimSegOutput::InputPaths InputsOf(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+{
+  AnimSegOutput::InputPaths inputs;
+  for (vtkPolyData* pose : poses)
+  {
+    inputs.AddFileAndFolder(vtkAnimSegPoseSeries::GetPoseFileName(pose));
+  }
+  inputs.AddFile(rest ? vtkAnimSegPoseSeries::GetPoseFileName(rest) : std::string());
+  return inputs;
+}
+
 /**
- * A series folder being written (class description, "Atomicity"): the checked target DIR, the
- * temporary sibling folder the files go to, and the swap into place. Unless committed, the
- * temporary folder is removed when the object goes away.
+ * A series folder being written (class description, "Atomicity"): its file names, and the staged
+ * folder (AnimSegStagedFolder) they go to until the swap into place. Unless committed, the staged
+ * folder is removed when the object goes away.
  */
 class StagedSeries
 {
 public:
-  StagedSeries() = default;
-  StagedSeries(const StagedSeries&) = delete;
-  StagedSeries& operator=(const StagedSeries&) = delete;
-  ~StagedSeries() { this->Abort(); }
-
-  /// Checks the target folder `fileName` and its parent (nothing is created); "" or the error.
-  std::string CheckTarget(const std::string& fileName)
+  /// Checks the target folder `fileName` against `inputs` (nothing is created); "" or the error.
+  std::string CheckTarget(const std::string& fileName, const AnimSegOutput::InputPaths& inputs)
   {
-    std::error_code ec;
-    fs::path target = fs::absolute(fs::path(fileName), ec).lexically_normal();
-    if (target.filename().empty())
-    {
-      target = target.parent_path(); // "out/" -> "out"
-    }
-    const fs::path parent = target.parent_path();
-    if (target.filename().empty() || target.filename() == "." || target.filename() == ".." ||
-      parent.empty())
-    {
-      return "cannot write a series to " + Quote(fileName) + ": not a usable folder name";
-    }
-    if (!fs::exists(parent, ec))
-    {
-      return "cannot write series " + Quote(fileName) + ": the parent folder " +
-        Quote(parent.string()) + " does not exist";
-    }
-    if (!fs::is_directory(parent, ec))
-    {
-      return "cannot write series " + Quote(fileName) + ": " + Quote(parent.string()) +
-        " is not a folder";
-    }
-    this->Replacing = fs::exists(target, ec);
-    if (this->Replacing)
-    {
-      if (!fs::is_directory(target, ec))
-      {
-        return Quote(target.string()) + " exists and is not a folder; not replacing it";
-      }
-      const std::string notReplaceable = CheckReplaceable(target);
-      if (!notReplaceable.empty())
-      {
-        return notReplaceable;
-      }
-    }
-    this->Target = target;
-    return std::string();
+    return this->Folder.CheckTarget(fileName, inputs);
   }
 
-  /// Creates the temporary folder (and its frames/) for `poses` poses of series `name`.
-  std::string Create(const std::string& name, size_t poses)
+  /// Creates the staged folder for `poses` poses of series `name` (and a rest pose when
+  /// `withRest`), listing every file in its manifest first.
+  std::string Create(const std::string& name, size_t poses, bool withRest)
   {
     this->Name = name;
     this->Digits = 4;
@@ -273,21 +195,22 @@ public:
     {
       ++this->Digits;
     }
-    std::error_code ec;
-    const fs::path temporary = UniqueSibling(this->Target, "tmp");
-    if (!fs::create_directory(temporary, ec) || ec)
+    std::string error = this->Folder.Create();
+    if (!error.empty())
     {
-      return "cannot write series " + Quote(this->Target.string()) +
-        ": cannot create a folder in " + Quote(this->Target.parent_path().string()) +
-        (ec ? ": " + ec.message() : std::string());
+      return error;
     }
-    this->Temporary = temporary;
-    if (!fs::create_directory(temporary / "frames", ec) || ec)
+    std::vector<std::string> files;
+    for (size_t i = 0; i < poses; ++i)
     {
-      return "cannot create " + Quote((temporary / "frames").string()) +
-        (ec ? ": " + ec.message() : std::string());
+      files.push_back(this->FrameFile(i));
     }
-    return std::string();
+    files.push_back(this->Name + ".pvd");
+    if (withRest)
+    {
+      files.push_back("rest.vtp");
+    }
+    return this->Folder.Declare(files);
   }
 
   /// Name of frame `index` relative to DIR: "frames/NAME_0003.vtp".
@@ -299,13 +222,13 @@ public:
   }
 
   /// Where `relative` (a name relative to DIR) is written now.
-  fs::path Staged(const std::string& relative) const { return this->Temporary / relative; }
+  fs::path Staged(const std::string& relative) const { return this->Folder.StagedPath(relative); }
 
-  const fs::path& GetTarget() const { return this->Target; }
-  fs::path CollectionFile() const { return this->Target / (this->Name + ".pvd"); }
+  fs::path GetTarget() const { return this->Folder.GetTarget(); }
+  fs::path CollectionFile() const { return this->GetTarget() / (this->Name + ".pvd"); }
 
   /// Writes the .pvd (one DataSet per frame, at `times`) and moves the folder into place; "" or
-  /// the error. `warning` receives a message when the earlier DIR could not be deleted.
+  /// the error. `warning` receives a message when the earlier DIR could not be removed.
   std::string Commit(const std::vector<double>& times, std::string& warning)
   {
     const fs::path pvd = this->Staged(this->Name + ".pvd");
@@ -324,61 +247,13 @@ public:
     {
       return "cannot write " + Quote(pvd.string());
     }
-
-    std::error_code ec;
-    const fs::path& target = this->Target;
-    if (this->Replacing)
-    {
-      const fs::path old = UniqueSibling(target, "old");
-      fs::rename(target, old, ec);
-      if (ec)
-      {
-        return "cannot replace " + Quote(target.string()) + ": renaming it aside failed: " +
-          ec.message();
-      }
-      fs::rename(this->Temporary, target, ec);
-      if (ec)
-      {
-        std::error_code back;
-        fs::rename(old, target, back);
-        return "cannot move the new series into " + Quote(target.string()) + ": " +
-          ec.message() + (back ? "; the earlier series is kept as " + Quote(old.string()) : "");
-      }
-      this->Temporary.clear();
-      std::error_code removeEc;
-      fs::remove_all(old, removeEc);
-      if (removeEc)
-      {
-        warning = "wrote " + Quote(target.string()) + " but could not delete the earlier" +
-          " series moved to " + Quote(old.string()) + ": " + removeEc.message();
-      }
-      return std::string();
-    }
-    fs::rename(this->Temporary, target, ec);
-    if (ec)
-    {
-      return "cannot move the new series into " + Quote(target.string()) + ": " + ec.message();
-    }
-    this->Temporary.clear();
-    return std::string();
-  }
-
-  /// Removes the temporary folder, if any (nothing else was touched).
-  void Abort()
-  {
-    if (!this->Temporary.empty())
-    {
-      std::error_code ignored;
-      fs::remove_all(this->Temporary, ignored);
-      this->Temporary.clear();
-    }
+    return this->Folder.Commit(warning);
   }
 
 private:
-  fs::path Target, Temporary;
+  AnimSegStagedFolder Folder{ "series" };
   std::string Name;
   int Digits = 4;
-  bool Replacing = false;
 };
 } // namespace
 
@@ -593,14 +468,14 @@ std::string vtkAnimSegSeriesWriter::WriteSeries(vtkDataObject* series, vtkPolyDa
     }
   }
   StagedSeries& staged = this->Internals->Begin();
-  std::string error = staged.CheckTarget(this->FileName);
+  std::string error = staged.CheckTarget(this->FileName, InputsOf(poses, rest));
   if (error.empty() && !this->WriteFrameCells)
   {
     error = CheckRestCarriesCells(series, rest, "every pose");
   }
   if (error.empty())
   {
-    error = staged.Create(this->SeriesName, poses.size());
+    error = staged.Create(this->SeriesName, poses.size(), rest != nullptr);
   }
   if (!error.empty())
   {
@@ -677,13 +552,20 @@ std::string vtkAnimSegSeriesWriter::WriteStreamedPose(
   vtkInternals& stream = *this->Internals;
   const size_t count = stream.StreamTimes.size();
   const std::string which = "streamed pose " + std::to_string(index) + " of " + std::to_string(count);
+  const std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(series);
+  if (poses.size() != 1 || !poses[0])
+  {
+    return which + ": the input should bring a series of one vtkPolyData pose per update, not " +
+      (poses.size() == 1 ? std::string("a leaf of another type")
+                         : std::to_string(poses.size()) + " leaves");
+  }
   if (index == 0)
   {
     std::string error = CheckNames(this->FileName, this->SeriesName);
     StagedSeries& started = stream.Begin();
     if (error.empty())
     {
-      error = started.CheckTarget(this->FileName);
+      error = started.CheckTarget(this->FileName, InputsOf(poses, rest));
     }
     if (error.empty() && !this->WriteFrameCells && !rest)
     {
@@ -691,7 +573,7 @@ std::string vtkAnimSegSeriesWriter::WriteStreamedPose(
     }
     if (error.empty())
     {
-      error = started.Create(this->SeriesName, count);
+      error = started.Create(this->SeriesName, count, rest != nullptr);
     }
     if (!error.empty())
     {
@@ -699,12 +581,13 @@ std::string vtkAnimSegSeriesWriter::WriteStreamedPose(
     }
   }
   StagedSeries& staged = *stream.Staged;
-  const std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(series);
-  if (poses.size() != 1 || !poses[0])
+  // Each pose's file is known only as it comes: none may lie in the target.
+  const std::string touches = AnimSegOutput::CheckOutputAvoidsInputs(
+    staged.GetTarget().string(), InputsOf(poses, nullptr));
+  if (!touches.empty())
   {
-    return which + ": the input should bring a series of one vtkPolyData pose per update, not " +
-      (poses.size() == 1 ? std::string("a leaf of another type")
-                         : std::to_string(poses.size()) + " leaves");
+    return "cannot write series " + Quote(this->FileName) + ": " + touches +
+      "; choose another folder";
   }
   vtkPolyData* pose = poses[0];
   if (!this->WriteFrameCells)

@@ -12,25 +12,30 @@
  * DIR/NAME.pvd                    the collection: one DataSet per pose, timestep = pose time
  * DIR/frames/NAME_0000.vtp ...    one file per pose, in series order (4 digits or more)
  * DIR/rest.vtp                    the rest pose, only when port 1 has one
+ * DIR/.animseg-manifest           the files above, each listed before it is written
  * ```
  * Each .vtp is binary, compressed (Compressor), appended (raw) data, with every point, cell and
  * field array of the pose; with WriteFrameCells off the frames hold no cells (the rest pose
- * carries them), and PointPrecision may convert the points. The timestep of pose i is vtkAnimSegPoseSeries::GetPoseTime(pose, i); when
- * those times are not strictly increasing the indices 0,1,2.. are written instead (with a
+ * carries them), and PointPrecision may convert the points. The timestep of pose i is
+ * vtkAnimSegPoseSeries::GetPoseTime(pose, i); when those times are not strictly increasing the indices 0,1,2.. are written instead (with a
  * warning), so that the series' order survives any .pvd reader. Times are written with 17
  * significant digits, so they read back exactly. vtkAnimSegSequenceReader reads DIR (or
  * DIR/NAME.pvd) back into the same series and the same rest pose (DIR/rest.vtp is found by its
  * rest-file convention).
  *
- * Atomicity: everything is written into a new hidden folder `.DIR.tmp-*` beside DIR (same
- * parent, hence same file system) and renamed to DIR only once complete. When DIR already
- * exists, it is first renamed aside (`.DIR.old-*`), the new folder renamed in, and only then is
- * the old one deleted; a failure at any step removes the temporary folder and leaves the
- * earlier DIR untouched (renamed back if needed). To avoid deleting unrelated data, an existing
- * DIR is replaced only when it is empty or looks like this writer's output (nothing but `.pvd`
- * files, `rest.vtp` and a `frames` folder); otherwise the write fails. The parent of DIR must
- * exist. Every failure is a vtkErrorMacro naming the path, and Write() returns 0 (also when the
- * input failed to update, so that nothing was written).
+ * Safety (AnimSegStagedFolder.h, AnimSegOutputManifest.h, AnimSegOutputSafety.h): everything is
+ * written into a new hidden folder `.DIR.tmp-*` beside DIR (same parent, hence same file system),
+ * its manifest first, and renamed to DIR only once complete. An existing DIR is replaced only when
+ * it is empty or AnimSeg's own (its manifest lists everything in it, at any depth); a folder
+ * holding anything else, or no manifest, is refused before anything is written, and so is a DIR
+ * that is, lies inside, or contains a file a pose or the rest pose was read from, or the folder
+ * of a pose's file (vtkAnimSegPoseSeries::GetPoseFileName; for a stream, checked as each pose
+ * comes). The earlier DIR is renamed aside (`.DIR.old-*`), the new folder renamed in, and the
+ * old one removed by its manifest; a failure at any step removes the temporary folder and leaves
+ * the earlier DIR untouched. Leftovers of a killed write to DIR (such siblings of a process that
+ * no longer runs, AnimSeg's own by their manifest) are removed by the next write to DIR. The
+ * parent of DIR must exist. Every failure is one vtkErrorMacro line naming the path, and Write()
+ * returns 0 (also when the input failed to update, so that nothing was written).
  *
  * Streaming: when the input advertises time steps (a streaming producer, see
  * vtkAnimSegPoseStreaming, e.g. vtkAnimSegSyntheticAnimationSource with StreamPoses on), Write()

@@ -287,9 +287,11 @@ TEST(SeriesWriter, LayoutAndRoundTrip)
   ASSERT_TRUE(RunAlgorithm(writer, &errors)) << errors;
   EXPECT_EQ(std::string(writer->GetWrittenCollectionFileName()), dir / "out/series.pvd");
 
-  // DIR/series.pvd, DIR/frames/series_NNNN.vtp, DIR/rest.vtp; nothing left beside DIR.
+  // DIR/series.pvd, DIR/frames/series_NNNN.vtp, DIR/rest.vtp and the manifest; nothing left
+  // beside DIR.
   EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
-  EXPECT_EQ(Entries(dir.Path / "out"), (std::vector<std::string>{ "frames", "rest.vtp", "series.pvd" }));
+  EXPECT_EQ(Entries(dir.Path / "out"),
+    (std::vector<std::string>{ ".animseg-manifest", "frames", "rest.vtp", "series.pvd" }));
   EXPECT_EQ(Entries(dir.Path / "out/frames"),
     (std::vector<std::string>{ "series_0000.vtp", "series_0001.vtp", "series_0002.vtp" }));
   {
@@ -482,7 +484,8 @@ TEST(SeriesWriter, ReplacesAnEarlierSeriesCompletely)
   second->SetInputData(MakeSeries(2));
   ASSERT_TRUE(RunAlgorithm(second));
   EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "out" }));
-  EXPECT_EQ(Entries(dir.Path / "out"), (std::vector<std::string>{ "frames", "series.pvd" }));
+  EXPECT_EQ(Entries(dir.Path / "out"),
+    (std::vector<std::string>{ ".animseg-manifest", "frames", "series.pvd" }));
   EXPECT_EQ(Entries(dir.Path / "out/frames").size(), 2u);
   EXPECT_EQ(vtkAnimSegPoseSeries::GetNumberOfPoses(ReadBack(dir / "out")->GetSeriesOutput()), 2);
 }
@@ -651,7 +654,7 @@ TEST(SeriesWriter, StreamedWriteMakesTheSameFiles)
   EXPECT_EQ(streamer->PosesMade, (std::vector<int>{ 0, 1, 2, 3, 4 })); // one pose per update
   EXPECT_EQ(std::string(streamed->GetWrittenCollectionFileName()), dir / "streamed/series.pvd");
   const auto files = FolderFiles(dir.Path / "memory");
-  EXPECT_EQ(files.size(), 7u); // 5 frames, rest.vtp, series.pvd
+  EXPECT_EQ(files.size(), 8u); // 5 frames, rest.vtp, series.pvd, the manifest
   EXPECT_TRUE(files == FolderFiles(dir.Path / "streamed"));
   EXPECT_EQ(Entries(dir.Path), (std::vector<std::string>{ "memory", "streamed" }));
 
