@@ -206,6 +206,12 @@ int vtkAnimSegRigFit::ExecuteSeries(
   AddFieldValue(fieldData, "ScaleFreeERMS", rig.Error.ScaleFreeERMS);
   AddFieldValue(fieldData, "NumberOfBones", rig.NumberOfBones);
   mesh->SetFieldData(fieldData);
+  // The rest pose's source travels along, so that a writer can refuse to overwrite it.
+  const std::string restFile = vtkAnimSegPoseSeries::GetPoseFileName(rest);
+  if (!restFile.empty())
+  {
+    vtkAnimSegPoseSeries::SetPoseFileName(mesh, restFile);
+  }
 
   // Port 1: the bones.
   const int bones = rig.NumberOfBones;

@@ -17,7 +17,8 @@
  *   arrays "JointIndices" (vtkIntArray, 4 components, bone ids, -1 in unused slots),
  *   "JointWeights" (vtkFloatArray, 4 components, >= 0, 0 in unused slots, each tuple sums to 1)
  *   and the SegmentArrayName labels; field data "ERMS", "ScaleFreeERMS" (of the fitted rig,
- *   computed by the skinning-error evaluation code), "NumberOfBones".
+ *   computed by the skinning-error evaluation code), "NumberOfBones", and the rest pose's
+ *   source file when it has one (vtkAnimSegPoseSeries::GetPoseFileName).
  * - port 1 (vtkTable, one row per bone): Bone, Parent (-1 for the root), SegmentId, JointX,
  *   JointY, JointZ (rest position of the joint).
  * - port 2 (vtkTable, one row per bone and frame, bone-major): Bone, Frame, Time (the pose's

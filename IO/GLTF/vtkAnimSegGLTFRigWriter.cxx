@@ -1,5 +1,9 @@
 #include "vtkAnimSegGLTFRigWriter.h"
 
+#include "AnimSegOutputMarks.h"
+#include "AnimSegStagedFile.h"
+#include "vtkAnimSegPoseSeries.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
@@ -16,21 +20,15 @@
 #include <Eigen/Geometry>
 #include <tiny_gltf.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <vector>
-
-#include <unistd.h>
 
 vtkStandardNewMacro(vtkAnimSegGLTFRigWriter);
 
 namespace
 {
-namespace fs = std::filesystem;
-
 std::string Quote(const std::string& s)
 {
   return "'" + s + "'";
@@ -90,13 +88,6 @@ vtkDataArray* TableColumn(vtkTable* table, const char* name, std::string& error)
   return column;
 }
 
-/// A file name next to `target` that no other writer uses.
-fs::path TemporarySibling(const fs::path& target)
-{
-  static std::atomic<int> counter{ 0 };
-  return fs::path(target.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-    std::to_string(counter++));
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -157,6 +148,15 @@ std::string vtkAnimSegGLTFRigWriter::WriteRig(
   if (!mesh || !bones || !transforms)
   {
     return where + "the rest mesh (port 0), bones (port 1) and transforms (port 2) are required";
+  }
+  // Checked before the work: the file may not replace a foreign file or the rest pose's.
+  AnimSegStagedFile output("rig");
+  AnimSegOutput::InputPaths inputs;
+  inputs.AddFile(vtkAnimSegPoseSeries::GetPoseFileName(mesh));
+  const std::string refused = output.CheckTarget(this->FileName, inputs);
+  if (!refused.empty())
+  {
+    return refused;
   }
 
   // --- The mesh and its weights.
@@ -391,7 +391,7 @@ std::string vtkAnimSegGLTFRigWriter::WriteRig(
   // --- The glTF model.
   tinygltf::Model model;
   model.asset.version = "2.0";
-  model.asset.generator = "AnimSeg vtkAnimSegGLTFRigWriter";
+  model.asset.generator = AnimSegOutput::GeneratorName() + " vtkAnimSegGLTFRigWriter"; // the mark
   BufferBuilder buffer(model);
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
@@ -477,37 +477,27 @@ std::string vtkAnimSegGLTFRigWriter::WriteRig(
   model.animations.push_back(animation);
   model.buffers[0].name = "rig";
 
-  // --- Write atomically.
-  const fs::path target(this->FileName);
-  const fs::path temporary = TemporarySibling(target);
+  // --- Write atomically (AnimSegStagedFile.h).
+  const std::string notStaged = output.Create();
+  if (!notStaged.empty())
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    return notStaged;
+  }
+  {
+    std::ofstream out(output.GetStagedFile(), std::ios::binary | std::ios::trunc);
     if (!out)
     {
-      return where + "cannot create a file in " +
-        Quote(target.has_parent_path() ? target.parent_path().string() : std::string(".")) +
-        ": " + std::strerror(errno);
+      return where + "cannot create a file beside it: " + std::strerror(errno);
     }
     tinygltf::TinyGLTF gltf;
     const bool written = gltf.WriteGltfSceneToStream(&model, out, false, true);
     out.flush();
     if (!written || !out)
     {
-      out.close();
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
       return where + "writing the file failed (disk full?)";
     }
   }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec)
-  {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    return where + ec.message();
-  }
-  return std::string();
+  return output.Commit();
 }
 
 //------------------------------------------------------------------------------

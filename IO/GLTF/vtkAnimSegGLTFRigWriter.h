@@ -23,9 +23,13 @@
  * values, seconds) when it is strictly increasing, else frame / 30; FramesPerSecond > 0 gives
  * frame / FramesPerSecond. (A folder of frame files has the frame indices as time values, 1 fps.)
  *
- * The file is written to a temporary sibling and renamed over FileName, so a failure (bad input,
- * an unwritable folder) leaves no file and an existing file untouched; every failure is a
- * vtkErrorMacro naming the path, and Write() returns 0.
+ * The file's asset.generator is "AnimSeg <version> vtkAnimSegGLTFRigWriter", the mark by which
+ * AnimSeg knows its own files (AnimSegOutputMarks.h). The file is written as AnimSegStagedFile.h
+ * says: an existing FileName is replaced only when it carries that mark, and FileName may not be
+ * the rest mesh's source file (vtkAnimSegPoseSeries::GetPoseFileName), both checked before any
+ * work; it is written to a hidden temporary sibling and renamed over FileName, so a failure (bad
+ * input, an unwritable folder) leaves no file and an existing file untouched. Every failure is
+ * one vtkErrorMacro line naming the path, and Write() returns 0.
  */
 #ifndef vtkAnimSegGLTFRigWriter_h
 #define vtkAnimSegGLTFRigWriter_h

@@ -6,4 +6,5 @@ foreach(source IN LISTS class_sources)
   list(APPEND classes "${class}")
 endforeach()
 list(SORT classes)
-vtk_module_add_module(AnimSeg::Rendering CLASSES ${classes})
+vtk_module_add_module(AnimSeg::Rendering CLASSES ${classes}
+  SOURCES AnimSegMarkedPNG.cxx PRIVATE_HEADERS AnimSegMarkedPNG.h)

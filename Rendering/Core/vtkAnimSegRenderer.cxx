@@ -1,5 +1,6 @@
 #include "vtkAnimSegRenderer.h"
 
+#include "AnimSegMarkedPNG.h"
 #include "vtkAnimSegPoseSeries.h"
 
 #include "vtkActor.h"
@@ -12,7 +13,6 @@
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -510,13 +510,16 @@ int vtkAnimSegRenderer::WritePNG(const char* fileName)
   {
     return 0;
   }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(fileName);
-  writer->SetInputData(this->Internal->Image);
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  AnimSegOutput::InputPaths inputs; // a panel's source file is never replaced
+  for (const Internals::Panel& panel : this->Internal->Panels)
   {
-    vtkErrorMacro(<< "could not write '" << fileName << "'");
+    inputs.AddFile(vtkAnimSegPoseSeries::GetPoseFileName(panel.Pose));
+  }
+  const std::string error =
+    AnimSegRendering::WriteMarkedPNG(this->Internal->Image, fileName, inputs);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
     return 0;
   }
   return 1;

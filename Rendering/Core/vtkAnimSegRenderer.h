@@ -141,7 +141,9 @@ public:
   /// The image of the last Render() (RGB, unsigned char), or nullptr before it.
   vtkImageData* GetImage();
 
-  /// Render() and write the image as PNG. Returns 1 on success, 0 on failure.
+  /// Render() and write the image as PNG, marked as AnimSeg's (a tEXt chunk) and atomically; an
+  /// existing file is replaced only when AnimSeg wrote it, never a panel's source file
+  /// (AnimSegStagedFile.h). Returns 1 on success, 0 on failure (a vtkErrorMacro line).
   int WritePNG(const char* fileName);
 
   /// The render window (created on first use).

@@ -1,5 +1,7 @@
 #include "vtkAnimSegViewer.h"
 
+#include "AnimSegMarkedPNG.h"
+
 #include "vtkAnimSegCleaning.h"
 #include "vtkAnimSegColorPropagation.h"
 #include "vtkAnimSegMotionMerge.h"
@@ -17,7 +19,6 @@
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty2D.h"
@@ -833,13 +834,10 @@ int vtkAnimSegViewer::SaveScreenshot(const char* fileName)
     vtkErrorMacro(<< "nothing to save: call Initialize() first");
     return 0;
   }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(fileName);
-  writer->SetInputData(image);
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  const std::string error = AnimSegRendering::WriteMarkedPNG(image, fileName);
+  if (!error.empty())
   {
-    vtkErrorMacro(<< "could not write '" << fileName << "'");
+    vtkErrorMacro(<< error);
     return 0;
   }
   return 1;

@@ -233,7 +233,9 @@ public:
   /// The current image of the window (RGB), or nullptr before Initialize().
   vtkImageData* GetImage();
 
-  /// Writes the current image as PNG. Returns 1 on success.
+  /// Writes the current image as PNG, marked as AnimSeg's (a tEXt chunk) and atomically; an
+  /// existing file is replaced only when AnimSeg wrote it (AnimSegStagedFile.h). Returns 1 on
+  /// success.
   int SaveScreenshot(const char* fileName);
 
   ///@{
