@@ -1,5 +1,7 @@
 #include "CliBenchmarkReport.h"
 
+#include "AnimSegStagedFolder.h"
+
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSegmentation.h"
@@ -47,6 +49,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <map>
@@ -95,6 +98,15 @@ void Check(const animseg::Status& status, const std::string& what)
   if (!status.IsOk())
   {
     throw std::runtime_error(what + ": " + status.Message());
+  }
+}
+
+/// Throws the one-line `error` of a writer step, if any.
+void ThrowIfError(const std::string& error)
+{
+  if (!error.empty())
+  {
+    throw std::runtime_error(error);
   }
 }
 
@@ -236,32 +248,6 @@ private:
   std::vector<std::pair<std::string, Json>> Members;
   std::vector<Json> Items;
 };
-
-void MakeDirectory(const std::string& path)
-{
-  if (path.empty())
-  {
-    return;
-  }
-  struct stat info;
-  if (stat(path.c_str(), &info) == 0)
-  {
-    if (!S_ISDIR(info.st_mode))
-    {
-      throw std::runtime_error("'" + path + "' exists and is not a folder");
-    }
-    return;
-  }
-  const size_t slash = path.find_last_of('/');
-  if (slash != std::string::npos && slash > 0)
-  {
-    MakeDirectory(path.substr(0, slash));
-  }
-  if (mkdir(path.c_str(), 0755) != 0 && stat(path.c_str(), &info) != 0)
-  {
-    throw std::runtime_error("cannot create the folder '" + path + "'");
-  }
-}
 
 bool PathExists(const std::string& path)
 {
@@ -1315,50 +1301,12 @@ PaperStageTimes MeasurePaperStages(
   return t;
 }
 
-int WriteBenchmarkReport(const BenchmarkReportOptions& options)
+/// The PNG plots of the report (none without a display), written where `output` says; their
+/// file names.
+std::vector<std::string> WritePlots(const std::vector<AnimationReport>& reports,
+  const BenchmarkReportOptions& options,
+  const std::function<std::string(const std::string&)>& output)
 {
-  if (options.OutputDirectory.empty())
-  {
-    throw std::runtime_error("no output folder given for the report");
-  }
-  const std::string data = FindSharedDataDirectory(options.DataDirectory);
-  const std::string loadAtStart = LoadAverage();
-  std::vector<AnimationReport> reports;
-  const std::vector<std::string>& names =
-    options.Animations.empty() ? SharedAnimationNames() : options.Animations;
-  for (const std::string& name : names)
-  {
-    const std::string path = data + "/" + name;
-    if (!PathExists(path))
-    {
-      Log(options, "skipping " + name + ": '" + path + "' not found");
-      continue;
-    }
-    Log(options, "reading " + path);
-    BenchmarkAnimation animation;
-    const std::string error =
-      LoadBenchmarkAnimation(name, path, options.NumberOfThreads, animation);
-    if (!error.empty())
-    {
-      throw std::runtime_error(error);
-    }
-    reports.push_back(RunAnimation(animation, options));
-  }
-  if (reports.empty())
-  {
-    std::string expected;
-    for (const std::string& name : names)
-    {
-      expected += (expected.empty() ? "" : " and ") + name + "/";
-    }
-    throw std::runtime_error("no animation found in '" + data + "' (expected " + expected +
-      "; set --data or ANIMSEG_SHARED_DATA, or --animations)");
-  }
-  MakeDirectory(options.OutputDirectory);
-  Log(options, "synthetic animation: ground-truth recovery");
-  const SyntheticResult synthetic = RunSynthetic(options.NumberOfThreads);
-
-  // Plots.
   std::vector<std::string> plots;
   if (options.Plots && !HaveDisplay())
   {
@@ -1369,7 +1317,7 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
     for (const AnimationReport& r : reports)
     {
       const std::string quality = "erms-" + r.Name + ".png";
-      PlotQuality(r.Name, r.Quality, options.OutputDirectory + "/" + quality);
+      PlotQuality(r.Name, r.Quality, output(quality));
       plots.push_back(quality);
     }
     for (const AnimationReport& r : reports)
@@ -1389,7 +1337,7 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
       {
         const std::string file = "stage-times-" + r.Name + ".png";
         PlotBars(r.Name + ": per-stage times of the paper's method (ms)", "milliseconds",
-          categories, series, values, options.OutputDirectory + "/" + file);
+          categories, series, values, output(file));
         plots.push_back(file);
       }
     }
@@ -1425,15 +1373,20 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
       {
         const std::string file = "default-stage-times.png";
         PlotBars("Default method at 18 segments: stage times (ms)", "milliseconds", categories,
-          series, values, options.OutputDirectory + "/" + file);
+          series, values, output(file));
         plots.push_back(file);
       }
     }
   }
 
-  WriteMarkdown(
-    reports, options, plots, loadAtStart, synthetic, options.OutputDirectory + "/report.md");
+  return plots;
+}
 
+/// The figures of report.json.
+Json ReportJson(const std::vector<AnimationReport>& reports, const BenchmarkReportOptions& options,
+  const std::vector<std::string>& plots, const std::string& loadAtStart,
+  const SyntheticResult& synthetic)
+{
   Json root = Json::Object();
   root.Set("threads", animseg::ResolveThreadCount(options.NumberOfThreads));
   root.Set("load_average_at_start", loadAtStart);
@@ -1512,14 +1465,95 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
     plotList.Push(Json::String(p));
   }
   root.Set("plots", plotList);
-  const std::string jsonPath = options.OutputDirectory + "/report.json";
-  std::ofstream json(jsonPath);
+  return root;
+}
+
+/// The animations the report reads: each one's folder (or .pvd) and what it lists.
+AnimSegOutput::InputPaths ReportInputs(const std::string& data, const std::vector<std::string>& names)
+{
+  AnimSegOutput::InputPaths inputs;
+  for (const std::string& name : names)
+  {
+    const std::string path = data + "/" + name;
+    inputs.AddFolder(path);
+    std::vector<std::string> frames;
+    if (vtkAnimSegSequenceReader::ListFrameFiles(path, frames).empty())
+    {
+      for (const std::string& frame : frames)
+      {
+        inputs.AddFileAndFolder(frame);
+      }
+    }
+  }
+  return inputs;
+}
+
+int WriteBenchmarkReport(const BenchmarkReportOptions& options)
+{
+  if (options.OutputDirectory.empty())
+  {
+    throw std::runtime_error("no output folder given for the report");
+  }
+  const std::string data = FindSharedDataDirectory(options.DataDirectory);
+  const std::string loadAtStart = LoadAverage();
+  std::vector<AnimationReport> reports;
+  const std::vector<std::string>& names =
+    options.Animations.empty() ? SharedAnimationNames() : options.Animations;
+  // The folder is checked before any measurement and written atomically (AnimSegStagedFolder.h).
+  AnimSegStagedFolder folder("report");
+  ThrowIfError(folder.CheckTarget(options.OutputDirectory, ReportInputs(data, names)));
+  for (const std::string& name : names)
+  {
+    const std::string path = data + "/" + name;
+    if (!PathExists(path))
+    {
+      Log(options, "skipping " + name + ": '" + path + "' not found");
+      continue;
+    }
+    Log(options, "reading " + path);
+    BenchmarkAnimation animation;
+    const std::string error =
+      LoadBenchmarkAnimation(name, path, options.NumberOfThreads, animation);
+    if (!error.empty())
+    {
+      throw std::runtime_error(error);
+    }
+    reports.push_back(RunAnimation(animation, options));
+  }
+  if (reports.empty())
+  {
+    std::string expected;
+    for (const std::string& name : names)
+    {
+      expected += (expected.empty() ? "" : " and ") + name + "/";
+    }
+    throw std::runtime_error("no animation found in '" + data + "' (expected " + expected +
+      "; set --data or ANIMSEG_SHARED_DATA, or --animations)");
+  }
+  Log(options, "synthetic animation: ground-truth recovery");
+  const SyntheticResult synthetic = RunSynthetic(options.NumberOfThreads);
+  ThrowIfError(folder.Create());
+  auto output = [&folder](const std::string& name) { // listed in the manifest, then written
+    ThrowIfError(folder.Declare({ name }));
+    return folder.StagedPath(name);
+  };
+
+  const std::vector<std::string> plots = WritePlots(reports, options, output);
+  WriteMarkdown(reports, options, plots, loadAtStart, synthetic, output("report.md"));
+  std::ofstream json(output("report.json"));
+  ReportJson(reports, options, plots, loadAtStart, synthetic).Write(json);
+  json << "\n";
+  json.close();
   if (!json)
   {
-    throw std::runtime_error("cannot write '" + jsonPath + "'");
+    throw std::runtime_error("cannot write '" + options.OutputDirectory + "/report.json'");
   }
-  root.Write(json);
-  json << "\n";
+  std::string warning;
+  ThrowIfError(folder.Commit(warning));
+  if (!warning.empty())
+  {
+    Log(options, warning);
+  }
   Log(options, "wrote " + options.OutputDirectory + "/report.md, report.json and " +
       std::to_string(plots.size()) + " plots");
   return static_cast<int>(reports.size());

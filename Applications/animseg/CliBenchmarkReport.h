@@ -98,7 +98,9 @@ struct BenchmarkReportOptions
   /// `animseg synth`, to score the methods beyond the shared data; the paper's and the
   /// prototype's reference figures exist only for the shared ones.
   std::vector<std::string> Animations;
-  std::string OutputDirectory; ///< created when missing
+  /// The report's folder, written atomically with a manifest (AnimSegStagedFolder.h): replaced
+  /// only when absent, empty or written by AnimSeg, never an input; its parent must exist.
+  std::string OutputDirectory;
   std::vector<int> Counts = { 10, 14, 18, 24, 30, 40 };
   int NumberOfThreads = 0;     ///< 0 = library default
   bool Plots = true;           ///< PNG plots (skipped with a message when there is no display)
@@ -106,8 +108,9 @@ struct BenchmarkReportOptions
   std::function<void(const std::string&)> Log;
 };
 
-/// Runs the report on every animation of options.Animations found (missing ones are skipped with
-/// a message) and writes report.md, report.json and the PNGs into OutputDirectory.
+/// Checks OutputDirectory first, runs the report on every animation of options.Animations found
+/// (missing ones are skipped with a message) and writes report.md, report.json and the PNGs into
+/// OutputDirectory.
 /// @return the number of animations reported; throws std::runtime_error on a failure (no data
 ///   found, an unwritable folder, a failing stage).
 int WriteBenchmarkReport(const BenchmarkReportOptions& options);

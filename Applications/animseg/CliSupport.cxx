@@ -1,5 +1,8 @@
 #include "CliSupport.h"
 
+#include "AnimSegOutputMarks.h"
+#include "AnimSegStagedFile.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkExecutive.h"
 #include "vtkLogger.h"
@@ -268,15 +271,21 @@ std::string JsonObject::Text(int indent) const
 
 void JsonObject::Write(const std::string& path) const
 {
-  std::ofstream out(path);
-  if (!out)
+  // The generator member first: the mark by which AnimSeg knows the file as its own.
+  JsonObject marked;
+  marked.Set("generator", AnimSegOutput::GeneratorName());
+  marked.Members.insert(marked.Members.end(), this->Members.begin(), this->Members.end());
+  const std::string text = marked.Text() + "\n";
+  const std::string error = AnimSegOutput::WriteFileAtomically(
+    "report", path, [&text](const std::string& staged) {
+      std::ofstream out(staged, std::ios::binary | std::ios::trunc);
+      out << text;
+      out.close();
+      return out ? std::string() : std::string("the write failed (disk full?)");
+    });
+  if (!error.empty())
   {
-    throw UsageError("cannot write '" + path + "'");
-  }
-  out << this->Text() << "\n";
-  if (!out)
-  {
-    throw UsageError("cannot write '" + path + "'");
+    throw UsageError(error);
   }
 }
 } // namespace animseg_cli

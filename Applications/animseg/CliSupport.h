@@ -52,7 +52,9 @@ public:
   void Set(const std::string& key, const std::vector<double>& values);
   void Set(const std::string& key, const std::vector<JsonObject>& values);
   std::string Text(int indent = 0) const;
-  /// Writes Text() to `path`; throws UsageError naming the path when it cannot.
+  /// Writes Text() to `path` with a first member "generator": "AnimSeg <version>", atomically,
+  /// replacing only a file AnimSeg wrote (AnimSegStagedFile.h); throws UsageError naming the
+  /// path when it cannot.
   void Write(const std::string& path) const;
 
 private:

@@ -32,7 +32,10 @@ int RunBenchmark(const Arguments& arguments)
     "", true);
   commandLine.AddOption("counts", "N", "segment counts of the quality table", "10 14 18 24 30 40",
     true);
-  commandLine.AddOption("output", "REPORT_DIR", "folder of the report (created when missing)");
+  commandLine.AddOption("output", "REPORT_DIR",
+    "folder of the report (checked before any work; replaced atomically, and only when absent, "
+    "empty or written by AnimSeg: its .animseg-manifest lists everything in it; never an "
+    "input)");
   commandLine.AddOption("no-plots", "", "write no PNG plots");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))

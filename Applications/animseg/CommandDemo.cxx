@@ -1,4 +1,5 @@
 // animseg demo: the built-in synthetic animation through the whole default pipeline.
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -40,7 +41,10 @@ int RunDemo(const Arguments& arguments)
     "joints, with known parts), segments it with the default method at its true number of parts, "
     "colours the segments, writes DIR/series.pvd (+ one .vtp per pose and rest.vtp; open it in "
     "ParaView) and prints how well the known parts were recovered.");
-  commandLine.AddOption("output", "DIR", "folder to write", "demo-output");
+  commandLine.AddOption("output", "DIR",
+    "folder to write (replaced atomically, and only when absent, empty or written by AnimSeg: "
+    "its .animseg-manifest lists everything in it)",
+    "demo-output");
   commandLine.AddOption("parts", "P", "rigid parts of the synthetic animation", "10");
   commandLine.AddOption("poses", "K", "frames of the synthetic animation", "24");
   commandLine.AddOption("resolution", "R", "vertices around each limb", "16");
@@ -51,6 +55,7 @@ int RunDemo(const Arguments& arguments)
     return 0;
   }
   ApplyCommonOptions(commandLine);
+  OutputPlan(AnimSegOutput::InputPaths()).Folder("--output", "series", commandLine.Get("output"));
   const auto start = std::chrono::steady_clock::now();
 
   vtkNew<vtkAnimSegSyntheticAnimationSource> source;

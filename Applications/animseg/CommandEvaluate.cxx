@@ -1,5 +1,6 @@
 // animseg evaluate: the skinning error (E_RMS) of any segmentation of an animation.
 #include "CliInput.h"
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -138,13 +139,20 @@ int RunEvaluate(const Arguments& arguments)
     "vertex (.txt)");
   commandLine.AddOption("array", "NAME", "point array holding the segment ids", "SegmentId");
   commandLine.AddOption("smooth", "", "also fit smooth skinning weights and report their error");
-  commandLine.AddOption("json", "FILE", "also write the figures as JSON");
+  commandLine.AddOption("json", "FILE",
+    "also write the figures as JSON (replacing only a report AnimSeg wrote; never an input)");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))
   {
     return 0;
   }
   ApplyCommonOptions(commandLine);
+  if (commandLine.Has("json"))
+  {
+    AnimSegOutput::InputPaths inputs = AnimationInputs(commandLine);
+    AddAnimationInputs(commandLine.Positional("SEGMENTATION"), inputs);
+    OutputPlan(inputs).File("--json", "report", commandLine.Get("json"));
+  }
 
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   vtkMultiBlockDataSet* series = reader->GetSeriesOutput();

@@ -1,5 +1,6 @@
 // animseg render: a contact sheet of a segmentation, saved as PNG.
 #include "CliInput.h"
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -36,7 +37,8 @@ int RunRender(const Arguments& arguments)
     "without, --poses poses of the series side by side, coloured by --array. Needs an X display "
     "(use xvfb-run on a headless machine).");
   AddInputArguments(commandLine);
-  commandLine.AddOption("output", "FILE", "the PNG to write");
+  commandLine.AddOption("output", "FILE",
+    "the PNG to write (replaced atomically, and only when AnimSeg wrote it; never an input)");
   commandLine.AddOption("segments", "N...", "segment counts, one panel each (e.g. 10 18 40)",
     std::string(), true);
   commandLine.AddOption("method", "default|faithful", "segmentation method for --segments", "default");
@@ -62,6 +64,7 @@ int RunRender(const Arguments& arguments)
   {
     throw UsageError("--size must be at least 16 pixels");
   }
+  OutputPlan(AnimationInputs(commandLine)).File("--output", "image", commandLine.Get("output"));
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   vtkNew<vtkAnimSegRenderer> renderer;
   renderer->SetPanelSize(size, size);

@@ -1,5 +1,6 @@
 // animseg rig: segment an animation (the default pipeline) and export a skinning rig as .glb.
 #include "CliInput.h"
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -26,7 +27,8 @@ int RunRig(const Arguments& arguments)
     "one animation of the bones.");
   AddInputArguments(commandLine);
   commandLine.AddOption("bones", "N", "number of bones (= segments), at least 1");
-  commandLine.AddOption("output", "FILE", ".glb file to write (replaced atomically)");
+  commandLine.AddOption("output", "FILE",
+    ".glb file to write (replaced atomically, and only when AnimSeg wrote it; never an input)");
   commandLine.AddOption("influences", "K", "most bones per vertex, 1..4", "4");
   commandLine.AddOption(
     "iterations", "K", "bone/weight alternations after the initial fit (never worse)", "5");
@@ -43,7 +45,9 @@ int RunRig(const Arguments& arguments)
     "without refinement was 2.5 % lower to 11 % higher than with 10 rounds, at about 40 % less "
     "time)",
     "0");
-  commandLine.AddOption("json", "FILE", "also write a machine-readable report of figures and times");
+  commandLine.AddOption("json", "FILE",
+    "also write a machine-readable report of figures and times (replacing only a report AnimSeg "
+    "wrote)");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))
   {
@@ -93,6 +97,13 @@ int RunRig(const Arguments& arguments)
   if (refine < 0)
   {
     throw UsageError("--refine-iters must be 0 or more, got " + std::to_string(refine));
+  }
+
+  OutputPlan outputs(AnimationInputs(commandLine)); // every output checked before any work
+  outputs.File("--output", "rig", commandLine.Get("output"));
+  if (commandLine.Has("json"))
+  {
+    outputs.File("--json", "report", commandLine.Get("json"));
   }
 
   auto reading = std::chrono::steady_clock::now();

@@ -1,10 +1,12 @@
 // animseg segment: the whole pipeline on an animation, written as a .pvd series.
 #include "CliInput.h"
+#include "CliOutputs.h"
 #include "CliParallel.h"
 #include "CliProcess.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
+#include "AnimSegStagedFolder.h"
 #include "vtkAnimSegSegmentation.h"
 #include "vtkAnimSegSequenceReader.h"
 #include "vtkAnimSegSeriesWriter.h"
@@ -190,6 +192,61 @@ private:
   long Printed = -1;
 };
 
+/// Checks --output (a folder of `what`) and --json before any work (CliOutputs.h); returns the
+/// inputs, against which the writers check again.
+AnimSegOutput::InputPaths CheckSegmentOutputs(const CommandLine& commandLine, const char* what)
+{
+  OutputPlan outputs(AnimationInputs(commandLine));
+  outputs.Folder("--output", what, commandLine.Get("output"));
+  if (commandLine.Has("json"))
+  {
+    outputs.File("--json", "report", commandLine.Get("json"));
+  }
+  return outputs.GetInputs();
+}
+
+/// Writes the streamed result as DIR/segmentation.vtp (AnimSegStagedFolder.h); returns the
+/// seconds taken, throws UsageError when it cannot.
+double WriteSegmentationFolder(vtkAlgorithm* segmentation, const std::string& folder,
+  const AnimSegOutput::InputPaths& inputs)
+{
+  const auto start = std::chrono::steady_clock::now();
+  AnimSegStagedFolder staged("segmentation");
+  std::string error = staged.CheckTarget(folder, inputs);
+  if (error.empty())
+  {
+    error = staged.Create();
+  }
+  if (error.empty())
+  {
+    error = staged.Declare({ "segmentation.vtp" });
+  }
+  if (error.empty())
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputConnection(segmentation->GetOutputPort());
+    writer->SetFileName(staged.StagedPath("segmentation.vtp").c_str());
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToLZ4();
+    error = writer->Write() == 1 ? std::string()
+                                 : "cannot write " + (fs::path(folder) / "segmentation.vtp").string();
+  }
+  std::string warning;
+  if (error.empty())
+  {
+    error = staged.Commit(warning);
+  }
+  if (!error.empty())
+  {
+    throw UsageError(error);
+  }
+  if (!warning.empty())
+  {
+    Progress("warning: " + warning);
+  }
+  return SecondsSince(start);
+}
+
 /// `animseg segment --stream`: the poses are read one at a time (vtkAnimSegStreamedSegmentation);
 /// the result is the rest pose with its SegmentId, written as DIR/segmentation.vtp.
 int RunStreamedSegment(const CommandLine& commandLine)
@@ -209,6 +266,7 @@ int RunStreamedSegment(const CommandLine& commandLine)
   // The settings are validated and resolved as for the in-memory run.
   vtkNew<vtkAnimSegSegmentation> settings;
   ConfigureSegmentation(commandLine, settings);
+  const AnimSegOutput::InputPaths inputs = CheckSegmentOutputs(commandLine, "segmentation");
   vtkNew<vtkAnimSegStreamedSegmentation> segmentation;
   segmentation->SetMethod(settings->GetMethod());
   segmentation->SetNumberOfClusters(settings->GetNumberOfClusters());
@@ -249,28 +307,8 @@ int RunStreamedSegment(const CommandLine& commandLine)
   {
     return 0;
   }
-  const fs::path folder = commandLine.Get("output");
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  const fs::path file = folder / "segmentation.vtp";
-  const fs::path partial = folder / ".segmentation.vtp.partial";
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputConnection(segmentation->GetOutputPort());
-  writer->SetFileName(partial.string().c_str());
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToLZ4();
-  const auto writeStart = std::chrono::steady_clock::now();
-  const bool written = writer->Write() == 1;
-  const double writeSeconds = SecondsSince(writeStart);
-  if (written)
-  {
-    fs::rename(partial, file, ec);
-  }
-  if (!written || ec)
-  {
-    fs::remove(partial, ec);
-    throw UsageError("cannot write " + file.string());
-  }
+  const fs::path file = fs::path(commandLine.Get("output")) / "segmentation.vtp";
+  const double writeSeconds = WriteSegmentationFolder(segmentation, commandLine.Get("output"), inputs);
   std::cout << "segments:        " << segmentation->GetReachedSegments() << "\n";
   std::cout << "over-segments:   " << segmentation->GetNumberOfOverSegments() << "\n";
   if (segmentation->GetUsedH() >= 0.0)
@@ -312,14 +350,18 @@ int RunSegment(const Arguments& arguments)
     "pose carrying PoseClusterId (per pose) and SegmentId, plus DIR/rest.vtp. With --stream, "
     "reads one pose at a time and writes DIR/segmentation.vtp (the rest pose with SegmentId).");
   AddInputArguments(commandLine);
-  commandLine.AddOption("output", "DIR", "folder to write (replaced atomically)");
+  commandLine.AddOption("output", "DIR",
+    "folder to write (replaced atomically, and only when absent, empty or written by AnimSeg: "
+    "its .animseg-manifest lists everything in it; never an input or inside an input folder)");
   commandLine.AddOption("stream", "",
     "read the poses one at a time and drop each after its per-pose stages: the faithful method "
     "keeps 4 bytes per vertex per pose (cluster labels), the default method each pose's points "
     "for its motion merge (12 bytes per vertex per pose for float32 files); automatic under "
     "mpirun");
   AddSegmentationOptions(commandLine);
-  commandLine.AddOption("json", "FILE", "also write a machine-readable report of counts and times");
+  commandLine.AddOption("json", "FILE",
+    "also write a machine-readable report of counts and times (replacing only a report AnimSeg "
+    "wrote)");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))
   {
@@ -336,6 +378,7 @@ int RunSegment(const Arguments& arguments)
   }
   vtkNew<vtkAnimSegSegmentation> segmentation;
   ConfigureSegmentation(commandLine, segmentation);
+  CheckSegmentOutputs(commandLine, "series");
 
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   segmentation->SetInputConnection(0, reader->GetOutputPort(0));

@@ -1,4 +1,5 @@
 // animseg synth: a large synthetic animation written to disk one pose at a time.
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -105,7 +106,9 @@ int RunSynth(const Arguments& arguments)
   commandLine.AddOption("vertices", "N",
     "target vertex count: the resolution whose mesh is nearest is used (the counts are printed)");
   commandLine.AddOption("poses", "K", "number of poses, 1..100000");
-  commandLine.AddOption("output", "DIR", "folder to write (replaced atomically)");
+  commandLine.AddOption("output", "DIR",
+    "folder to write (replaced atomically, and only when absent, empty or written by AnimSeg: "
+    "its .animseg-manifest lists everything in it)");
   commandLine.AddOption("parts", "P", "rigid parts: 6..24 for the quadruped, 2..64 for the chain", "10");
   commandLine.AddOption("shape", "quadruped|chain", "the character", "quadruped");
   commandLine.AddOption("noise", "A", "per-vertex noise, relative to the limb radius, in [0, 1]", "0");
@@ -148,6 +151,8 @@ int RunSynth(const Arguments& arguments)
   {
     throw UsageError(chosen.Message());
   }
+
+  OutputPlan(AnimSegOutput::InputPaths()).Folder("--output", "series", commandLine.Get("output"));
 
   vtkNew<vtkAnimSegSyntheticAnimationSource> source;
   source->SetShape(parameters.Shape == animseg::SyntheticShape::Chain

@@ -1,5 +1,6 @@
 // animseg view: the interactive viewer of a segmentation.
 #include "CliInput.h"
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -22,7 +23,8 @@ int RunView(const Arguments& arguments)
   AddSegmentationOptions(commandLine);
   commandLine.AddOption("max-segments", "N", "upper end of the resolution slider", "60");
   commandLine.AddOption("screenshot", "FILE",
-    "render once off-screen, save FILE and exit (for scripts and tests)");
+    "render once off-screen, save FILE (a PNG; replaced only when AnimSeg wrote it, never an "
+    "input) and exit (for scripts and tests)");
   AddCommonOptions(commandLine);
   if (!commandLine.Parse(arguments))
   {
@@ -31,6 +33,11 @@ int RunView(const Arguments& arguments)
   ApplyCommonOptions(commandLine);
   vtkNew<vtkAnimSegSegmentation> segmentation;
   ConfigureSegmentation(commandLine, segmentation);
+  if (commandLine.Has("screenshot"))
+  {
+    OutputPlan(AnimationInputs(commandLine))
+      .File("--screenshot", "image", commandLine.Get("screenshot"));
+  }
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   segmentation->SetInputConnection(0, reader->GetOutputPort(0));
   segmentation->SetRestPoseConnection(reader->GetOutputPort(1));

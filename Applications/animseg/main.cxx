@@ -1,4 +1,5 @@
 // animseg: the command-line front end of the AnimSeg filters.
+#include "CliInterrupts.h"
 #include "CliModules.h"
 #include "CliParallel.h"
 #include "CliSupport.h"
@@ -58,6 +59,7 @@ void PrintUsage(std::ostream& out)
 
 int main(int argc, char* argv[])
 {
+  animseg_cli::HandleInterrupts(); // before any thread starts (MPI, OpenMP, VTK)
   const animseg_cli::ParallelSession parallel(&argc, &argv);
   if (argc < 2)
   {

@@ -73,6 +73,29 @@ std::vector<fs::directory_entry> SortedEntries(const fs::path& dir, std::error_c
   return entries;
 }
 
+/// The first file (in sorted order, at any depth) under `dir`, relative with `prefix`; the first
+/// sub-folder when there are only empty ones; "" when `dir` is empty. What a message names.
+std::string FirstEntryWithin(const fs::path& dir, const std::string& prefix)
+{
+  std::error_code ec;
+  std::string firstFolder;
+  for (const fs::directory_entry& entry : SortedEntries(dir, ec))
+  {
+    const std::string relative = prefix + entry.path().filename().string();
+    if (!fs::is_directory(entry.symlink_status(ec)))
+    {
+      return relative;
+    }
+    const std::string inside = FirstEntryWithin(entry.path(), relative + "/");
+    if (!inside.empty() && inside.back() != '/')
+    {
+      return inside;
+    }
+    firstFolder = firstFolder.empty() ? relative + "/" : firstFolder;
+  }
+  return firstFolder;
+}
+
 /// The first entry under `dir` (relative path `prefix`) that `files` does not account for; ""
 /// when none. A listed name must be a regular file; a folder must hold a listed file.
 std::string FirstForeignEntry(const fs::path& dir, const std::string& prefix,
@@ -96,7 +119,8 @@ std::string FirstForeignEntry(const fs::path& dir, const std::string& prefix,
       const auto inside = files.lower_bound(relative + "/");
       if (inside == files.end() || inside->compare(0, relative.size() + 1, relative + "/") != 0)
       {
-        return relative;
+        const std::string first = FirstEntryWithin(entry.path(), relative + "/");
+        return first.empty() ? relative + "/" : first;
       }
       const std::string foreign = FirstForeignEntry(entry.path(), relative + "/", files, ec);
       if (!foreign.empty() || ec)
@@ -158,11 +182,11 @@ std::string CheckFolderIsOwned(const std::string& folder)
   }
   if (fs::is_symlink(status))
   {
-    return Quote(folder) + " is a symbolic link; not replacing it: remove it or choose another folder";
+    return "it is a symbolic link: not replacing it; remove it or choose another folder";
   }
   if (!fs::is_directory(status))
   {
-    return Quote(folder) + " exists and is not a folder; not replacing it";
+    return "it exists and is not a folder: not replacing it";
   }
   std::vector<fs::directory_entry> entries = SortedEntries(dir, ec);
   if (ec)
@@ -175,23 +199,22 @@ std::string CheckFolderIsOwned(const std::string& folder)
   }
   if (!fs::exists(fs::symlink_status(dir / ManifestFileName(), ec)))
   {
-    return "not replacing " + Quote(folder) + ": it holds " +
-      Quote(entries.front().path().string()) + " and no AnimSeg manifest (" + ManifestFileName() +
-      "), so AnimSeg did not write it; remove the folder or choose another";
+    return "it holds " + Quote((dir / FirstEntryWithin(dir, std::string())).string()) +
+      " and no AnimSeg manifest (" + ManifestFileName() +
+      "), so AnimSeg did not write it: not replacing it; remove the folder or choose another";
   }
   std::set<std::string> files;
   const std::string unreadable = ReadManifest(dir, files);
   if (!unreadable.empty())
   {
-    return "not replacing " + Quote(folder) + ": " + unreadable +
-      "; remove the folder or choose another";
+    return unreadable + ": not replacing the folder; remove it or choose another";
   }
   const std::string foreign = FirstForeignEntry(dir, std::string(), files, ec);
   if (!foreign.empty())
   {
-    return "not replacing " + Quote(folder) + ": it holds " + Quote((dir / foreign).string()) +
-      ", which AnimSeg did not write (its " + ManifestFileName() +
-      " does not list it); remove that or choose another folder";
+    return "it holds " + Quote((dir / foreign).string()) + ", which AnimSeg did not write (its " +
+      ManifestFileName() + " does not list it): not replacing it; remove that or choose another " +
+      "folder";
   }
   return std::string();
 }

@@ -29,8 +29,9 @@ ANIMSEGIO_EXPORT std::string StartManifest(const std::string& folder);
 ANIMSEGIO_EXPORT std::string AppendToManifest(
   const std::string& folder, const std::vector<std::string>& files);
 
-/// "" when `folder` may be replaced: it is absent, empty, or AnimSeg's own. Otherwise one
-/// sentence saying why not, naming the first (in sorted order) entry that AnimSeg did not write.
+/// "" when `folder` may be replaced: it is absent, empty, or AnimSeg's own. Otherwise the reason,
+/// a clause about the folder ("it holds 'DIR/frames/notes.tex', which AnimSeg did not write ...")
+/// naming the first file (in sorted order, at any depth) that AnimSeg did not write.
 ANIMSEGIO_EXPORT std::string CheckFolderIsOwned(const std::string& folder);
 
 /// Removes an own or empty folder as described above; "" on success, else what was left (a

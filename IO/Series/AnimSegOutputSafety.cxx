@@ -45,6 +45,11 @@ std::string ComparablePath(const std::string& path)
   return text;
 }
 
+bool PathIsWithin(const std::string& inner, const std::string& outer)
+{
+  return IsWithin(ComparablePath(inner), ComparablePath(outer));
+}
+
 void InputPaths::AddFile(const std::string& file)
 {
   if (!file.empty())

@@ -39,6 +39,9 @@ ANIMSEGIO_EXPORT std::string CheckOutputAvoidsInputs(
 
 /// `path` absolute, weakly canonical, without a trailing separator (for comparisons).
 ANIMSEGIO_EXPORT std::string ComparablePath(const std::string& path);
+
+/// Whether `inner` is `outer` or lies inside it (comparable paths, component by component).
+ANIMSEGIO_EXPORT bool PathIsWithin(const std::string& inner, const std::string& outer);
 } // namespace AnimSegOutput
 
 #endif

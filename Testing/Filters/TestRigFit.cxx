@@ -31,6 +31,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sys/stat.h>
 
 namespace
@@ -377,29 +378,40 @@ TEST(GLTFRigWriter, FailuresLeaveNoFile)
     EXPECT_FALSE(std::filesystem::exists(dir / "missing-folder"));
   }
   errors.Text.clear();
-  // An existing file survives a failed write (bad input: no weights) untouched.
+  // An earlier rig survives a failed write (bad input: no weights) untouched.
   const std::string file = dir / "rig.glb";
-  {
-    std::ofstream(file) << "previous";
-  }
+  writer->SetFileName(file.c_str());
+  ASSERT_EQ(writer->Write(), 1) << errors.Text;
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string earlier = slurp(file);
   vtkNew<vtkPolyData> bare;
   bare->ShallowCopy(rig->GetRestMesh());
   bare->GetPointData()->RemoveArray("JointWeights");
   writer->SetInputData(0, bare);
-  writer->SetFileName(file.c_str());
   EXPECT_EQ(writer->Write(), 0);
   EXPECT_NE(errors.Text.find("JointWeights"), std::string::npos) << errors.Text;
-  std::ifstream in(file);
-  std::string content;
-  in >> content;
-  EXPECT_EQ(content, "previous");
+  EXPECT_EQ(slurp(file), earlier);
+  // A file AnimSeg did not write is never replaced, whatever the input.
+  errors.Text.clear();
+  writer->SetRigConnection(rig);
+  const std::string foreign = dir / "foreign.glb";
+  {
+    std::ofstream(foreign) << "previous";
+  }
+  writer->SetFileName(foreign.c_str());
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_NE(errors.Text.find("AnimSeg did not write it"), std::string::npos) << errors.Text;
+  EXPECT_EQ(slurp(foreign), "previous");
   int entries = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir.Path))
   {
     (void)entry;
     ++entries;
   }
-  EXPECT_EQ(entries, 1) << "no temporary file left behind";
+  EXPECT_EQ(entries, 2) << "no temporary file left behind";
 }
 
 TEST(RigFitFilter, HorseGallopBeatsSSDRAtTenBones)

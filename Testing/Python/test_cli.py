@@ -206,7 +206,7 @@ def test_synth_streams_a_series_with_the_triangles_in_the_rest_pose(animseg_exec
     vertices, triangles = int(figures["vertices"]), int(figures["triangles"])
     assert abs(vertices - 6000) < 600 and triangles == 2 * vertices - 4
     assert int(figures["poses"]) == 4
-    assert "6 files" in figures["written"] and "series.pvd" in figures["written"]
+    assert "7 files" in figures["written"] and "series.pvd" in figures["written"]  # + manifest
     frames = sorted((out / "frames").iterdir())
     assert [f.name for f in frames] == [f"series_000{k}.vtp" for k in range(4)]
     reader = vtk.vtkXMLPolyDataReader()

@@ -53,5 +53,5 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
         writer.SetRigConnection(fit)
         writer.SetFileName(str(output))
         writer.SetFramesPerSecond(float(fps))
-        _update(writer, f"writing {output}")
+        _update(writer)  # the writer's message names the file
     return fit

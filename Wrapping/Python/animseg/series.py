@@ -1,5 +1,7 @@
 """Reading, writing and inspecting pose series with plain VTK objects."""
 
+import re
+
 from animseg.AnimSegCore import vtkAnimSegPoseSeries, vtkAnimSegPoseSeriesAlgorithm
 from animseg.AnimSegIO import vtkAnimSegSequenceReader, vtkAnimSegSeriesWriter
 
@@ -8,21 +10,39 @@ class AnimSegError(RuntimeError):
     """A stage failed; the message is the stage's own error."""
 
 
-def _update(algorithm, what):
-    """Runs `algorithm`, raising AnimSegError with its error message when it fails."""
+def _one_line(text):
+    """VTK's error text without its "ERROR: In file, line N" line and "vtkClass (0x...): " prefix."""
+    lines = [line for line in str(text).splitlines() if line.strip()]
+    if lines and lines[0].startswith("ERROR: In "):
+        lines = lines[1:]
+    message = " ".join(lines).strip()
+    return re.sub(r"^\w+ \(0x[0-9a-fA-F]+\): ", "", message) or "failed"
+
+
+def _update(algorithm, what=None):
+    """Runs `algorithm` (Write() for a writer, else Update()), raising AnimSegError with its own
+    one-line error message, after "what: " when `what` is given, when it fails."""
     messages = []
 
     def on_error(caller, event, calldata=None):
-        messages.append(str(calldata) if calldata is not None else "failed")
+        messages.append(_one_line(calldata) if calldata is not None else "failed")
+
+    def on_executive_error(caller, event, calldata=None):
+        pass  # "returned failure for request" repeats the algorithm's own error
 
     on_error.CallDataType = "string0"
+    on_executive_error.CallDataType = "string0"
+    executive = algorithm.GetExecutive()
     tag = algorithm.AddObserver("ErrorEvent", on_error)
+    executive_tag = executive.AddObserver("ErrorEvent", on_executive_error)
     try:
-        algorithm.Update()
+        ok = algorithm.Write() if algorithm.IsA("vtkWriter") else algorithm.Update()
     finally:
         algorithm.RemoveObserver(tag)
-    if messages:
-        raise AnimSegError(f"{what}: {messages[0]}")
+        executive.RemoveObserver(executive_tag)
+    if messages or ok == 0:
+        message = messages[0] if messages else "failed"
+        raise AnimSegError(f"{what}: {message}" if what else message)
 
 
 def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
@@ -47,13 +67,17 @@ def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
 
 
 def write(series, directory, rest=None):
-    """Writes `series` atomically as ``directory/series.pvd`` plus one .vtp per pose."""
+    """Writes `series` atomically as ``directory/series.pvd`` plus one .vtp per pose and the
+    manifest ``directory/.animseg-manifest`` (vtkAnimSegSeriesWriter). An existing ``directory``
+    is replaced only when it is empty or AnimSeg wrote it (its manifest lists everything in it),
+    and never when it is, lies in or contains a file or folder the poses were read from; else
+    AnimSegError is raised with the writer's one-line message and nothing is touched."""
     writer = vtkAnimSegSeriesWriter()
     writer.SetInputDataObject(0, series)
     if rest is not None:
         writer.SetInputDataObject(1, rest)
     writer.SetFileName(str(directory))
-    _update(writer, f"writing {directory}")
+    _update(writer)
 
 
 def validate(series, rest=None, minimum_poses=1):
