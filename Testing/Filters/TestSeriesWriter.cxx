@@ -1,5 +1,9 @@
 // Tests of vtkAnimSegSeriesWriter: the folder layout, read -> write -> read round trips
-// (points, connectivity, every array, time values, rest pose), atomic replacement, and errors.
+// (points, connectivity, every array, time values, rest pose), atomic replacement, errors, and
+// the safety of outputs (the manifest, foreign and legacy folders, inputs, killed and interrupted
+// writes).
+#include "AnimSegOutputManifest.h"
+#include "AnimSegTemporaryRegistry.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSequenceReader.h"
 #include "vtkAnimSegSeriesWriter.h"
@@ -41,6 +45,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -927,4 +933,269 @@ TEST(SeriesWriter, AnInputThatFailsWritesNothing)
   EXPECT_FALSE(RunAlgorithm(writer, &errors));
   EXPECT_TRUE(Contains(errors, "nothing was written") && Contains(errors, "the series")) << errors;
   EXPECT_TRUE(Entries(dir.Path).empty());
+}
+
+//------------------------------------------------------------------------------
+// Safety: never delete or overwrite what AnimSeg did not write.
+namespace
+{
+/// Writes `poses` poses (and a rest pose) to `folder`; the writer's errors in `errors`.
+bool WriteSeriesTo(const std::string& folder, int poses = 3, std::string* errors = nullptr,
+  vtkDataObject* series = nullptr)
+{
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(series ? series : MakeSeries(poses).GetPointer());
+  writer->SetRestPoseData(MakeRest());
+  writer->SetFileName(folder.c_str());
+  return RunAlgorithm(writer, errors);
+}
+
+/// The lines of the manifest of `folder` after its first.
+std::set<std::string> ManifestEntries(const fs::path& folder, std::string* firstLine = nullptr)
+{
+  std::ifstream in(folder / ".animseg-manifest");
+  std::string line;
+  std::getline(in, line);
+  if (firstLine)
+  {
+    *firstLine = line;
+  }
+  std::set<std::string> entries;
+  while (std::getline(in, line))
+  {
+    entries.insert(line);
+  }
+  return entries;
+}
+
+/// A process id that no running process has (beyond pid_max).
+long DeadProcessId()
+{
+  long maximum = 4194304;
+  std::ifstream("/proc/sys/kernel/pid_max") >> maximum;
+  return maximum + 1;
+}
+
+/// Every entry of the tree `dir` (files with their bytes, folders and links by name).
+std::map<std::string, std::string> Tree(const fs::path& dir)
+{
+  std::map<std::string, std::string> tree;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+  {
+    const std::string name = fs::relative(entry.path(), dir).string();
+    tree[name] = entry.is_symlink() ? "link" : entry.is_directory() ? "folder"
+                                                                     : Slurp(entry.path().string());
+  }
+  return tree;
+}
+} // namespace
+
+TEST(SeriesWriterSafety, TheManifestListsEveryFileWritten)
+{
+  TempDir dir;
+  std::string errors;
+  ASSERT_TRUE(WriteSeriesTo(dir / "out", 3, &errors)) << errors;
+  std::string first;
+  const std::set<std::string> listed = ManifestEntries(dir.Path / "out", &first);
+  EXPECT_EQ(first.rfind("# AnimSeg output manifest", 0), 0u) << first;
+  std::set<std::string> files;
+  for (const auto& entry : FolderFiles(dir.Path / "out"))
+  {
+    files.insert(entry.first);
+  }
+  files.erase(".animseg-manifest");
+  EXPECT_EQ(listed, files);
+  EXPECT_EQ(listed.size(), 5u); // 3 frames, rest.vtp, series.pvd
+}
+
+TEST(SeriesWriterSafety, AForeignFileAnywhereIsRefusedAndUntouched)
+{
+  for (const std::string foreign : { "notes.txt", "frames/thesis.tex", "mine/deep/data.bin",
+         "frames/series_0000.vtp.bak", "mine/" })
+  {
+    SCOPED_TRACE(foreign);
+    TempDir dir;
+    ASSERT_TRUE(WriteSeriesTo(dir / "out"));
+    const fs::path path = dir.Path / "out" / foreign;
+    fs::create_directories(foreign.back() == '/' ? path : path.parent_path());
+    if (foreign.back() != '/')
+    {
+      std::ofstream(path) << "not AnimSeg's";
+    }
+    const auto before = Tree(dir.Path);
+    std::string errors;
+    EXPECT_FALSE(WriteSeriesTo(dir / "out", 2, &errors));
+    // One line (VTK puts "ERROR: In file, line N\nvtkClass (0x...): " before it).
+    const size_t start = errors.find("): ") + 3;
+    const std::string message = errors.substr(start, errors.find('\n', start) - start);
+    EXPECT_TRUE(Contains(message, (dir.Path / "out" / foreign).string()) &&
+      Contains(message, "AnimSeg did not write")) << errors;
+    EXPECT_EQ(Tree(dir.Path), before); // nothing touched, nothing left beside
+  }
+  // A symbolic link inside is foreign too (its target is never followed).
+  TempDir dir;
+  ASSERT_TRUE(WriteSeriesTo(dir / "out"));
+  std::ofstream(dir / "precious.txt") << "keep";
+  fs::create_symlink(dir.Path / "precious.txt", dir.Path / "out/frames/link.vtp");
+  std::string errors;
+  EXPECT_FALSE(WriteSeriesTo(dir / "out", 2, &errors));
+  EXPECT_TRUE(Contains(errors, "link.vtp")) << errors;
+  EXPECT_EQ(Slurp(dir / "precious.txt"), "keep");
+}
+
+TEST(SeriesWriterSafety, AFolderWithoutManifestIsRefused)
+{
+  TempDir dir;
+  ASSERT_TRUE(WriteSeriesTo(dir / "legacy"));
+  fs::remove(dir.Path / "legacy/.animseg-manifest"); // what an older writer left
+  const auto before = Tree(dir.Path);
+  std::string errors;
+  EXPECT_FALSE(WriteSeriesTo(dir / "legacy", 2, &errors));
+  EXPECT_TRUE(Contains(errors, "no AnimSeg manifest") &&
+    Contains(errors, "remove the folder or choose another")) << errors;
+  EXPECT_EQ(Tree(dir.Path), before);
+  // A manifest that is not AnimSeg's does not make a folder AnimSeg's.
+  std::ofstream(dir / "legacy/.animseg-manifest") << "series.pvd\n";
+  EXPECT_FALSE(WriteSeriesTo(dir / "legacy", 2, &errors));
+  EXPECT_TRUE(Contains(errors, "is not an AnimSeg manifest")) << errors;
+  // Nor does one that lists a path outside the folder.
+  std::ofstream(dir / "legacy/.animseg-manifest") << "# AnimSeg output manifest\n../x\n";
+  EXPECT_FALSE(WriteSeriesTo(dir / "legacy", 2, &errors));
+  EXPECT_TRUE(Contains(errors, "not a file inside the folder")) << errors;
+}
+
+TEST(SeriesWriterSafety, AnOutputTouchingAnInputIsRefused)
+{
+  TempDir dir;
+  ASSERT_TRUE(WriteSeriesTo(dir / "in", 3));
+  fs::create_directory(dir.Path / "parent");
+  fs::create_symlink(dir.Path / "in", dir.Path / "alias");
+  auto reader = ReadBack(dir / "in"); // poses carry their files: in/frames/series_000k.vtp
+  const auto before = Tree(dir.Path / "in");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { dir / "in", "contains the input folder" },
+    { dir / "in/frames", "is the input folder" },
+    { dir / "in/frames/sub", "lies inside the input folder" },
+    { dir / "in/frames/series_0001.vtp", "is the input file" },
+    { dir / "alias", "contains the input folder" },
+    { dir / "parent/../in", "contains the input folder" },
+  };
+  for (const auto& c : cases)
+  {
+    SCOPED_TRACE(c.first);
+    std::string errors;
+    EXPECT_FALSE(WriteSeriesTo(c.first, 3, &errors, reader->GetSeriesOutput()));
+    EXPECT_TRUE(Contains(errors, c.second)) << errors;
+    EXPECT_EQ(Tree(dir.Path / "in"), before);
+  }
+  // The whole parent contains the inputs too.
+  std::string errors;
+  vtkNew<vtkAnimSegSeriesWriter> writer;
+  writer->SetInputData(reader->GetSeriesOutput());
+  writer->SetFileName(dir.Path.string().c_str());
+  EXPECT_FALSE(RunAlgorithm(writer, &errors));
+  EXPECT_TRUE(Contains(errors, "contains the input")) << errors;
+  // The rest pose's file counts as well (its folder does not).
+  vtkNew<vtkAnimSegSeriesWriter> restOnly;
+  restOnly->SetInputData(MakeSeries(2));
+  restOnly->SetRestPoseData(reader->GetRestPoseOutput());
+  restOnly->SetFileName((dir / "in").c_str());
+  EXPECT_FALSE(RunAlgorithm(restOnly, &errors));
+  EXPECT_TRUE(Contains(errors, "contains the input '" + dir / "in/rest.vtp")) << errors;
+  restOnly->SetFileName((dir / "beside").c_str());
+  EXPECT_TRUE(RunAlgorithm(restOnly, &errors)) << errors;
+  // Streamed poses are checked as they come.
+  vtkNew<PoseStreamer> streamer;
+  streamer->Series = reader->GetSeriesOutput();
+  vtkNew<vtkAnimSegSeriesWriter> streamed;
+  streamed->SetInputConnection(streamer->GetOutputPort());
+  streamed->SetFileName((dir / "in").c_str());
+  EXPECT_FALSE(RunAlgorithm(streamed, &errors));
+  EXPECT_TRUE(Contains(errors, "contains the input")) << errors;
+  EXPECT_EQ(Tree(dir.Path / "in"), before);
+}
+
+TEST(SeriesWriterSafety, LeftoversOfAKilledRunAreRemovedByTheNextWrite)
+{
+  TempDir dir;
+  const std::string dead = std::to_string(DeadProcessId());
+  // What a killed write leaves: a staged folder with its manifest and part of its files, and an
+  // earlier output moved aside.
+  const fs::path staged = dir.Path / (".out.tmp-" + dead + "-5f-0");
+  fs::create_directories(staged / "frames");
+  AnimSegOutput::StartManifest(staged.string());
+  AnimSegOutput::AppendToManifest(
+    staged.string(), { "frames/series_0000.vtp", "frames/series_0001.vtp", "series.pvd" });
+  std::ofstream(staged / "frames/series_0000.vtp") << "partial";
+  ASSERT_TRUE(WriteSeriesTo((dir.Path / (".out.old-" + dead + "-5f-1")).string()));
+  // Not removed: a leftover holding a foreign file, one of a running process, another target's.
+  const fs::path foreign = dir.Path / (".out.tmp-" + dead + "-60-2");
+  fs::create_directories(foreign);
+  AnimSegOutput::StartManifest(foreign.string());
+  std::ofstream(foreign / "mine.txt") << "keep";
+  const fs::path running = dir.Path / (".out.tmp-" + std::to_string(::getppid()) + "-61-3");
+  fs::create_directories(running);
+  AnimSegOutput::StartManifest(running.string());
+  const fs::path other = dir.Path / (".other.tmp-" + dead + "-62-4");
+  fs::create_directories(other);
+  AnimSegOutput::StartManifest(other.string());
+
+  std::string errors;
+  ASSERT_TRUE(WriteSeriesTo(dir / "out", 2, &errors)) << errors;
+  std::vector<std::string> kept = { foreign.filename().string(), running.filename().string(),
+    other.filename().string(), "out" };
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(Entries(dir.Path), kept);
+  EXPECT_EQ(Slurp((foreign / "mine.txt").string()), "keep");
+}
+
+TEST(SeriesWriterSafety, AnInterruptedWriteLeavesNoTemporary)
+{
+  // What the command line's signal thread does (CliInterrupts.h), done mid-write by an observer.
+  for (const bool replacing : { false, true })
+  {
+    SCOPED_TRACE(replacing);
+    TempDir dir;
+    if (replacing)
+    {
+      ASSERT_TRUE(WriteSeriesTo(dir / "out", 4));
+    }
+    const auto before = replacing ? Tree(dir.Path) : std::map<std::string, std::string>();
+    vtkNew<vtkAnimSegSeriesWriter> writer;
+    writer->SetInputData(MakeSeries(6));
+    writer->SetNumberOfThreads(1);
+    writer->SetFileName((dir / "out").c_str());
+    int removed = -1;
+    std::vector<std::string> seen;
+    vtkNew<vtkCallbackCommand> interrupt;
+    struct State
+    {
+      int* Removed;
+      std::vector<std::string>* Seen;
+      fs::path Dir;
+    } state{ &removed, &seen, dir.Path };
+    interrupt->SetClientData(&state);
+    interrupt->SetCallback([](vtkObject*, unsigned long, void* data, void* progress) {
+      auto* s = static_cast<State*>(data);
+      const double done = *static_cast<double*>(progress);
+      if (*s->Removed < 0 && done > 0.0 && done < 0.9) // after a first frame, before the .pvd
+      {
+        *s->Seen = Entries(s->Dir);
+        *s->Removed = AnimSegOutput::RemoveRegisteredTemporaries();
+      }
+    });
+    writer->AddObserver(vtkCommand::ProgressEvent, interrupt);
+    std::string errors;
+    EXPECT_FALSE(RunAlgorithm(writer, &errors));
+    EXPECT_EQ(removed, 1);
+    EXPECT_EQ(seen.size(), replacing ? 2u : 1u); // the staged folder existed
+    if (replacing)
+    {
+      EXPECT_EQ(Tree(dir.Path), before);
+    }
+    else
+    {
+      EXPECT_TRUE(Entries(dir.Path).empty());
+    }
+  }
 }
