@@ -1469,7 +1469,8 @@ Json ReportJson(const std::vector<AnimationReport>& reports, const BenchmarkRepo
 }
 
 /// The animations the report reads: each one's folder (or .pvd) and what it lists.
-AnimSegOutput::InputPaths ReportInputs(const std::string& data, const std::vector<std::string>& names)
+AnimSegOutput::InputPaths ReportInputs(
+  const std::string& data, const std::vector<std::string>& names)
 {
   AnimSegOutput::InputPaths inputs;
   for (const std::string& name : names)

@@ -228,8 +228,9 @@ double WriteSegmentationFolder(vtkAlgorithm* segmentation, const std::string& fo
     writer->SetFileName(staged.StagedPath("segmentation.vtp").c_str());
     writer->SetDataModeToAppended();
     writer->SetCompressorTypeToLZ4();
-    error = writer->Write() == 1 ? std::string()
-                                 : "cannot write " + (fs::path(folder) / "segmentation.vtp").string();
+    error = writer->Write() == 1
+      ? std::string()
+      : "cannot write segmentation '" + folder + "': the .vtp writer failed";
   }
   std::string warning;
   if (error.empty())
@@ -308,7 +309,8 @@ int RunStreamedSegment(const CommandLine& commandLine)
     return 0;
   }
   const fs::path file = fs::path(commandLine.Get("output")) / "segmentation.vtp";
-  const double writeSeconds = WriteSegmentationFolder(segmentation, commandLine.Get("output"), inputs);
+  const double writeSeconds =
+    WriteSegmentationFolder(segmentation, commandLine.Get("output"), inputs);
   std::cout << "segments:        " << segmentation->GetReachedSegments() << "\n";
   std::cout << "over-segments:   " << segmentation->GetNumberOfOverSegments() << "\n";
   if (segmentation->GetUsedH() >= 0.0)

@@ -43,8 +43,8 @@ std::string AnimSegStagedFile::CheckReplaceable() const
   }
   if (!fs::is_regular_file(status) || !AnimSegOutput::CarriesGeneratorMark(this->Target))
   {
-    return Quote(this->Given) + " exists and AnimSeg did not write it (it carries no AnimSeg generator mark); "
-      "not replacing it: remove it or choose another file";
+    return Quote(this->Given) + " exists and AnimSeg did not write it (it carries no AnimSeg "
+      "generator mark): not replacing it; remove it or choose another file";
   }
   return std::string();
 }

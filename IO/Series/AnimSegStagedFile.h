@@ -35,8 +35,8 @@ public:
 
   /// Checks the target `file`: a file name in an existing, writable folder; absent or AnimSeg's
   /// (see the class description); touching none of `inputs`. "" or the error.
-  std::string CheckTarget(
-    const std::string& file, const AnimSegOutput::InputPaths& inputs = AnimSegOutput::InputPaths());
+  std::string CheckTarget(const std::string& file,
+    const AnimSegOutput::InputPaths& inputs = AnimSegOutput::InputPaths());
 
   /// Picks and registers the staged file (after CheckTarget); "" or the error.
   std::string Create();

@@ -41,8 +41,8 @@ public:
 
   /// Checks the target folder `folder`: a usable name whose parent is an existing, writable
   /// folder; absent, empty or AnimSeg's own; touching none of `inputs`. "" or the error.
-  std::string CheckTarget(
-    const std::string& folder, const AnimSegOutput::InputPaths& inputs = AnimSegOutput::InputPaths());
+  std::string CheckTarget(const std::string& folder,
+    const AnimSegOutput::InputPaths& inputs = AnimSegOutput::InputPaths());
 
   /// Creates the staged folder and its manifest (after CheckTarget); "" or the error.
   std::string Create();

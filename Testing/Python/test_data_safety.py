@@ -1,4 +1,4 @@
-"""Outputs never delete or overwrite what AnimSeg did not write (the command line and animseg.write).
+"""Outputs never delete or overwrite what AnimSeg did not write (the CLI and animseg.write).
 
 Every refusal must be exit code 2 with one line on stderr, given before any work, and leave every
 input file and every foreign file byte for byte as it was (the trees are hashed before and after).

@@ -11,7 +11,7 @@ class AnimSegError(RuntimeError):
 
 
 def _one_line(text):
-    """VTK's error text without its "ERROR: In file, line N" line and "vtkClass (0x...): " prefix."""
+    """VTK's error text without its "ERROR: In file, line N" line and "vtkClass (0x..): " prefix."""
     lines = [line for line in str(text).splitlines() if line.strip()]
     if lines and lines[0].startswith("ERROR: In "):
         lines = lines[1:]
