@@ -127,6 +127,11 @@ void Progress(const std::string& text)
   }
 }
 
+std::string CollectedError()
+{
+  return TheWindow && !TheWindow->Errors.empty() ? TheWindow->Errors.front() : std::string();
+}
+
 double SecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

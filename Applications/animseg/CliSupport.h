@@ -36,6 +36,10 @@ void Progress(const std::string& text);
 /// UsageError with the stage's own error message when it fails. @return seconds taken.
 double RunStage(vtkAlgorithm* algorithm, const std::string& stage, int port = 0);
 
+/// The first VTK error reported since the last RunStage ("" when none): the message of a call
+/// outside RunStage that failed (e.g. writing an image).
+std::string CollectedError();
+
 /// Seconds since `start`.
 double SecondsSince(std::chrono::steady_clock::time_point start);
 

@@ -128,7 +128,9 @@ int RunRender(const Arguments& arguments)
   }
   if (!renderer->WritePNG(commandLine.Get("output").c_str()))
   {
-    throw UsageError("could not render or write '" + commandLine.Get("output") + "'");
+    const std::string error = CollectedError();
+    throw UsageError(
+      error.empty() ? "could not render or write '" + commandLine.Get("output") + "'" : error);
   }
   std::cout << "written: " << commandLine.Get("output") << " (" << renderer->GetNumberOfPanels()
             << " panels)\n";

@@ -75,7 +75,9 @@ int RunView(const Arguments& arguments)
   {
     if (!viewer->SaveScreenshot(commandLine.Get("screenshot").c_str()))
     {
-      throw UsageError("cannot write '" + commandLine.Get("screenshot") + "'");
+      const std::string error = CollectedError();
+      throw UsageError(
+        error.empty() ? "cannot write '" + commandLine.Get("screenshot") + "'" : error);
     }
     std::cout << viewer->GetStatusText() << "\nwritten: " << commandLine.Get("screenshot") << "\n";
     return 0;

@@ -19,6 +19,8 @@
 #include "RenderingTestUtilities.h"
 
 #include <array>
+#include <fstream>
+#include <iterator>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -262,6 +264,37 @@ TEST(Renderer, ContactSheetOfPoses)
   renderer->GetImage()->GetDimensions(dims);
   EXPECT_EQ(dims[0], 640);
   EXPECT_EQ(dims[1], 120);
+}
+
+TEST(Renderer, WritePNGReplacesOnlyAnimSegsImages)
+{
+  auto series = ColouredGrid(1, 4);
+  vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(series, 0);
+  vtkNew<vtkAnimSegRenderer> renderer;
+  renderer->SetPanelSize(32, 32);
+  renderer->AddPanel(pose, "SegmentColor", "pose");
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string ours = OutputDirectory() + "/TestRendererOwn.png";
+  std::remove(ours.c_str());
+  ASSERT_EQ(renderer->WritePNG(ours.c_str()), 1);
+  EXPECT_NE(slurp(ours).find(std::string("tEXtSoftware\0AnimSeg ", 20)), std::string::npos);
+  ASSERT_EQ(renderer->WritePNG(ours.c_str()), 1); // its own image: replaced
+  const std::string foreign = OutputDirectory() + "/TestRendererForeign.png";
+  std::ofstream(foreign, std::ios::binary) << "not AnimSeg's";
+  renderer->GlobalWarningDisplayOff();
+  EXPECT_EQ(renderer->WritePNG(foreign.c_str()), 0);
+  EXPECT_EQ(slurp(foreign), "not AnimSeg's");
+  // Nor a panel's source file, even one AnimSeg wrote.
+  vtkAnimSegPoseSeries::SetPoseFileName(pose, ours);
+  const std::string before = slurp(ours);
+  EXPECT_EQ(renderer->WritePNG(ours.c_str()), 0);
+  EXPECT_EQ(slurp(ours), before);
+  renderer->GlobalWarningDisplayOn();
+  std::remove(foreign.c_str());
+  std::remove(ours.c_str());
 }
 
 TEST(Renderer, NoPanelIsAnError)
