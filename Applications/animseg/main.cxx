@@ -53,7 +53,12 @@ void PrintUsage(std::ostream& out)
     out << "  " << entry.first << std::string(11 - entry.first.size(), ' ') << entry.second.Summary
         << "\n";
   }
-  out << "\n'animseg <command> --help' describes a command's arguments and options.\n";
+  out << "\n'animseg <command> --help' describes a command's arguments and options.\n"
+         "\nOutputs: every output is checked before any work and written atomically. A folder is "
+         "replaced\nonly when absent, empty or written by AnimSeg (its .animseg-manifest lists "
+         "everything in it),\na single file only when AnimSeg wrote it, and no output may be, "
+         "lie inside or contain an input.\nExit codes: 0 done, 2 bad usage, input or output, 1 "
+         "internal error; Ctrl-C (130) or SIGTERM\n(143) removes the unfinished output.\n";
 }
 } // namespace
 
