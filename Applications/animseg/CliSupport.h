@@ -38,6 +38,10 @@ void Warning(const std::string& text);
 /// UsageError with the stage's own error message when it fails. @return seconds taken.
 double RunStage(vtkAlgorithm* algorithm, const std::string& stage, int port = 0);
 
+/// The first VTK error reported since the last RunStage ("" when none): the message of a call
+/// outside RunStage that failed (e.g. writing an image).
+std::string CollectedError();
+
 /// Seconds since `start`.
 double SecondsSince(std::chrono::steady_clock::time_point start);
 
@@ -54,7 +58,9 @@ public:
   void Set(const std::string& key, const std::vector<double>& values);
   void Set(const std::string& key, const std::vector<JsonObject>& values);
   std::string Text(int indent = 0) const;
-  /// Writes Text() to `path`; throws UsageError naming the path when it cannot.
+  /// Writes Text() to `path` with a first member "generator": "AnimSeg <version>", atomically,
+  /// replacing only a file AnimSeg wrote (AnimSegStagedFile.h); throws UsageError naming the
+  /// path when it cannot.
   void Write(const std::string& path) const;
 
 private:

@@ -1,5 +1,6 @@
 // animseg render: a contact sheet of a segmentation, saved as PNG.
 #include "CliInput.h"
+#include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
 
@@ -36,7 +37,8 @@ int RunRender(const Arguments& arguments)
     "without, --poses poses of the series side by side, coloured by --array. Needs an X display "
     "(use xvfb-run on a headless machine).");
   AddInputArguments(commandLine);
-  commandLine.AddOption("output", "FILE", "the PNG to write");
+  commandLine.AddOption("output", "FILE",
+    "the PNG to write (replaced atomically, and only when AnimSeg wrote it; never an input)");
   commandLine.AddOption("segments", "N...", "segment counts, one panel each (e.g. 10 18 40)",
     std::string(), true);
   commandLine.AddOption("method", "default|faithful", "segmentation method for --segments", "default");
@@ -63,6 +65,7 @@ int RunRender(const Arguments& arguments)
     throw UsageError("--size must be 16 to " + std::to_string(vtkAnimSegRenderer::MAXIMUM_IMAGE_SIDE) +
       " pixels, got " + std::to_string(size));
   }
+  OutputPlan(AnimationInputs(commandLine)).File("--output", "image", commandLine.Get("output"));
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
   vtkNew<vtkAnimSegRenderer> renderer;
   renderer->SetPanelSize(size, size);
@@ -126,7 +129,9 @@ int RunRender(const Arguments& arguments)
   }
   if (!renderer->WritePNG(commandLine.Get("output").c_str()))
   {
-    throw UsageError("could not render or write '" + commandLine.Get("output") + "'");
+    const std::string error = CollectedError();
+    throw UsageError(
+      error.empty() ? "could not render or write '" + commandLine.Get("output") + "'" : error);
   }
   std::cout << "written: " << commandLine.Get("output") << " (" << renderer->GetNumberOfPanels()
             << " panels)\n";

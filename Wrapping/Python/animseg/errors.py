@@ -50,9 +50,10 @@ def _is_executive_echo(message):
     return "returned failure for request" in message
 
 
-def run_stage(algorithm, what):
+def run_stage(algorithm, what=None):
     """Updates `algorithm` (a writer writes), raising AnimSegError with the first error of any
-    stage of its pipeline. VTK's own error output during the run is captured, not printed."""
+    stage of its pipeline, after "what: " when `what` is given. VTK's own error output during
+    the run is captured, not printed."""
     messages = []
 
     def on_error(caller, event, calldata=None):
@@ -82,6 +83,8 @@ def run_stage(algorithm, what):
             if not _is_executive_echo(entry):
                 errors.append(_clean(entry))
         elif "Warning" in entry:
-            warnings.warn(f"{what}: {_clean(entry)}", RuntimeWarning, stacklevel=3)
+            prefix = f"{what}: " if what else ""
+            warnings.warn(prefix + _clean(entry), RuntimeWarning, stacklevel=3)
     if errors or not succeeded:
-        raise AnimSegError(f"{what}: {errors[0] if errors else 'failed'}")
+        message = errors[0] if errors else "failed"
+        raise AnimSegError(f"{what}: {message}" if what else message)

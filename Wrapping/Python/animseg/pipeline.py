@@ -69,11 +69,11 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
     regrouped last merge and spectral grouping and runs its multi-level cuts for every merge
     tree (``AlternativeGroupings``): never better, a little faster at fine counts.
     """
-    require_series(series)
-    require_pose(rest)
     seg = vtkAnimSegSegmentation()
     _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
                vertex_tree_limit, alternative_groupings)
+    require_series(series)
+    require_pose(rest)
     seg.SetOverSegmentationMode(_choice("mode", mode, _MODES))
     seg.SetFeature(_choice("feature", feature, _FEATURES))
     seg.SetUsePoseStage(bool(pose_stage))

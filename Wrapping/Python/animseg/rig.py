@@ -55,5 +55,5 @@ def rig(series, bones, output=None, rest=None, influences=4, iterations=5, root=
         writer.SetRigConnection(fit)
         writer.SetFileName(str(output))
         writer.SetFramesPerSecond(float(fps))
-        run_stage(writer, f"writing {output}")
+        run_stage(writer)  # the writer's message names the file
     return fit

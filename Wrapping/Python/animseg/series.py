@@ -29,7 +29,11 @@ def read(path, rest=None, with_rest=False, first=0, last=-1, stride=1):
 
 
 def write(series, directory, rest=None):
-    """Writes `series` atomically as ``directory/series.pvd`` plus one .vtp per pose."""
+    """Writes `series` atomically as ``directory/series.pvd`` plus one .vtp per pose and the
+    manifest ``directory/.animseg-manifest`` (vtkAnimSegSeriesWriter). An existing ``directory``
+    is replaced only when it is empty or AnimSeg wrote it (its manifest lists everything in it),
+    and never when it is, lies in or contains a file or folder the poses were read from; else
+    AnimSegError is raised with the writer's one-line message and nothing is touched."""
     require_series(series)
     require_pose(rest)
     writer = vtkAnimSegSeriesWriter()
@@ -37,7 +41,7 @@ def write(series, directory, rest=None):
     if rest is not None:
         writer.SetInputDataObject(1, rest)
     writer.SetFileName(str(directory))
-    run_stage(writer, f"writing {directory}")
+    run_stage(writer)  # the writer's message names the folder
 
 
 def validate(series, rest=None, minimum_poses=1):
