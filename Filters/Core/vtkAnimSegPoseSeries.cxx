@@ -136,16 +136,32 @@ bool SameTriangles(vtkPolyData* a, vtkPolyData* b)
   return true;
 }
 
-/// Geometry checks of one pose: finite coordinates and no zero-area triangle.
-/// Zero area means |cross| <= 1e-12 * (squared bounding-box diagonal): below double rounding
-/// of the coordinates' magnitude, so no real triangle is rejected. Reads the coordinate and
-/// connectivity arrays directly (this runs on every pose of every stage's input).
+/// True when the triangle (a, b, c) has no area: |cross| <= 1e-12 * (its longest edge)^2, which
+/// holds for coincident or collinear corners (up to double rounding) and depends on the triangle
+/// alone, so that a far vertex elsewhere in the mesh does not make small triangles "zero area".
+template <class Coordinate>
+bool HasZeroArea(const Coordinate* a, const Coordinate* b, const Coordinate* c)
+{
+  double u[3], v[3], e[3], w[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    u[k] = static_cast<double>(b[k]) - static_cast<double>(a[k]);
+    v[k] = static_cast<double>(c[k]) - static_cast<double>(a[k]);
+    e[k] = v[k] - u[k];
+  }
+  vtkMath::Cross(u, v, w);
+  const double longest2 =
+    std::max({ vtkMath::Dot(u, u), vtkMath::Dot(v, v), vtkMath::Dot(e, e) });
+  return vtkMath::Norm(w) <= 1e-12 * longest2;
+}
+
+/// Geometry checks of one pose: finite coordinates and no zero-area triangle (HasZeroArea). The
+/// triangles' ids are in range (CheckStructure ran first). Reads the coordinate and connectivity
+/// arrays directly (this runs on every pose of every stage's input).
 template <class Coordinate, class Index>
 std::string CheckGeometryOf(const Coordinate* xyz, vtkIdType numberOfPoints, const Index* triangles,
   vtkIdType numberOfTriangles, const std::string& name)
 {
-  double lower[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double upper[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
   for (vtkIdType i = 0; i < numberOfPoints; ++i)
   {
     const Coordinate* p = xyz + 3 * i;
@@ -156,29 +172,11 @@ std::string CheckGeometryOf(const Coordinate* xyz, vtkIdType numberOfPoints, con
           << ", " << p[2] << ")";
       return msg.str();
     }
-    for (int c = 0; c < 3; ++c)
-    {
-      lower[c] = std::min(lower[c], static_cast<double>(p[c]));
-      upper[c] = std::max(upper[c], static_cast<double>(p[c]));
-    }
   }
-  const double diagonal2 = (upper[0] - lower[0]) * (upper[0] - lower[0]) +
-    (upper[1] - lower[1]) * (upper[1] - lower[1]) + (upper[2] - lower[2]) * (upper[2] - lower[2]);
-  const double tolerance = 1e-12 * diagonal2;
   for (vtkIdType cell = 0; cell < numberOfTriangles; ++cell)
   {
     const Index* ids = triangles + 3 * cell;
-    const Coordinate* a = xyz + 3 * ids[0];
-    const Coordinate* b = xyz + 3 * ids[1];
-    const Coordinate* c = xyz + 3 * ids[2];
-    double u[3], v[3], w[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      u[k] = static_cast<double>(b[k]) - static_cast<double>(a[k]);
-      v[k] = static_cast<double>(c[k]) - static_cast<double>(a[k]);
-    }
-    vtkMath::Cross(u, v, w);
-    if (vtkMath::Norm(w) <= tolerance)
+    if (HasZeroArea(xyz + 3 * ids[0], xyz + 3 * ids[1], xyz + 3 * ids[2]))
     {
       std::ostringstream msg;
       msg << name << ": triangle " << cell << " (vertices " << ids[0] << ", " << ids[1] << ", "
@@ -306,7 +304,55 @@ vtkIdType FirstUnusedVertex(vtkPolyData* pose)
   return -1;
 }
 
-std::string CheckStructure(vtkPolyData* pose, vtkPolyData* reference, const std::string& name)
+/// True when the offsets of the triangle array of `pose` (all of them triangles, see
+/// AllTriangles) describe its connectivity array: they start at 0 and it holds 3 ids per triangle.
+bool OffsetsMatchConnectivity(vtkPolyData* pose)
+{
+  vtkCellArray* polys = pose->GetPolys();
+  return polys->GetOffsetsArray()->GetComponent(0, 0) == 0.0 &&
+    polys->GetNumberOfConnectivityIds() == 3 * polys->GetNumberOfCells();
+}
+
+/// "" when every point id of the triangles of `pose` is in [0, number of points), else the fault.
+/// Everything after the structural checks (the geometry checks, every kernel) reads coordinates
+/// by these ids.
+std::string CheckTriangleIds(vtkPolyData* pose, const std::string& name)
+{
+  vtkCellArray* polys = pose->GetPolys();
+  const vtkIdType triangles = polys->GetNumberOfCells();
+  const vtkIdType points = pose->GetNumberOfPoints();
+  auto firstOutOfRange = [points, triangles](const auto* ids) {
+    for (vtkIdType i = 0; i < 3 * triangles; ++i)
+    {
+      if (ids[i] < 0 || ids[i] >= points)
+      {
+        return i;
+      }
+    }
+    return vtkIdType(-1);
+  };
+  const vtkIdType bad = polys->IsStorage64Bit()
+    ? firstOutOfRange(polys->GetConnectivityArray64()->GetPointer(0))
+    : firstOutOfRange(polys->GetConnectivityArray32()->GetPointer(0));
+  if (bad < 0)
+  {
+    return std::string();
+  }
+  vtkDataArray* ids = polys->GetConnectivityArray();
+  const vtkIdType cell = bad / 3;
+  std::ostringstream msg;
+  msg << name << ": triangle " << cell << " (vertices " << ids->GetComponent(3 * cell, 0) << ", "
+      << ids->GetComponent(3 * cell + 1, 0) << ", " << ids->GetComponent(3 * cell + 2, 0)
+      << ") refers to vertex " << ids->GetComponent(bad, 0) << ", but the pose has " << points
+      << " vertices (ids 0 to " << points - 1 << ")";
+  return msg.str();
+}
+
+/// The structural checks of `pose` (named `name`) against `reference` (named `referenceName`;
+/// null for the first pose, whose triangle ids are then checked: the other poses and the rest
+/// pose must have its point count and triangles, so their ids are in range too).
+std::string CheckStructure(vtkPolyData* pose, vtkPolyData* reference, const std::string& name,
+  const std::string& referenceName)
 {
   const vtkIdType points = pose->GetNumberOfPoints();
   if (points == 0 || !pose->GetPoints())
@@ -316,7 +362,8 @@ std::string CheckStructure(vtkPolyData* pose, vtkPolyData* reference, const std:
   if (reference && points != reference->GetNumberOfPoints())
   {
     std::ostringstream msg;
-    msg << name << " has " << points << " points, pose 0 has " << reference->GetNumberOfPoints();
+    msg << name << " has " << points << " points, " << referenceName << " has "
+        << reference->GetNumberOfPoints();
     return msg.str();
   }
   vtkIdType badCell = -1;
@@ -328,14 +375,22 @@ std::string CheckStructure(vtkPolyData* pose, vtkPolyData* reference, const std:
            "with vtkTriangleFilter)";
     return msg.str();
   }
-  if (pose->GetNumberOfPolys() == 0)
+  if (pose->GetNumberOfPolys() < 1)
   {
     return name + " has no triangles";
   }
-  if (reference && !SameTriangles(pose, reference))
+  if (!OffsetsMatchConnectivity(pose))
   {
-    return name + ": connectivity differs from pose 0 (every pose must have the same triangles "
-                  "in the same order)";
+    return name + ": malformed triangle array (its offsets do not match its connectivity)";
+  }
+  if (!reference)
+  {
+    return CheckTriangleIds(pose, name);
+  }
+  if (!SameTriangles(pose, reference))
+  {
+    return name + ": connectivity differs from " + referenceName +
+      " (every pose must have the same triangles in the same order)";
   }
   return std::string();
 }
@@ -410,9 +465,11 @@ std::string vtkAnimSegPoseSeries::DescribePose(vtkPolyData* pose, int index)
   return name.str();
 }
 
-//------------------------------------------------------------------------------
-std::string vtkAnimSegPoseSeries::Validate(
-  vtkDataObject* series, vtkPolyData* rest, int minimumPoses, bool checkGeometry)
+namespace
+{
+/// The checks of Validate on the tree itself: `poses` receives its leaves, all vtkPolyData.
+std::string CollectPosesToCheck(
+  vtkDataObject* series, int minimumPoses, std::vector<vtkPolyData*>& poses)
 {
   if (!series)
   {
@@ -436,7 +493,6 @@ std::string vtkAnimSegPoseSeries::Validate(
         << ", this stage needs at least " << minimumPoses;
     return msg.str();
   }
-  std::vector<vtkPolyData*> poses;
   for (size_t i = 0; i < leaves.size(); ++i)
   {
     auto* pose = vtkPolyData::SafeDownCast(leaves[i].Data);
@@ -453,13 +509,21 @@ std::string vtkAnimSegPoseSeries::Validate(
     }
     poses.push_back(pose);
   }
+  return std::string();
+}
+
+/// The checks of Validate on the poses (named from "pose `firstIndex`" on) and `rest`.
+std::string CheckPoses(
+  const std::vector<vtkPolyData*>& poses, int firstIndex, vtkPolyData* rest, bool checkGeometry)
+{
   vtkPolyData* reference = poses[0];
+  const std::string referenceName = "pose " + std::to_string(firstIndex);
   const int count = static_cast<int>(poses.size());
   std::vector<std::string> names(poses.size()), faults(poses.size());
   for (int i = 0; i < count; ++i)
   {
-    names[i] = DescribePose(poses[i], i);
-    faults[i] = CheckStructure(poses[i], i == 0 ? nullptr : reference, names[i]);
+    names[i] = vtkAnimSegPoseSeries::DescribePose(poses[i], firstIndex + i);
+    faults[i] = CheckStructure(poses[i], i == 0 ? nullptr : reference, names[i], referenceName);
     if (!faults[i].empty())
     {
       return faults[i];
@@ -485,14 +549,14 @@ std::string vtkAnimSegPoseSeries::Validate(
   if (unused >= 0)
   {
     std::ostringstream msg;
-    msg << DescribePose(reference, 0) << ": vertex " << unused
+    msg << names[0] << ": vertex " << unused
         << " is used by no triangle (remove unused vertices, e.g. with vtkCleanPolyData)";
     return msg.str();
   }
   if (rest)
   {
-    const std::string name = DescribePose(rest, -1);
-    std::string fault = CheckStructure(rest, reference, name);
+    const std::string name = vtkAnimSegPoseSeries::DescribePose(rest, -1);
+    std::string fault = CheckStructure(rest, reference, name, referenceName);
     if (fault.empty())
     {
       fault = CheckGeometry(rest, name);
@@ -503,6 +567,30 @@ std::string vtkAnimSegPoseSeries::Validate(
     }
   }
   return std::string();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegPoseSeries::Validate(
+  vtkDataObject* series, vtkPolyData* rest, int minimumPoses, bool checkGeometry)
+{
+  std::vector<vtkPolyData*> poses;
+  const std::string fault = CollectPosesToCheck(series, minimumPoses, poses);
+  return fault.empty() ? CheckPoses(poses, 0, rest, checkGeometry) : fault;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegPoseSeries::ValidateStreamedPose(
+  vtkDataObject* series, vtkPolyData* rest, int index)
+{
+  std::vector<vtkPolyData*> poses;
+  std::string fault = CollectPosesToCheck(series, 1, poses);
+  if (fault.empty() && poses.size() != 1)
+  {
+    fault = "pose " + std::to_string(index) + ": the input gave " + std::to_string(poses.size()) +
+      " poses for one requested time (is it a streaming producer?)";
+  }
+  return fault.empty() ? CheckPoses(poses, index, rest, true) : fault;
 }
 
 //------------------------------------------------------------------------------

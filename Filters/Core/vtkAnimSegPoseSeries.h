@@ -59,15 +59,23 @@ public:
   /**
    * Checks a pose series and returns "" when it is valid, else one message naming the first
    * fault found: not a tree, empty series, fewer than `minimumPoses` poses, a leaf that is not
-   * vtkPolyData, a point-count mismatch, connectivity differing from pose 0, non-triangle cells,
-   * NaN/Inf coordinates, zero-area triangles, unused vertices. `rest`, when given, is checked
-   * against the series the same way and named "rest pose". With `checkGeometry` false only the
-   * structure is checked (counts, connectivity, cell types), which is O(1) per pose when the poses
-   * share their cell arrays.
+   * vtkPolyData, a point-count mismatch, non-triangle cells, a malformed triangle array or a
+   * triangle whose point id is outside the pose's points, connectivity differing from pose 0,
+   * NaN/Inf coordinates, zero-area triangles (|cross| <= 1e-12 * (longest edge)^2: coincident or
+   * collinear corners), unused vertices. `rest`, when given, is checked against the series the
+   * same way and named "rest pose". With `checkGeometry` false only the structure is checked
+   * (counts, cell types, point ids, connectivity): nothing that reads coordinates by index.
    */
   static std::string Validate(vtkDataObject* series, vtkPolyData* rest = nullptr,
     int minimumPoses = 1, bool checkGeometry = true);
   ///@}
+
+  /**
+   * Validate() for one pose of an animation streamed pose by pose: `series` must hold that one
+   * pose, which is checked against `rest` with the same checks (geometry included) and the same
+   * messages as in Validate(), naming it "pose `index`".
+   */
+  static std::string ValidateStreamedPose(vtkDataObject* series, vtkPolyData* rest, int index);
 
   /// "pose 3 ('0004.obj')" or "pose 3" when the file is unknown; "rest pose" for index -1.
   static std::string DescribePose(vtkPolyData* pose, int index);
