@@ -641,24 +641,11 @@ void vtkAnimSegStreamedSegmentation::EndLoop(vtkInformation* request)
 }
 
 //------------------------------------------------------------------------------
-bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, vtkPolyData* rest, int index)
+bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, int index)
 {
   vtkInternals& in = *this->Internals;
   const int count = static_cast<int>(in.Times.size());
-  if (vtkAnimSegPoseSeries::GetNumberOfPoses(input) != 1)
-  {
-    vtkErrorMacro(<< "pose " << index << ": the input gave "
-                  << vtkAnimSegPoseSeries::GetNumberOfPoses(input)
-                  << " poses for one requested time (is it a streaming producer?)");
-    return false;
-  }
   vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(input, 0);
-  const std::string fault = vtkAnimSegPoseSeries::Validate(input, rest, 1, false);
-  if (!fault.empty())
-  {
-    vtkErrorMacro(<< "pose " << index << " of " << count << ": " << fault);
-    return false;
-  }
   animseg::Status status = animseg::Status::Ok();
   if (in.Pass == 0)
   {
@@ -713,6 +700,18 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
     this->EndLoop(request);
     return 0;
   };
+  const int own = static_cast<int>(in.OwnPoses.size());
+  const bool last = own == 0 || in.NextOwn + 1 == own;
+  // A process without poses reads pose 0 (and ignores it).
+  const int index = own > 0 ? in.OwnPoses[static_cast<size_t>(in.NextOwn)] : 0;
+  // Each pose, and the rest pose with it, passes the checks of the in-memory path (geometry
+  // included, the same messages) before anything reads it.
+  const std::string fault = vtkAnimSegPoseSeries::ValidateStreamedPose(input, rest, index);
+  if (!fault.empty())
+  {
+    vtkErrorMacro(<< fault);
+    return fail();
+  }
   if (in.NextOwn == 0 && in.Pass == 0 && !this->Begin(rest))
   {
     return fail();
@@ -721,12 +720,9 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
   {
     in.PassStart = std::chrono::steady_clock::now();
   }
-  const int own = static_cast<int>(in.OwnPoses.size());
-  const bool last = own == 0 || in.NextOwn + 1 == own;
   if (own > 0)
   {
-    const int index = in.OwnPoses[static_cast<size_t>(in.NextOwn)];
-    if (!this->TakePose(input, rest, index))
+    if (!this->TakePose(input, index))
     {
       return fail();
     }

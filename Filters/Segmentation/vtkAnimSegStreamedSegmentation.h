@@ -200,8 +200,8 @@ private:
   bool Begin(vtkPolyData* rest);
   /// Adds the waiting poses to the stream; false (error reported) when one is bad.
   bool FlushPoses();
-  /// Checks the pose of this update (pose `index`) and queues it.
-  bool TakePose(vtkDataObject* input, vtkPolyData* rest, int index);
+  /// Queues the pose of this update (pose `index`, validated by the caller).
+  bool TakePose(vtkDataObject* input, int index);
   /// The end of a pass that another follows (collective with several processes): after pass 0
   /// the over-segmentation on every process; after a statistics pass the leaves' statistics
   /// summed on process 0 and that cost's merge tree built there; then the next statistics
