@@ -11,7 +11,6 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
-#include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -20,6 +19,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include "animseg/DeformationGradient.h"
 #include "animseg/Threads.h"
 
 #include <algorithm>
@@ -136,23 +136,13 @@ bool SameTriangles(vtkPolyData* a, vtkPolyData* b)
   return true;
 }
 
-/// True when the triangle (a, b, c) has no area: |cross| <= 1e-12 * (its longest edge)^2, which
-/// holds for coincident or collinear corners (up to double rounding) and depends on the triangle
-/// alone, so that a far vertex elsewhere in the mesh does not make small triangles "zero area".
+/// True when the triangle (a, b, c) has zero area, by the kernels' test (animseg::HasZeroArea).
 template <class Coordinate>
 bool HasZeroArea(const Coordinate* a, const Coordinate* b, const Coordinate* c)
 {
-  double u[3], v[3], e[3], w[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    u[k] = static_cast<double>(b[k]) - static_cast<double>(a[k]);
-    v[k] = static_cast<double>(c[k]) - static_cast<double>(a[k]);
-    e[k] = v[k] - u[k];
-  }
-  vtkMath::Cross(u, v, w);
-  const double longest2 =
-    std::max({ vtkMath::Dot(u, u), vtkMath::Dot(v, v), vtkMath::Dot(e, e) });
-  return vtkMath::Norm(w) <= 1e-12 * longest2;
+  const Eigen::Vector3d p(a[0], a[1], a[2]);
+  return animseg::HasZeroArea(
+    Eigen::Vector3d(b[0], b[1], b[2]) - p, Eigen::Vector3d(c[0], c[1], c[2]) - p);
 }
 
 /// Geometry checks of one pose: finite coordinates and no zero-area triangle (HasZeroArea). The
@@ -529,6 +519,22 @@ std::string CheckPoses(
       return faults[i];
     }
   }
+  // The rest pose before the poses' geometry: whatever the stage (with or without geometry
+  // checks) and whether the poses come all at once or one by one, a fault of the rest pose is
+  // the one reported.
+  if (rest)
+  {
+    const std::string name = vtkAnimSegPoseSeries::DescribePose(rest, -1);
+    std::string fault = CheckStructure(rest, reference, name, referenceName);
+    if (fault.empty())
+    {
+      fault = CheckGeometry(rest, name);
+    }
+    if (!fault.empty())
+    {
+      return fault;
+    }
+  }
   if (checkGeometry)
   {
     // Poses are independent: check them in parallel, report the first fault in pose order.
@@ -552,19 +558,6 @@ std::string CheckPoses(
     msg << names[0] << ": vertex " << unused
         << " is used by no triangle (remove unused vertices, e.g. with vtkCleanPolyData)";
     return msg.str();
-  }
-  if (rest)
-  {
-    const std::string name = vtkAnimSegPoseSeries::DescribePose(rest, -1);
-    std::string fault = CheckStructure(rest, reference, name, referenceName);
-    if (fault.empty())
-    {
-      fault = CheckGeometry(rest, name);
-    }
-    if (!fault.empty())
-    {
-      return fault;
-    }
   }
   return std::string();
 }

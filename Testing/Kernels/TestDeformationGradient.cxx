@@ -182,6 +182,32 @@ TEST(DeformationGradient, ZeroAreaRestTriangleIsAnError)
   EXPECT_FALSE(gradients.Build(rest, outOfRange).IsOk());
 }
 
+TEST(DeformationGradient, ZeroAreaIsRelativeToTheTriangle)
+{
+  // A vertex 1e7 away, reached by one triangle: the unit triangles of the grid keep their area
+  // (a tolerance relative to the mesh's extent, 1e-14 * 2e14, called them zero area).
+  Points grid;
+  Triangles gridFaces;
+  animseg_test::MakeGrid(4, 3, grid, gridFaces);
+  Points rest(grid.rows() + 1, 3);
+  rest << grid, Eigen::RowVector3d(1e7, 1e7, 3e6);
+  Triangles F(gridFaces.rows() + 1, 3);
+  F << gridFaces, Eigen::RowVector3i(3, 7, 12);
+  DeformationGradientRest gradients;
+  const Status status = gradients.Build(rest, F);
+  EXPECT_TRUE(status.IsOk()) << status.Message();
+  // Coincident or collinear corners have zero area at any scale.
+  for (const double scale : { 1e-9, 1.0, 1e9 })
+  {
+    const Eigen::Vector3d e1(scale, 0, 0);
+    EXPECT_TRUE(HasZeroArea(e1, 2.0 * e1)) << scale;
+    EXPECT_TRUE(HasZeroArea(e1, Eigen::Vector3d::Zero())) << scale;
+    EXPECT_TRUE(HasZeroArea(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())) << scale;
+    EXPECT_FALSE(HasZeroArea(e1, Eigen::Vector3d(0, 1e-3 * scale, 0))) << scale;
+  }
+  EXPECT_TRUE(HasZeroArea(Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Vector3d(0, 1, 0)));
+}
+
 TEST(DeformationGradient, DegeneratePoseTriangleDoesNotCrash)
 {
   Points rest;

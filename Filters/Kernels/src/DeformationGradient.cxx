@@ -95,13 +95,6 @@ Status DeformationGradientRest::Build(const Points& rest, const Triangles& trian
   {
     return indices;
   }
-  double diagonal2 = 0.0;
-  if (n > 0)
-  {
-    diagonal2 = (rest.colwise().maxCoeff() - rest.colwise().minCoeff()).squaredNorm();
-  }
-  const double tolerance = 1e-14 * diagonal2;
-
   this->VertexCount = n;
   this->Faces = triangles;
   this->RestPoints = rest;
@@ -126,7 +119,7 @@ Status DeformationGradientRest::Build(const Points& rest, const Triangles& trian
     const Eigen::Vector3d normal = e1.cross(e2);
     const double length = e1.norm();
     const double twiceArea = normal.norm();
-    if (!(0.5 * twiceArea > tolerance) || length == 0.0)
+    if (HasZeroArea(e1, e2))
     {
       std::ostringstream msg;
       msg << "rest pose: triangle " << f << " (vertices " << triangles(f, 0) << ", "

@@ -31,7 +31,9 @@
 #include "animseg/Types.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
+#include <algorithm>
 #include <vector>
 
 namespace animseg
@@ -47,6 +49,20 @@ namespace animseg
  * @param[out] S  3 by 3 symmetric matrix
  */
 void PolarDecomposition(const Eigen::Matrix3d& Q, Eigen::Matrix3d& R, Eigen::Matrix3d& S);
+
+/**
+ * True when the triangle whose edges from its first corner are `e1` and `e2` has zero area:
+ * |e1 x e2| <= 1e-12 (its longest edge)^2. That holds for coincident or collinear corners (up
+ * to double rounding) and depends on the triangle alone, not on the mesh's extent: a vertex far
+ * from the others does not make the small triangles elsewhere "zero area". Non-finite edges count
+ * as zero area.
+ */
+inline bool HasZeroArea(const Eigen::Vector3d& e1, const Eigen::Vector3d& e2)
+{
+  const double longest2 =
+    std::max({ e1.squaredNorm(), e2.squaredNorm(), (e2 - e1).squaredNorm() });
+  return !(e1.cross(e2).norm() > 1e-12 * longest2);
+}
 
 /// Rotation angle of a rotation matrix, in [0, pi]: atan2(|vee(R - R^T)| / 2, (tr R - 1) / 2),
 /// evaluated with std::atan in half-angle form; accurate near 0 and near pi (unlike acos of the
@@ -67,8 +83,8 @@ public:
   /**
    * @param[in] rest       #V by 3 rest-pose coordinates
    * @param[in] triangles  #F by 3 vertex indices in [0, #V)
-   * @return an error naming the first zero-area rest triangle (area <= 1e-14 times the squared
-   *   bounding-box diagonal), an index out of range, or non-finite coordinates
+   * @return an error naming the first zero-area rest triangle (HasZeroArea), an index out of
+   *   range, or non-finite coordinates
    */
   Status Build(const Points& rest, const Triangles& triangles);
 
