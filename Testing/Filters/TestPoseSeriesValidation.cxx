@@ -5,12 +5,14 @@
 #include "vtkAnimSegPoseFeature.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkCellArray.h"
+#include "vtkIdList.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
@@ -48,6 +50,15 @@ vtkCellArray* OwnCells(vtkMultiBlockDataSet* series, int i)
   cells->DeepCopy(Pose(series, i)->GetPolys());
   Pose(series, i)->SetPolys(cells);
   return cells;
+}
+
+/// Sets corner `corner` of cell `cell` to point `id` (in range or not).
+void SetCorner(vtkCellArray* cells, vtkIdType cell, int corner, vtkIdType id)
+{
+  vtkNew<vtkIdList> ids;
+  cells->GetCellAtId(cell, ids);
+  ids->SetId(corner, id);
+  cells->ReplaceCellAtId(cell, ids);
 }
 
 std::string Check(vtkDataObject* series, int minimumPoses = 1)
@@ -160,6 +171,107 @@ TEST(PoseSeriesValidation, RejectsZeroAreaTriangles)
   const std::string fault = Check(series);
   EXPECT_NE(fault.find("pose 2: triangle 0"), std::string::npos) << fault;
   EXPECT_NE(fault.find("zero area"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsPointIdsOutOfRangeBeforeReadingCoordinates)
+{
+  for (const vtkIdType bad : { vtkIdType(12), vtkIdType(-1), vtkIdType(100000) })
+  {
+    for (const bool storage64 : { true, false })
+    {
+      for (const bool geometry : { false, true })
+      {
+        SCOPED_TRACE("id " + std::to_string(bad) + (storage64 ? ", 64" : ", 32") +
+          "-bit ids, geometry " + (geometry ? "on" : "off"));
+        // Every pose shares the edited cell array, as the reader makes them.
+        auto series = GoodSeries();
+        vtkNew<vtkCellArray> cells;
+        cells->DeepCopy(Pose(series, 0)->GetPolys());
+        ASSERT_TRUE(storage64 ? cells->ConvertTo64BitStorage() : cells->ConvertTo32BitStorage());
+        SetCorner(cells, 3, 2, bad);
+        for (int i = 0; i < 3; ++i)
+        {
+          Pose(series, i)->SetPolys(cells);
+        }
+        const std::string fault = vtkAnimSegPoseSeries::Validate(series, nullptr, 1, geometry);
+        EXPECT_NE(fault.find("pose 0: triangle 3 (vertices "), std::string::npos) << fault;
+        EXPECT_NE(fault.find("refers to vertex " + std::to_string(bad) +
+                    ", but the pose has 12 vertices (ids 0 to 11)"),
+          std::string::npos)
+          << fault;
+      }
+    }
+  }
+  // Only the rest pose has the bad id: its triangles differ from pose 0's.
+  auto series = GoodSeries();
+  vtkNew<vtkPolyData> rest;
+  rest->DeepCopy(Pose(series, 0));
+  SetCorner(rest->GetPolys(), 0, 0, 100000);
+  const std::string fault = vtkAnimSegPoseSeries::Validate(series, rest, 1, true);
+  EXPECT_NE(fault.find("rest pose: connectivity differs from pose 0"), std::string::npos) << fault;
+}
+
+TEST(PoseSeriesValidation, RejectsATriangleArrayWhoseOffsetsDoNotMatchItsIds)
+{
+  auto series = GoodSeries(1);
+  vtkCellArray* cells = OwnCells(series, 0);
+  ASSERT_TRUE(cells->ConvertTo64BitStorage());
+  // The offsets describe 12 triangles, the connectivity holds the ids of 11.
+  vtkNew<vtkTypeInt64Array> offsets, connectivity;
+  offsets->DeepCopy(cells->GetOffsetsArray());
+  connectivity->DeepCopy(cells->GetConnectivityArray());
+  connectivity->SetNumberOfValues(connectivity->GetNumberOfValues() - 3);
+  cells->SetData(offsets, connectivity);
+  for (const bool geometry : { false, true })
+  {
+    const std::string fault = vtkAnimSegPoseSeries::Validate(series, nullptr, 1, geometry);
+    EXPECT_NE(fault.find("pose 0: malformed triangle array"), std::string::npos) << fault;
+  }
+}
+
+TEST(PoseSeriesValidation, ZeroAreaIsRelativeToTheTriangleNotTheMesh)
+{
+  // One vertex 1e7 away, reached by one triangle: the unit triangles of the grid are not
+  // "zero area" because of it.
+  auto series = GoodSeries();
+  for (int i = 0; i < 3; ++i)
+  {
+    vtkCellArray* cells = OwnCells(series, i);
+    const vtkIdType far[3] = { 3, 7, 12 };
+    cells->InsertNextCell(3, far);
+    vtkNew<vtkPoints> points;
+    points->DeepCopy(Pose(series, i)->GetPoints());
+    points->InsertNextPoint(1e7, 1e7, 3e6);
+    Pose(series, i)->SetPoints(points);
+  }
+  EXPECT_EQ(Check(series), "");
+  // A triangle whose corners are collinear is zero area however small or large the mesh.
+  for (const double scale : { 1e-6, 1e6 })
+  {
+    auto scaled = GoodSeries();
+    for (int i = 0; i < 3; ++i)
+    {
+      vtkNew<vtkPoints> points;
+      points->DeepCopy(Pose(scaled, i)->GetPoints());
+      for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
+      {
+        double p[3];
+        points->GetPoint(v, p);
+        points->SetPoint(v, scale * p[0], scale * p[1], scale * p[2]);
+      }
+      Pose(scaled, i)->SetPoints(points);
+    }
+    EXPECT_EQ(Check(scaled), "") << scale;
+    vtkPoints* points = Pose(scaled, 1)->GetPoints();
+    double a[3], b[3];
+    points->GetPoint(0, a);
+    points->GetPoint(5, b);
+    points->SetPoint(1, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+    points->Modified();
+    const std::string fault = Check(scaled);
+    EXPECT_NE(fault.find("pose 1: triangle 0 (vertices 0, 1, 5) has zero area"), std::string::npos)
+      << scale << ": " << fault;
+  }
 }
 
 TEST(PoseSeriesValidation, RejectsUnusedVertices)

@@ -15,8 +15,13 @@
 #include "vtkPointData.h"
 #include "vtkTrivialProducer.h"
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace
 {
@@ -96,6 +101,77 @@ void WriteSynthetic(const std::string& folder, int poses)
   writer->SetInputConnection(1, source->GetOutputPort(1));
   writer->SetFileName(folder.c_str());
   ASSERT_EQ(writer->Write(), 1);
+}
+
+/// The errors of the in-memory segmentation of the series at `path`.
+std::string InMemoryErrors(const std::string& path, const Settings& settings)
+{
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  segmentation->SetInputConnection(0, reader->GetOutputPort(0));
+  segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
+  segmentation->SetMethod(settings.Method);
+  segmentation->SetNumberOfSegments(settings.Segments);
+  vtkNew<MessageCollector> collector;
+  segmentation->AddObserver(vtkCommand::ErrorEvent, collector);
+  segmentation->Update();
+  return collector->Text;
+}
+
+/// Six OBJ frames of a 6 by 6 grid whose right half bends; `farVertex` adds a vertex 1e7 away
+/// (one triangle reaches it), `collapseFrame` >= 0 moves vertex 7 onto vertex 8 in that frame.
+void WriteBendingGrid(const std::string& folder, bool farVertex, int collapseFrame)
+{
+  fs::create_directories(folder);
+  for (int k = 0; k < 6; ++k)
+  {
+    std::ostringstream obj;
+    obj.precision(17);
+    std::vector<std::array<double, 3>> points;
+    for (int j = 0; j < 6; ++j)
+    {
+      for (int i = 0; i < 6; ++i)
+      {
+        const double x = i / 5.0, angle = x > 0.5 ? 0.3 * k : 0.0;
+        points.push_back({ x > 0.5 ? 0.5 + (x - 0.5) * std::cos(angle) : x, j / 5.0,
+          x > 0.5 ? (x - 0.5) * std::sin(angle) : 0.0 });
+      }
+    }
+    if (k == collapseFrame)
+    {
+      points[7] = points[8];
+    }
+    if (farVertex)
+    {
+      points.push_back({ 1e7, 1e7, 3e6 });
+    }
+    for (const auto& p : points)
+    {
+      obj << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    for (int j = 0; j < 5; ++j)
+    {
+      for (int i = 0; i < 5; ++i)
+      {
+        const int a = j * 6 + i + 1, b = a + 1, c = a + 6, d = c + 1;
+        obj << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+      }
+    }
+    if (farVertex)
+    {
+      obj << "f 5 6 37\n";
+    }
+    std::ofstream((fs::path(folder) / ("0" + std::to_string(k + 1) + ".obj")).string()) << obj.str();
+  }
+}
+
+/// The part of `messages` from "pose " to "has zero area" (empty when absent).
+std::string ZeroAreaFault(const std::string& messages)
+{
+  const size_t end = messages.find("has zero area");
+  const size_t start = end == std::string::npos ? end : messages.rfind("pose ", end);
+  return start == std::string::npos ? std::string() : messages.substr(start, end - start);
 }
 
 std::string SharedAnimation(const std::string& name)
@@ -251,4 +327,32 @@ TEST(StreamedSegmentation, SharedAnimationsEqualTheInMemoryRun)
   {
     GTEST_SKIP() << "shared data absent (ANIMSEG_SHARED_DATA)";
   }
+}
+
+TEST(StreamedSegmentation, RejectsACollapsingTriangleLikeTheInMemoryRun)
+{
+  TempDir dir("animseg-streamed-");
+  WriteBendingGrid(dir / "collapse", false, 3);
+  Settings settings;
+  settings.Segments = 2;
+  const std::string inMemory = InMemoryErrors(dir / "collapse", settings);
+  std::string streamed;
+  EXPECT_EQ(Streamed(dir / "collapse", settings, &streamed).size(), 0);
+  const std::string fault = ZeroAreaFault(inMemory);
+  EXPECT_NE(fault.find("pose 3 ('" + (dir / "collapse/04.obj") + "'): triangle "), std::string::npos)
+    << inMemory;
+  EXPECT_EQ(ZeroAreaFault(streamed), fault) << streamed;
+}
+
+TEST(StreamedSegmentation, AcceptsAFarVertexLikeTheInMemoryRun)
+{
+  TempDir dir("animseg-streamed-");
+  WriteBendingGrid(dir / "far", true, -1);
+  Settings settings;
+  settings.Segments = 2;
+  EXPECT_EQ(InMemoryErrors(dir / "far", settings), "");
+  EXPECT_GT(InMemory(dir / "far", settings).size(), 0);
+  std::string streamed;
+  EXPECT_GT(Streamed(dir / "far", settings, &streamed).size(), 0);
+  EXPECT_EQ(streamed, "");
 }
