@@ -6,4 +6,8 @@ foreach(source IN LISTS class_sources)
   list(APPEND classes "${class}")
 endforeach()
 list(SORT classes)
-vtk_module_add_module(AnimSeg::IO CLASSES ${classes})
+# File checks and the PLY parser are private helpers (not wrapped, not installed).
+vtk_module_add_module(AnimSeg::IO CLASSES ${classes}
+  PRIVATE_CLASSES AnimSegFileChecks AnimSegPLYReader
+  SOURCES AnimSegVTPChecks.cxx
+  PRIVATE_HEADERS AnimSegIOUtilities.h)

@@ -1,6 +1,8 @@
 #include "vtkAnimSegSequenceReader.h"
 
+#include "AnimSegFileChecks.h"
 #include "AnimSegIOUtilities.h"
+#include "AnimSegPLYReader.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegPoseStreaming.h"
 
@@ -19,7 +21,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
-#include "vtkPLYReader.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
@@ -27,9 +28,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkDataCompressor.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLReader.h"
 
 #include "animseg/Threads.h"
 
@@ -37,6 +40,7 @@
 #include <atomic>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +55,7 @@ namespace
 {
 using AnimSegIOUtilities::ErrorCollector;
 using AnimSegIOUtilities::Quote;
+using AnimSegIOUtilities::ReadWholeFile;
 
 const char* const kSupportedExtensions[] = { ".obj", ".ply", ".stl", ".vtp", ".vtk" };
 
@@ -81,29 +86,6 @@ bool IsSupportedExtension(const std::string& ext)
 void Observe(vtkObject* object, ErrorCollector* collector)
 {
   object->AddObserver(vtkCommand::ErrorEvent, collector);
-}
-
-/// Reads a whole file into memory; false when it cannot be opened or read.
-bool ReadWholeFile(const std::string& fileName, std::string& contents)
-{
-  std::ifstream in(fileName, std::ios::binary);
-  if (!in)
-  {
-    return false;
-  }
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0)
-  {
-    return false;
-  }
-  contents.resize(static_cast<size_t>(size));
-  in.seekg(0, std::ios::beg);
-  if (size > 0 && !in.read(&contents[0], size))
-  {
-    return false;
-  }
-  return true;
 }
 
 inline bool IsBlank(char c)
@@ -435,7 +417,7 @@ void SetPoseBlock(vtkMultiBlockDataSet* output, unsigned int block, vtkPolyData*
     vtkCompositeDataSet::NAME(), fs::path(file).filename().string().c_str());
 }
 
-/// Reads a .pvd: the pose files (part 0 of each timestep) ordered by timestep, and their times.
+/// Reads a .pvd: the pose files (one per timestep, part 0) ordered by timestep, and their times.
 std::string ReadPVD(
   const std::string& pvdFile, std::vector<std::string>& files, std::vector<double>& times)
 {
@@ -471,7 +453,6 @@ std::string ReadPVD(
   struct Entry
   {
     double Time;
-    long long Part;
     size_t Order;
     std::string File;
   };
@@ -485,7 +466,7 @@ std::string ReadPVD(
     {
       continue;
     }
-    Entry entry{ 0.0, 0, entries.size(), std::string() };
+    Entry entry{ 0.0, entries.size(), std::string() };
     const char* file = ds->GetAttribute("file");
     if (!file || !*file)
     {
@@ -503,20 +484,27 @@ std::string ReadPVD(
       {
         ++b;
       }
-      if (!ParseDouble(b, end, entry.Time))
+      if (!ParseDouble(b, end, entry.Time) || !std::isfinite(entry.Time))
       {
         return "malformed .pvd file " + Quote(pvdFile) + ": timestep '" + t + "' of " +
-          Quote(file) + " is not a number";
+          Quote(file) + " is not a finite number";
       }
       ++withTime;
     }
     if (const char* part = ds->GetAttribute("part"))
     {
       const char* end = part + std::strlen(part);
-      if (std::from_chars(part, end, entry.Part).ec != std::errc())
+      long long partNumber = 0;
+      if (std::from_chars(part, end, partNumber).ec != std::errc())
       {
         return "malformed .pvd file " + Quote(pvdFile) + ": part '" + part + "' of " +
           Quote(file) + " is not an integer";
+      }
+      if (partNumber != 0)
+      {
+        return ".pvd file " + Quote(pvdFile) + ": " + Quote(file) + " is part " + part +
+          " of its timestep, and multi-part .pvd files are not supported (one pose per "
+          "timestep, part 0)";
       }
     }
     entries.push_back(entry);
@@ -537,22 +525,17 @@ std::string ReadPVD(
       e.Time = static_cast<double>(e.Order);
     }
   }
-  // Order by time (stable: file order for equal times), then keep the lowest part per time.
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.Time < b.Time || (a.Time == b.Time && a.Part < b.Part);
-  });
+  // Order by time (stable: file order for equal times); one pose per time.
+  std::stable_sort(entries.begin(), entries.end(),
+    [](const Entry& a, const Entry& b) { return a.Time < b.Time; });
   files.clear();
   times.clear();
   for (size_t i = 0; i < entries.size(); ++i)
   {
     if (i > 0 && entries[i].Time == entries[i - 1].Time)
     {
-      if (entries[i].Part == entries[i - 1].Part)
-      {
-        return "malformed .pvd file " + Quote(pvdFile) + ": " + Quote(entries[i - 1].File) +
-          " and " + Quote(entries[i].File) + " have the same timestep and part";
-      }
-      continue; // another part of the same timestep
+      return "malformed .pvd file " + Quote(pvdFile) + ": " + Quote(entries[i - 1].File) +
+        " and " + Quote(entries[i].File) + " have the same timestep";
     }
     files.push_back(entries[i].File);
     times.push_back(entries[i].Time);
@@ -895,6 +878,146 @@ bool vtkAnimSegSequenceReader::ListFrameFiles(const char* path, vtkStringArray* 
 
 namespace
 {
+/// Makes `errors` collect the messages of the objects a VTK XML reader reads the data with once
+/// it has parsed the markup (the XML elements, the decompressor), which would otherwise be shown
+/// without the file's name.
+void ObserveXMLInternals(vtkXMLReader* reader, ErrorCollector* errors)
+{
+  vtkXMLDataParser* parser = reader->GetXMLParser();
+  if (!parser)
+  {
+    return;
+  }
+  if (parser->GetCompressor())
+  {
+    Observe(parser->GetCompressor(), errors);
+  }
+  std::vector<vtkXMLDataElement*> pending{ parser->GetRootElement() };
+  while (!pending.empty())
+  {
+    vtkXMLDataElement* element = pending.back();
+    pending.pop_back();
+    if (element)
+    {
+      Observe(element, errors);
+      for (int i = 0; i < element->GetNumberOfNestedElements(); ++i)
+      {
+        pending.push_back(element->GetNestedElement(i));
+      }
+    }
+  }
+}
+
+/// Runs `reader` (a VTK reader of `fileName`) into `output`; "" or the error naming the file.
+/// The messages of the reader and of the objects it reads with are collected rather than shown;
+/// an exception (a failed allocation) is a failure too.
+std::string RunVTKReader(vtkAlgorithm* reader, const std::string& fileName, vtkPolyData* output)
+{
+  vtkNew<ErrorCollector> errors;
+  Observe(reader, errors);
+  Observe(reader->GetExecutive(), errors);
+  auto* xml = vtkXMLReader::SafeDownCast(reader);
+  if (xml)
+  {
+    xml->SetReaderErrorObserver(errors);
+    xml->SetParserErrorObserver(errors);
+  }
+  int ok = 0;
+  try
+  {
+    ok = reader->GetExecutive()->UpdateInformation();
+    if (ok && xml)
+    {
+      ObserveXMLInternals(xml, errors);
+    }
+    ok = ok && reader->GetExecutive()->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    return "cannot read " + Quote(fileName) + ": out of memory (a corrupted count in the file?)";
+  }
+  catch (const std::exception& exception)
+  {
+    return "cannot read " + Quote(fileName) + ": " + exception.what();
+  }
+  // The executive's status and the reader's error code too: error events are not emitted
+  // when the application turned vtkObject::GlobalWarningDisplay off.
+  vtkPolyData* result = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!ok || errors->HasError || !result || reader->GetErrorCode() != vtkErrorCode::NoError)
+  {
+    return "cannot read " + Quote(fileName) + ": " +
+      (errors->Message.empty() ? std::string("VTK's reader failed (a malformed file?)")
+                               : errors->Message);
+  }
+  output->ShallowCopy(result);
+  return std::string();
+}
+
+/// A legacy VTK reader of `fileName` reading every attribute, or null when the file does not
+/// hold POLYDATA.
+vtkSmartPointer<vtkPolyDataReader> MakeLegacyReader(const std::string& fileName)
+{
+  auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+  legacy->SetFileName(fileName.c_str());
+  legacy->ReadAllScalarsOn();
+  legacy->ReadAllVectorsOn();
+  legacy->ReadAllNormalsOn();
+  legacy->ReadAllTensorsOn();
+  legacy->ReadAllColorScalarsOn();
+  legacy->ReadAllTCoordsOn();
+  legacy->ReadAllFieldsOn();
+  vtkNew<ErrorCollector> probeErrors;
+  Observe(legacy, probeErrors);
+  const bool isPolyData = legacy->IsFilePolyData() != 0;
+  legacy->RemoveAllObservers();
+  return isPolyData ? legacy : nullptr;
+}
+
+/// Reads an STL, VTP or legacy VTK file with VTK's reader: the header's counts are checked
+/// against the file before the reader sees it, and what it read afterwards.
+std::string ReadWithVTK(const std::string& fileName, const std::string& ext, vtkPolyData* output)
+{
+  std::string contents;
+  if (!ReadWholeFile(fileName, contents))
+  {
+    return "cannot open file " + Quote(fileName);
+  }
+  AnimSegFileChecks::DeclaredCounts declared;
+  std::string fault, format;
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == ".stl")
+  {
+    format = "STL";
+    fault = AnimSegFileChecks::CheckSTLBeforeReading(fileName, contents);
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(fileName.c_str());
+    stl->MergingOn(); // STL has no shared vertices: merge exactly coincident corners
+    reader = stl;
+  }
+  else if (ext == ".vtp")
+  {
+    format = "VTP";
+    fault = AnimSegFileChecks::CheckVTPBeforeReading(fileName, contents);
+    auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    vtp->SetFileName(fileName.c_str());
+    reader = vtp;
+  }
+  else
+  {
+    format = "VTK";
+    reader = MakeLegacyReader(fileName);
+    fault = reader ? AnimSegFileChecks::CheckLegacyVTKBeforeReading(fileName, contents, declared)
+                   : "malformed VTK file " + Quote(fileName) + ": not a legacy VTK POLYDATA file";
+  }
+  contents = std::string(); // freed before VTK's reader reads the file again
+  if (fault.empty())
+  {
+    fault = RunVTKReader(reader, fileName, output);
+  }
+  return fault.empty() ? AnimSegFileChecks::CheckReadMesh(fileName, format, output, declared)
+                       : fault;
+}
+
 /// ReadMeshFile, with the faces of a reference OBJ file to reuse and this file's faces to capture
 /// (ReadOBJ; both may be null, and are ignored for other formats).
 std::string ReadMesh(const std::string& fileName, vtkPolyData* output, bool triangulatePolygons,
@@ -915,86 +1038,31 @@ std::string ReadMesh(const std::string& fileName, vtkPolyData* output, bool tria
   {
     return Quote(fileName) + " is not a regular file";
   }
-  {
-    std::ifstream probe(fileName, std::ios::binary);
-    if (!probe)
-    {
-      return "cannot open file " + Quote(fileName);
-    }
-  }
-
+  std::string error;
   if (ext == ".obj")
   {
-    const std::string error = ReadOBJ(fileName, output, reuse, capture);
-    if (!error.empty())
-    {
-      return error;
-    }
+    error = ReadOBJ(fileName, output, reuse, capture);
+  }
+  else if (ext == ".ply")
+  {
+    // Our own parser: VTK 9.1's vtkPLYReader crashes on truncated or corrupted files.
+    error = AnimSegPLYReader::ReadPLYFile(fileName, output);
+    error = error.empty()
+      ? AnimSegFileChecks::CheckReadMesh(fileName, "PLY", output, AnimSegFileChecks::DeclaredCounts())
+      : error;
   }
   else
   {
-    vtkSmartPointer<vtkAlgorithm> reader;
-    if (ext == ".ply")
-    {
-      if (!vtkPLYReader::CanReadFile(fileName.c_str()))
-      {
-        return "malformed PLY file " + Quote(fileName) + ": not a PLY file";
-      }
-      auto ply = vtkSmartPointer<vtkPLYReader>::New();
-      ply->SetFileName(fileName.c_str());
-      ply->SetDuplicatePointsForFaceTexture(false); // keep the file's vertices
-      reader = ply;
-    }
-    else if (ext == ".stl")
-    {
-      auto stl = vtkSmartPointer<vtkSTLReader>::New();
-      stl->SetFileName(fileName.c_str());
-      stl->MergingOn(); // STL has no shared vertices: merge exactly coincident corners
-      reader = stl;
-    }
-    else if (ext == ".vtp")
-    {
-      auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-      vtp->SetFileName(fileName.c_str());
-      reader = vtp;
-    }
-    else
-    {
-      auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-      legacy->SetFileName(fileName.c_str());
-      legacy->ReadAllScalarsOn();
-      legacy->ReadAllVectorsOn();
-      legacy->ReadAllNormalsOn();
-      legacy->ReadAllTensorsOn();
-      legacy->ReadAllColorScalarsOn();
-      legacy->ReadAllTCoordsOn();
-      legacy->ReadAllFieldsOn();
-      vtkNew<ErrorCollector> probeErrors;
-      Observe(legacy, probeErrors);
-      if (!legacy->IsFilePolyData())
-      {
-        return "malformed VTK file " + Quote(fileName) + ": not a legacy VTK POLYDATA file";
-      }
-      legacy->RemoveAllObservers();
-      reader = legacy;
-    }
-    vtkNew<ErrorCollector> errors;
-    Observe(reader, errors);
-    Observe(reader->GetExecutive(), errors);
-    // The executive's status and the reader's error code too: error events are not emitted
-    // when the application turned vtkObject::GlobalWarningDisplay off.
-    const int ok = reader->GetExecutive()->Update();
-    vtkPolyData* result = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-    if (!ok || errors->HasError || !result || reader->GetErrorCode() != vtkErrorCode::NoError)
-    {
-      return "cannot read " + Quote(fileName) +
-        (errors->Message.empty() ? std::string() : ": " + errors->Message);
-    }
-    if (result->GetNumberOfPoints() == 0)
-    {
-      return "malformed file " + Quote(fileName) + ": no points";
-    }
-    output->ShallowCopy(result);
+    error = ReadWithVTK(fileName, ext, output);
+  }
+  if (error.empty() && output->GetNumberOfPoints() == 0)
+  {
+    error = "malformed file " + Quote(fileName) + ": no points";
+  }
+  if (!error.empty())
+  {
+    output->Initialize();
+    return error;
   }
   if (triangulatePolygons)
   {

@@ -14,9 +14,9 @@
  *   through that .pvd instead (exactly one .pvd is allowed), so that a folder written by
  *   vtkAnimSegSeriesWriter reads back as written.
  * - a `.pvd` collection: the DataSet entries of its Collection, ordered by their `timestep`
- *   attribute (stable for equal values; without any timestep the file order and times 0,1,2..).
- *   Relative `file` paths are relative to the .pvd's folder. When a timestep lists several
- *   parts, part 0 (the lowest `part` value) is the pose and the others are ignored.
+ *   attribute (finite numbers, one entry per timestep; without any timestep the file order and
+ *   times 0,1,2..). Relative `file` paths are relative to the .pvd's folder. Multi-part .pvd
+ *   files are not supported: a `part` other than 0 is an error.
  *
  * Rest pose (port 1), in this order of precedence:
  * 1. RestPoseFileName, when set: that file (it is not a frame).
@@ -36,8 +36,11 @@
  * `v` and `f` statements are used, `f a/b/c` takes the vertex index, negative indices are
  * relative; `vt`, `vn`, `l`, `p`, groups and materials are ignored; points are kept in double
  * precision), because vtkOBJReader stores float32 and duplicates vertices whose texture or normal
- * indices differ. PLY (vtkPLYReader), VTP (vtkXMLPolyDataReader) and legacy VTK
- * (vtkPolyDataReader, which must hold POLYDATA) keep the file's points. Nothing is welded, with one
+ * indices differ. PLY files are read by a bounds-checked parser of this module (the vertex
+ * element's x, y, z and the face element's vertex_indices; other properties are not read), because
+ * VTK 9.1's vtkPLYReader crashes on truncated or corrupted files. VTP (vtkXMLPolyDataReader) and
+ * legacy VTK (vtkPolyDataReader, which must hold POLYDATA) keep the file's points and arrays.
+ * Nothing is welded, with one
  * exception: STL stores no shared vertices, so vtkSTLReader merges exactly coincident corners (in
  * first-occurrence order), which is the only way an STL file describes a connected mesh.
  * Non-triangle polygons are kept as they are (pose-series validation rejects them with a message)
@@ -60,9 +63,13 @@
  * requested); the rest pose is read once and kept while the reader is unchanged. Memory is then
  * that of one frame and the rest pose, whatever the number of frames.
  *
+ * Every file is validated before its contents are trusted: the counts a header declares are
+ * checked against the file's size before VTK's reader sees it, a file cut short is reported as
+ * truncated, and every cell's point ids must be in range (see AnimSegFileChecks.h).
+ *
  * Errors (a missing path, an empty folder or .pvd, a folder of mixed formats, a malformed .pvd,
- * a missing, unreadable or malformed frame or rest file, a frame range out of bounds) are reported
- * with vtkErrorMacro naming the file, and the request fails.
+ * a missing, unreadable, truncated or malformed frame or rest file, a frame range out of bounds)
+ * are reported with vtkErrorMacro naming the file, and the request fails.
  */
 #ifndef vtkAnimSegSequenceReader_h
 #define vtkAnimSegSequenceReader_h

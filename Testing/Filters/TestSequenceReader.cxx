@@ -486,19 +486,17 @@ TEST(SequenceReader, EveryFormat)
   }
 }
 
-TEST(SequenceReader, PVDCollectionWithTimesPartsAndRelativePaths)
+TEST(SequenceReader, PVDCollectionWithTimesAndRelativePaths)
 {
   TempDir dir;
   for (int k = 0; k < 4; ++k)
   {
     WriteVTP(dir / ("data/f" + std::to_string(k) + ".vtp"), k);
   }
-  WriteVTP(dir / "data/other-part.vtp", 9);
-  // Listed out of time order; timestep 0.25 has two parts (part 1 listed first).
+  // Listed out of time order; part 0 or no part.
   WriteText(dir / "anim.pvd",
     "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n"
     "  <DataSet timestep=\"0.75\" part=\"0\" file=\"data/f2.vtp\"/>\n"
-    "  <DataSet timestep=\"0.25\" part=\"1\" file=\"data/other-part.vtp\"/>\n"
     "  <DataSet timestep=\"0.25\" part=\"0\" file=\"data/f0.vtp\"/>\n"
     "  <DataSet timestep=\"1e-1\" group=\"\" part=\"0\" file=\"./data/f3.vtp\"/>\n"
     "  <DataSet timestep=\"0.5\" file=\"" + (dir / "data/f1.vtp") + "\"/>\n"

@@ -1,0 +1,505 @@
+#include "AnimSegFileChecks.h"
+
+#include "AnimSegIOUtilities.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+// The checks of VTK XML PolyData files (AnimSegFileChecks::CheckVTPBeforeReading): the counts of
+// the markup against the file's size, and the headers of the binary data, whose corrupted
+// values make VTK 9.1's vtkXMLDataParser divide by zero or read through a null pointer.
+
+namespace
+{
+using AnimSegIOUtilities::ParseCount;
+using AnimSegIOUtilities::Quote;
+
+/// One start or end tag of an XML file's markup.
+struct Tag
+{
+  std::string Name;
+  bool IsEnd = false;
+  std::vector<std::pair<std::string, std::string>> Attributes;
+
+  const std::string* Find(const char* name) const
+  {
+    for (const auto& attribute : this->Attributes)
+    {
+      if (attribute.first == name)
+      {
+        return &attribute.second;
+      }
+    }
+    return nullptr;
+  }
+};
+
+bool IsNameCharacter(char c)
+{
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-' ||
+    c == '.';
+}
+
+/// Parses the tag whose name starts at `p` (after its '<'); `after` receives the position past
+/// its '>'. False on markup it cannot read.
+bool ParseTag(const std::string& text, size_t p, size_t end, size_t& after, Tag& tag)
+{
+  tag = Tag();
+  auto skipSpace = [&]() {
+    while (p < end && std::isspace(static_cast<unsigned char>(text[p])))
+    {
+      ++p;
+    }
+  };
+  auto readName = [&]() {
+    const size_t start = p;
+    while (p < end && IsNameCharacter(text[p]))
+    {
+      ++p;
+    }
+    return text.substr(start, p - start);
+  };
+  if (p < end && text[p] == '/')
+  {
+    tag.IsEnd = true;
+    ++p;
+  }
+  tag.Name = readName();
+  for (skipSpace(); p < end && text[p] != '>'; skipSpace())
+  {
+    if (text[p] == '/')
+    {
+      ++p;
+      continue;
+    }
+    std::string name = readName();
+    skipSpace();
+    if (name.empty() || p >= end || text[p] != '=')
+    {
+      return false;
+    }
+    ++p;
+    skipSpace();
+    if (p >= end || (text[p] != '"' && text[p] != '\''))
+    {
+      return false;
+    }
+    const size_t close = text.find(text[p], p + 1);
+    if (close == std::string::npos || close >= end)
+    {
+      return false;
+    }
+    tag.Attributes.emplace_back(std::move(name), text.substr(p + 1, close - p - 1));
+    p = close + 1;
+  }
+  after = p + 1;
+  return p < end && !tag.Name.empty();
+}
+
+/// The next tag in [position, end), comments, declarations and processing instructions skipped;
+/// false at the end or at markup it cannot read (VTK's parser then reports the file).
+bool NextTag(const std::string& text, size_t& position, size_t end, Tag& tag)
+{
+  while (true)
+  {
+    const size_t open = text.find('<', position);
+    if (open == std::string::npos || open + 1 >= end)
+    {
+      return false;
+    }
+    const bool comment = text.compare(open, 4, "<!--") == 0;
+    if (comment || text[open + 1] == '!' || text[open + 1] == '?')
+    {
+      const size_t close = comment ? text.find("-->", open + 4) : text.find('>', open);
+      if (close == std::string::npos || close >= end)
+      {
+        return false;
+      }
+      position = close + 1;
+      continue;
+    }
+    return ParseTag(text, open + 1, end, position, tag);
+  }
+}
+
+/// The most bytes one byte of data can stand for with VTK's compressor `name` ("" for none).
+double MaximumExpansion(const std::string& compressor)
+{
+  if (compressor.empty())
+  {
+    return 1.0;
+  }
+  if (compressor == "vtkZLibDataCompressor")
+  {
+    return 1032.0; // deflate's limit
+  }
+  if (compressor == "vtkLZ4DataCompressor")
+  {
+    return 256.0; // LZ4's limit is about 255
+  }
+  return 50000.0; // LZMA reaches about 7000 on constant data; a wide margin for it and others
+}
+
+/// What the checks of a VTP file's tags need to know.
+struct VTPScan
+{
+  double MaximumValues = 0;  ///< the most values (of at least one byte each) the file can hold
+  double Expansion = 1;      ///< the compressor's highest ratio (1: no compressor)
+  double Points = 0;         ///< of the current piece
+  double Cells = 0;          ///< of the current piece, all kinds
+  std::string Section;       ///< Points, PointData, CellData, Polys...
+  std::string SizeNote;      ///< how MaximumValues was found, for messages
+  int WordSize = 4;          ///< of the binary data headers (header_type UInt32 or UInt64)
+  bool BigEndian = false;
+  bool Compressed = false;
+  size_t AppendedData = std::string::npos; ///< the first byte after the '_' of <AppendedData>
+  bool AppendedBase64 = false;
+};
+
+/// "" when the attribute `name` of `tag` is absent or a count of at most `maximum` values (in
+/// `scan`), else the fault; `value` receives the count (`fallback` when absent).
+std::string CheckCountAttribute(const Tag& tag, const char* name, double factor,
+  const VTPScan& scan, double fallback, double& value)
+{
+  value = fallback;
+  const std::string* text = tag.Find(name);
+  if (!text)
+  {
+    return std::string();
+  }
+  uint64_t count = 0;
+  if (!ParseCount(*text, count))
+  {
+    return tag.Name + " " + name + "=\"" + text->substr(0, 40) + "\" is not a count";
+  }
+  value = static_cast<double>(count);
+  if (value * factor > scan.MaximumValues)
+  {
+    std::ostringstream msg;
+    msg << tag.Name << " " << name << "=\"" << *text << "\" declares more than the file can hold ("
+        << scan.SizeNote << ")";
+    return msg.str();
+  }
+  return std::string();
+}
+
+std::string CheckPiece(const Tag& tag, VTPScan& scan)
+{
+  std::string fault = CheckCountAttribute(tag, "NumberOfPoints", 1.0, scan, 0.0, scan.Points);
+  scan.Cells = 0;
+  for (const char* cells : { "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+  {
+    double count = 0;
+    if (fault.empty())
+    {
+      fault = CheckCountAttribute(tag, cells, 1.0, scan, 0.0, count);
+    }
+    scan.Cells += count;
+  }
+  return fault;
+}
+
+const char* const kVTPTypes[] = { "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32",
+  "Int64", "UInt64", "Float32", "Float64", "String", "Bit" };
+
+/// A DataArray's attributes: a known type, 3 components for the points, and its values
+/// (components times the piece's points or cells, or its own NumberOfTuples) must fit.
+std::string CheckDataArrayAttributes(const Tag& tag, const VTPScan& scan)
+{
+  const std::string* name = tag.Find("Name");
+  const std::string label = "DataArray '" + (name ? *name : std::string()) + "' of " + scan.Section;
+  const std::string* type = tag.Find("type");
+  if (!type || std::find(std::begin(kVTPTypes), std::end(kVTPTypes), *type) == std::end(kVTPTypes))
+  {
+    return label + " has no valid type ('" + (type ? type->substr(0, 20) : std::string()) + "')";
+  }
+  double components = 1;
+  std::string fault = CheckCountAttribute(tag, "NumberOfComponents", 1.0, scan, 1.0, components);
+  if (fault.empty() && scan.Section == "Points" && components != 3)
+  {
+    return label + " has " + std::to_string(static_cast<long long>(components)) +
+      " components (points have 3)";
+  }
+  const bool perPoint = scan.Section == "Points" || scan.Section == "PointData";
+  const double tuples = perPoint ? scan.Points : (scan.Section == "CellData" ? scan.Cells : 0.0);
+  double ownTuples = 0;
+  if (fault.empty())
+  {
+    fault = CheckCountAttribute(tag, "NumberOfTuples", components, scan, 0.0, ownTuples);
+  }
+  if (fault.empty() && components * tuples > scan.MaximumValues)
+  {
+    std::ostringstream msg;
+    msg << label << " declares " << components << " components per tuple, more than the file "
+        << "can hold (" << scan.SizeNote << ")";
+    fault = msg.str();
+  }
+  return fault;
+}
+
+/// The bytes of binary data at a position of a VTP file, raw or base64-encoded.
+class BinaryData
+{
+public:
+  BinaryData(const std::string& text, size_t position, bool base64)
+    : Text(text)
+    , Position(position)
+    , Base64(base64)
+  {
+  }
+
+  /// The first `count` bytes from the position (decoded from base64 when it is), false when the
+  /// file ends before them.
+  bool Read(uint64_t count, std::string& bytes) const
+  {
+    const uint64_t available = this->Text.size() - std::min(this->Position, this->Text.size());
+    if (!this->Base64)
+    {
+      if (count > available)
+      {
+        return false;
+      }
+      bytes = this->Text.substr(this->Position, static_cast<size_t>(count));
+      return true;
+    }
+    const uint64_t characters = (count + 2) / 3 * 4;
+    if (characters > available)
+    {
+      return false;
+    }
+    bytes.clear();
+    uint32_t group = 0;
+    for (uint64_t i = 0; i < characters; ++i)
+    {
+      group = (group << 6) | Sextet(this->Text[static_cast<size_t>(this->Position + i)]);
+      if (i % 4 == 3)
+      {
+        const char decoded[3] = { static_cast<char>(group >> 16), static_cast<char>(group >> 8),
+          static_cast<char>(group) };
+        bytes.append(decoded, 3);
+        group = 0;
+      }
+    }
+    bytes.resize(static_cast<size_t>(count));
+    return true;
+  }
+
+  /// The bytes left after the position (decoded size for base64).
+  uint64_t Available() const
+  {
+    const uint64_t left = this->Text.size() - std::min(this->Position, this->Text.size());
+    return this->Base64 ? left / 4 * 3 : left;
+  }
+
+private:
+  static uint32_t Sextet(char c)
+  {
+    if (c >= 'A' && c <= 'Z')
+    {
+      return static_cast<uint32_t>(c - 'A');
+    }
+    if (c >= 'a' && c <= 'z')
+    {
+      return static_cast<uint32_t>(c - 'a' + 26);
+    }
+    if (c >= '0' && c <= '9')
+    {
+      return static_cast<uint32_t>(c - '0' + 52);
+    }
+    return c == '+' ? 62 : (c == '/' ? 63 : 0);
+  }
+
+  const std::string& Text;
+  size_t Position;
+  bool Base64;
+};
+
+/// Word `index` of a binary data header.
+uint64_t HeaderWord(const std::string& bytes, size_t index, const VTPScan& scan)
+{
+  uint64_t value = 0;
+  for (int b = 0; b < scan.WordSize; ++b)
+  {
+    const int k = scan.BigEndian ? b : scan.WordSize - 1 - b;
+    value = (value << 8) | static_cast<unsigned char>(bytes[index * scan.WordSize + k]);
+  }
+  return value;
+}
+
+/// The header of compressed binary data: [blocks, block size, last block size, compressed size
+/// of each block]. Every value VTK's parser divides by, allocates or reads by must be sane.
+std::string CheckCompressionHeader(const BinaryData& data, const VTPScan& scan)
+{
+  std::string bytes;
+  if (!data.Read(3 * scan.WordSize, bytes))
+  {
+    return "its compression header is cut short (truncated)";
+  }
+  const uint64_t blocks = HeaderWord(bytes, 0, scan);
+  const uint64_t blockSize = HeaderWord(bytes, 1, scan);
+  const uint64_t lastBlockSize = HeaderWord(bytes, 2, scan);
+  if (blocks > data.Available() / scan.WordSize || !data.Read((3 + blocks) * scan.WordSize, bytes))
+  {
+    return "its compression header declares " + std::to_string(blocks) +
+      " blocks, more than the file holds";
+  }
+  if (blocks > 0 && (blockSize == 0 || lastBlockSize > blockSize))
+  {
+    return "its compression header declares blocks of " + std::to_string(blockSize) +
+      " bytes, the last of " + std::to_string(lastBlockSize);
+  }
+  uint64_t compressed = 0;
+  for (uint64_t b = 0; b < blocks; ++b)
+  {
+    const uint64_t size = HeaderWord(bytes, static_cast<size_t>(3 + b), scan);
+    const uint64_t expanded = (b + 1 == blocks && lastBlockSize > 0) ? lastBlockSize : blockSize;
+    // 64 bytes of slack: a compressor's output for a tiny block is larger than the block.
+    if (size > data.Available() || static_cast<double>(expanded) > scan.Expansion * size + 64)
+    {
+      return "block " + std::to_string(b) + " of its compressed data (" + std::to_string(size) +
+        " bytes for " + std::to_string(expanded) + ") does not fit the file or the compressor";
+    }
+    compressed += size;
+  }
+  if (compressed > data.Available())
+  {
+    return "its compressed data (" + std::to_string(compressed) + " bytes) is cut short (truncated)";
+  }
+  return std::string();
+}
+
+/// The binary data of a DataArray (format "appended" or "binary"; ascii has none), whose
+/// markup ends at `tagEnd`.
+std::string CheckBinaryData(const Tag& tag, size_t tagEnd, const std::string& contents,
+  const VTPScan& scan)
+{
+  const std::string* format = tag.Find("format");
+  size_t position = 0;
+  bool base64 = true;
+  if (format && *format == "appended")
+  {
+    uint64_t offset = 0;
+    const std::string* offsetText = tag.Find("offset");
+    if (scan.AppendedData == std::string::npos || !offsetText || !ParseCount(*offsetText, offset))
+    {
+      return "its appended data has no valid offset (or the file no <AppendedData>)";
+    }
+    position = static_cast<size_t>(std::min<uint64_t>(scan.AppendedData + offset, contents.size()));
+    base64 = scan.AppendedBase64;
+  }
+  else if (format && *format == "binary")
+  {
+    position = tagEnd;
+    while (position < contents.size() && std::isspace(static_cast<unsigned char>(contents[position])))
+    {
+      ++position;
+    }
+  }
+  else
+  {
+    return std::string();
+  }
+  const BinaryData data(contents, position, base64);
+  if (scan.Compressed)
+  {
+    return CheckCompressionHeader(data, scan);
+  }
+  std::string bytes;
+  return data.Read(static_cast<uint64_t>(scan.WordSize), bytes)
+    ? std::string()
+    : "its data header is cut short (truncated)";
+}
+
+/// What the VTKFile and AppendedData tags tell: the compressor, the header words, the byte order,
+/// where the appended data starts and how it is encoded.
+void ReadFileAttributes(const Tag& file, const std::string& contents, VTPScan& scan)
+{
+  const std::string* compressor = file.Find("compressor");
+  const std::string* headerType = file.Find("header_type");
+  const std::string* byteOrder = file.Find("byte_order");
+  scan.Compressed = compressor && !compressor->empty();
+  scan.Expansion = MaximumExpansion(scan.Compressed ? *compressor : std::string());
+  scan.MaximumValues = static_cast<double>(contents.size()) * scan.Expansion;
+  scan.WordSize = headerType && *headerType == "UInt64" ? 8 : 4;
+  scan.BigEndian = byteOrder && *byteOrder == "BigEndian";
+  std::ostringstream note;
+  note << contents.size() << " bytes";
+  if (scan.Compressed)
+  {
+    note << ", compressed by " << *compressor << " at most " << scan.Expansion << " to 1";
+  }
+  scan.SizeNote = note.str();
+  const size_t appended = contents.find("<AppendedData");
+  size_t position = appended;
+  Tag tag;
+  if (appended != std::string::npos && NextTag(contents, position, contents.size(), tag))
+  {
+    const std::string* encoding = tag.Find("encoding");
+    scan.AppendedBase64 = !encoding || *encoding == "base64";
+    const size_t underscore = contents.find('_', position);
+    scan.AppendedData = underscore == std::string::npos ? underscore : underscore + 1;
+  }
+}
+
+/// The check of one tag (and, for a DataArray, of its binary data); updates `scan`.
+std::string CheckTag(const Tag& tag, size_t tagEnd, const std::string& contents, VTPScan& scan)
+{
+  if (tag.IsEnd)
+  {
+    scan.Section = tag.Name == scan.Section ? std::string() : scan.Section;
+    return std::string();
+  }
+  if (tag.Name == "VTKFile")
+  {
+    ReadFileAttributes(tag, contents, scan);
+    return std::string();
+  }
+  if (tag.Name == "Piece")
+  {
+    return CheckPiece(tag, scan);
+  }
+  if (tag.Name != "DataArray")
+  {
+    scan.Section = tag.Name;
+    return std::string();
+  }
+  std::string fault = CheckDataArrayAttributes(tag, scan);
+  if (fault.empty())
+  {
+    fault = CheckBinaryData(tag, tagEnd, contents, scan);
+    if (!fault.empty())
+    {
+      const std::string* name = tag.Find("Name");
+      fault = "DataArray '" + (name ? *name : std::string()) + "' of " + scan.Section + ": " + fault;
+    }
+  }
+  return fault;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::string AnimSegFileChecks::CheckVTPBeforeReading(
+  const std::string& fileName, const std::string& contents)
+{
+  // The markup ends where the appended data begins.
+  const size_t appended = contents.find("<AppendedData");
+  const size_t end = appended == std::string::npos ? contents.size() : appended;
+  VTPScan scan;
+  scan.MaximumValues = static_cast<double>(contents.size());
+  scan.SizeNote = std::to_string(contents.size()) + " bytes";
+  size_t position = 0;
+  Tag tag;
+  while (NextTag(contents, position, end, tag))
+  {
+    const std::string fault = CheckTag(tag, position, contents, scan);
+    if (!fault.empty())
+    {
+      return "malformed VTP file " + Quote(fileName) + ": " + fault;
+    }
+  }
+  return std::string();
+}
