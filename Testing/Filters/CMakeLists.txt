@@ -16,3 +16,4 @@ endforeach()
 target_link_libraries(FilterTestRigFit PRIVATE AnimSeg::IOGLTF VTK::IOGeometry TinyGLTF::TinyGLTF
   Eigen3::Eigen)
 target_link_libraries(FilterTestSeriesWriter PRIVATE VTK::IOXML)
+target_link_libraries(FilterTestMalformedFiles PRIVATE VTK::IOGeometry VTK::IOLegacy VTK::IOXML)
