@@ -51,6 +51,46 @@ def test_validate_reports_the_fault(synthetic):
     assert "at least 20" in animseg.validate(frames, rest, minimum_poses=20)
 
 
+def _tetrahedron_vtk(bad_index):
+    """A legacy VTK tetrahedron whose triangle 2 ends with `bad_index` (the issue's reproducer)."""
+    return (
+        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+        "0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n"
+        f"3 1 2 {bad_index}\n3 0 3 2\n"
+    )
+
+
+@pytest.mark.parametrize("bad_index", [4, -1, 100000])
+def test_read_rejects_out_of_range_point_ids_naming_the_file(tmp_path, bad_index):
+    for k in (1, 2):
+        (tmp_path / f"000{k}.vtk").write_text(_tetrahedron_vtk(bad_index))
+    with pytest.raises(animseg.series.AnimSegError) as error:
+        animseg.read(tmp_path)
+    assert "0001.vtk" in str(error.value)
+    assert f"refers to point {bad_index}" in str(error.value)
+
+
+@pytest.mark.parametrize("bad_index", [4, -1, 100000])
+def test_validate_rejects_out_of_range_point_ids_built_in_python(bad_index):
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
+
+    points = vtkPoints()
+    for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]:
+        points.InsertNextPoint(p)
+    cells = vtkCellArray()
+    for triangle in [(0, 2, 1), (0, 1, 3), (1, 2, bad_index), (0, 3, 2)]:
+        cells.InsertNextCell(3, triangle)
+    series = vtkMultiBlockDataSet()
+    for i in range(2):
+        pose = vtkPolyData()
+        pose.SetPoints(points)
+        pose.SetPolys(cells)
+        series.SetBlock(i, pose)
+    fault = animseg.validate(series)
+    assert f"pose 0: triangle 2 (vertices 1, 2, {bad_index}) refers to vertex {bad_index}" in fault
+
+
 def test_thread_count_is_global():
     before = animseg.get_number_of_threads()
     try:
