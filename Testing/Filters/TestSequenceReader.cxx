@@ -24,8 +24,10 @@
 
 #include "SeriesTestUtilities.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -483,6 +485,69 @@ TEST(SequenceReader, EveryFormat)
       }
     }
     EXPECT_EQ(vtkAnimSegPoseSeries::Validate(series, reader->GetRestPoseOutput()), "");
+  }
+}
+
+TEST(SequenceReader, PLYBinaryFilesKeepTheirPrecisionAndSkipOtherProperties)
+{
+  // Big-endian doubles and little-endian floats, among properties, lists and an element that
+  // are read past; the face list is named vertex_index and has ushort counts and uint ids.
+  for (const bool big : { true, false })
+  {
+    SCOPED_TRACE(big ? "binary_big_endian, double" : "binary_little_endian, float");
+    TempDir dir;
+    auto append = [big](std::string& out, auto value) {
+      char bytes[sizeof(value)];
+      std::memcpy(bytes, &value, sizeof(value));
+      if (big)
+      {
+        std::reverse(bytes, bytes + sizeof(value));
+      }
+      out.append(bytes, sizeof(value));
+    };
+    const std::string type = big ? "double" : "float";
+    std::string text = std::string("ply\nformat ") +
+      (big ? "binary_big_endian" : "binary_little_endian") +
+      " 1.0\nobj_info test\nelement material 2\nproperty uchar red\n"
+      "element vertex 6\nproperty " + type + " x\nproperty short nx\nproperty " + type +
+      " y\nproperty " + type + " z\nproperty list uchar float texture\n"
+      "element face 8\nproperty list ushort uint vertex_index\nproperty int flags\nend_header\n";
+    append(text, uint8_t(1));
+    append(text, uint8_t(2));
+    for (const auto& p : OctahedronPoints(5))
+    {
+      if (big)
+      {
+        append(text, p[0]), append(text, int16_t(-3)), append(text, p[1]), append(text, p[2]);
+      }
+      else
+      {
+        append(text, float(p[0])), append(text, int16_t(-3)), append(text, float(p[1]));
+        append(text, float(p[2]));
+      }
+      append(text, uint8_t(2)), append(text, 0.5f), append(text, 0.25f);
+    }
+    for (const auto& t : kTriangles)
+    {
+      append(text, uint16_t(3));
+      for (const int id : t)
+      {
+        append(text, uint32_t(id));
+      }
+      append(text, int32_t(-1));
+    }
+    WriteText(dir / "a.ply", text);
+    vtkNew<vtkPolyData> pd;
+    ASSERT_EQ(vtkAnimSegSequenceReader::ReadMeshFile(dir / "a.ply", pd), "");
+    EXPECT_EQ(pd->GetPoints()->GetDataType(), big ? VTK_DOUBLE : VTK_FLOAT);
+    ExpectPointsEqual(pd, OctahedronPoints(5), big ? 0.0 : 1e-6);
+    std::vector<vtkIdType> expected;
+    for (const auto& t : kTriangles)
+    {
+      expected.insert(expected.end(), { 3, t[0], t[1], t[2] });
+    }
+    EXPECT_EQ(Connectivity(pd), expected);
+    EXPECT_EQ(pd->GetPointData()->GetNumberOfArrays(), 0);
   }
 }
 
