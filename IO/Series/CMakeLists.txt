@@ -10,7 +10,10 @@ list(SORT classes)
 # line and the other modules use to never remove or overwrite what AnimSeg did not write.
 set(output_safety AnimSegOutputManifest AnimSegOutputMarks AnimSegOutputSafety AnimSegStagedFile
   AnimSegStagedFolder AnimSegTemporaryRegistry)
+# File checks and the PLY parser are private helpers (not wrapped, not installed).
 vtk_module_add_module(AnimSeg::IO CLASSES ${classes} NOWRAP_CLASSES ${output_safety}
-  SOURCES AnimSegStagedNames.cxx PRIVATE_HEADERS AnimSegStagedNames.h AnimSegIOUtilities.h)
+  PRIVATE_CLASSES AnimSegFileChecks AnimSegPLYReader
+  SOURCES AnimSegStagedNames.cxx AnimSegVTPChecks.cxx
+  PRIVATE_HEADERS AnimSegStagedNames.h AnimSegIOUtilities.h)
 # The generator name that marks AnimSeg's files (AnimSegOutputMarks.h).
 vtk_module_definitions(AnimSeg::IO PRIVATE "ANIMSEG_VERSION=\"${PROJECT_VERSION}\"")

@@ -17,3 +17,4 @@ target_link_libraries(FilterTestRigFit PRIVATE AnimSeg::IOGLTF VTK::IOGeometry T
   Eigen3::Eigen)
 target_link_libraries(FilterTestSeriesWriter PRIVATE VTK::IOXML)
 target_link_libraries(FilterTestOutputSafety PRIVATE VTK::IOImage)
+target_link_libraries(FilterTestMalformedFiles PRIVATE VTK::IOGeometry VTK::IOLegacy VTK::IOXML)
