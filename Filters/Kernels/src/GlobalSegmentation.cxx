@@ -245,39 +245,210 @@ Status BottomUpMerging(const Points& rest, const PoseList& frames,
   return Status::Ok();
 }
 
-/// Nearest-sample assignment and the [DATTS08]-style spectral clustering of the samples.
-Status SpectralSegmentation(const Points& rest, const PoseList& frames,
-  const GlobalSegmentationOptions& options, int threads, Labels& segments)
+/// k-means++ seeding: each centre is drawn with probability proportional to the squared
+/// distance to the nearest centre so far (uniformly when every row is on a centre).
+void PlusPlusCentres(const Eigen::MatrixXd& features, std::mt19937& rng, Eigen::MatrixXd& centres)
 {
-  const int n = static_cast<int>(rest.rows());
-  const int k = static_cast<int>(frames.size());
-  const int target = options.NumberOfSegments;
-  int sampleCount = static_cast<int>(std::ceil(options.SampleFraction * n));
-  sampleCount = std::min(n, std::max(sampleCount, 2 * target));
-  std::mt19937 rng(options.Seed);
-  std::vector<int> samples = DrawDistinct(n, sampleCount, rng);
-  std::sort(samples.begin(), samples.end());
-  const int m = sampleCount;
+  const int n = static_cast<int>(features.rows());
+  const int k = static_cast<int>(centres.rows());
+  Eigen::VectorXd nearest = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  int chosen = static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n)));
+  for (int c = 0; c < k; ++c)
+  {
+    centres.row(c) = features.row(chosen);
+    double total = 0.0;
+    for (int v = 0; v < n; ++v)
+    {
+      nearest[v] = std::min(nearest[v], (features.row(v) - centres.row(c)).squaredNorm());
+      total += nearest[v];
+    }
+    if (c + 1 == k)
+    {
+      break;
+    }
+    if (!(total > 0.0))
+    {
+      chosen = static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n)));
+      continue;
+    }
+    const double pick = UniformUnit(rng) * total;
+    double running = 0.0;
+    chosen = n - 1;
+    for (int v = 0; v < n; ++v)
+    {
+      running += nearest[v];
+      if (running >= pick && nearest[v] > 0.0)
+      {
+        chosen = v;
+        break;
+      }
+    }
+  }
+}
 
-  // s_ij: standard deviation over the frames of the distance between samples i and j.
+/// The Lloyd iterations of KMeansClustering: the assignments, the centres and the distances of
+/// the rows to the centres.
+class LloydIterations
+{
+public:
+  LloydIterations(const Eigen::MatrixXd& features, Eigen::MatrixXd& centres, int threads,
+    Labels& labels)
+    : Features(features)
+    , Norms(features.rowwise().squaredNorm())
+    , Centres(centres)
+    , Threads(threads)
+    , Assignment(labels)
+    , Best(features.rows())
+  {
+    this->Assignment.setConstant(features.rows(), -1);
+  }
+
+  /// One iteration; false when it changed no assignment (the centres are then left as they
+  /// are).
+  bool Step(bool first)
+  {
+    SquaredDistances(this->Features, this->Norms, this->Centres, this->Threads, this->Distances);
+    int changed = this->AssignNearest();
+    std::vector<int> size(this->Centres.rows(), 0);
+    for (Eigen::Index v = 0; v < this->Assignment.size(); ++v)
+    {
+      ++size[this->Assignment[v]];
+    }
+    changed += this->ReseedEmptyClusters(size);
+    if (changed == 0 && !first)
+    {
+      return false;
+    }
+    this->UpdateCentres(size);
+    return true;
+  }
+
+  /// The sum of the squared distances of the rows to their centres.
+  double Inertia()
+  {
+    SquaredDistances(this->Features, this->Norms, this->Centres, this->Threads, this->Distances);
+    double total = 0.0;
+    for (Eigen::Index v = 0; v < this->Assignment.size(); ++v)
+    {
+      total += this->Distances(v, this->Assignment[v]);
+    }
+    return total;
+  }
+
+private:
+  /// Each row to its nearest centre; returns the number of changed assignments.
+  int AssignNearest()
+  {
+    const int n = static_cast<int>(this->Assignment.size());
+    int changed = 0;
+#pragma omp parallel for num_threads(this->Threads) schedule(static) reduction(+ : changed)
+    for (int v = 0; v < n; ++v)
+    {
+      Eigen::Index j;
+      this->Best[v] = this->Distances.row(v).minCoeff(&j);
+      if (this->Assignment[v] != static_cast<int>(j))
+      {
+        this->Assignment[v] = static_cast<int>(j);
+        ++changed;
+      }
+    }
+    return changed;
+  }
+
+  /// Re-seeds empty clusters with the rows farthest from their centres; returns their number.
+  int ReseedEmptyClusters(std::vector<int>& size)
+  {
+    const int n = static_cast<int>(this->Assignment.size());
+    const int k = static_cast<int>(size.size());
+    int reseeded = 0;
+    for (int c = 0; c < k; ++c)
+    {
+      if (size[c] > 0)
+      {
+        continue;
+      }
+      int far = -1;
+      for (int v = 0; v < n; ++v)
+      {
+        if (size[this->Assignment[v]] > 1 && (far < 0 || this->Best[v] > this->Best[far]))
+        {
+          far = v;
+        }
+      }
+      if (far < 0)
+      {
+        break;
+      }
+      --size[this->Assignment[far]];
+      this->Assignment[far] = c;
+      size[c] = 1;
+      this->Best[far] = 0.0;
+      ++reseeded;
+    }
+    return reseeded;
+  }
+
+  /// Each centre to the mean of its rows.
+  void UpdateCentres(const std::vector<int>& size)
+  {
+    this->Centres.setZero();
+    for (Eigen::Index v = 0; v < this->Assignment.size(); ++v)
+    {
+      this->Centres.row(this->Assignment[v]) += this->Features.row(v);
+    }
+    for (Eigen::Index c = 0; c < this->Centres.rows(); ++c)
+    {
+      this->Centres.row(c) /= static_cast<double>(std::max(size[c], 1));
+    }
+  }
+
+  const Eigen::MatrixXd& Features;
+  const Eigen::VectorXd Norms; ///< the squared norms of the rows
+  Eigen::MatrixXd& Centres;
+  const int Threads;
+  Labels& Assignment;
+  Eigen::VectorXd Best;       ///< each row's squared distance to its centre
+  Eigen::MatrixXd Distances;  ///< rows by centres, squared
+};
+
+/// The standard deviation over the frames of the distance between vertices a and b.
+double DistanceDeviation(const PoseList& frames, int a, int b)
+{
+  const int k = static_cast<int>(frames.size());
+  double sum = 0.0, sum2 = 0.0;
+  for (int f = 0; f < k; ++f)
+  {
+    const double d = (frames[f].row(a) - frames[f].row(b)).norm();
+    sum += d;
+    sum2 += d * d;
+  }
+  const double mean = sum / k;
+  return std::sqrt(std::max(0.0, sum2 / k - mean * mean));
+}
+
+/// The nth smallest of `values`.
+double NthSmallest(std::vector<double> values, int nth)
+{
+  std::nth_element(values.begin(), values.begin() + nth, values.end());
+  return values[nth];
+}
+
+/// s_ij: the distance deviation (DistanceDeviation) between samples i and j (symmetric, 0 on the
+/// diagonal); `sigma` is its mean over the pairs (1 when that is not positive).
+Eigen::MatrixXd SampleSpread(
+  const PoseList& frames, const std::vector<int>& samples, int threads, double& sigma)
+{
+  const int m = static_cast<int>(samples.size());
   Eigen::MatrixXd spread = Eigen::MatrixXd::Zero(m, m);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
   for (int i = 0; i < m; ++i)
   {
     for (int j = i + 1; j < m; ++j)
     {
-      double sum = 0.0, sum2 = 0.0;
-      for (int f = 0; f < k; ++f)
-      {
-        const double d = (frames[f].row(samples[i]) - frames[f].row(samples[j])).norm();
-        sum += d;
-        sum2 += d * d;
-      }
-      const double mean = sum / k;
-      spread(i, j) = std::sqrt(std::max(0.0, sum2 / k - mean * mean));
+      spread(i, j) = DistanceDeviation(frames, samples[i], samples[j]);
     }
   }
-  double sigma = 0.0;
+  sigma = 0.0;
   for (int i = 0; i < m; ++i)
   {
     for (int j = i + 1; j < m; ++j)
@@ -291,66 +462,83 @@ Status SpectralSegmentation(const Points& rest, const PoseList& frames,
   {
     sigma = 1.0;
   }
+  return spread;
+}
+
+/// The affinity of the samples by their distance variation `spread` (SampleSpread).
+Eigen::MatrixXd DistanceVariationAffinity(const Eigen::MatrixXd& spread, double sigma)
+{
+  const int m = static_cast<int>(spread.rows());
+  // Self-tuning local scales: the distance variation to the 7th nearest sample, floored at
+  // 1e-3 sigma (samples on one rigid part have variation 0).
+  const int neighbour = std::min(7, m - 1);
+  Eigen::VectorXd scale(m);
+  for (int i = 0; i < m; ++i)
+  {
+    const double* row = spread.row(i).data();
+    scale[i] = std::max(NthSmallest(std::vector<double>(row, row + m), neighbour), 1e-3 * sigma);
+  }
   Eigen::MatrixXd affinity(m, m);
-  if (options.Affinity == SpectralAffinity::DistanceVariation)
+  for (int i = 0; i < m; ++i)
   {
-    // Self-tuning local scales: the distance variation to the 7th nearest sample, floored at
-    // 1e-3 sigma (samples on one rigid part have variation 0).
-    const int neighbour = std::min(7, m - 1);
-    Eigen::VectorXd scale(m);
-    for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
     {
-      std::vector<double> row(spread.row(i).data(), spread.row(i).data() + m);
-      std::nth_element(row.begin(), row.begin() + neighbour, row.end());
-      scale[i] = std::max(row[neighbour], 1e-3 * sigma);
-    }
-    for (int i = 0; i < m; ++i)
-    {
-      for (int j = 0; j < m; ++j)
-      {
-        affinity(i, j) =
-          i == j ? 0.0 : std::exp(-spread(i, j) * spread(i, j) / (scale[i] * scale[j]));
-      }
+      affinity(i, j) =
+        i == j ? 0.0 : std::exp(-spread(i, j) * spread(i, j) / (scale[i] * scale[j]));
     }
   }
-  else
+  return affinity;
+}
+
+/// The affinity of the samples by their squared trajectory distances, with self-tuning scales
+/// (the distance to the 7th nearest sample).
+Eigen::MatrixXd TrajectoryDistanceAffinity(const PoseList& frames, const std::vector<int>& samples)
+{
+  const int m = static_cast<int>(samples.size());
+  const int k = static_cast<int>(frames.size());
+  Eigen::MatrixXd distance2(m, m);
+  for (int i = 0; i < m; ++i)
   {
-    Eigen::MatrixXd distance2(m, m);
-    for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
     {
-      for (int j = 0; j < m; ++j)
+      double d2 = 0.0;
+      for (int f = 0; f < k; ++f)
       {
-        double d2 = 0.0;
-        for (int f = 0; f < k; ++f)
-        {
-          d2 += (frames[f].row(samples[i]) - frames[f].row(samples[j])).squaredNorm();
-        }
-        distance2(i, j) = d2;
+        d2 += (frames[f].row(samples[i]) - frames[f].row(samples[j])).squaredNorm();
       }
-    }
-    const int neighbour = std::min(7, m - 1);
-    Eigen::VectorXd scale(m);
-    for (int i = 0; i < m; ++i)
-    {
-      std::vector<double> row(m);
-      for (int j = 0; j < m; ++j)
-      {
-        row[j] = distance2(i, j);
-      }
-      std::nth_element(row.begin(), row.begin() + neighbour, row.end());
-      scale[i] = std::sqrt(row[neighbour]);
-    }
-    for (int i = 0; i < m; ++i)
-    {
-      for (int j = 0; j < m; ++j)
-      {
-        const double denominator = scale[i] * scale[j];
-        affinity(i, j) = i == j ? 0.0
-                                : (denominator > 0.0 ? std::exp(-distance2(i, j) / denominator)
-                                                     : (distance2(i, j) > 0.0 ? 0.0 : 1.0));
-      }
+      distance2(i, j) = d2;
     }
   }
+  const int neighbour = std::min(7, m - 1);
+  Eigen::VectorXd scale(m);
+  for (int i = 0; i < m; ++i)
+  {
+    std::vector<double> row(m);
+    for (int j = 0; j < m; ++j)
+    {
+      row[j] = distance2(i, j);
+    }
+    scale[i] = std::sqrt(NthSmallest(std::move(row), neighbour));
+  }
+  Eigen::MatrixXd affinity(m, m);
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const double denominator = scale[i] * scale[j];
+      affinity(i, j) = i == j ? 0.0
+                              : (denominator > 0.0 ? std::exp(-distance2(i, j) / denominator)
+                                                   : (distance2(i, j) > 0.0 ? 0.0 : 1.0));
+    }
+  }
+  return affinity;
+}
+
+/// The `target` leading eigenvectors (largest eigenvalues) of the normalised affinity
+/// D^-1/2 W D^-1/2, one row per sample, rows normalised.
+Status SpectralEmbedding(const Eigen::MatrixXd& affinity, int target, Eigen::MatrixXd& embedding)
+{
+  const int m = static_cast<int>(affinity.rows());
   Eigen::VectorXd degree = affinity.rowwise().sum();
   for (int i = 0; i < m; ++i)
   {
@@ -362,8 +550,8 @@ Status SpectralSegmentation(const Points& rest, const PoseList& frames,
   {
     return Status::Error("the spectral embedding's eigen-decomposition failed");
   }
-  // Leading eigenvectors (largest eigenvalues: the last columns), rows normalised.
-  Eigen::MatrixXd embedding = eig.eigenvectors().rightCols(target);
+  // The last columns: the eigenvalues are ascending.
+  embedding = eig.eigenvectors().rightCols(target);
   for (int i = 0; i < m; ++i)
   {
     const double norm = embedding.row(i).norm();
@@ -372,15 +560,21 @@ Status SpectralSegmentation(const Points& rest, const PoseList& frames,
       embedding.row(i) /= norm;
     }
   }
-  Labels sampleLabels;
+  return Status::Ok();
+}
+
+/// The best (least inertia) of 10 k-means++ clusterings of the embedded samples.
+Status ClusterEmbedding(const Eigen::MatrixXd& embedding, const GlobalSegmentationOptions& options,
+  int threads, Labels& sampleLabels)
+{
   double best = std::numeric_limits<double>::infinity();
   for (int restart = 0; restart < 10; ++restart)
   {
     Labels candidate;
     double inertia = 0.0;
-    Status status = KMeansClustering(embedding, target, DerivedSeed(options.Seed, restart + 1000),
-      options.MaxIterations,
-      true, threads, candidate, &inertia);
+    Status status = KMeansClustering(embedding, options.NumberOfSegments,
+      DerivedSeed(options.Seed, restart + 1000), options.MaxIterations, true, threads, candidate,
+      &inertia);
     if (!status)
     {
       return status;
@@ -391,66 +585,106 @@ Status SpectralSegmentation(const Points& rest, const PoseList& frames,
       sampleLabels = candidate;
     }
   }
-  segments.resize(n);
-  if (options.Affinity == SpectralAffinity::DistanceVariation)
+  return Status::Ok();
+}
+
+/// Every vertex: the cluster whose samples' distances to it vary least over the frames (mean
+/// standard deviation over the cluster's samples).
+void AssignByDistanceVariation(const PoseList& frames, const std::vector<int>& samples,
+  const Labels& sampleLabels, int target, int threads, Labels& segments)
+{
+  const int n = static_cast<int>(segments.size());
+  const int m = static_cast<int>(samples.size());
+  std::vector<int> clusterSize(target, 0);
+  for (int i = 0; i < m; ++i)
   {
-    // Every vertex: the cluster whose samples' distances to it vary least over the frames (mean
-    // standard deviation over the cluster's samples).
-    std::vector<int> clusterSize(target, 0);
+    ++clusterSize[sampleLabels[i]];
+  }
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+  for (int v = 0; v < n; ++v)
+  {
+    std::vector<double> total(target, 0.0);
     for (int i = 0; i < m; ++i)
     {
-      ++clusterSize[sampleLabels[i]];
+      total[sampleLabels[i]] += DistanceDeviation(frames, v, samples[i]);
     }
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
-    for (int v = 0; v < n; ++v)
+    int best = 0;
+    double bestValue = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < target; ++c)
     {
-      std::vector<double> total(target, 0.0);
-      for (int i = 0; i < m; ++i)
+      if (clusterSize[c] > 0 && total[c] / clusterSize[c] < bestValue)
       {
-        double sum = 0.0, sum2 = 0.0;
-        for (int f = 0; f < k; ++f)
-        {
-          const double d = (frames[f].row(v) - frames[f].row(samples[i])).norm();
-          sum += d;
-          sum2 += d * d;
-        }
-        const double mean = sum / k;
-        total[sampleLabels[i]] += std::sqrt(std::max(0.0, sum2 / k - mean * mean));
+        bestValue = total[c] / clusterSize[c];
+        best = c;
       }
-      int best = 0;
-      double bestValue = std::numeric_limits<double>::infinity();
-      for (int c = 0; c < target; ++c)
-      {
-        if (clusterSize[c] > 0 && total[c] / clusterSize[c] < bestValue)
-        {
-          bestValue = total[c] / clusterSize[c];
-          best = c;
-        }
-      }
-      segments[v] = best;
     }
+    segments[v] = best;
+  }
+}
+
+/// Every vertex: the cluster of its nearest sample in trajectory space.
+void AssignByNearestSample(const Points& rest, const PoseList& frames,
+  const std::vector<int>& samples, const Labels& sampleLabels, int threads, Labels& segments)
+{
+  const int n = static_cast<int>(segments.size());
+  const int m = static_cast<int>(samples.size());
+  const Eigen::MatrixXd x = TrajectoryFeatures(rest, frames, false, threads);
+  const Eigen::VectorXd xNorm = x.rowwise().squaredNorm();
+  Eigen::MatrixXd centres(m, x.cols());
+  for (int i = 0; i < m; ++i)
+  {
+    centres.row(i) = x.row(samples[i]);
+  }
+  Eigen::MatrixXd d;
+  SquaredDistances(x, xNorm, centres, threads, d);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int v = 0; v < n; ++v)
+  {
+    Eigen::Index j;
+    d.row(v).minCoeff(&j);
+    segments[v] = sampleLabels[j];
+  }
+}
+
+/// Nearest-sample assignment and the [DATTS08]-style spectral clustering of the samples.
+Status SpectralSegmentation(const Points& rest, const PoseList& frames,
+  const GlobalSegmentationOptions& options, int threads, Labels& segments)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int target = options.NumberOfSegments;
+  int sampleCount = static_cast<int>(std::ceil(options.SampleFraction * n));
+  sampleCount = std::min(n, std::max(sampleCount, 2 * target));
+  std::mt19937 rng(options.Seed);
+  std::vector<int> samples = DrawDistinct(n, sampleCount, rng);
+  std::sort(samples.begin(), samples.end());
+
+  double sigma = 0.0;
+  const Eigen::MatrixXd spread = SampleSpread(frames, samples, threads, sigma);
+  const bool byVariation = options.Affinity == SpectralAffinity::DistanceVariation;
+  const Eigen::MatrixXd affinity = byVariation ? DistanceVariationAffinity(spread, sigma)
+                                               : TrajectoryDistanceAffinity(frames, samples);
+  Eigen::MatrixXd embedding;
+  Status status = SpectralEmbedding(affinity, target, embedding);
+  if (!status)
+  {
+    return status;
+  }
+  Labels sampleLabels;
+  status = ClusterEmbedding(embedding, options, threads, sampleLabels);
+  if (!status)
+  {
+    return status;
+  }
+  segments.resize(n);
+  if (byVariation)
+  {
+    AssignByDistanceVariation(frames, samples, sampleLabels, target, threads, segments);
   }
   else
   {
-    // Every vertex: the cluster of its nearest sample in trajectory space.
-    const Eigen::MatrixXd x = TrajectoryFeatures(rest, frames, false, threads);
-    const Eigen::VectorXd xNorm = x.rowwise().squaredNorm();
-    Eigen::MatrixXd centres(m, x.cols());
-    for (int i = 0; i < m; ++i)
-    {
-      centres.row(i) = x.row(samples[i]);
-    }
-    Eigen::MatrixXd d;
-    SquaredDistances(x, xNorm, centres, threads, d);
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (int v = 0; v < n; ++v)
-    {
-      Eigen::Index j;
-      d.row(v).minCoeff(&j);
-      segments[v] = sampleLabels[j];
-    }
+    AssignByNearestSample(rest, frames, samples, sampleLabels, threads, segments);
   }
-  for (int i = 0; i < m; ++i)
+  for (int i = 0; i < sampleCount; ++i)
   {
     segments[samples[i]] = sampleLabels[i];
   }
@@ -476,7 +710,6 @@ Status KMeansClustering(const Eigen::MatrixXd& features, int numberOfClusters, s
     return Status::Error("the number of iterations must be at least 1");
   }
   const int threads = ResolveThreadCount(numberOfThreads);
-  const Eigen::VectorXd xNorm = features.rowwise().squaredNorm();
   std::mt19937 rng(seed);
   Eigen::MatrixXd centres(k, features.cols());
   if (!plusPlus)
@@ -489,113 +722,21 @@ Status KMeansClustering(const Eigen::MatrixXd& features, int numberOfClusters, s
   }
   else
   {
-    Eigen::VectorXd nearest = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
-    int chosen = static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n)));
-    for (int c = 0; c < k; ++c)
-    {
-      centres.row(c) = features.row(chosen);
-      double total = 0.0;
-      for (int v = 0; v < n; ++v)
-      {
-        nearest[v] = std::min(nearest[v], (features.row(v) - centres.row(c)).squaredNorm());
-        total += nearest[v];
-      }
-      if (c + 1 == k)
-      {
-        break;
-      }
-      if (!(total > 0.0))
-      {
-        chosen = static_cast<int>(UniformBelow(rng, static_cast<std::uint32_t>(n)));
-        continue;
-      }
-      const double pick = UniformUnit(rng) * total;
-      double running = 0.0;
-      chosen = n - 1;
-      for (int v = 0; v < n; ++v)
-      {
-        running += nearest[v];
-        if (running >= pick && nearest[v] > 0.0)
-        {
-          chosen = v;
-          break;
-        }
-      }
-    }
+    PlusPlusCentres(features, rng, centres);
   }
 
-  labels.setConstant(n, -1);
-  Eigen::MatrixXd d;
-  Eigen::VectorXd best(n);
+  LloydIterations lloyd(features, centres, threads, labels);
   int iteration = 0;
   for (; iteration < maxIterations; ++iteration)
   {
-    SquaredDistances(features, xNorm, centres, threads, d);
-    int changed = 0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : changed)
-    for (int v = 0; v < n; ++v)
-    {
-      Eigen::Index j;
-      best[v] = d.row(v).minCoeff(&j);
-      if (labels[v] != static_cast<int>(j))
-      {
-        labels[v] = static_cast<int>(j);
-        ++changed;
-      }
-    }
-    // Re-seed empty clusters with the vertices farthest from their centres.
-    std::vector<int> size(k, 0);
-    for (int v = 0; v < n; ++v)
-    {
-      ++size[labels[v]];
-    }
-    for (int c = 0; c < k; ++c)
-    {
-      if (size[c] > 0)
-      {
-        continue;
-      }
-      int far = -1;
-      for (int v = 0; v < n; ++v)
-      {
-        if (size[labels[v]] > 1 && (far < 0 || best[v] > best[far]))
-        {
-          far = v;
-        }
-      }
-      if (far < 0)
-      {
-        break;
-      }
-      --size[labels[far]];
-      labels[far] = c;
-      size[c] = 1;
-      best[far] = 0.0;
-      ++changed;
-    }
-    if (changed == 0 && iteration > 0)
+    if (!lloyd.Step(iteration == 0))
     {
       break;
-    }
-    centres.setZero();
-    for (int v = 0; v < n; ++v)
-    {
-      centres.row(labels[v]) += features.row(v);
-    }
-    for (int c = 0; c < k; ++c)
-    {
-      centres.row(c) /= static_cast<double>(std::max(size[c], 1));
     }
   }
   if (inertia)
   {
-    SquaredDistances(features, xNorm, centres, threads, d);
-    double total = 0.0;
-    for (int v = 0; v < n; ++v)
-    {
-      total += d(v, labels[v]);
-    }
-    *inertia = total;
+    *inertia = lloyd.Inertia();
   }
   if (iterations)
   {
