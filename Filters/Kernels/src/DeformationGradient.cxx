@@ -284,139 +284,190 @@ void DeformationGradientRest::Decompose(
   stretch = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S2[1] * S2[1] + d2 * d2);
 }
 
+namespace
+{
+/// The values of one batch of MeasureTriangles in lanes (structure of arrays).
+template <int Batch>
+struct TriangleLanes
+{
+  // Initialised: the arithmetic runs over whole batches, the last one's unused lanes included.
+  alignas(64) double E1[3][Batch] = {}, E2[3][Batch] = {}; ///< the edges p1 - p0, p2 - p0
+  alignas(64) double Lengths[Batch], TwiceAreas[Batch], Cosines[Batch], HalfAngles[Batch];
+  alignas(64) double Scales[Batch], Vees[3][Batch], Stretches[Batch];
+};
+
+/// The rest frames of a batch's triangles, one pointer per quantity (a column of RestFrames
+/// from the batch's first row: its lanes).
+struct RestFrameLanes
+{
+  const double* Basis[9]; ///< t1, t2, n^ of the rest triangle (column-major)
+  const double* InvU00;
+  const double* InvU01;
+  const double* InvU11;
+  const double* InvTwiceArea;
+};
+
+/// The edges of triangles [start, start + count) of `points` (row-major #V by 3) into the lanes.
+template <int Batch>
+ANIMSEG_INLINE_INTO_COPY void GatherEdges(const double* points, const Triangles& faces, int start,
+  int count, TriangleLanes<Batch>& lanes)
+{
+  for (int i = 0; i < count; ++i)
+  {
+    const double* p0 = points + 3 * static_cast<size_t>(faces(start + i, 0));
+    const double* p1 = points + 3 * static_cast<size_t>(faces(start + i, 1));
+    const double* p2 = points + 3 * static_cast<size_t>(faces(start + i, 2));
+    for (int c = 0; c < 3; ++c)
+    {
+      lanes.E1[c][i] = p1[c] - p0[c];
+      lanes.E2[c][i] = p2[c] - p0[c];
+    }
+  }
+}
+
+/// The arithmetic of PosePlanar, Polar2, the trace and skew part of PolarRotation's R and the
+/// angle over a whole batch: one loop without branches or calls, which the compiler vectorises.
+/// (Without the stretch, two of the loop's square roots are skipped.)
+template <bool WithStretch, int Batch>
+ANIMSEG_INLINE_INTO_COPY void MeasureLanes(const RestFrameLanes& rest, TriangleLanes<Batch>& lanes)
+{
+  for (int i = 0; i < Batch; ++i) // the whole batch: a fixed trip count vectorises best
+  {
+    const double a0 = lanes.E1[0][i], a1 = lanes.E1[1][i], a2 = lanes.E1[2][i];
+    const double b0 = lanes.E2[0][i], b1 = lanes.E2[1][i], b2 = lanes.E2[2][i];
+    // Pose frame: t = e1 / |e1|, n = e1 x e2 / |e1 x e2|, u = n x t (one division for both
+    // reciprocals).
+    const double n0 = a1 * b2 - a2 * b1, n1 = a2 * b0 - a0 * b2, n2 = a0 * b1 - a1 * b0;
+    const double length = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2);
+    const double twiceArea = std::sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+    const double inverseProduct = 1.0 / (length * twiceArea);
+    const double invLength = twiceArea * inverseProduct;
+    const double invTwiceArea = length * inverseProduct;
+    const double t0 = a0 * invLength, t1 = a1 * invLength, t2 = a2 * invLength;
+    const double m0 = n0 * invTwiceArea, m1 = n1 * invTwiceArea, m2 = n2 * invTwiceArea;
+    const double u0 = m1 * t2 - m2 * t1, u1 = m2 * t0 - m0 * t2, u2 = m0 * t1 - m1 * t0;
+    // The in-plane map M = U' U^-1 and its polar rotation (c, s) and stretch (Polar2).
+    const double v00 = a0 * t0 + a1 * t1 + a2 * t2, v01 = b0 * t0 + b1 * t1 + b2 * t2;
+    const double v10 = a0 * u0 + a1 * u1 + a2 * u2, v11 = b0 * u0 + b1 * u1 + b2 * u2;
+    const double i00 = rest.InvU00[i], i01 = rest.InvU01[i];
+    const double i11 = rest.InvU11[i];
+    const double M0 = v00 * i00, M1 = v00 * i01 + v01 * i11;
+    const double M2 = v10 * i00, M3 = v10 * i01 + v11 * i11;
+    const double x = M0 + M3, y = M2 - M1;
+    const double invR = 1.0 / std::sqrt(x * x + y * y);
+    const double c = x * invR, sn = y * invR;
+    if (WithStretch)
+    {
+      const double S0 = c * M0 + sn * M2;
+      const double S1 = 0.5 * ((c * M1 + sn * M3) + (-sn * M0 + c * M2));
+      const double S2 = -sn * M1 + c * M3;
+      const double normalStretch = std::sqrt(twiceArea * rest.InvTwiceArea[i]);
+      const double d0 = S0 - 1.0, d1 = S2 - 1.0, d2 = normalStretch - 1.0;
+      lanes.Stretches[i] = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S1 * S1 + d2 * d2);
+    }
+    // R = r A0^T + q A1^T + n A2^T (PolarRotation), with A the rest frame; only its trace
+    // and skew part are needed: R(j, k) = r_j A_k0 + q_j A_k1 + n_j A_k2.
+    const double r[3] = { c * t0 + sn * u0, c * t1 + sn * u1, c * t2 + sn * u2 };
+    const double q[3] = { c * u0 - sn * t0, c * u1 - sn * t1, c * u2 - sn * t2 };
+    const double n[3] = { m0, m1, m2 };
+    auto R = [&](int j, int k) {
+      return r[j] * rest.Basis[k][i] + q[j] * rest.Basis[3 + k][i] + n[j] * rest.Basis[6 + k][i];
+    };
+    const double cosine = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
+    const double w0 = R(2, 1) - R(1, 2);
+    const double w1 = R(0, 2) - R(2, 0);
+    const double w2 = R(1, 0) - R(0, 1);
+    lanes.Vees[0][i] = w0;
+    lanes.Vees[1][i] = w1;
+    lanes.Vees[2][i] = w2;
+    // The angle atan2(sine, cosine) = 2 atan(sine / (1 + cosine)), as RotationAngle and
+    // RotationVector take it, and the vector's scale angle / (2 sine) (0 at the identity).
+    // Lanes of a large angle or a degenerate triangle compute values that are not used.
+    const double sine = 0.5 * std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+    const double halfAngle = HalfAngleArctangent(sine, 1.0 + cosine);
+    lanes.Cosines[i] = cosine;
+    lanes.HalfAngles[i] = halfAngle;
+    lanes.Scales[i] = sine > 0.0 ? halfAngle / sine : 0.0;
+    lanes.Lengths[i] = length;
+    lanes.TwiceAreas[i] = twiceArea;
+  }
+}
+
+/// The measures of triangles [start, start + count) from the lanes, written at their offsets
+/// from `first`; the few triangles the lanes do not cover go through the per-triangle functions.
+template <bool WithStretch, int Batch>
+ANIMSEG_INLINE_INTO_COPY void WriteMeasures(const DeformationGradientRest& gradients,
+  const Points& pose, int first, int start, int count, const TriangleLanes<Batch>& lanes,
+  const DeformationGradientRest::MeasureOutput& out)
+{
+  for (int i = 0; i < count; ++i)
+  {
+    const int f = start + i;
+    const size_t at = static_cast<size_t>(f - first);
+    if (!(lanes.Lengths[i] > 0.0 && lanes.TwiceAreas[i] > 0.0 && lanes.Cosines[i] > -0.5))
+    {
+      // A degenerate pose triangle (its frame is completed otherwise) or a large angle.
+      Eigen::Matrix3d R;
+      double stretch;
+      gradients.Decompose(pose, f, R, stretch);
+      if (out.Vector)
+      {
+        Eigen::Map<Eigen::Vector3d>(out.Vector + 3 * at) = RotationVector(R);
+      }
+      if (out.Angle)
+      {
+        out.Angle[at] = RotationAngle(R);
+      }
+      if (WithStretch)
+      {
+        out.Stretch[at] = stretch;
+      }
+      continue;
+    }
+    if (out.Vector)
+    {
+      out.Vector[3 * at + 0] = lanes.Vees[0][i] * lanes.Scales[i];
+      out.Vector[3 * at + 1] = lanes.Vees[1][i] * lanes.Scales[i];
+      out.Vector[3 * at + 2] = lanes.Vees[2][i] * lanes.Scales[i];
+    }
+    if (out.Angle)
+    {
+      out.Angle[at] = 2.0 * lanes.HalfAngles[i];
+    }
+    if (WithStretch)
+    {
+      out.Stretch[at] = lanes.Stretches[i];
+    }
+  }
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 template <bool WithStretch>
 ANIMSEG_INLINE_INTO_COPY void DeformationGradientRest::MeasureTriangles(
   const Points& pose, int first, int last, const MeasureOutput& out) const
 {
-  // A batch's values in lanes (structure of arrays): one loop without branches or calls does
-  // the arithmetic of PosePlanar, Polar2, the trace and skew part of PolarRotation's R and the
-  // angle over the batch, which the compiler vectorises; the few exceptions follow per triangle.
-  // (Without the stretch, two of the loop's square roots are skipped.)
-  constexpr int batch = MeasureBatch;
-  // Initialised: the arithmetic runs over whole batches, the last one's unused lanes included.
-  alignas(64) double e1[3][batch] = {}, e2[3][batch] = {};
-  alignas(64) double lengths[batch], twiceAreas[batch], cosines[batch], halfAngles[batch];
-  alignas(64) double scales[batch], vees[3][batch], stretches[batch];
-  const double* points = pose.data(); // row-major #V by 3
+  // A batch's values in lanes: the arithmetic of a batch runs in SIMD lanes (MeasureLanes), the
+  // exceptions follow per triangle (WriteMeasures).
+  TriangleLanes<MeasureBatch> lanes;
   const Eigen::Index rows = this->RestFrames.rows();
-  for (int start = first; start < last; start += batch)
+  for (int start = first; start < last; start += MeasureBatch)
   {
-    const int count = std::min(batch, last - start);
-    for (int i = 0; i < count; ++i)
+    const int count = std::min(MeasureBatch, last - start);
+    GatherEdges(pose.data(), this->Faces, start, count, lanes);
+    // Column k of RestFrames from row `start` (padded by a batch).
+    const double* frames = this->RestFrames.data() + start;
+    RestFrameLanes rest;
+    for (int k = 0; k < 9; ++k)
     {
-      const double* p0 = points + 3 * static_cast<size_t>(this->Faces(start + i, 0));
-      const double* p1 = points + 3 * static_cast<size_t>(this->Faces(start + i, 1));
-      const double* p2 = points + 3 * static_cast<size_t>(this->Faces(start + i, 2));
-      for (int c = 0; c < 3; ++c)
-      {
-        e1[c][i] = p1[c] - p0[c];
-        e2[c][i] = p2[c] - p0[c];
-      }
+      rest.Basis[k] = frames + (Basis + k) * rows;
     }
-    // The rest frames of the batch: column k of RestFrames from row `start` (padded by a batch).
-    const double* rest = this->RestFrames.data() + start;
-    auto restValue = [&](int column, int i) { return rest[column * rows + i]; };
-    for (int i = 0; i < batch; ++i) // the whole batch: a fixed trip count vectorises best
-    {
-      const double a0 = e1[0][i], a1 = e1[1][i], a2 = e1[2][i];
-      const double b0 = e2[0][i], b1 = e2[1][i], b2 = e2[2][i];
-      // Pose frame: t = e1 / |e1|, n = e1 x e2 / |e1 x e2|, u = n x t (one division for both
-      // reciprocals).
-      const double n0 = a1 * b2 - a2 * b1, n1 = a2 * b0 - a0 * b2, n2 = a0 * b1 - a1 * b0;
-      const double length = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2);
-      const double twiceArea = std::sqrt(n0 * n0 + n1 * n1 + n2 * n2);
-      const double inverseProduct = 1.0 / (length * twiceArea);
-      const double invLength = twiceArea * inverseProduct;
-      const double invTwiceArea = length * inverseProduct;
-      const double t0 = a0 * invLength, t1 = a1 * invLength, t2 = a2 * invLength;
-      const double m0 = n0 * invTwiceArea, m1 = n1 * invTwiceArea, m2 = n2 * invTwiceArea;
-      const double u0 = m1 * t2 - m2 * t1, u1 = m2 * t0 - m0 * t2, u2 = m0 * t1 - m1 * t0;
-      // The in-plane map M = U' U^-1 and its polar rotation (c, s) and stretch (Polar2).
-      const double v00 = a0 * t0 + a1 * t1 + a2 * t2, v01 = b0 * t0 + b1 * t1 + b2 * t2;
-      const double v10 = a0 * u0 + a1 * u1 + a2 * u2, v11 = b0 * u0 + b1 * u1 + b2 * u2;
-      const double i00 = restValue(InvU00, i), i01 = restValue(InvU01, i);
-      const double i11 = restValue(InvU11, i);
-      const double M0 = v00 * i00, M1 = v00 * i01 + v01 * i11;
-      const double M2 = v10 * i00, M3 = v10 * i01 + v11 * i11;
-      const double x = M0 + M3, y = M2 - M1;
-      const double invR = 1.0 / std::sqrt(x * x + y * y);
-      const double c = x * invR, sn = y * invR;
-      if (WithStretch)
-      {
-        const double S0 = c * M0 + sn * M2;
-        const double S1 = 0.5 * ((c * M1 + sn * M3) + (-sn * M0 + c * M2));
-        const double S2 = -sn * M1 + c * M3;
-        const double normalStretch = std::sqrt(twiceArea * restValue(InvTwiceArea, i));
-        const double d0 = S0 - 1.0, d1 = S2 - 1.0, d2 = normalStretch - 1.0;
-        stretches[i] = std::sqrt(d0 * d0 + d1 * d1 + 2.0 * S1 * S1 + d2 * d2);
-      }
-      // R = r A0^T + q A1^T + n A2^T (PolarRotation), with A the rest frame; only its trace
-      // and skew part are needed: R(j, k) = r_j A_k0 + q_j A_k1 + n_j A_k2.
-      const double r[3] = { c * t0 + sn * u0, c * t1 + sn * u1, c * t2 + sn * u2 };
-      const double q[3] = { c * u0 - sn * t0, c * u1 - sn * t1, c * u2 - sn * t2 };
-      const double n[3] = { m0, m1, m2 };
-      auto R = [&](int j, int k) {
-        return r[j] * restValue(Basis + k, i) + q[j] * restValue(Basis + 3 + k, i) +
-          n[j] * restValue(Basis + 6 + k, i);
-      };
-      const double cosine = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1.0);
-      const double w0 = R(2, 1) - R(1, 2);
-      const double w1 = R(0, 2) - R(2, 0);
-      const double w2 = R(1, 0) - R(0, 1);
-      vees[0][i] = w0;
-      vees[1][i] = w1;
-      vees[2][i] = w2;
-      // The angle atan2(sine, cosine) = 2 atan(sine / (1 + cosine)), as RotationAngle and
-      // RotationVector take it, and the vector's scale angle / (2 sine) (0 at the identity).
-      // Lanes of a large angle or a degenerate triangle compute values that are not used.
-      const double sine = 0.5 * std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
-      const double halfAngle = HalfAngleArctangent(sine, 1.0 + cosine);
-      cosines[i] = cosine;
-      halfAngles[i] = halfAngle;
-      scales[i] = sine > 0.0 ? halfAngle / sine : 0.0;
-      lengths[i] = length;
-      twiceAreas[i] = twiceArea;
-    }
-    for (int i = 0; i < count; ++i)
-    {
-      const int f = start + i;
-      const size_t at = static_cast<size_t>(f - first);
-      if (!(lengths[i] > 0.0 && twiceAreas[i] > 0.0 && cosines[i] > -0.5))
-      {
-        // A degenerate pose triangle (its frame is completed otherwise) or a large angle.
-        Eigen::Matrix3d R;
-        double stretch;
-        this->Decompose(pose, f, R, stretch);
-        if (out.Vector)
-        {
-          Eigen::Map<Eigen::Vector3d>(out.Vector + 3 * at) = RotationVector(R);
-        }
-        if (out.Angle)
-        {
-          out.Angle[at] = RotationAngle(R);
-        }
-        if (WithStretch)
-        {
-          out.Stretch[at] = stretch;
-        }
-        continue;
-      }
-      if (out.Vector)
-      {
-        out.Vector[3 * at + 0] = vees[0][i] * scales[i];
-        out.Vector[3 * at + 1] = vees[1][i] * scales[i];
-        out.Vector[3 * at + 2] = vees[2][i] * scales[i];
-      }
-      if (out.Angle)
-      {
-        out.Angle[at] = 2.0 * halfAngles[i];
-      }
-      if (WithStretch)
-      {
-        out.Stretch[at] = stretches[i];
-      }
-    }
+    rest.InvU00 = frames + InvU00 * rows;
+    rest.InvU01 = frames + InvU01 * rows;
+    rest.InvU11 = frames + InvU11 * rows;
+    rest.InvTwiceArea = frames + InvTwiceArea * rows;
+    MeasureLanes<WithStretch>(rest, lanes);
+    WriteMeasures<WithStretch>(*this, pose, first, start, count, lanes, out);
   }
 }
 
