@@ -500,111 +500,151 @@ void BuildChain(const SyntheticAnimationParameters& p, SyntheticAnimation& anima
   DrawCurves(sk, p.Seed, radius);
 }
 
-void BuildQuadruped(const SyntheticAnimationParameters& p, SyntheticAnimation& animation)
+/// The quadruped of BuildQuadruped: a spine tube along x (the torso parts, then a head, or a
+/// neck and a head) with four legs of one to three parts each, extruded from patches of the
+/// torso's underside. Adds the parts to the skeleton and the mesh.
+class QuadrupedBuilder
 {
-  const int parts = p.NumberOfParts;
-  const int legSegments = parts < 10 ? 1 : (parts < 16 ? 2 : 3);
-  const int spineParts = parts - 4 * legSegments;
-  const int torsoParts = std::max(1, spineParts - 2);
-  const double torsoLength = std::max(4.0, 2.0 * torsoParts);
-  const double neckLength = 1.0, headLength = 1.2;
-  const double spineLength = torsoLength + neckLength + headLength;
-  const double torsoRadius = 1.0, neckRadius = 0.45, headRadius = 0.6;
-  const double legRadius = 0.4 * torsoRadius;
-  std::vector<double> legLengths;
-  if (legSegments == 1)
-  {
-    legLengths = { 2.4 };
-  }
-  else if (legSegments == 2)
-  {
-    legLengths = { 1.2, 1.2 };
-  }
-  else
-  {
-    legLengths = { 0.9, 0.9, 0.6 };
-  }
+public:
+  static constexpr double TorsoRadius = 1.0;
 
-  SyntheticSkeleton& sk = animation.Skeleton;
-  sk.Joints.setZero(parts, 3);
-  sk.PrimaryAxes.setZero(parts, 3);
-  sk.SecondaryAxes.setZero(parts, 3);
-  // Spine parts along x.
-  AxialChain spineChain;
-  std::vector<double> spineLengths;
-  for (int q = 0; q < torsoParts; ++q)
+  QuadrupedBuilder(const SyntheticAnimationParameters& p, SyntheticSkeleton& skeleton)
+    : Parameters(p)
+    , Skeleton(skeleton)
+    , LegSegments(p.NumberOfParts < 10 ? 1 : (p.NumberOfParts < 16 ? 2 : 3))
+    , SpineParts(p.NumberOfParts - 4 * LegSegments)
+    , TorsoParts(std::max(1, SpineParts - 2))
+    , TorsoLength(std::max(4.0, 2.0 * TorsoParts))
+    , SpineLength(TorsoLength + NeckLength + HeadLength)
+    , K((p.Resolution + 3) / 4)
+    , Around(8 * K)
   {
-    spineLengths.push_back(torsoLength / torsoParts);
-    sk.PartNames.push_back(torsoParts == 1 ? "torso" : "torso_" + std::to_string(q));
-  }
-  if (spineParts == 2)
-  {
-    spineLengths.push_back(neckLength + headLength);
-    sk.PartNames.push_back("head");
-  }
-  else
-  {
-    spineLengths.push_back(neckLength);
-    sk.PartNames.push_back("neck");
-    spineLengths.push_back(headLength);
-    sk.PartNames.push_back("head");
-  }
-  double b = 0.0;
-  for (int q = 0; q < spineParts; ++q)
-  {
-    sk.Parent.push_back(q - 1);
-    sk.PartLengths.push_back(spineLengths[q]);
-    spineChain.B.push_back(b);
-    spineChain.Ids.push_back(q);
-    spineChain.HalfWidth.push_back(
-      q == 0 ? 0.0 : p.BlendWidth * std::min(spineLengths[q - 1], spineLengths[q]));
-    sk.Joints(q, 0) = q == 0 ? 0.5 * torsoLength : b;
-    sk.PrimaryAxes.row(q) << 0.0, 1.0, 0.0;
-    sk.SecondaryAxes.row(q) << 0.0, 0.0, 1.0;
-    b += spineLengths[q];
-  }
-  spineChain.B.push_back(b);
-
-  auto radius = [=](double s) {
-    const double toNeck = SmoothStep((s - (torsoLength - 0.4)) / 0.6);
-    const double toHead = SmoothStep((s - (torsoLength + 0.8)) / 0.4);
-    return torsoRadius + (neckRadius - torsoRadius) * toNeck + (headRadius - neckRadius) * toHead;
-  };
-  const int k = (p.Resolution + 3) / 4;
-  const int around = 8 * k;
-  MeshBuilder mesh;
-  const Tube spine = BuildTube(mesh, TubeRings(spineLength, around, radius), spineLength, around, spineChain);
-
-  // Four patches on the underside: rows centred at s = 1 (hind) and torsoLength - 1 (front),
-  // columns at +-45 degrees from the bottom (column 6k).
-  const int half = (k + 1) / 2;
-  const int rear = 0, front = torsoParts - 1;
-  const double centers[2] = { 1.0, torsoLength - 1.0 };
-  std::vector<Patch> patches;
-  for (int end = 0; end < 2; ++end)
-  {
-    // The first main ring (s = 0) and the main ring nearest to the patch's start.
-    int firstMain = 0;
-    while (spine.Rings[firstMain].S < 0.0)
+    if (this->LegSegments == 1)
     {
-      ++firstMain;
+      this->LegLengths = { 2.4 };
     }
-    const double spacing = 2.0 * Pi * torsoRadius / around;
-    const int i0 =
-      firstMain + static_cast<int>(std::lround(centers[end] / spacing - 0.5 * k));
-    patches.push_back({ i0, 6 * k + half, k });      // left (+y)
-    patches.push_back({ i0, 5 * k - half, k });      // right (-y)
+    else if (this->LegSegments == 2)
+    {
+      this->LegLengths = { 1.2, 1.2 };
+    }
+    else
+    {
+      this->LegLengths = { 0.9, 0.9, 0.6 };
+    }
   }
-  TubeFaces(mesh, spine, patches);
 
-  const char* legNames[4] = { "hind_left", "hind_right", "front_left", "front_right" };
-  const char* segmentNames[3][3] = { { "leg", "", "" }, { "upper", "lower", "" },
-    { "upper", "lower", "foot" } };
-  for (int leg = 0; leg < 4; ++leg)
+  void Build(MeshBuilder& mesh)
   {
-    const int parent = leg < 2 ? rear : front;
-    const int firstId = spineParts + leg * legSegments;
-    const double hipHalfWidth = p.BlendWidth * std::min(spineLengths[parent], legLengths[0]);
+    const int parts = this->Parameters.NumberOfParts;
+    this->Skeleton.Joints.setZero(parts, 3);
+    this->Skeleton.PrimaryAxes.setZero(parts, 3);
+    this->Skeleton.SecondaryAxes.setZero(parts, 3);
+    const AxialChain spineChain = this->AddSpineParts();
+    const Tube spine = BuildTube(mesh,
+      TubeRings(this->SpineLength, this->Around, [this](double s) { return this->Radius(s); }),
+      this->SpineLength, this->Around, spineChain);
+    const std::vector<Patch> patches = this->UnderbellyPatches(spine);
+    TubeFaces(mesh, spine, patches);
+    for (int leg = 0; leg < 4; ++leg)
+    {
+      this->AddLeg(mesh, spine, patches[leg], leg);
+    }
+  }
+
+private:
+  static constexpr double NeckLength = 1.0, HeadLength = 1.2;
+  static constexpr double NeckRadius = 0.45, HeadRadius = 0.6;
+  static constexpr double LegRadius = 0.4 * TorsoRadius;
+
+  /// The spine's radius at axial coordinate s: the torso's, blending into the neck's and the
+  /// head's.
+  double Radius(double s) const
+  {
+    const double toNeck = SmoothStep((s - (this->TorsoLength - 0.4)) / 0.6);
+    const double toHead = SmoothStep((s - (this->TorsoLength + 0.8)) / 0.4);
+    return TorsoRadius + (NeckRadius - TorsoRadius) * toNeck + (HeadRadius - NeckRadius) * toHead;
+  }
+
+  /// The spine parts along x; returns their chain along the spine tube.
+  AxialChain AddSpineParts()
+  {
+    SyntheticSkeleton& sk = this->Skeleton;
+    for (int q = 0; q < this->TorsoParts; ++q)
+    {
+      this->SpineLengths.push_back(this->TorsoLength / this->TorsoParts);
+      sk.PartNames.push_back(this->TorsoParts == 1 ? "torso" : "torso_" + std::to_string(q));
+    }
+    if (this->SpineParts == 2)
+    {
+      this->SpineLengths.push_back(NeckLength + HeadLength);
+      sk.PartNames.push_back("head");
+    }
+    else
+    {
+      this->SpineLengths.push_back(NeckLength);
+      sk.PartNames.push_back("neck");
+      this->SpineLengths.push_back(HeadLength);
+      sk.PartNames.push_back("head");
+    }
+    AxialChain spineChain;
+    double b = 0.0;
+    for (int q = 0; q < this->SpineParts; ++q)
+    {
+      const double length = this->SpineLengths[q];
+      sk.Parent.push_back(q - 1);
+      sk.PartLengths.push_back(length);
+      spineChain.B.push_back(b);
+      spineChain.Ids.push_back(q);
+      spineChain.HalfWidth.push_back(q == 0
+          ? 0.0
+          : this->Parameters.BlendWidth * std::min(this->SpineLengths[q - 1], length));
+      sk.Joints(q, 0) = q == 0 ? 0.5 * this->TorsoLength : b;
+      sk.PrimaryAxes.row(q) << 0.0, 1.0, 0.0;
+      sk.SecondaryAxes.row(q) << 0.0, 0.0, 1.0;
+      b += length;
+    }
+    spineChain.B.push_back(b);
+    return spineChain;
+  }
+
+  /// Four patches on the underside: rows centred at s = 1 (hind) and TorsoLength - 1 (front),
+  /// columns at +-45 degrees from the bottom (column 6k); left (+y) then right (-y) at each end.
+  std::vector<Patch> UnderbellyPatches(const Tube& spine) const
+  {
+    const int k = this->K;
+    const int half = (k + 1) / 2;
+    const double centers[2] = { 1.0, this->TorsoLength - 1.0 };
+    std::vector<Patch> patches;
+    for (int end = 0; end < 2; ++end)
+    {
+      // The first main ring (s = 0) and the main ring nearest to the patch's start.
+      int firstMain = 0;
+      while (spine.Rings[firstMain].S < 0.0)
+      {
+        ++firstMain;
+      }
+      const double spacing = 2.0 * Pi * TorsoRadius / this->Around;
+      const int i0 =
+        firstMain + static_cast<int>(std::lround(centers[end] / spacing - 0.5 * k));
+      patches.push_back({ i0, 6 * k + half, k });      // left (+y)
+      patches.push_back({ i0, 5 * k - half, k });      // right (-y)
+    }
+    return patches;
+  }
+
+  /// Leg `leg` (hind left, hind right, front left, front right): its parts, hanging from the
+  /// rear or the front torso part, and its tube extruded from `patch`.
+  void AddLeg(MeshBuilder& mesh, const Tube& spine, const Patch& patch, int leg)
+  {
+    static const char* const legNames[4] = { "hind_left", "hind_right", "front_left",
+      "front_right" };
+    static const char* const segmentNames[3][3] = { { "leg", "", "" }, { "upper", "lower", "" },
+      { "upper", "lower", "foot" } };
+    SyntheticSkeleton& sk = this->Skeleton;
+    const double blend = this->Parameters.BlendWidth;
+    const int parent = leg < 2 ? 0 : this->TorsoParts - 1;
+    const int firstId = this->SpineParts + leg * this->LegSegments;
+    const double hipHalfWidth = blend * std::min(this->SpineLengths[parent], this->LegLengths[0]);
     const double sFirst = 0.35;              // first ring below the torso
     const double sHip = 0.42 + hipHalfWidth; // the hip's blend zone lies in the leg tube
     AxialChain chain;
@@ -612,22 +652,23 @@ void BuildQuadruped(const SyntheticAnimationParameters& p, SyntheticAnimation& a
     chain.Ids.push_back(parent);
     chain.HalfWidth.push_back(0.0);
     double s = sHip;
-    for (int q = 0; q < legSegments; ++q)
+    for (int q = 0; q < this->LegSegments; ++q)
     {
       const int id = firstId + q;
       sk.Parent.push_back(q == 0 ? parent : id - 1);
-      sk.PartNames.push_back(std::string(legNames[leg]) + "_" + segmentNames[legSegments - 1][q]);
-      sk.PartLengths.push_back(legLengths[q]);
+      sk.PartNames.push_back(
+        std::string(legNames[leg]) + "_" + segmentNames[this->LegSegments - 1][q]);
+      sk.PartLengths.push_back(this->LegLengths[q]);
       chain.B.push_back(s);
       chain.Ids.push_back(id);
-      const double parentLength = q == 0 ? spineLengths[parent] : legLengths[q - 1];
-      chain.HalfWidth.push_back(p.BlendWidth * std::min(parentLength, legLengths[q]));
-      s += legLengths[q];
+      const double parentLength = q == 0 ? this->SpineLengths[parent] : this->LegLengths[q - 1];
+      chain.HalfWidth.push_back(blend * std::min(parentLength, this->LegLengths[q]));
+      s += this->LegLengths[q];
     }
     const double sEnd = s;
     chain.B.push_back(sEnd);
     // Rings of the leg, equally spaced from sFirst to sEnd about as far apart as around.
-    const double spacing = 2.0 * Pi * legRadius / (4 * k);
+    const double spacing = 2.0 * Pi * LegRadius / (4 * this->K);
     const int intervals = std::max(2, static_cast<int>(std::lround((sEnd - sFirst) / spacing)));
     std::vector<double> ringS;
     for (int r = 0; r <= intervals; ++r)
@@ -635,8 +676,8 @@ void BuildQuadruped(const SyntheticAnimationParameters& p, SyntheticAnimation& a
       ringS.push_back(r == intervals ? sEnd : sFirst + (sEnd - sFirst) * r / intervals);
     }
     double cx, cy, zTop;
-    BuildLeg(mesh, spine, patches[leg], legRadius, ringS, chain, cx, cy, zTop);
-    for (int q = 0; q < legSegments; ++q)
+    BuildLeg(mesh, spine, patch, LegRadius, ringS, chain, cx, cy, zTop);
+    for (int q = 0; q < this->LegSegments; ++q)
     {
       const int id = firstId + q;
       sk.Joints.row(id) << cx, cy, zTop - chain.B[q + 1];
@@ -644,8 +685,27 @@ void BuildQuadruped(const SyntheticAnimationParameters& p, SyntheticAnimation& a
       sk.SecondaryAxes.row(id) << 1.0, 0.0, 0.0;
     }
   }
+
+  const SyntheticAnimationParameters& Parameters;
+  SyntheticSkeleton& Skeleton;
+  const int LegSegments; ///< parts per leg
+  const int SpineParts;  ///< the torso parts and the head (and neck)
+  const int TorsoParts;
+  const double TorsoLength;
+  const double SpineLength;
+  const int K;      ///< the patch size: a leg has 4K vertices around
+  const int Around; ///< vertices around the spine (8K)
+  std::vector<double> LegLengths;   ///< of each part of a leg
+  std::vector<double> SpineLengths; ///< of each spine part
+};
+
+void BuildQuadruped(const SyntheticAnimationParameters& p, SyntheticAnimation& animation)
+{
+  QuadrupedBuilder quadruped(p, animation.Skeleton);
+  MeshBuilder mesh;
+  quadruped.Build(mesh);
   Finish(mesh, animation);
-  DrawCurves(sk, p.Seed, torsoRadius);
+  DrawCurves(animation.Skeleton, p.Seed, QuadrupedBuilder::TorsoRadius);
 }
 
 /// 3x4 [R | t] as row p of PartTransforms.
