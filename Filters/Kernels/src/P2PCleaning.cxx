@@ -502,73 +502,48 @@ Status ComputeCriticalH(const SegmentGraph& graph, std::vector<CriticalValue>& v
 }
 
 //------------------------------------------------------------------------------
-Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
-  std::vector<CriticalValue>* criticalCache, int numberOfThreads)
+namespace
 {
-  solution = TargetSolution();
-  solution.Target = target;
-  if (target < 1)
+/// What a cleaning run at some h gives: the segment count and the interval [Low, High) of the h
+/// that give the same run (High capped at 1).
+struct Probe
+{
+  double Low, High;
+  int Count;
+};
+
+/// The cleaning runs of SolveTargetNumberOfSegments (without labels, counted in the solution)
+/// and its answer.
+class TargetSearch
+{
+public:
+  TargetSearch(const SegmentGraph& graph, TargetSolution& solution)
+    : Graph(graph)
+    , Solution(solution)
   {
-    std::ostringstream msg;
-    msg << "the target number of segments must be at least 1, got " << target;
-    return Status::Error(msg.str());
+    this->Options.ComputeLabels = false;
   }
-  CleaningOptions options;
-  options.ComputeLabels = false;
-  struct Probe
+
+  Status Run(double h, Probe& out)
   {
-    double Low, High;
-    int Count;
-  };
-  auto probe = [&](double h, Probe& out) -> Status {
     CleaningResult run;
-    Status s = CleanSegmentGraph(graph, h, run, options);
-    ++solution.NumberOfRuns;
+    Status s = CleanSegmentGraph(this->Graph, h, run, this->Options);
+    ++this->Solution.NumberOfRuns;
     out = { run.IntervalLow, std::min(run.IntervalHigh, 1.0), run.NumberOfSegments };
     if (run.IntervalHigh > 1.0)
     {
       out.High = 1.0;
     }
     return s;
-  };
-  auto finish = [&](const Probe& p) {
-    solution.Reached = p.Count;
-    solution.Exact = p.Count == target;
-    solution.Low = p.Low;
-    solution.High = p.High;
-    solution.H = p.Low + 0.5 * (p.High - p.Low);
-    // The middle must stay inside [Low, High) (or be 1 when the interval ends at 1).
-    if (!(solution.H >= p.Low))
-    {
-      solution.H = p.Low;
-    }
-  };
+  }
 
-  Probe lower, upper;
-  Status s = probe(0.0, lower);
-  if (!s)
+  /// Exact bisection over breakpoints: `lower` is an interval with more segments than the
+  /// target, `upper` one with fewer, lower.High <= upper.Low. `found`: a run reached the target
+  /// (the solution is then finished).
+  Status Bisect(Probe lower, Probe upper, bool& found)
   {
-    return s;
-  }
-  if (lower.Count == target)
-  {
-    finish(lower);
-    return Status::Ok();
-  }
-  s = probe(1.0, upper);
-  if (!s)
-  {
-    return s;
-  }
-  if (upper.Count == target)
-  {
-    finish(upper);
-    return Status::Ok();
-  }
-  if (lower.Count > target && upper.Count < target)
-  {
-    // Exact bisection over breakpoints: lower is an interval with more segments, upper one with
-    // fewer, lower.High <= upper.Low.
+    const int target = this->Solution.Target;
+    found = false;
     while (lower.High < upper.Low)
     {
       double mid = lower.High + 0.5 * (upper.Low - lower.High);
@@ -577,14 +552,15 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
         mid = lower.High;
       }
       Probe p;
-      s = probe(mid, p);
+      const Status s = this->Run(mid, p);
       if (!s)
       {
         return s;
       }
       if (p.Count == target)
       {
-        finish(p);
+        this->Finish(p);
+        found = true;
         return Status::Ok();
       }
       if (p.Count > target)
@@ -596,22 +572,35 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
         upper = p;
       }
     }
+    return Status::Ok();
   }
-  // The count jumps over the target (or the target is outside [count(1), r]): sweep everything.
-  solution.UsedFullSweep = true;
-  std::vector<CriticalValue> local;
-  std::vector<CriticalValue>& values = criticalCache ? *criticalCache : local;
-  if (values.empty())
+
+  /// The solution: the middle of the interval of `p`.
+  void Finish(const Probe& p)
   {
-    int runs = 0;
-    s = ComputeCriticalH(graph, values, nullptr, 0, &runs, numberOfThreads);
-    if (!s)
+    TargetSolution& solution = this->Solution;
+    solution.Reached = p.Count;
+    solution.Exact = p.Count == solution.Target;
+    solution.Low = p.Low;
+    solution.High = p.High;
+    solution.H = p.Low + 0.5 * (p.High - p.Low);
+    // The middle must stay inside [Low, High) (or be 1 when the interval ends at 1).
+    if (!(solution.H >= p.Low))
     {
-      values.clear();
-      return s;
+      solution.H = p.Low;
     }
-    solution.NumberOfRuns += runs;
   }
+
+private:
+  const SegmentGraph& Graph;
+  TargetSolution& Solution;
+  CleaningOptions Options;
+};
+
+/// The critical interval (values[i].H up to the next one, or 1) whose count is nearest to the
+/// target; ties: the larger count, then the wider interval, then the first.
+int NearestCriticalInterval(const std::vector<CriticalValue>& values, int target)
+{
   int bestIndex = -1;
   auto width = [&](size_t i) {
     const double hi = i + 1 < values.size() ? values[i + 1].H : 1.0;
@@ -633,11 +622,74 @@ Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, Target
       bestIndex = static_cast<int>(i);
     }
   }
-  const size_t i = static_cast<size_t>(bestIndex);
-  Probe chosen{ values[i].H, i + 1 < values.size() ? values[i + 1].H : 1.0, values[i].Count };
-  finish(chosen);
+  return bestIndex;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+Status SolveTargetNumberOfSegments(const SegmentGraph& graph, int target, TargetSolution& solution,
+  std::vector<CriticalValue>* criticalCache, int numberOfThreads)
+{
+  solution = TargetSolution();
+  solution.Target = target;
+  if (target < 1)
+  {
+    std::ostringstream msg;
+    msg << "the target number of segments must be at least 1, got " << target;
+    return Status::Error(msg.str());
+  }
+  TargetSearch search(graph, solution);
+  Probe lower, upper;
+  Status s = search.Run(0.0, lower);
+  if (!s)
+  {
+    return s;
+  }
+  if (lower.Count == target)
+  {
+    search.Finish(lower);
+    return Status::Ok();
+  }
+  s = search.Run(1.0, upper);
+  if (!s)
+  {
+    return s;
+  }
+  if (upper.Count == target)
+  {
+    search.Finish(upper);
+    return Status::Ok();
+  }
+  if (lower.Count > target && upper.Count < target)
+  {
+    bool found = false;
+    s = search.Bisect(lower, upper, found);
+    if (!s || found)
+    {
+      return s;
+    }
+  }
+  // The count jumps over the target (or the target is outside [count(1), r]): sweep everything.
+  solution.UsedFullSweep = true;
+  std::vector<CriticalValue> local;
+  std::vector<CriticalValue>& values = criticalCache ? *criticalCache : local;
+  if (values.empty())
+  {
+    int runs = 0;
+    s = ComputeCriticalH(graph, values, nullptr, 0, &runs, numberOfThreads);
+    if (!s)
+    {
+      values.clear();
+      return s;
+    }
+    solution.NumberOfRuns += runs;
+  }
+  const size_t i = static_cast<size_t>(NearestCriticalInterval(values, target));
+  search.Finish(Probe{ values[i].H, i + 1 < values.size() ? values[i + 1].H : 1.0, values[i].Count });
   return Status::Ok();
 }
+
+//------------------------------------------------------------------------------
 Status CleanToTarget(const SegmentGraph& graph, int target, double h, CleaningResult& result,
   TargetSolution& solution, std::vector<CriticalValue>* criticalCache, int numberOfThreads)
 {
