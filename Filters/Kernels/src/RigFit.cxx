@@ -26,73 +26,53 @@ struct BonePair
   Eigen::Matrix<double, 4, 3> Moment = Eigen::Matrix<double, 4, 3>::Zero();
 };
 
-/// Refits every bone's rigid transform, frame by frame, given the weights (see RigFit.h).
-/// The sums of the weighted Kabsch fit of bone b on its residual targets
-/// q_v = a_v - sum_{c != b} w_vc T_c [r_v; 1] are split into a part of the frame's positions alone
-/// (one pass over the bone's vertices) and parts linear in the other bones' transforms, whose
-/// frame-independent coefficients (BonePair) are summed once: the Gauss-Seidel sweep over the
-/// bones then costs nothing per vertex. Frames are independent, so the frame loop is parallel and
-/// each frame's bone order is fixed.
-void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeights& weights,
-  int numberOfBones, int threads, std::vector<Transform34>& bones)
+/// The fits of RefitBones: the vertices of each bone and the frame-independent sums of its
+/// fit (SumBone), from which each frame's fit of a bone (FitBone) is one pass over the bone's
+/// vertices.
+class BoneRefitter
 {
-  const int n = static_cast<int>(rest.rows());
-  const int k = static_cast<int>(frames.size());
-  const int influences = static_cast<int>(weights.Bones.cols());
-  // The vertices of each bone (CSR, vertex order) with their weight.
-  std::vector<int> offsets(numberOfBones + 1, 0);
-  for (int v = 0; v < n; ++v)
+public:
+  BoneRefitter(const Points& rest, const SkinningWeights& weights, int numberOfBones,
+    int numberOfFrames)
+    : Rest(rest)
+    , Weights(weights)
+    , Influences(static_cast<int>(weights.Bones.cols()))
+    , Frames(numberOfFrames)
+    , Offsets(numberOfBones + 1, 0)
+    , Centres(numberOfBones, Vector3::Zero())
+    , WeightSquared(numberOfBones, 0.0)
+    , SumX(numberOfBones, Vector3::Zero())
+    , Pairs(numberOfBones)
   {
-    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
-    {
-      ++offsets[weights.Bones(v, i) + 1];
-    }
-  }
-  for (int b = 0; b < numberOfBones; ++b)
-  {
-    offsets[b + 1] += offsets[b];
-  }
-  std::vector<int> members(offsets.back());
-  std::vector<double> memberWeight(offsets.back());
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (int v = 0; v < n; ++v)
-  {
-    for (int i = 0; i < influences && weights.Bones(v, i) >= 0; ++i)
-    {
-      const int slot = fill[weights.Bones(v, i)]++;
-      members[slot] = v;
-      memberWeight[slot] = weights.Weights(v, i);
-    }
+    this->ListMembers();
+    this->WeightedOffset.resize(this->Offsets.back());
   }
 
-  // Rest centroid of each bone's vertices (the reference point of the cross-covariances), the
-  // frame-independent sums of the fit, each member's weighted offset from the centroid and the
-  // bone's pairs. Bone by bone, in parallel: a bone's members are in vertex order, so its sums
-  // are added in the order of a vertex-by-vertex pass.
-  std::vector<Vector3> centres(numberOfBones, Vector3::Zero());
-  std::vector<double> weightSquared(numberOfBones, 0.0);
-  std::vector<Vector3> sumX(numberOfBones, Vector3::Zero());
-  std::vector<Vector3> weightedOffset(offsets.back());
-  std::vector<std::vector<BonePair>> pairs(numberOfBones);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int b = 0; b < numberOfBones; ++b)
+  /// Rest centroid of bone b's vertices (the reference point of the cross-covariances), the
+  /// frame-independent sums of the fit, each member's weighted offset from the centroid and the
+  /// bone's pairs. The members are in vertex order, so the sums are added in the order of a
+  /// vertex-by-vertex pass. Bones may be summed in parallel.
+  void SumBone(int b)
   {
-    for (int j = offsets[b]; j < offsets[b + 1]; ++j)
+    const Points& rest = this->Rest;
+    const SkinningWeights& weights = this->Weights;
+    const int begin = this->Offsets[b], end = this->Offsets[b + 1];
+    for (int j = begin; j < end; ++j)
     {
-      centres[b] += rest.row(members[j]).transpose();
+      this->Centres[b] += rest.row(this->Members[j]).transpose();
     }
-    centres[b] /= std::max(offsets[b + 1] - offsets[b], 1);
-    std::vector<BonePair>& list = pairs[b];
-    for (int j = offsets[b]; j < offsets[b + 1]; ++j)
+    this->Centres[b] /= std::max(end - begin, 1);
+    std::vector<BonePair>& list = this->Pairs[b];
+    for (int j = begin; j < end; ++j)
     {
-      const int v = members[j];
-      const double w = memberWeight[j];
+      const int v = this->Members[j];
+      const double w = this->MemberWeight[j];
       const Eigen::Vector4d x(rest(v, 0), rest(v, 1), rest(v, 2), 1.0);
-      const Vector3 d = x.head<3>() - centres[b];
-      weightSquared[b] += w * w;
-      sumX[b] += w * w * d;
-      weightedOffset[j] = w * d;
-      for (int l = 0; l < influences && weights.Bones(v, l) >= 0; ++l)
+      const Vector3 d = x.head<3>() - this->Centres[b];
+      this->WeightSquared[b] += w * w;
+      this->SumX[b] += w * w * d;
+      this->WeightedOffset[j] = w * d;
+      for (int l = 0; l < this->Influences && weights.Bones(v, l) >= 0; ++l)
       {
         const int c = weights.Bones(v, l);
         if (c == b)
@@ -113,53 +93,122 @@ void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeight
     }
   }
 
+  /// Refits bone b in frame f (positions `a`) given the other bones' transforms of the frame.
+  void FitBone(const Points& a, int f, int b, std::vector<Transform34>& bones) const
+  {
+    const int k = this->Frames;
+    const int begin = this->Offsets[b], end = this->Offsets[b + 1];
+    const double c = this->WeightSquared[b];
+    if (begin == end || !(c > 0.0))
+    {
+      return;
+    }
+    // min sum_v || w (R x + t) - q ||^2 = sum_v w^2 || R x + t - q / w ||^2: weighted Kabsch
+    // with weights w^2 and targets q / w, with the rest coordinates taken relative to the
+    // bone's rest centroid (no cancellation in the cross-covariance).
+    // Scalar accumulators: Eigen's fixed-size sums were kept in memory in this loop.
+    double y[3] = { 0.0, 0.0, 0.0 };
+    double yx[3][3] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
+    for (int j = begin; j < end; ++j)
+    {
+      const double* position = a.row(this->Members[j]).data();
+      const Vector3& offset = this->WeightedOffset[j];
+      for (int row = 0; row < 3; ++row)
+      {
+        y[row] += this->MemberWeight[j] * position[row];
+        for (int column = 0; column < 3; ++column)
+        {
+          yx[row][column] += position[row] * offset[column];
+        }
+      }
+    }
+    Vector3 sumY(y[0], y[1], y[2]);
+    Eigen::Matrix3d sumYX;
+    sumYX << yx[0][0], yx[0][1], yx[0][2], yx[1][0], yx[1][1], yx[1][2], yx[2][0], yx[2][1],
+      yx[2][2];
+    for (const BonePair& pair : this->Pairs[b])
+    {
+      const Transform34& other = bones[static_cast<size_t>(pair.Other) * k + f];
+      sumY -= other * pair.Sum;
+      sumYX -= other * pair.Moment;
+    }
+    const Vector3 meanD = this->SumX[b] / c, meanY = sumY / c;
+    const Eigen::Matrix3d cross = sumYX - c * meanY * meanD.transpose();
+    const Vector3 meanX = this->Centres[b] + meanD;
+    Transform34& t = bones[static_cast<size_t>(b) * k + f];
+    t.leftCols<3>() = KabschRotation(cross);
+    t.col(3) = meanY - t.leftCols<3>() * meanX;
+  }
+
+private:
+  /// The vertices of each bone (CSR, vertex order) with their weight.
+  void ListMembers()
+  {
+    const SkinningWeights& weights = this->Weights;
+    const int n = static_cast<int>(this->Rest.rows());
+    const int bones = static_cast<int>(this->Offsets.size()) - 1;
+    for (int v = 0; v < n; ++v)
+    {
+      for (int i = 0; i < this->Influences && weights.Bones(v, i) >= 0; ++i)
+      {
+        ++this->Offsets[weights.Bones(v, i) + 1];
+      }
+    }
+    for (int b = 0; b < bones; ++b)
+    {
+      this->Offsets[b + 1] += this->Offsets[b];
+    }
+    this->Members.resize(this->Offsets.back());
+    this->MemberWeight.resize(this->Offsets.back());
+    std::vector<int> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (int v = 0; v < n; ++v)
+    {
+      for (int i = 0; i < this->Influences && weights.Bones(v, i) >= 0; ++i)
+      {
+        const int slot = fill[weights.Bones(v, i)]++;
+        this->Members[slot] = v;
+        this->MemberWeight[slot] = weights.Weights(v, i);
+      }
+    }
+  }
+
+  const Points& Rest;
+  const SkinningWeights& Weights;
+  const int Influences;
+  const int Frames;
+  std::vector<int> Offsets; ///< #bones + 1, into Members
+  std::vector<int> Members;
+  std::vector<double> MemberWeight;
+  std::vector<Vector3> Centres;
+  std::vector<double> WeightSquared;
+  std::vector<Vector3> SumX;
+  std::vector<Vector3> WeightedOffset; ///< of each member
+  std::vector<std::vector<BonePair>> Pairs;
+};
+
+/// Refits every bone's rigid transform, frame by frame, given the weights (see RigFit.h).
+/// The sums of the weighted Kabsch fit of bone b on its residual targets
+/// q_v = a_v - sum_{c != b} w_vc T_c [r_v; 1] are split into a part of the frame's positions alone
+/// (one pass over the bone's vertices) and parts linear in the other bones' transforms, whose
+/// frame-independent coefficients (BonePair) are summed once: the Gauss-Seidel sweep over the
+/// bones then costs nothing per vertex. Frames are independent, so the frame loop is parallel and
+/// each frame's bone order is fixed.
+void RefitBones(const Points& rest, const PoseList& frames, const SkinningWeights& weights,
+  int numberOfBones, int threads, std::vector<Transform34>& bones)
+{
+  const int k = static_cast<int>(frames.size());
+  BoneRefitter refitter(rest, weights, numberOfBones, k);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int b = 0; b < numberOfBones; ++b)
+  {
+    refitter.SumBone(b);
+  }
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int f = 0; f < k; ++f)
   {
-    const Points& a = frames[f];
     for (int b = 0; b < numberOfBones; ++b)
     {
-      const int begin = offsets[b], end = offsets[b + 1];
-      const double c = weightSquared[b];
-      if (begin == end || !(c > 0.0))
-      {
-        continue;
-      }
-      // min sum_v || w (R x + t) - q ||^2 = sum_v w^2 || R x + t - q / w ||^2: weighted Kabsch
-      // with weights w^2 and targets q / w, with the rest coordinates taken relative to the
-      // bone's rest centroid (no cancellation in the cross-covariance).
-      // Scalar accumulators: Eigen's fixed-size sums were kept in memory in this loop.
-      double y[3] = { 0.0, 0.0, 0.0 };
-      double yx[3][3] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
-      for (int j = begin; j < end; ++j)
-      {
-        const double* position = a.row(members[j]).data();
-        const Vector3& offset = weightedOffset[j];
-        for (int row = 0; row < 3; ++row)
-        {
-          y[row] += memberWeight[j] * position[row];
-          for (int column = 0; column < 3; ++column)
-          {
-            yx[row][column] += position[row] * offset[column];
-          }
-        }
-      }
-      Vector3 sumY(y[0], y[1], y[2]);
-      Eigen::Matrix3d sumYX;
-      sumYX << yx[0][0], yx[0][1], yx[0][2], yx[1][0], yx[1][1], yx[1][2], yx[2][0], yx[2][1],
-        yx[2][2];
-      for (const BonePair& pair : pairs[b])
-      {
-        const Transform34& other = bones[static_cast<size_t>(pair.Other) * k + f];
-        sumY -= other * pair.Sum;
-        sumYX -= other * pair.Moment;
-      }
-      const Vector3 meanD = sumX[b] / c, meanY = sumY / c;
-      const Eigen::Matrix3d cross = sumYX - c * meanY * meanD.transpose();
-      const Vector3 meanX = centres[b] + meanD;
-      Transform34& t = bones[static_cast<size_t>(b) * k + f];
-      t.leftCols<3>() = KabschRotation(cross);
-      t.col(3) = meanY - t.leftCols<3>() * meanX;
+      refitter.FitBone(frames[f], f, b, bones);
     }
   }
 }
@@ -186,14 +235,16 @@ std::vector<std::pair<int, int>> BoundaryEdges(const Triangles& triangles, const
   return edges;
 }
 
-/// Parents by a maximum spanning tree of the boundary lengths (see RigFit.h) and joints.
-void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels& bones,
-  int numberOfBones, int root, RigFitResult& result)
+/// Per bone, the boundary length shared with each adjacent bone: (neighbour, length) pairs in
+/// order of first appearance.
+using BoundaryLengths = std::vector<std::vector<std::pair<int, double>>>;
+
+/// The boundary lengths of the bones adjacent along `edges` (BoundaryEdges), accumulated in
+/// edge order.
+BoundaryLengths SumBoundaryLengths(const Points& rest, const Labels& bones,
+  const std::vector<std::pair<int, int>>& edges, int numberOfBones)
 {
-  const int n = static_cast<int>(rest.rows());
-  const std::vector<std::pair<int, int>> edges = BoundaryEdges(triangles, bones);
-  // Boundary length of each adjacent pair (a < b), accumulated in edge order.
-  std::vector<std::vector<std::pair<int, double>>> boundary(numberOfBones);
+  BoundaryLengths boundary(numberOfBones);
   auto addLength = [&](int a, int b, double length) {
     auto& list = boundary[a];
     auto it = std::find_if(list.begin(), list.end(), [b](const auto& e) { return e.first == b; });
@@ -213,14 +264,22 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
     addLength(a, b, length);
     addLength(b, a, length);
   }
+  return boundary;
+}
 
-  // Prim from the root; other pieces start at their largest bone and hang from the root.
+/// The parents of a maximum spanning tree of the boundary lengths, by Prim from the root; other
+/// pieces start at their largest bone and hang from the root. Returns which bones start a piece
+/// (the root's first).
+std::vector<char> SpanningTreeParents(
+  const Labels& bones, const BoundaryLengths& boundary, int root, std::vector<int>& parent)
+{
+  const int numberOfBones = static_cast<int>(boundary.size());
   Eigen::VectorXi size = Eigen::VectorXi::Zero(numberOfBones);
-  for (int v = 0; v < n; ++v)
+  for (Eigen::Index v = 0; v < bones.size(); ++v)
   {
     ++size[bones[v]];
   }
-  result.Parent.assign(numberOfBones, -1);
+  parent.assign(numberOfBones, -1);
   std::vector<char> inTree(numberOfBones, 0);
   std::vector<double> best(numberOfBones, -1.0);
   std::vector<int> bestParent(numberOfBones, -1);
@@ -249,14 +308,14 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
             start = b;
           }
         }
-        result.Parent[start] = root;
+        parent[start] = root;
       }
       pieceTop[start] = 1;
       next = start;
     }
     else
     {
-      result.Parent[next] = bestParent[next];
+      parent[next] = bestParent[next];
     }
     inTree[next] = 1;
     for (const auto& [neighbour, length] : boundary[next])
@@ -269,9 +328,17 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
       }
     }
   }
-  result.Root = root;
+  return pieceTop;
+}
 
-  // Joints: the centroid of the vertices on the edges shared with the parent (each vertex once).
+/// Joints: the centroid of the vertices on the edges shared with the parent (each vertex once);
+/// for the bone at the top of a piece, the centroid of its vertices.
+void PlaceJoints(const Points& rest, const Labels& bones,
+  const std::vector<std::pair<int, int>>& edges, const std::vector<char>& pieceTop,
+  RigFitResult& result)
+{
+  const int n = static_cast<int>(rest.rows());
+  const int numberOfBones = static_cast<int>(pieceTop.size());
   std::vector<std::pair<int, int>> jointVertices; // (bone, vertex)
   for (const auto& [u, v] : edges)
   {
@@ -307,6 +374,17 @@ void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels
   {
     result.Joints.row(b) /= static_cast<double>(std::max(count[b], 1));
   }
+}
+
+/// Parents by a maximum spanning tree of the boundary lengths (see RigFit.h) and joints.
+void BuildHierarchy(const Points& rest, const Triangles& triangles, const Labels& bones,
+  int numberOfBones, int root, RigFitResult& result)
+{
+  const std::vector<std::pair<int, int>> edges = BoundaryEdges(triangles, bones);
+  const BoundaryLengths boundary = SumBoundaryLengths(rest, bones, edges, numberOfBones);
+  const std::vector<char> pieceTop = SpanningTreeParents(bones, boundary, root, result.Parent);
+  result.Root = root;
+  PlaceJoints(rest, bones, edges, pieceTop, result);
 }
 } // namespace
 
