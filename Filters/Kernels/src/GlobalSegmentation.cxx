@@ -174,7 +174,8 @@ Status BottomUpMerging(const Points& rest, const PoseList& frames,
   std::iota(identity.data(), identity.data() + n, 0);
   RigidFitStatistics stats = RigidClusterStatistics(rest, frames, n, identity);
   std::vector<double> error(n, 0.0);
-  std::vector<int> stamp(n, 0);
+  // An Eigen vector: a std::vector<int> here trips GCC 12's false -Wfree-nonheap-object.
+  Eigen::VectorXi stamp = Eigen::VectorXi::Zero(n);
   UnionFind sets(n);
 
   struct Candidate
