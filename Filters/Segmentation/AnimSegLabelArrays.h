@@ -1,10 +1,12 @@
 /**
  * Private helpers of the segmentation filters (not wrapped, not installed): reading a per-pose
- * integer label array with one clear error, and the identity of an array for caches.
+ * integer label array with one clear error (the identity of an array for caches is in
+ * AnimSegInputKey.h).
  */
 #ifndef AnimSegLabelArrays_h
 #define AnimSegLabelArrays_h
 
+#include "AnimSegInputKey.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkDataArray.h"
@@ -103,18 +105,8 @@ inline bool ToLabels(vtkDataArray* array, vtkPolyData* pose, int index, const ch
   return true;
 }
 
-/// Identity of an array's content for caches: the object and its modification time.
-struct ArrayKey
-{
-  vtkSmartPointer<vtkDataArray> Array; // held, so that the address cannot be reused
-  vtkMTimeType Time = 0;
-  bool Matches(vtkDataArray* a) const { return a && a == this->Array && a->GetMTime() == this->Time; }
-  void Set(vtkDataArray* a)
-  {
-    this->Array = a;
-    this->Time = a ? a->GetMTime() : 0;
-  }
-};
+/// Identity of an array's content for caches (AnimSegInputKey.h, where the caches' keys live).
+using ArrayKey = AnimSegCache::ArrayKey;
 } // namespace AnimSegLabelArrays
 
 #endif

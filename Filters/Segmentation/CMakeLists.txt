@@ -6,4 +6,8 @@ foreach(source IN LISTS class_sources)
   list(APPEND classes "${class}")
 endforeach()
 list(SORT classes)
-vtk_module_add_module(AnimSeg::Segmentation CLASSES ${classes})
+# The filters' private helpers (not wrapped): the shared mesh topology, the cache keys.
+vtk_module_add_module(AnimSeg::Segmentation
+  CLASSES ${classes}
+  SOURCES AnimSegMeshTopology.cxx
+  PRIVATE_HEADERS AnimSegMeshTopology.h AnimSegInputKey.h)
