@@ -1,5 +1,7 @@
 #include "vtkAnimSegPoseFeature.h"
 
+#include "AnimSegInputKey.h"
+#include "AnimSegMeshTopology.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkCellArray.h"
@@ -22,31 +24,14 @@ vtkStandardNewMacro(vtkAnimSegPoseFeature);
 
 namespace
 {
-/// The arrays computed for one pose.
+/// The arrays computed for one pose, and the identity of the points they were computed from.
 struct PoseArrays
 {
-  vtkSmartPointer<vtkPoints> Points; ///< held so that the key's address stays unique
-  vtkMTimeType PointsTime = 0;
+  AnimSegCache::ObjectKey<vtkPoints> Points;
   std::vector<vtkSmartPointer<vtkDataArray>> PointArrays;
   std::vector<vtkSmartPointer<vtkDataArray>> CellArrays;
 };
-
-/// Everything the cached results depend on besides a pose's own points.
-struct Signature
-{
-  vtkPoints* RestPoints = nullptr;
-  vtkMTimeType RestTime = 0;
-  vtkDataArray* Connectivity = nullptr;
-  vtkMTimeType ConnectivityTime = 0;
-  vtkIdType NumberOfPoints = -1;
-  std::string Settings;
-  bool operator==(const Signature& o) const
-  {
-    return this->RestPoints == o.RestPoints && this->RestTime == o.RestTime &&
-      this->Connectivity == o.Connectivity && this->ConnectivityTime == o.ConnectivityTime &&
-      this->NumberOfPoints == o.NumberOfPoints && this->Settings == o.Settings;
-  }
-};
+using PoseCache = std::map<vtkPoints*, PoseArrays>;
 
 vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkIdType tuples,
   const double* values)
@@ -58,16 +43,89 @@ vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkId
   std::copy(values, values + components * tuples, array->GetPointer(0));
   return array;
 }
+
+/// The selected features and their array names: what the output arrays of a pose are made of.
+struct FeatureArrays
+{
+  bool Angle, Vector, Stretch, Displacement, Cells;
+  const char *AngleName, *VectorName, *StretchName, *DisplacementName;
+
+  /// The output arrays of one pose, in a fixed order.
+  void Make(vtkPolyData* pose, const animseg::PoseFeatureValues& v, PoseArrays& entry) const
+  {
+    const vtkIdType n = pose->GetNumberOfPoints();
+    const vtkIdType nf = pose->GetNumberOfCells();
+    if (this->Angle)
+    {
+      entry.PointArrays.push_back(NewArray(this->AngleName, 1, n, v.RotationAngle.data()));
+      if (this->Cells)
+      {
+        entry.CellArrays.push_back(NewArray(this->AngleName, 1, nf, v.TriangleRotationAngle.data()));
+      }
+    }
+    if (this->Vector)
+    {
+      entry.PointArrays.push_back(NewArray(this->VectorName, 3, n, v.RotationVector.data()));
+      if (this->Cells)
+      {
+        entry.CellArrays.push_back(
+          NewArray(this->VectorName, 3, nf, v.TriangleRotationVector.data()));
+      }
+    }
+    if (this->Stretch)
+    {
+      entry.PointArrays.push_back(NewArray(this->StretchName, 1, n, v.Stretch.data()));
+      if (this->Cells)
+      {
+        entry.CellArrays.push_back(NewArray(this->StretchName, 1, nf, v.TriangleStretch.data()));
+      }
+    }
+    if (this->Displacement)
+    {
+      entry.PointArrays.push_back(NewArray(this->DisplacementName, 3, n, v.Displacement.data()));
+    }
+  }
+};
 } // namespace
 
 struct vtkAnimSegPoseFeature::vtkInternals
 {
-  Signature Key;
-  vtkSmartPointer<vtkPoints> RestPointsHeld;
-  vtkSmartPointer<vtkDataArray> ConnectivityHeld;
+  // What Rest was built from: the selection, rest points, connectivity, point count; and the
+  // same of this execution.
+  AnimSegCache::InputKey RestKey, WantedKey;
+  AnimSegMeshTopology::Pointer Topology;
   animseg::PoseFeatureRest Rest;
-  bool RestValid = false;
-  std::map<vtkPoints*, PoseArrays> Cache;
+  PoseCache Cache; // the arrays of the last execution's poses
+  PoseCache Next;  // those of this execution, one entry per distinct points object
+
+  /// Moves the still valid entries of Cache into Next and returns the poses whose points are new
+  /// or modified since (their entries in Next still empty).
+  std::vector<int> TakeCachedPoses(const std::vector<vtkPolyData*>& poses)
+  {
+    PoseCache& next = this->Next;
+    next.clear();
+    std::vector<int> todo;
+    for (int p = 0; p < static_cast<int>(poses.size()); ++p)
+    {
+      vtkPoints* points = poses[static_cast<size_t>(p)]->GetPoints();
+      if (next.count(points))
+      {
+        continue;
+      }
+      auto hit = this->Cache.find(points);
+      if (hit != this->Cache.end() && hit->second.Points.Matches(points))
+      {
+        next[points] = hit->second;
+      }
+      else
+      {
+        next[points].Points.Set(points);
+        todo.push_back(p);
+      }
+    }
+    this->Cache.clear();
+    return todo;
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -91,16 +149,16 @@ vtkAnimSegPoseFeature::~vtkAnimSegPoseFeature()
 }
 
 //------------------------------------------------------------------------------
-int vtkAnimSegPoseFeature::ExecuteSeries(
-  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet* output)
+bool vtkAnimSegPoseFeature::CheckSelection()
 {
-  this->NumberOfPosesComputed = 0;
+  AnimSegCache::InputKey& key = this->Internals->WantedKey;
+  key.Clear();
   if (!this->ComputeRotationAngle && !this->ComputeRotationVector && !this->ComputeStretch &&
     !this->ComputeDisplacement)
   {
     vtkErrorMacro(<< "no feature selected: turn on at least one of ComputeRotationAngle, "
                      "ComputeRotationVector, ComputeStretch, ComputeDisplacement");
-    return 0;
+    return false;
   }
   const struct
   {
@@ -111,119 +169,67 @@ int vtkAnimSegPoseFeature::ExecuteSeries(
     { this->ComputeRotationVector, this->RotationVectorArrayName, "RotationVectorArrayName" },
     { this->ComputeStretch, this->StretchArrayName, "StretchArrayName" },
     { this->ComputeDisplacement, this->DisplacementArrayName, "DisplacementArrayName" } };
-  std::string settings;
   for (const auto& entry : names)
   {
     if (entry.On && (!entry.Name || !*entry.Name))
     {
       vtkErrorMacro(<< entry.Property << " is not set");
-      return 0;
+      return false;
     }
-    settings += entry.On ? std::string("1") + entry.Name + '\n' : std::string("0\n");
+    key.AddParameterText(entry.On ? entry.Name : nullptr);
   }
-  settings += this->ComputeCellFeatures ? "cells" : "nocells";
+  key.AddParameter(this->ComputeCellFeatures);
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkAnimSegPoseFeature::PrepareRest(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+{
   vtkInternals& in = *this->Internals;
-  vtkDataArray* connectivity = poses[0]->GetPolys()->GetConnectivityArray();
-  Signature key;
-  key.RestPoints = rest->GetPoints();
-  key.RestTime = rest->GetPoints()->GetMTime();
-  key.Connectivity = connectivity;
-  key.ConnectivityTime = connectivity->GetMTime();
-  key.NumberOfPoints = poses[0]->GetNumberOfPoints();
-  key.Settings = settings;
-  if (!(key == in.Key) || !in.RestValid)
+  AnimSegCache::InputKey& key = in.WantedKey;
+  key.Add(rest->GetPoints()).Add(poses[0]->GetPolys()->GetConnectivityArray());
+  key.AddParameter(poses[0]->GetNumberOfPoints());
+  if (key == in.RestKey)
   {
-    in.Cache.clear();
-    in.RestValid = false;
-    in.Key = key;
-    in.RestPointsHeld = rest->GetPoints();
-    in.ConnectivityHeld = connectivity;
-    const animseg::Status status =
-      in.Rest.Build(vtkAnimSegEigen::ToPoints(rest->GetPoints()), vtkAnimSegEigen::ToTriangles(poses[0]));
-    if (!status)
-    {
-      in.Key = Signature();
-      vtkErrorMacro(<< status.Message());
-      return 0;
-    }
-    in.RestValid = true;
+    return true;
   }
-
-  // Poses that need computing: points not in the cache, or modified since.
-  const int count = static_cast<int>(poses.size());
-  std::vector<int> todo;
-  std::map<vtkPoints*, PoseArrays> cache;
-  for (int p = 0; p < count; ++p)
-  {
-    vtkPoints* points = poses[static_cast<size_t>(p)]->GetPoints();
-    if (cache.count(points))
-    {
-      continue;
-    }
-    auto hit = in.Cache.find(points);
-    if (hit != in.Cache.end() && hit->second.PointsTime == points->GetMTime())
-    {
-      cache[points] = hit->second;
-    }
-    else
-    {
-      PoseArrays& entry = cache[points];
-      entry.Points = points;
-      entry.PointsTime = points->GetMTime();
-      todo.push_back(p);
-    }
-  }
+  // Everything cached was computed against another rest pose, mesh or selection.
   in.Cache.clear();
+  in.RestKey.Clear();
+  in.Topology = AnimSegMeshTopology::Of(poses[0]);
+  const animseg::Status status =
+    in.Rest.Build(vtkAnimSegEigen::ToPoints(rest->GetPoints()), in.Topology->GetTriangles());
+  if (!status)
+  {
+    vtkErrorMacro(<< status.Message());
+    return false;
+  }
+  in.RestKey = key;
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkAnimSegPoseFeature::ComputePoses(
+  const std::vector<vtkPolyData*>& poses, const std::vector<int>& todo)
+{
+  PoseCache& next = this->Internals->Next;
+  const animseg::PoseFeatureRest& restPart = this->Internals->Rest;
   animseg::PoseFeatureSelection selection;
   selection.RotationAngle = this->ComputeRotationAngle;
   selection.RotationVector = this->ComputeRotationVector;
   selection.Stretch = this->ComputeStretch;
   selection.Displacement = this->ComputeDisplacement;
   selection.PerTriangle = this->ComputeCellFeatures;
+  const FeatureArrays arrays = { this->ComputeRotationAngle, this->ComputeRotationVector,
+    this->ComputeStretch, this->ComputeDisplacement, this->ComputeCellFeatures,
+    this->RotationAngleArrayName, this->RotationVectorArrayName, this->StretchArrayName,
+    this->DisplacementArrayName };
   const int threads = this->GetResolvedNumberOfThreads();
   const int jobs = static_cast<int>(todo.size());
-  // The output arrays of one pose, in a fixed order.
-  auto makeArrays = [&](vtkPolyData* pose, const animseg::PoseFeatureValues& v, PoseArrays& entry) {
-    const vtkIdType n = pose->GetNumberOfPoints();
-    const vtkIdType nf = pose->GetNumberOfCells();
-    if (this->ComputeRotationAngle)
-    {
-      entry.PointArrays.push_back(NewArray(this->RotationAngleArrayName, 1, n, v.RotationAngle.data()));
-      if (this->ComputeCellFeatures)
-      {
-        entry.CellArrays.push_back(
-          NewArray(this->RotationAngleArrayName, 1, nf, v.TriangleRotationAngle.data()));
-      }
-    }
-    if (this->ComputeRotationVector)
-    {
-      entry.PointArrays.push_back(
-        NewArray(this->RotationVectorArrayName, 3, n, v.RotationVector.data()));
-      if (this->ComputeCellFeatures)
-      {
-        entry.CellArrays.push_back(
-          NewArray(this->RotationVectorArrayName, 3, nf, v.TriangleRotationVector.data()));
-      }
-    }
-    if (this->ComputeStretch)
-    {
-      entry.PointArrays.push_back(NewArray(this->StretchArrayName, 1, n, v.Stretch.data()));
-      if (this->ComputeCellFeatures)
-      {
-        entry.CellArrays.push_back(NewArray(this->StretchArrayName, 1, nf, v.TriangleStretch.data()));
-      }
-    }
-    if (this->ComputeDisplacement)
-    {
-      entry.PointArrays.push_back(NewArray(this->DisplacementArrayName, 3, n, v.Displacement.data()));
-    }
-  };
   std::vector<PoseArrays*> entries(todo.size());
   for (int j = 0; j < jobs; ++j)
   {
-    entries[j] = &cache[poses[static_cast<size_t>(todo[j])]->GetPoints()];
+    entries[j] = &next[poses[static_cast<size_t>(todo[j])]->GetPoints()];
   }
   std::vector<animseg::Status> statuses(todo.size(), animseg::Status::Ok());
   const int inner = jobs > 1 ? 1 : threads;
@@ -237,10 +243,10 @@ int vtkAnimSegPoseFeature::ExecuteSeries(
     {
       vtkPolyData* pose = poses[static_cast<size_t>(todo[j])];
       const animseg::Points points = vtkAnimSegEigen::ToPoints(pose->GetPoints());
-      statuses[j] = animseg::ComputePoseFeatures(in.Rest, points, selection, values, inner);
+      statuses[j] = animseg::ComputePoseFeatures(restPart, points, selection, values, inner);
       if (statuses[j])
       {
-        makeArrays(pose, values, *entries[j]);
+        arrays.Make(pose, values, *entries[j]);
       }
     }
   }
@@ -251,26 +257,46 @@ int vtkAnimSegPoseFeature::ExecuteSeries(
     {
       vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(poses[static_cast<size_t>(todo[j])], todo[j])
                     << ": " << statuses[j].Message());
-      return 0;
+      return false;
     }
   }
-  this->NumberOfPosesComputed = jobs;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegPoseFeature::ExecuteSeries(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet* output)
+{
+  this->NumberOfPosesComputed = 0;
+  if (!this->CheckSelection() || !this->PrepareRest(poses, rest))
+  {
+    return 0;
+  }
+  // Only the poses whose points are new or modified are computed.
+  vtkInternals& in = *this->Internals;
+  const std::vector<int> todo = in.TakeCachedPoses(poses);
+  if (!this->ComputePoses(poses, todo))
+  {
+    in.Next.clear();
+    return 0;
+  }
+  this->NumberOfPosesComputed = static_cast<int>(todo.size());
 
   const std::vector<vtkPolyData*> leaves = vtkAnimSegPoseSeries::CollectPoses(output);
-  for (int p = 0; p < count; ++p)
+  for (size_t p = 0; p < poses.size(); ++p)
   {
-    const PoseArrays& entry = cache[poses[static_cast<size_t>(p)]->GetPoints()];
-    vtkPolyData* leaf = leaves[static_cast<size_t>(p)];
+    const PoseArrays& entry = in.Next[poses[p]->GetPoints()];
     for (const auto& array : entry.PointArrays)
     {
-      leaf->GetPointData()->AddArray(array);
+      leaves[p]->GetPointData()->AddArray(array);
     }
     for (const auto& array : entry.CellArrays)
     {
-      leaf->GetCellData()->AddArray(array);
+      leaves[p]->GetCellData()->AddArray(array);
     }
   }
-  in.Cache.swap(cache);
+  in.Cache.swap(in.Next);
+  in.Next.clear();
   return 1;
 }
 

@@ -123,6 +123,14 @@ protected:
   int NumberOfPosesComputed = 0;
 
 private:
+  /// Checks the selection (the start of the rest key); false with an error.
+  bool CheckSelection();
+  /// Rebuilds the rest-pose part (and forgets every cached pose) unless the rest pose,
+  /// connectivity and selection are those of the cached results; false with an error.
+  bool PrepareRest(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest);
+  /// Computes the poses `todo` into the internal next cache (in parallel); false with an error.
+  bool ComputePoses(const std::vector<vtkPolyData*>& poses, const std::vector<int>& todo);
+
   vtkAnimSegPoseFeature(const vtkAnimSegPoseFeature&) = delete;
   void operator=(const vtkAnimSegPoseFeature&) = delete;
 
