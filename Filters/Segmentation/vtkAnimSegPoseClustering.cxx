@@ -1,5 +1,7 @@
 #include "vtkAnimSegPoseClustering.h"
 
+#include "AnimSegInputKey.h"
+#include "AnimSegMeshTopology.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkCellArray.h"
@@ -22,7 +24,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <vector>
 #include <utility>
 #include <vector>
 
@@ -32,14 +33,19 @@ namespace
 {
 struct PoseResult
 {
-  vtkSmartPointer<vtkPoints> Points; ///< held so that the key's addresses stay unique
-  vtkSmartPointer<vtkDataArray> Feature;
-  vtkMTimeType PointsTime = 0;
-  vtkMTimeType FeatureTime = 0;
+  AnimSegCache::InputKey Source; // the pose's points and feature array
   vtkSmartPointer<vtkIntArray> Clusters;
   vtkSmartPointer<vtkIntArray> Count;
 };
 using CacheKey = std::pair<vtkPoints*, vtkDataArray*>;
+using ResultCache = std::map<CacheKey, PoseResult>;
+
+AnimSegCache::InputKey SourceOf(vtkPoints* points, vtkDataArray* feature)
+{
+  AnimSegCache::InputKey key;
+  key.Add(points).Add(feature);
+  return key;
+}
 
 /// Whether ToVertexMajor reads `feature` through its pointer (safe on any thread).
 bool IsReadDirectly(vtkDataArray* feature)
@@ -78,13 +84,44 @@ const double* ToVertexMajor(vtkDataArray* feature, std::vector<double>& copy)
 
 struct vtkAnimSegPoseClustering::vtkInternals
 {
-  vtkSmartPointer<vtkDataArray> Connectivity;
-  vtkMTimeType ConnectivityTime = 0;
-  vtkIdType NumberOfPoints = -1;
-  std::string Settings;
-  animseg::PoseClusteringTopology Topology;
-  animseg::Triangles Faces;
-  std::map<CacheKey, PoseResult> Cache;
+  AnimSegCache::InputKey MeshKey;     // what Mesh was taken for: connectivity, point count
+  AnimSegCache::InputKey SettingsKey; // what the cached results were computed with
+  AnimSegMeshTopology::Pointer Mesh;
+  const animseg::PoseClusteringTopology* Topology = nullptr; // Mesh's
+  ResultCache Cache; // the results of the last execution's poses
+  ResultCache Next;  // those of this execution
+  std::vector<vtkDataArray*> Features; // this execution's, one per pose
+
+  /// Moves the still valid entries of Cache into Next and returns the poses whose points or
+  /// feature are new or modified since (their entries in Next still empty).
+  std::vector<int> TakeCachedPoses(const std::vector<vtkPolyData*>& poses)
+  {
+    this->Next.clear();
+    std::vector<int> todo;
+    for (int p = 0; p < static_cast<int>(poses.size()); ++p)
+    {
+      vtkPoints* points = poses[static_cast<size_t>(p)]->GetPoints();
+      vtkDataArray* feature = this->Features[static_cast<size_t>(p)];
+      const CacheKey key(points, feature);
+      if (this->Next.count(key))
+      {
+        continue;
+      }
+      AnimSegCache::InputKey source = SourceOf(points, feature);
+      auto hit = this->Cache.find(key);
+      if (hit != this->Cache.end() && hit->second.Source == source)
+      {
+        this->Next[key] = hit->second;
+      }
+      else
+      {
+        this->Next[key].Source = std::move(source);
+        todo.push_back(p);
+      }
+    }
+    this->Cache.clear();
+    return todo;
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -105,36 +142,39 @@ vtkAnimSegPoseClustering::~vtkAnimSegPoseClustering()
 }
 
 //------------------------------------------------------------------------------
-int vtkAnimSegPoseClustering::ExecuteSeries(
-  const std::vector<vtkPolyData*>& poses, vtkPolyData*, vtkMultiBlockDataSet* output)
+bool vtkAnimSegPoseClustering::CheckParameters(vtkIdType numberOfPoints)
 {
-  this->NumberOfPosesComputed = 0;
   if (!this->FeatureArrayName || !*this->FeatureArrayName)
   {
     vtkErrorMacro(<< "FeatureArrayName is not set");
-    return 0;
+    return false;
   }
   if (!this->ClusterIdArrayName || !*this->ClusterIdArrayName)
   {
     vtkErrorMacro(<< "ClusterIdArrayName is not set");
-    return 0;
+    return false;
   }
   if (!this->NumberOfClustersArrayName || !*this->NumberOfClustersArrayName)
   {
     vtkErrorMacro(<< "NumberOfClustersArrayName is not set");
-    return 0;
+    return false;
   }
-  const vtkIdType n = poses[0]->GetNumberOfPoints();
-  if (this->NumberOfClusters > n)
+  if (this->NumberOfClusters > numberOfPoints)
   {
     vtkErrorMacro(<< "NumberOfClusters " << this->NumberOfClusters << " is more than the "
-                  << n << " vertices of the mesh");
-    return 0;
+                  << numberOfPoints << " vertices of the mesh");
+    return false;
   }
-  const int count = static_cast<int>(poses.size());
-  // The feature array of each pose, checked.
-  std::vector<vtkDataArray*> features(poses.size(), nullptr);
-  for (int p = 0; p < count; ++p)
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegPoseClustering::CollectFeatures(const std::vector<vtkPolyData*>& poses)
+{
+  const vtkIdType n = poses[0]->GetNumberOfPoints();
+  std::vector<vtkDataArray*>& features = this->Internals->Features;
+  features.assign(poses.size(), nullptr);
+  for (int p = 0; p < static_cast<int>(poses.size()); ++p)
   {
     vtkPolyData* pose = poses[static_cast<size_t>(p)];
     vtkAbstractArray* abstract = pose->GetPointData()->GetAbstractArray(this->FeatureArrayName);
@@ -145,7 +185,7 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
                     << (abstract ? "the point array '" : "no point array '")
                     << this->FeatureArrayName
                     << (abstract ? "' is not numeric" : "' (compute it with vtkAnimSegPoseFeature, or set FeatureArrayName)"));
-      return 0;
+      return false;
     }
     const int components = feature->GetNumberOfComponents();
     if (components != 1 && components != 3)
@@ -153,76 +193,59 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
       vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(pose, p) << ": the feature array '"
                     << this->FeatureArrayName << "' has " << components
                     << " components, expected 1 (a scalar) or 3 (a vector)");
-      return 0;
+      return false;
     }
     if (feature->GetNumberOfTuples() != n)
     {
       vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(pose, p) << ": the feature array '"
                     << this->FeatureArrayName << "' has " << feature->GetNumberOfTuples()
                     << " tuples for " << n << " points");
-      return 0;
+      return false;
     }
     features[static_cast<size_t>(p)] = feature;
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkAnimSegPoseClustering::PrepareMesh(const std::vector<vtkPolyData*>& poses)
+{
   vtkInternals& in = *this->Internals;
-  std::ostringstream settings;
-  settings << this->Method << ' ' << this->NumberOfClusters << ' ' << this->NumberOfIterations
-           << ' ' << this->Seed << ' ' << this->ClusterIdArrayName << '\n'
-           << this->NumberOfClustersArrayName;
-  vtkDataArray* connectivity = poses[0]->GetPolys()->GetConnectivityArray();
-  const bool sameMesh = in.Connectivity == connectivity &&
-    in.ConnectivityTime == connectivity->GetMTime() && in.NumberOfPoints == n;
-  if (!sameMesh)
+  AnimSegCache::InputKey mesh;
+  mesh.Add(poses[0]->GetPolys()->GetConnectivityArray()).AddParameter(poses[0]->GetNumberOfPoints());
+  if (mesh != in.MeshKey)
   {
+    // Another mesh: nothing cached applies.
     in.Cache.clear();
-    in.Connectivity = nullptr;
-    in.Faces = vtkAnimSegEigen::ToTriangles(poses[0]);
-    const animseg::Status status = in.Topology.Build(static_cast<int>(n), in.Faces);
-    if (!status)
+    in.MeshKey.Clear();
+    in.Mesh = AnimSegMeshTopology::Of(poses[0]);
+    animseg::Status status = animseg::Status::Ok();
+    in.Topology = in.Mesh->GetClusteringTopology(status);
+    if (!in.Topology)
     {
       vtkErrorMacro(<< status.Message());
-      return 0;
+      return false;
     }
-    in.Connectivity = connectivity;
-    in.ConnectivityTime = connectivity->GetMTime();
-    in.NumberOfPoints = n;
+    in.MeshKey = mesh;
   }
-  if (settings.str() != in.Settings)
+  AnimSegCache::InputKey settings;
+  settings.AddParameter(this->Method).AddParameter(this->NumberOfClusters);
+  settings.AddParameter(this->NumberOfIterations).AddParameter(this->Seed);
+  settings.AddParameterText(this->ClusterIdArrayName).AddParameterText(this->NumberOfClustersArrayName);
+  if (settings != in.SettingsKey)
   {
     in.Cache.clear();
-    in.Settings = settings.str();
+    in.SettingsKey = settings;
   }
+  return true;
+}
 
-  std::vector<int> todo;
-  std::map<CacheKey, PoseResult> cache;
-  for (int p = 0; p < count; ++p)
-  {
-    vtkPoints* points = poses[static_cast<size_t>(p)]->GetPoints();
-    vtkDataArray* feature = features[static_cast<size_t>(p)];
-    const CacheKey key(points, feature);
-    if (cache.count(key))
-    {
-      continue;
-    }
-    auto hit = in.Cache.find(key);
-    if (hit != in.Cache.end() && hit->second.PointsTime == points->GetMTime() &&
-      hit->second.FeatureTime == feature->GetMTime())
-    {
-      cache[key] = hit->second;
-    }
-    else
-    {
-      PoseResult& entry = cache[key];
-      entry.Points = points;
-      entry.Feature = feature;
-      entry.PointsTime = points->GetMTime();
-      entry.FeatureTime = feature->GetMTime();
-      todo.push_back(p);
-    }
-  }
-  in.Cache.clear();
-
+//------------------------------------------------------------------------------
+bool vtkAnimSegPoseClustering::ClusterPoses(
+  const std::vector<vtkPolyData*>& poses, const std::vector<int>& todo)
+{
+  vtkInternals& in = *this->Internals;
+  const std::vector<vtkDataArray*>& features = in.Features;
   // Features as vertex-major doubles: double arrays read in place, float arrays converted by
   // each pose's thread, other arrays here, serially (generic vtkDataArray reads); then cluster in
   // parallel.
@@ -244,6 +267,8 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
   parameters.NumberOfIterations = this->NumberOfIterations;
   parameters.Seed = static_cast<std::uint32_t>(this->Seed);
   const int threads = this->GetResolvedNumberOfThreads();
+  const animseg::Triangles& faces = in.Mesh->GetTriangles();
+  const animseg::PoseClusteringTopology& topology = *in.Topology;
   std::vector<animseg::Labels> labels(todo.size());
   std::vector<int> clusterCounts(todo.size(), 0);
   std::vector<animseg::Status> statuses(todo.size(), animseg::Status::Ok());
@@ -255,8 +280,8 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
       IsReadDirectly(feature) ? ToVertexMajor(feature, copies[j]) : copies[j].data();
     const animseg::Points points =
       vtkAnimSegEigen::ToPoints(poses[static_cast<size_t>(todo[j])]->GetPoints());
-    const Eigen::VectorXd weights = animseg::VertexAreas(points, in.Faces);
-    statuses[j] = animseg::ClusterPose(in.Topology, values, feature->GetNumberOfComponents(),
+    const Eigen::VectorXd weights = animseg::VertexAreas(points, faces);
+    statuses[j] = animseg::ClusterPose(topology, values, feature->GetNumberOfComponents(),
       weights, parameters, labels[j], clusterCounts[j]);
     std::vector<double>().swap(copies[j]); // its memory back before the next pose's
   }
@@ -268,25 +293,46 @@ int vtkAnimSegPoseClustering::ExecuteSeries(
     {
       vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(pose, todo[j]) << ": "
                     << statuses[j].Message());
-      return 0;
+      return false;
     }
-    PoseResult& entry = cache[CacheKey(pose->GetPoints(), features[static_cast<size_t>(todo[j])])];
+    PoseResult& entry = in.Next[CacheKey(pose->GetPoints(), features[static_cast<size_t>(todo[j])])];
     entry.Clusters = vtkAnimSegEigen::ToIntArray(labels[j], this->ClusterIdArrayName);
     entry.Count = vtkSmartPointer<vtkIntArray>::New();
     entry.Count->SetName(this->NumberOfClustersArrayName);
     entry.Count->InsertNextValue(clusterCounts[j]);
   }
-  this->NumberOfPosesComputed = jobs;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegPoseClustering::ExecuteSeries(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData*, vtkMultiBlockDataSet* output)
+{
+  this->NumberOfPosesComputed = 0;
+  if (!this->CheckParameters(poses[0]->GetNumberOfPoints()) || !this->CollectFeatures(poses) ||
+    !this->PrepareMesh(poses))
+  {
+    return 0;
+  }
+  // Only the poses whose points or feature are new or modified are clustered.
+  vtkInternals& in = *this->Internals;
+  const std::vector<int> todo = in.TakeCachedPoses(poses);
+  if (!this->ClusterPoses(poses, todo))
+  {
+    in.Next.clear();
+    return 0;
+  }
+  this->NumberOfPosesComputed = static_cast<int>(todo.size());
 
   const std::vector<vtkPolyData*> leaves = vtkAnimSegPoseSeries::CollectPoses(output);
-  for (int p = 0; p < count; ++p)
+  for (size_t p = 0; p < poses.size(); ++p)
   {
-    const PoseResult& entry =
-      cache[CacheKey(poses[static_cast<size_t>(p)]->GetPoints(), features[static_cast<size_t>(p)])];
-    leaves[static_cast<size_t>(p)]->GetPointData()->AddArray(entry.Clusters);
-    leaves[static_cast<size_t>(p)]->GetFieldData()->AddArray(entry.Count);
+    const PoseResult& entry = in.Next[CacheKey(poses[p]->GetPoints(), in.Features[p])];
+    leaves[p]->GetPointData()->AddArray(entry.Clusters);
+    leaves[p]->GetFieldData()->AddArray(entry.Count);
   }
-  in.Cache.swap(cache);
+  in.Cache.swap(in.Next);
+  in.Next.clear();
   return 1;
 }
 

@@ -115,6 +115,16 @@ protected:
   int NumberOfPosesComputed = 0;
 
 private:
+  /// The array names and NumberOfClusters against the mesh; false with an error.
+  bool CheckParameters(vtkIdType numberOfPoints);
+  /// Finds and checks each pose's feature array; false with an error naming the pose.
+  bool CollectFeatures(const std::vector<vtkPolyData*>& poses);
+  /// Takes the mesh's shared topology when the mesh changed, and forgets the cached results
+  /// when the mesh or the settings changed; false with an error.
+  bool PrepareMesh(const std::vector<vtkPolyData*>& poses);
+  /// Clusters the poses `todo` (in parallel) into the internal next cache; false with an error.
+  bool ClusterPoses(const std::vector<vtkPolyData*>& poses, const std::vector<int>& todo);
+
   vtkAnimSegPoseClustering(const vtkAnimSegPoseClustering&) = delete;
   void operator=(const vtkAnimSegPoseClustering&) = delete;
 
