@@ -33,6 +33,8 @@
 
 #include <memory>
 
+class vtkIntArray;
+
 class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegOverSegmentation : public vtkAnimSegPoseSeriesAlgorithm
 {
 public:
@@ -89,6 +91,20 @@ protected:
   int NumberOfPoseUpdates = 0;
 
 private:
+  /// Finds and checks each pose's cluster array; false with an error naming the pose.
+  bool CollectClusterArrays(const std::vector<vtkPolyData*>& poses);
+  /// Reads the labels of pose p (into the internals); false with an error, the real-time state
+  /// then dropped.
+  bool ReadLabels(const std::vector<vtkPolyData*>& poses, int p);
+  /// RealTime: brings the builder up to the poses (a new builder for a new mesh, then the
+  /// poses whose cluster arrays changed replaced, removed or added); false with an error.
+  bool UpdateBuilder(const std::vector<vtkPolyData*>& poses);
+  bool ReplaceChangedPoses(const std::vector<vtkPolyData*>& poses);
+  /// Offline and Variable: the segmentation of all poses at once, written to `output`, its
+  /// segment counts to `count`; false with an error.
+  bool ExecuteAllPoses(
+    const std::vector<vtkPolyData*>& poses, vtkMultiBlockDataSet* output, vtkIntArray* count);
+
   vtkAnimSegOverSegmentation(const vtkAnimSegOverSegmentation&) = delete;
   void operator=(const vtkAnimSegOverSegmentation&) = delete;
 
