@@ -1,6 +1,8 @@
 #include "vtkAnimSegCleaning.h"
 
+#include "AnimSegInputKey.h"
 #include "AnimSegLabelArrays.h"
+#include "AnimSegMeshTopology.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAlgorithmOutput.h"
@@ -27,15 +29,14 @@ vtkStandardNewMacro(vtkAnimSegCleaning);
 struct vtkAnimSegCleaning::vtkInternals
 {
   animseg::SegmentGraph Graph;
-  bool Valid = false;
   std::vector<animseg::CriticalValue> Critical; // complete breakpoint list of Graph, once computed
-  // Cache keys: every array the graph was built from, the area pose's points, the connectivity.
-  std::vector<AnimSegLabelArrays::ArrayKey> ClusterKeys;
-  std::vector<AnimSegLabelArrays::ArrayKey> SegmentKeys;
-  AnimSegLabelArrays::ArrayKey AreaPoints;
-  vtkSmartPointer<vtkCellArray> Cells;
-  vtkMTimeType CellsTime = 0;
-  std::string ClusterName, SegmentName;
+  // What Graph was built from (empty: no valid graph): the connectivity, the area pose's points,
+  // every pose's cluster and segment arrays, the array names.
+  AnimSegCache::InputKey GraphKey;
+  AnimSegMeshTopology::Pointer Mesh;
+  // This execution's label arrays, one per pose, and the shared over-segmentation read.
+  std::vector<vtkDataArray*> Clusters, Segments;
+  animseg::Labels Segmentation;
 };
 
 //------------------------------------------------------------------------------
@@ -59,68 +60,48 @@ vtkAnimSegCleaning::~vtkAnimSegCleaning()
 }
 
 //------------------------------------------------------------------------------
-bool vtkAnimSegCleaning::PrepareGraph(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+bool vtkAnimSegCleaning::CollectLabelArrays(const std::vector<vtkPolyData*>& poses)
 {
   vtkInternals& in = *this->Internals;
-  const int k = static_cast<int>(poses.size());
-  const int n = static_cast<int>(poses[0]->GetNumberOfPoints());
+  const size_t k = poses.size();
+  in.Clusters.assign(k, nullptr);
+  in.Segments.assign(k, nullptr);
   std::string error;
-  if (!this->SegmentArrayName || !*this->SegmentArrayName)
-  {
-    vtkErrorMacro(<< "SegmentArrayName is not set");
-    return false;
-  }
-  std::vector<vtkDataArray*> clusters(static_cast<size_t>(k)), segments(static_cast<size_t>(k));
-  for (int p = 0; p < k; ++p)
+  for (int p = 0; p < static_cast<int>(k); ++p)
   {
     vtkPolyData* pose = poses[static_cast<size_t>(p)];
-    clusters[static_cast<size_t>(p)] =
+    in.Clusters[static_cast<size_t>(p)] =
       AnimSegLabelArrays::GetLabelArray(pose, p, this->ClusterArrayName, error);
-    if (!clusters[static_cast<size_t>(p)])
+    if (!in.Clusters[static_cast<size_t>(p)])
     {
       vtkErrorMacro(<< error);
       return false;
     }
-    segments[static_cast<size_t>(p)] =
+    in.Segments[static_cast<size_t>(p)] =
       AnimSegLabelArrays::GetLabelArray(pose, p, this->SegmentArrayName, error);
-    if (!segments[static_cast<size_t>(p)])
+    if (!in.Segments[static_cast<size_t>(p)])
     {
       vtkErrorMacro(<< error << " (run vtkAnimSegOverSegmentation first)");
       return false;
     }
   }
-  vtkPoints* areaPoints = rest ? rest->GetPoints() : nullptr;
-  if (!areaPoints)
-  {
-    vtkErrorMacro(<< "the area pose has no points");
-    return false;
-  }
-  vtkCellArray* cells = poses[0]->GetPolys();
+  return true;
+}
 
-  // Reuse the graph when nothing it depends on changed.
-  bool same = in.Valid && static_cast<int>(in.ClusterKeys.size()) == k && in.Cells == cells &&
-    in.CellsTime == cells->GetMTime() && in.AreaPoints.Matches(areaPoints->GetData()) &&
-    in.ClusterName == this->ClusterArrayName && in.SegmentName == this->SegmentArrayName;
-  for (int p = 0; same && p < k; ++p)
-  {
-    same = in.ClusterKeys[static_cast<size_t>(p)].Matches(clusters[static_cast<size_t>(p)]) &&
-      in.SegmentKeys[static_cast<size_t>(p)].Matches(segments[static_cast<size_t>(p)]);
-  }
-  if (same)
-  {
-    return true;
-  }
-  in.Valid = false;
-  in.Critical.clear();
-
-  // One over-segmentation shared by all poses.
-  animseg::Labels segmentation;
+//------------------------------------------------------------------------------
+bool vtkAnimSegCleaning::ReadSharedSegmentation(const std::vector<vtkPolyData*>& poses)
+{
+  vtkInternals& in = *this->Internals;
+  const std::vector<vtkDataArray*>& segments = in.Segments;
+  animseg::Labels& segmentation = in.Segmentation;
+  std::string error;
   if (!AnimSegLabelArrays::ToLabels(segments[0], poses[0], 0, this->SegmentArrayName, segmentation, error))
   {
     vtkErrorMacro(<< error);
     return false;
   }
-  for (int p = 1; p < k; ++p)
+  const vtkIdType n = poses[0]->GetNumberOfPoints();
+  for (int p = 1; p < static_cast<int>(poses.size()); ++p)
   {
     if (segments[static_cast<size_t>(p)] == segments[0])
     {
@@ -139,17 +120,30 @@ bool vtkAnimSegCleaning::PrepareGraph(const std::vector<vtkPolyData*>& poses, vt
       }
     }
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegCleaning::BuildGraph(const std::vector<vtkPolyData*>& poses, vtkPoints* areaPoints)
+{
+  vtkInternals& in = *this->Internals;
+  if (!this->ReadSharedSegmentation(poses))
+  {
+    return false;
+  }
+  const int k = static_cast<int>(poses.size());
   std::vector<animseg::Labels> labelings(static_cast<size_t>(k));
+  std::string error;
   for (int p = 0; p < k; ++p)
   {
-    if (!AnimSegLabelArrays::ToLabels(clusters[static_cast<size_t>(p)], poses[static_cast<size_t>(p)], p,
+    if (!AnimSegLabelArrays::ToLabels(in.Clusters[static_cast<size_t>(p)], poses[static_cast<size_t>(p)], p,
           this->ClusterArrayName, labelings[static_cast<size_t>(p)], error))
     {
       vtkErrorMacro(<< error);
       return false;
     }
   }
-  const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
+  in.Mesh = AnimSegMeshTopology::Of(poses[0]);
   const animseg::Points points = vtkAnimSegEigen::ToPoints(areaPoints);
   for (Eigen::Index i = 0; i < points.size(); ++i)
   {
@@ -159,28 +153,56 @@ bool vtkAnimSegCleaning::PrepareGraph(const std::vector<vtkPolyData*>& poses, vt
       return false;
     }
   }
-  const Eigen::VectorXd areas = animseg::VertexAreas(points, triangles);
-  const animseg::VertexAdjacency adjacency = animseg::BuildVertexAdjacency(n, triangles);
-  animseg::Status s = animseg::BuildSegmentGraph(
-    adjacency, labelings, segmentation, areas, in.Graph, this->GetResolvedNumberOfThreads());
+  const Eigen::VectorXd areas = animseg::VertexAreas(points, in.Mesh->GetTriangles());
+  animseg::Status s = animseg::BuildSegmentGraph(in.Mesh->GetAdjacency(), labelings,
+    in.Segmentation, areas, in.Graph, this->GetResolvedNumberOfThreads());
   if (!s)
   {
     vtkErrorMacro(<< s.Message());
     return false;
   }
-  in.ClusterKeys.assign(static_cast<size_t>(k), AnimSegLabelArrays::ArrayKey());
-  in.SegmentKeys.assign(static_cast<size_t>(k), AnimSegLabelArrays::ArrayKey());
-  for (int p = 0; p < k; ++p)
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegCleaning::PrepareGraph(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest)
+{
+  vtkInternals& in = *this->Internals;
+  if (!this->SegmentArrayName || !*this->SegmentArrayName)
   {
-    in.ClusterKeys[static_cast<size_t>(p)].Set(clusters[static_cast<size_t>(p)]);
-    in.SegmentKeys[static_cast<size_t>(p)].Set(segments[static_cast<size_t>(p)]);
+    vtkErrorMacro(<< "SegmentArrayName is not set");
+    return false;
   }
-  in.AreaPoints.Set(areaPoints->GetData());
-  in.Cells = cells;
-  in.CellsTime = cells->GetMTime();
-  in.ClusterName = this->ClusterArrayName;
-  in.SegmentName = this->SegmentArrayName;
-  in.Valid = true;
+  if (!this->CollectLabelArrays(poses))
+  {
+    return false;
+  }
+  vtkPoints* areaPoints = rest ? rest->GetPoints() : nullptr;
+  if (!areaPoints)
+  {
+    vtkErrorMacro(<< "the area pose has no points");
+    return false;
+  }
+
+  // Reuse the graph when nothing it depends on changed.
+  AnimSegCache::InputKey key;
+  key.Add(poses[0]->GetPolys()).Add(areaPoints->GetData());
+  for (size_t p = 0; p < poses.size(); ++p)
+  {
+    key.Add(in.Clusters[p]).Add(in.Segments[p]);
+  }
+  key.AddParameterText(this->ClusterArrayName).AddParameterText(this->SegmentArrayName);
+  if (key == in.GraphKey)
+  {
+    return true;
+  }
+  in.GraphKey.Clear();
+  in.Critical.clear();
+  if (!this->BuildGraph(poses, areaPoints))
+  {
+    return false;
+  }
+  in.GraphKey = key;
   return true;
 }
 

@@ -38,6 +38,8 @@
 
 #include <memory>
 
+class vtkPoints;
+
 class ANIMSEGSEGMENTATION_EXPORT vtkAnimSegCleaning : public vtkAnimSegPoseSeriesAlgorithm
 {
 public:
@@ -115,6 +117,12 @@ private:
 
   /// Builds (or reuses) the segment graph; false with an error reported.
   bool PrepareGraph(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest);
+  /// Finds and checks each pose's cluster and segment arrays; false with an error.
+  bool CollectLabelArrays(const std::vector<vtkPolyData*>& poses);
+  /// Reads pose 0's segment array, checking that every pose carries the same; false with an error.
+  bool ReadSharedSegmentation(const std::vector<vtkPolyData*>& poses);
+  /// Builds the segment graph from the collected arrays; false with an error.
+  bool BuildGraph(const std::vector<vtkPolyData*>& poses, vtkPoints* areaPoints);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
