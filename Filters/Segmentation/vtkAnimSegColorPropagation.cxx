@@ -1,6 +1,7 @@
 #include "vtkAnimSegColorPropagation.h"
 
 #include "AnimSegLabelArrays.h"
+#include "AnimSegMeshTopology.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 
@@ -153,6 +154,113 @@ void MakeArrays(const animseg::Labels& colorIndex, const char* colorName, const 
 }
 } // namespace
 
+/// One execution: the poses' segment arrays, where each run of equal segmentations starts, and
+/// the colouring carried from one run to the next.
+struct vtkAnimSegColorPropagation::vtkPropagation
+{
+  const std::vector<vtkPolyData*>& Poses;
+  std::vector<vtkDataArray*> Arrays;
+  std::vector<int> First; // First[p]: the first pose of p's run of equal segmentations
+  bool Shared = true;     // one run
+  AnimSegMeshTopology::Pointer Mesh;
+  animseg::Labels PreviousSegments, PreviousColors;
+  vtkSmartPointer<vtkUnsignedCharArray> RGB;
+  vtkSmartPointer<vtkIntArray> Index;
+};
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegColorPropagation::CollectSegmentArrays(vtkPropagation& run)
+{
+  const int k = static_cast<int>(run.Poses.size());
+  run.Arrays.assign(static_cast<size_t>(k), nullptr);
+  for (int p = 0; p < k; ++p)
+  {
+    std::string error;
+    run.Arrays[static_cast<size_t>(p)] =
+      GetLabelArray(run.Poses[static_cast<size_t>(p)], p, this->SegmentArrayName, error);
+    if (!run.Arrays[static_cast<size_t>(p)])
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+  }
+  // Runs of equal segmentations (consecutive poses).
+  run.First.assign(static_cast<size_t>(k), 0);
+  for (int p = 1; p < k; ++p)
+  {
+    const bool same = SameValues(run.Arrays[static_cast<size_t>(p)], run.Arrays[static_cast<size_t>(p - 1)]);
+    run.First[static_cast<size_t>(p)] = same ? run.First[static_cast<size_t>(p - 1)] : p;
+    run.Shared = run.Shared && same;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegColorPropagation::ReadReferenceColoring(vtkPropagation& run)
+{
+  const vtkIdType n = run.Poses[0]->GetNumberOfPoints();
+  if (this->ReferenceSegments->GetNumberOfComponents() != 1 ||
+    this->ReferenceColorIndices->GetNumberOfComponents() != 1 ||
+    this->ReferenceSegments->GetNumberOfTuples() != n ||
+    this->ReferenceColorIndices->GetNumberOfTuples() != n)
+  {
+    vtkErrorMacro(<< "the reference colouring has "
+                  << this->ReferenceSegments->GetNumberOfTuples() << " segment values and "
+                  << this->ReferenceColorIndices->GetNumberOfTuples()
+                  << " colour indices (one component each expected) for " << n << " points");
+    return false;
+  }
+  run.PreviousSegments = vtkAnimSegEigen::ToLabels(this->ReferenceSegments);
+  run.PreviousColors = vtkAnimSegEigen::ToLabels(this->ReferenceColorIndices);
+  if (run.PreviousSegments.size() > 0 && run.PreviousSegments.minCoeff() < 0)
+  {
+    vtkErrorMacro(<< "the reference segmentation has negative values");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegColorPropagation::ColorRun(vtkPropagation& run, int p)
+{
+  vtkPolyData* pose = run.Poses[static_cast<size_t>(p)];
+  animseg::Labels segments;
+  std::string error;
+  if (!AnimSegLabelArrays::ToLabels(
+        run.Arrays[static_cast<size_t>(p)], pose, p, this->SegmentArrayName, segments, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  if (p == 0 && this->ReferenceSegments && !this->ReadReferenceColoring(run))
+  {
+    return false;
+  }
+  // The first run takes the reference's colours when there is one, the others the previous
+  // run's when propagating.
+  const bool propagate = p == 0 ? this->ReferenceSegments != nullptr : this->PropagateColors;
+  const int threads = this->GetResolvedNumberOfThreads();
+  const animseg::Triangles& triangles = run.Mesh->GetTriangles();
+  animseg::ColoringOptions options;
+  options.AvoidSecondRing = this->AvoidSecondRing;
+  animseg::SegmentColoring coloring;
+  const animseg::Status status = !propagate
+    ? animseg::ColorSegments(triangles, segments, coloring, options, threads)
+    : animseg::PropagateSegmentColors(
+        triangles, run.PreviousSegments, run.PreviousColors, segments, coloring, options, threads);
+  if (!status)
+  {
+    vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(pose, p) << ": " << status.Message());
+    return false;
+  }
+  this->NumberOfColors = std::max(this->NumberOfColors, coloring.NumberOfColors);
+  MakeArrays(coloring.VertexColorIndex, this->ColorArrayName, this->ColorIndexArrayName, threads,
+    run.RGB, run.Index);
+  run.PreviousSegments = std::move(segments);
+  run.PreviousColors = std::move(coloring.VertexColorIndex);
+  return true;
+}
+
 //------------------------------------------------------------------------------
 int vtkAnimSegColorPropagation::ExecuteSeries(
   const std::vector<vtkPolyData*>& poses, vtkPolyData* vtkNotUsed(rest), vtkMultiBlockDataSet* output)
@@ -172,100 +280,34 @@ int vtkAnimSegColorPropagation::ExecuteSeries(
                   << this->ColorArrayName << "')");
     return 0;
   }
+  vtkPropagation run{ poses };
+  if (!this->CollectSegmentArrays(run))
+  {
+    return 0;
+  }
+  run.Mesh = AnimSegMeshTopology::Of(poses[0]);
+  // Each run of equal segmentations is coloured once; its poses share the arrays.
   const int k = static_cast<int>(poses.size());
-  std::vector<vtkDataArray*> arrays(static_cast<size_t>(k));
-  for (int p = 0; p < k; ++p)
-  {
-    std::string error;
-    arrays[static_cast<size_t>(p)] =
-      GetLabelArray(poses[static_cast<size_t>(p)], p, this->SegmentArrayName, error);
-    if (!arrays[static_cast<size_t>(p)])
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-  }
-  // Runs of equal segmentations: first[p] is the first pose of p's run (consecutive poses).
-  std::vector<int> first(static_cast<size_t>(k), 0);
-  bool shared = true;
-  for (int p = 1; p < k; ++p)
-  {
-    const bool same = SameValues(arrays[static_cast<size_t>(p)], arrays[static_cast<size_t>(p - 1)]);
-    first[static_cast<size_t>(p)] = same ? first[static_cast<size_t>(p - 1)] : p;
-    shared = shared && same;
-  }
-
-  const int threads = this->GetResolvedNumberOfThreads();
-  const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
-  animseg::ColoringOptions options;
-  options.AvoidSecondRing = this->AvoidSecondRing;
-
   std::vector<vtkPolyData*> leaves = vtkAnimSegPoseSeries::CollectPoses(output);
-  animseg::Labels previousSegments, previousColors;
-  vtkSmartPointer<vtkUnsignedCharArray> rgbArray;
-  vtkSmartPointer<vtkIntArray> indexArray;
   int distinct = 0;
   for (int p = 0; p < k; ++p)
   {
-    if (first[static_cast<size_t>(p)] == p)
+    if (run.First[static_cast<size_t>(p)] == p)
     {
-      animseg::Labels segments;
-      std::string error;
-      if (!AnimSegLabelArrays::ToLabels(arrays[static_cast<size_t>(p)], poses[static_cast<size_t>(p)],
-            p, this->SegmentArrayName, segments, error))
+      if (!this->ColorRun(run, p))
       {
-        vtkErrorMacro(<< error);
         return 0;
       }
-      if (p == 0 && this->ReferenceSegments)
-      {
-        const vtkIdType n = poses[0]->GetNumberOfPoints();
-        if (this->ReferenceSegments->GetNumberOfComponents() != 1 ||
-          this->ReferenceColorIndices->GetNumberOfComponents() != 1 ||
-          this->ReferenceSegments->GetNumberOfTuples() != n ||
-          this->ReferenceColorIndices->GetNumberOfTuples() != n)
-        {
-          vtkErrorMacro(<< "the reference colouring has "
-                        << this->ReferenceSegments->GetNumberOfTuples() << " segment values and "
-                        << this->ReferenceColorIndices->GetNumberOfTuples()
-                        << " colour indices (one component each expected) for " << n << " points");
-          return 0;
-        }
-        previousSegments = vtkAnimSegEigen::ToLabels(this->ReferenceSegments);
-        previousColors = vtkAnimSegEigen::ToLabels(this->ReferenceColorIndices);
-        if (previousSegments.size() > 0 && previousSegments.minCoeff() < 0)
-        {
-          vtkErrorMacro(<< "the reference segmentation has negative values");
-          return 0;
-        }
-      }
-      const bool propagate = p == 0 ? this->ReferenceSegments != nullptr : this->PropagateColors;
-      animseg::SegmentColoring coloring;
-      const animseg::Status status = !propagate
-        ? animseg::ColorSegments(triangles, segments, coloring, options, threads)
-        : animseg::PropagateSegmentColors(
-            triangles, previousSegments, previousColors, segments, coloring, options, threads);
-      if (!status)
-      {
-        vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(poses[static_cast<size_t>(p)], p) << ": "
-                      << status.Message());
-        return 0;
-      }
-      this->NumberOfColors = std::max(this->NumberOfColors, coloring.NumberOfColors);
-      MakeArrays(coloring.VertexColorIndex, this->ColorArrayName, this->ColorIndexArrayName, threads,
-        rgbArray, indexArray);
-      previousSegments = std::move(segments);
-      previousColors = std::move(coloring.VertexColorIndex);
       ++distinct;
     }
     vtkPointData* pd = leaves[static_cast<size_t>(p)]->GetPointData();
     pd->RemoveArray(this->ColorArrayName);
     pd->RemoveArray(this->ColorIndexArrayName);
-    pd->AddArray(rgbArray);
-    pd->AddArray(indexArray);
+    pd->AddArray(run.RGB);
+    pd->AddArray(run.Index);
     this->UpdateProgress(static_cast<double>(p + 1) / k);
   }
-  this->SharedSegmentation = shared;
+  this->SharedSegmentation = run.Shared;
   this->NumberOfDistinctSegmentations = distinct;
   return 1;
 }

@@ -146,6 +146,14 @@ protected:
   vtkIntArray* ReferenceColorIndices = nullptr;
 
 private:
+  struct vtkPropagation;
+  /// Finds and checks each pose's segment array and the runs of equal ones; false with an error.
+  bool CollectSegmentArrays(vtkPropagation& run);
+  /// Checks and reads the reference colouring (SetReferenceColoring); false with an error.
+  bool ReadReferenceColoring(vtkPropagation& run);
+  /// Colours the run that starts at pose p; false with an error.
+  bool ColorRun(vtkPropagation& run, int p);
+
   vtkAnimSegColorPropagation(const vtkAnimSegColorPropagation&) = delete;
   void operator=(const vtkAnimSegColorPropagation&) = delete;
 };
