@@ -1,6 +1,7 @@
 #include "vtkAnimSegSkinningError.h"
 
 #include "AnimSegLabelArrays.h"
+#include "AnimSegMeshTopology.h"
 
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
@@ -81,36 +82,122 @@ vtkTable* vtkAnimSegSkinningError::GetSegmentTable()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(3));
 }
 
-//------------------------------------------------------------------------------
-int vtkAnimSegSkinningError::ExecuteSeries(
-  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet* output)
+/// The figures of one execution.
+struct vtkAnimSegSkinningError::vtkEvaluation
 {
-  this->LastERMS = this->LastScaleFreeERMS = this->LastMaxError = 0.0;
+  vtkIdType NumberOfPoints = 0;
+  int NumberOfFrames = 0;
+  animseg::SkinningErrorResult Result;
+  animseg::SkinningWeights Weights; // Smooth only
+};
+
+namespace
+{
+/// Port 1: one row of the headline figures.
+void FillSummaryTable(vtkTable* summary, const animseg::SkinningErrorResult& result,
+  vtkIdType numberOfPoints, int numberOfFrames, bool smooth, int fit)
+{
+  auto addValue = [summary](const char* name, double value) {
+    auto c = Column(name, 1);
+    c->SetValue(0, value);
+    summary->AddColumn(c);
+  };
+  auto addInt = [summary](const char* name, int value) {
+    auto c = IntColumn(name, 1);
+    c->SetValue(0, value);
+    summary->AddColumn(c);
+  };
+  addValue("ERMS", result.ERMS);
+  addValue("ScaleFreeERMS", result.ScaleFreeERMS);
+  addValue("MaxError", result.MaxError);
+  addInt("MaxErrorPoint", result.MaxErrorVertex);
+  addInt("MaxErrorFrame", result.MaxErrorFrame);
+  addValue("BoundingBoxDiagonal", result.BoundingBoxDiagonal);
+  addInt("NumberOfPoints", static_cast<int>(numberOfPoints));
+  addInt("NumberOfFrames", numberOfFrames);
+  addInt("NumberOfSegments", result.NumberOfSegments);
+  addInt("Smooth", smooth ? 1 : 0);
+  addInt("Fit", fit);
+}
+
+/// The factor from raw to scale-free errors (2 / the rest pose's bounding-box diagonal).
+double ScaleFreeFactor(const animseg::SkinningErrorResult& result)
+{
+  return result.BoundingBoxDiagonal > 0.0 ? 2.0 / result.BoundingBoxDiagonal : 0.0;
+}
+
+/// Port 2: one row per frame.
+void FillFrameTable(vtkTable* table, const animseg::SkinningErrorResult& result, int k)
+{
+  const double toScaleFree = ScaleFreeFactor(result);
+  auto frameId = IntColumn("Frame", k);
+  auto frameERMS = Column("ERMS", k);
+  auto frameScaleFree = Column("ScaleFreeERMS", k);
+  for (int f = 0; f < k; ++f)
+  {
+    frameId->SetValue(f, f);
+    frameERMS->SetValue(f, result.FrameERMS[f]);
+    frameScaleFree->SetValue(f, result.FrameERMS[f] * toScaleFree);
+  }
+  table->AddColumn(frameId);
+  table->AddColumn(frameERMS);
+  table->AddColumn(frameScaleFree);
+}
+
+/// Port 3: one row per segment.
+void FillSegmentTable(vtkTable* table, const animseg::SkinningErrorResult& result)
+{
+  const double toScaleFree = ScaleFreeFactor(result);
+  const int s = result.NumberOfSegments;
+  auto segmentId = IntColumn("SegmentId", s);
+  auto segmentSize = IntColumn("NumberOfPoints", s);
+  auto segmentERMS = Column("ERMS", s);
+  auto segmentScaleFree = Column("ScaleFreeERMS", s);
+  for (int i = 0; i < s; ++i)
+  {
+    segmentId->SetValue(i, i);
+    segmentSize->SetValue(i, result.SegmentSize[i]);
+    segmentERMS->SetValue(i, result.SegmentERMS[i]);
+    segmentScaleFree->SetValue(i, result.SegmentERMS[i] * toScaleFree);
+  }
+  table->AddColumn(segmentId);
+  table->AddColumn(segmentSize);
+  table->AddColumn(segmentERMS);
+  table->AddColumn(segmentScaleFree);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegSkinningError::PrepareOutputs()
+{
   if (!this->ErrorArrayName || !*this->ErrorArrayName)
   {
     vtkErrorMacro(<< "ErrorArrayName is empty");
-    return 0;
+    return false;
   }
   if (!this->SegmentArrayName || !*this->SegmentArrayName)
   {
     vtkErrorMacro(<< "SegmentArrayName is empty");
-    return 0;
+    return false;
   }
-  vtkTable* tables[3] = { this->GetSummaryTable(), this->GetFrameTable(),
-    this->GetSegmentTable() };
-  for (vtkTable* table : tables)
+  for (vtkTable* table : { this->GetSummaryTable(), this->GetFrameTable(), this->GetSegmentTable() })
   {
     if (!table)
     {
       vtkErrorMacro(<< "no output table");
-      return 0;
+      return false;
     }
     table->Initialize();
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkAnimSegSkinningError::Evaluate(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkEvaluation& evaluation)
+{
   // Labels: the first pose's array.
   vtkPolyData* first = poses[0];
-  const vtkIdType n = first->GetNumberOfPoints();
   std::string fault;
   vtkDataArray* array =
     AnimSegLabelArrays::GetLabelArray(first, 0, this->SegmentArrayName, fault);
@@ -118,18 +205,17 @@ int vtkAnimSegSkinningError::ExecuteSeries(
   if (!array || !AnimSegLabelArrays::ToLabels(array, first, 0, this->SegmentArrayName, labels, fault))
   {
     vtkErrorMacro(<< fault);
-    return 0;
+    return false;
   }
 
   // Geometry.
   const int threads = this->GetResolvedNumberOfThreads();
   const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
-  const int k = static_cast<int>(poses.size());
   const animseg::PoseList frames = vtkAnimSegEigen::ToPoseList(poses, threads);
+  evaluation.NumberOfPoints = first->GetNumberOfPoints();
+  evaluation.NumberOfFrames = static_cast<int>(poses.size());
   this->UpdateProgress(0.3);
 
-  animseg::SkinningErrorResult result;
-  animseg::SkinningWeights weights;
   const animseg::SkinningFit fit =
     this->Fit == RIGID ? animseg::SkinningFit::Rigid : animseg::SkinningFit::Affine;
   animseg::Status status = animseg::Status::Ok();
@@ -140,23 +226,31 @@ int vtkAnimSegSkinningError::ExecuteSeries(
     options.MaxInfluences = this->MaxInfluences;
     options.NumberOfThreads = threads;
     status = animseg::ComputeSmoothSkinningError(restPoints, frames, labels,
-      vtkAnimSegEigen::ToTriangles(first), options, result, weights);
+      AnimSegMeshTopology::Of(first)->GetTriangles(), options, evaluation.Result,
+      evaluation.Weights);
   }
   else
   {
     animseg::SkinningErrorOptions options;
     options.Fit = fit;
     options.NumberOfThreads = threads;
-    status = animseg::ComputeSkinningError(restPoints, frames, labels, options, result);
+    status = animseg::ComputeSkinningError(restPoints, frames, labels, options, evaluation.Result);
   }
   if (!status)
   {
     vtkErrorMacro(<< status.Message());
-    return 0;
+    return false;
   }
   this->UpdateProgress(0.9);
+  return true;
+}
 
-  // Port 0: the shared per-point arrays and the headline figures.
+//------------------------------------------------------------------------------
+void vtkAnimSegSkinningError::WritePointArrays(
+  const vtkEvaluation& evaluation, vtkMultiBlockDataSet* output)
+{
+  const animseg::SkinningErrorResult& result = evaluation.Result;
+  const animseg::SkinningWeights& weights = evaluation.Weights;
   vtkSmartPointer<vtkDoubleArray> error =
     vtkAnimSegEigen::ToDoubleArray(result.PointERMS, this->ErrorArrayName);
   vtkSmartPointer<vtkIntArray> bones;
@@ -166,7 +260,7 @@ int vtkAnimSegSkinningError::ExecuteSeries(
     bones = vtkSmartPointer<vtkIntArray>::New();
     bones->SetName("SkinningBones");
     bones->SetNumberOfComponents(this->MaxInfluences);
-    bones->SetNumberOfTuples(n);
+    bones->SetNumberOfTuples(evaluation.NumberOfPoints);
     std::copy(weights.Bones.data(), weights.Bones.data() + weights.Bones.size(),
       bones->GetPointer(0));
     blend = vtkAnimSegEigen::ToDoubleArray(weights.Weights, "SkinningWeights");
@@ -188,65 +282,25 @@ int vtkAnimSegSkinningError::ExecuteSeries(
   scaleFree->SetName("ScaleFreeERMS");
   scaleFree->InsertNextValue(result.ScaleFreeERMS);
   output->GetFieldData()->AddArray(scaleFree);
+}
 
-  // Port 1: summary.
-  const double toScaleFree =
-    result.BoundingBoxDiagonal > 0.0 ? 2.0 / result.BoundingBoxDiagonal : 0.0;
-  vtkTable* summary = tables[0];
-  auto addValue = [summary](const char* name, double value) {
-    auto c = Column(name, 1);
-    c->SetValue(0, value);
-    summary->AddColumn(c);
-  };
-  auto addInt = [summary](const char* name, int value) {
-    auto c = IntColumn(name, 1);
-    c->SetValue(0, value);
-    summary->AddColumn(c);
-  };
-  addValue("ERMS", result.ERMS);
-  addValue("ScaleFreeERMS", result.ScaleFreeERMS);
-  addValue("MaxError", result.MaxError);
-  addInt("MaxErrorPoint", result.MaxErrorVertex);
-  addInt("MaxErrorFrame", result.MaxErrorFrame);
-  addValue("BoundingBoxDiagonal", result.BoundingBoxDiagonal);
-  addInt("NumberOfPoints", static_cast<int>(n));
-  addInt("NumberOfFrames", k);
-  addInt("NumberOfSegments", result.NumberOfSegments);
-  addInt("Smooth", this->Smooth ? 1 : 0);
-  addInt("Fit", this->Fit);
-
-  // Port 2: per frame.
-  auto frameId = IntColumn("Frame", k);
-  auto frameERMS = Column("ERMS", k);
-  auto frameScaleFree = Column("ScaleFreeERMS", k);
-  for (int f = 0; f < k; ++f)
+//------------------------------------------------------------------------------
+int vtkAnimSegSkinningError::ExecuteSeries(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet* output)
+{
+  this->LastERMS = this->LastScaleFreeERMS = this->LastMaxError = 0.0;
+  vtkEvaluation evaluation;
+  if (!this->PrepareOutputs() || !this->Evaluate(poses, rest, evaluation))
   {
-    frameId->SetValue(f, f);
-    frameERMS->SetValue(f, result.FrameERMS[f]);
-    frameScaleFree->SetValue(f, result.FrameERMS[f] * toScaleFree);
+    return 0;
   }
-  tables[1]->AddColumn(frameId);
-  tables[1]->AddColumn(frameERMS);
-  tables[1]->AddColumn(frameScaleFree);
-
-  // Port 3: per segment.
-  const int s = result.NumberOfSegments;
-  auto segmentId = IntColumn("SegmentId", s);
-  auto segmentSize = IntColumn("NumberOfPoints", s);
-  auto segmentERMS = Column("ERMS", s);
-  auto segmentScaleFree = Column("ScaleFreeERMS", s);
-  for (int i = 0; i < s; ++i)
-  {
-    segmentId->SetValue(i, i);
-    segmentSize->SetValue(i, result.SegmentSize[i]);
-    segmentERMS->SetValue(i, result.SegmentERMS[i]);
-    segmentScaleFree->SetValue(i, result.SegmentERMS[i] * toScaleFree);
-  }
-  tables[2]->AddColumn(segmentId);
-  tables[2]->AddColumn(segmentSize);
-  tables[2]->AddColumn(segmentERMS);
-  tables[2]->AddColumn(segmentScaleFree);
-
+  // Port 0: the shared per-point arrays and the headline figures; ports 1-3: the tables.
+  this->WritePointArrays(evaluation, output);
+  const animseg::SkinningErrorResult& result = evaluation.Result;
+  FillSummaryTable(this->GetSummaryTable(), result, evaluation.NumberOfPoints,
+    evaluation.NumberOfFrames, this->Smooth, this->Fit);
+  FillFrameTable(this->GetFrameTable(), result, evaluation.NumberOfFrames);
+  FillSegmentTable(this->GetSegmentTable(), result);
   this->LastERMS = result.ERMS;
   this->LastScaleFreeERMS = result.ScaleFreeERMS;
   this->LastMaxError = result.MaxError;

@@ -121,6 +121,14 @@ protected:
   double LastMaxError = 0.0;
 
 private:
+  struct vtkEvaluation;
+  /// Checks the array names and clears the tables; false with an error.
+  bool PrepareOutputs();
+  /// Reads the labels and computes the error; false with an error.
+  bool Evaluate(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkEvaluation& evaluation);
+  /// The per-point arrays (shared by all poses) and the field-data figures of port 0.
+  void WritePointArrays(const vtkEvaluation& evaluation, vtkMultiBlockDataSet* output);
+
   vtkAnimSegSkinningError(const vtkAnimSegSkinningError&) = delete;
   void operator=(const vtkAnimSegSkinningError&) = delete;
 };
