@@ -1,5 +1,6 @@
 #include "vtkAnimSegRigFit.h"
 
+#include "AnimSegMeshTopology.h"
 #include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkDataArray.h"
@@ -103,9 +104,17 @@ int vtkAnimSegRigFit::RequestData(
   return 1;
 }
 
+/// The fit of one execution: the segmentation it rigged and the rig.
+struct vtkAnimSegRigFit::vtkFit
+{
+  animseg::Labels Labels;
+  animseg::RigFitResult Rig;
+  vtkIdType NumberOfPoints = 0;
+  int NumberOfFrames = 0;
+};
+
 //------------------------------------------------------------------------------
-int vtkAnimSegRigFit::ExecuteSeries(
-  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet*)
+bool vtkAnimSegRigFit::PrepareOutputs()
 {
   vtkPolyData* mesh = this->GetRestMesh();
   vtkTable* boneTable = this->GetBoneTable();
@@ -113,7 +122,7 @@ int vtkAnimSegRigFit::ExecuteSeries(
   if (!mesh || !boneTable || !transformTable)
   {
     vtkErrorMacro(<< "no output data object");
-    return 0;
+    return false;
   }
   mesh->Initialize();
   boneTable->Initialize();
@@ -121,11 +130,14 @@ int vtkAnimSegRigFit::ExecuteSeries(
   if (!this->SegmentArrayName || !*this->SegmentArrayName)
   {
     vtkErrorMacro(<< "SegmentArrayName is empty");
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  // Labels: the first pose's array.
-  vtkPolyData* first = poses[0];
+//------------------------------------------------------------------------------
+bool vtkAnimSegRigFit::ReadSegments(vtkPolyData* first, vtkFit& fit)
+{
   const vtkIdType n = first->GetNumberOfPoints();
   vtkDataArray* array = first->GetPointData()->GetArray(this->SegmentArrayName);
   if (!array)
@@ -133,7 +145,7 @@ int vtkAnimSegRigFit::ExecuteSeries(
     vtkErrorMacro(<< vtkAnimSegPoseSeries::DescribePose(first, 0) << " has no point array '"
                   << this->SegmentArrayName
                   << "' with the segmentation to rig (run vtkAnimSegSegmentation first)");
-    return 0;
+    return false;
   }
   if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != n)
   {
@@ -141,9 +153,11 @@ int vtkAnimSegRigFit::ExecuteSeries(
                   << array->GetNumberOfComponents() << " components and "
                   << array->GetNumberOfTuples() << " values, expected 1 component and " << n
                   << " values");
-    return 0;
+    return false;
   }
-  animseg::Labels labels(n);
+  fit.NumberOfPoints = n;
+  animseg::Labels& labels = fit.Labels;
+  labels.resize(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     const double x = array->GetComponent(i, 0);
@@ -151,15 +165,20 @@ int vtkAnimSegRigFit::ExecuteSeries(
     {
       vtkErrorMacro(<< "the segment array '" << this->SegmentArrayName << "' has the value " << x
                     << " at point " << i << " (segment ids must be non-negative integers)");
-      return 0;
+      return false;
     }
     labels[i] = static_cast<int>(x);
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkAnimSegRigFit::ComputeRig(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkFit& fit)
+{
   const int threads = this->GetResolvedNumberOfThreads();
   const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
   const animseg::PoseList frames = vtkAnimSegEigen::ToPoseList(poses, threads);
-  const int k = static_cast<int>(frames.size());
+  fit.NumberOfFrames = static_cast<int>(frames.size());
   this->UpdateProgress(0.2);
 
   animseg::RigFitOptions options;
@@ -168,17 +187,24 @@ int vtkAnimSegRigFit::ExecuteSeries(
   options.RootSegment = this->RootSegment;
   options.NumberOfBones = this->NumberOfBones;
   options.NumberOfThreads = threads;
-  animseg::RigFitResult rig;
-  const animseg::Status status = animseg::FitRig(
-    restPoints, frames, vtkAnimSegEigen::ToTriangles(first), labels, options, rig);
+  const animseg::Status status = animseg::FitRig(restPoints, frames,
+    AnimSegMeshTopology::Of(poses[0])->GetTriangles(), fit.Labels, options, fit.Rig);
   if (!status)
   {
     vtkErrorMacro(<< status.Message());
-    return 0;
+    return false;
   }
   this->UpdateProgress(0.9);
+  return true;
+}
 
-  // Port 0: the rest mesh with the weights in 4 slots.
+//------------------------------------------------------------------------------
+void vtkAnimSegRigFit::WriteRestMesh(vtkPolyData* rest, const vtkFit& fit)
+{
+  // The rest mesh with the weights in 4 slots.
+  vtkPolyData* mesh = this->GetRestMesh();
+  const animseg::RigFitResult& rig = fit.Rig;
+  const vtkIdType n = fit.NumberOfPoints;
   mesh->ShallowCopy(rest);
   vtkNew<vtkIntArray> jointIndices;
   jointIndices->SetName("JointIndices");
@@ -200,7 +226,7 @@ int vtkAnimSegRigFit::ExecuteSeries(
   }
   mesh->GetPointData()->AddArray(jointIndices);
   mesh->GetPointData()->AddArray(jointWeights);
-  mesh->GetPointData()->AddArray(vtkAnimSegEigen::ToIntArray(labels, this->SegmentArrayName));
+  mesh->GetPointData()->AddArray(vtkAnimSegEigen::ToIntArray(fit.Labels, this->SegmentArrayName));
   vtkNew<vtkFieldData> fieldData;
   AddFieldValue(fieldData, "ERMS", rig.Error.ERMS);
   AddFieldValue(fieldData, "ScaleFreeERMS", rig.Error.ScaleFreeERMS);
@@ -212,8 +238,13 @@ int vtkAnimSegRigFit::ExecuteSeries(
   {
     vtkAnimSegPoseSeries::SetPoseFileName(mesh, restFile);
   }
+}
 
-  // Port 1: the bones.
+//------------------------------------------------------------------------------
+void vtkAnimSegRigFit::WriteBoneTable(const vtkFit& fit)
+{
+  vtkTable* boneTable = this->GetBoneTable();
+  const animseg::RigFitResult& rig = fit.Rig;
   const int bones = rig.NumberOfBones;
   auto boneId = Column<vtkIntArray>("Bone", bones);
   auto parent = Column<vtkIntArray>("Parent", bones);
@@ -237,8 +268,16 @@ int vtkAnimSegRigFit::ExecuteSeries(
   {
     boneTable->AddColumn(column);
   }
+}
 
-  // Port 2: per bone and frame, the rotation as a unit quaternion and the translation.
+//------------------------------------------------------------------------------
+void vtkAnimSegRigFit::WriteTransformTable(const std::vector<vtkPolyData*>& poses, const vtkFit& fit)
+{
+  // Per bone and frame, the rotation as a unit quaternion and the translation.
+  vtkTable* transformTable = this->GetTransformTable();
+  const animseg::RigFitResult& rig = fit.Rig;
+  const int bones = rig.NumberOfBones;
+  const int k = fit.NumberOfFrames;
   const vtkIdType rows = static_cast<vtkIdType>(bones) * k;
   auto rowBone = Column<vtkIntArray>("Bone", rows);
   auto rowFrame = Column<vtkIntArray>("Frame", rows);
@@ -273,11 +312,25 @@ int vtkAnimSegRigFit::ExecuteSeries(
   {
     transformTable->AddColumn(column);
   }
+}
 
-  this->LastERMS = rig.Error.ERMS;
-  this->LastScaleFreeERMS = rig.Error.ScaleFreeERMS;
-  this->LastInitialERMS = rig.IterationERMS.front();
-  this->LastNumberOfBones = bones;
+//------------------------------------------------------------------------------
+int vtkAnimSegRigFit::ExecuteSeries(
+  const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet*)
+{
+  vtkFit fit;
+  if (!this->PrepareOutputs() || !this->ReadSegments(poses[0], fit) || !this->ComputeRig(poses, rest, fit))
+  {
+    return 0;
+  }
+  // Port 0: the skinned rest mesh; port 1: the bones; port 2: the transforms.
+  this->WriteRestMesh(rest, fit);
+  this->WriteBoneTable(fit);
+  this->WriteTransformTable(poses, fit);
+  this->LastERMS = fit.Rig.Error.ERMS;
+  this->LastScaleFreeERMS = fit.Rig.Error.ScaleFreeERMS;
+  this->LastInitialERMS = fit.Rig.IterationERMS.front();
+  this->LastNumberOfBones = fit.Rig.NumberOfBones;
   return 1;
 }
 

@@ -118,6 +118,17 @@ protected:
   int LastNumberOfBones = 0;
 
 private:
+  struct vtkFit;
+  /// Clears the outputs and checks the array name; false with an error.
+  bool PrepareOutputs();
+  /// Reads the first pose's segment ids; false with an error.
+  bool ReadSegments(vtkPolyData* first, vtkFit& fit);
+  /// Fits the rig; false with an error.
+  bool ComputeRig(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkFit& fit);
+  void WriteRestMesh(vtkPolyData* rest, const vtkFit& fit);
+  void WriteBoneTable(const vtkFit& fit);
+  void WriteTransformTable(const std::vector<vtkPolyData*>& poses, const vtkFit& fit);
+
   vtkAnimSegRigFit(const vtkAnimSegRigFit&) = delete;
   void operator=(const vtkAnimSegRigFit&) = delete;
 };
