@@ -247,6 +247,146 @@ void AddLegendBox(vtkRenderer* renderer,
 }
 } // namespace
 
+namespace
+{
+using LegendEntries = std::vector<std::pair<std::string, std::array<double, 3>>>;
+
+/// Entries of (count, value) pairs sorted by decreasing count, then by value.
+template <class Value>
+std::vector<std::pair<int, Value>> ByDecreasingCount(const std::map<Value, int>& counts)
+{
+  std::vector<std::pair<int, Value>> order;
+  for (const auto& c : counts)
+  {
+    order.emplace_back(-c.second, c.first);
+  }
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
+/// How one panel's array is shown: the mapper to set up, and its legend.
+struct PanelColoring
+{
+  vtkRenderer* Renderer;
+  vtkPolyDataMapper* Mapper;
+  vtkDataArray* Array;
+  const char* ArrayName;
+  bool Legend;
+  int MaximumLegendEntries;
+
+  void AddLegend(const LegendEntries& entries) const
+  {
+    AddLegendBox(this->Renderer, entries, this->MaximumLegendEntries, static_cast<int>(entries.size()));
+  }
+
+  /// RGB(A) bytes shown as they are; returns the number of distinct colours.
+  int ShowColors(vtkUnsignedCharArray* bytes) const
+  {
+    this->Mapper->SetColorModeToDirectScalars();
+    const int nc = bytes->GetNumberOfComponents();
+    std::map<std::uint32_t, int> counts;
+    for (vtkIdType i = 0; i < bytes->GetNumberOfTuples(); ++i)
+    {
+      const unsigned char* c = bytes->GetPointer(nc * i);
+      ++counts[(std::uint32_t(c[0]) << 16) | (std::uint32_t(c[1]) << 8) | c[2]];
+    }
+    if (this->Legend)
+    {
+      LegendEntries entries;
+      for (const auto& o : ByDecreasingCount(counts))
+      {
+        char label[64];
+        std::snprintf(label, sizeof(label), "#%06X  %d v", static_cast<unsigned>(o.second), -o.first);
+        entries.push_back({ label,
+          { ((o.second >> 16) & 255) / 255.0, ((o.second >> 8) & 255) / 255.0,
+            (o.second & 255) / 255.0 } });
+      }
+      this->AddLegend(entries);
+    }
+    return static_cast<int>(counts.size());
+  }
+
+  /// Integer labels in the palette's colours (negative ones grey); returns the number of labels.
+  int ShowLabels() const
+  {
+    vtkDataArray* array = this->Array;
+    std::map<long long, int> counts;
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      ++counts[static_cast<long long>(array->GetComponent(i, 0))];
+    }
+    const long long maximum = counts.empty() ? 0 : std::max(0LL, counts.rbegin()->first);
+    const int size = static_cast<int>(std::min<long long>(maximum + 1, 1 << 20));
+    vtkNew<vtkLookupTable> lut;
+    lut->SetNumberOfTableValues(size);
+    lut->SetTableRange(-0.5, size - 0.5);
+    for (int i = 0; i < size; ++i)
+    {
+      unsigned char c[3];
+      animseg::PaletteColor(i, c);
+      lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
+    }
+    lut->UseBelowRangeColorOn();
+    lut->SetBelowRangeColor(0.5, 0.5, 0.5, 1.0);
+    lut->Build();
+    this->Mapper->SetLookupTable(lut);
+    this->Mapper->SetColorModeToMapScalars();
+    this->Mapper->UseLookupTableScalarRangeOn();
+    if (this->Legend)
+    {
+      LegendEntries entries;
+      for (const auto& o : ByDecreasingCount(counts))
+      {
+        unsigned char c[3];
+        animseg::PaletteColor(o.second < 0 ? -1 : static_cast<int>(o.second), c);
+        entries.push_back({ std::string(this->ArrayName) + " " + std::to_string(o.second) + "  " +
+            std::to_string(-o.first) + " v",
+          { c[0] / 255.0, c[1] / 255.0, c[2] / 255.0 } });
+      }
+      this->AddLegend(entries);
+    }
+    return static_cast<int>(counts.size());
+  }
+
+  /// Continuous values: blue to red over the range of the first component (or the magnitude).
+  void ShowValues() const
+  {
+    vtkDataArray* array = this->Array;
+    double range[2];
+    array->GetRange(range, array->GetNumberOfComponents() == 1 ? 0 : -1);
+    if (!(range[1] > range[0]))
+    {
+      range[1] = range[0] + 1.0;
+    }
+    vtkNew<vtkLookupTable> lut;
+    lut->SetHueRange(0.667, 0.0);
+    lut->SetTableRange(range);
+    lut->Build();
+    this->Mapper->SetLookupTable(lut);
+    this->Mapper->SetColorModeToMapScalars();
+    this->Mapper->SetScalarRange(range);
+    if (array->GetNumberOfComponents() > 1)
+    {
+      lut->SetVectorModeToMagnitude();
+    }
+    if (this->Legend)
+    {
+      vtkNew<vtkScalarBarActor> bar;
+      bar->SetLookupTable(lut);
+      bar->SetTitle(this->ArrayName);
+      bar->SetNumberOfLabels(5);
+      bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+      bar->SetPosition(0.86, 0.1);
+      bar->SetWidth(0.12);
+      bar->SetHeight(0.8);
+      bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+      bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
+      this->Renderer->AddViewProp(bar);
+    }
+  }
+};
+} // namespace
+
 //------------------------------------------------------------------------------
 int vtkAnimSegRenderer::SetUpRenderer(vtkRenderer* renderer, vtkPolyData* pose,
   const char* arrayName, bool legend, int maximumLegendEntries, bool lighting)
@@ -273,121 +413,21 @@ int vtkAnimSegRenderer::SetUpRenderer(vtkRenderer* renderer, vtkPolyData* pose,
   {
     return -1;
   }
-  const vtkIdType n = array->GetNumberOfTuples();
   mapper->ScalarVisibilityOn();
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray(arrayName);
   mapper->InterpolateScalarsBeforeMappingOff();
-
+  const PanelColoring coloring = { renderer, mapper, array, arrayName, legend, maximumLegendEntries };
   auto* bytes = vtkUnsignedCharArray::SafeDownCast(array);
   if (bytes && (bytes->GetNumberOfComponents() == 3 || bytes->GetNumberOfComponents() == 4))
   {
-    mapper->SetColorModeToDirectScalars();
-    const int nc = bytes->GetNumberOfComponents();
-    std::map<std::uint32_t, int> counts;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const unsigned char* c = bytes->GetPointer(nc * i);
-      ++counts[(std::uint32_t(c[0]) << 16) | (std::uint32_t(c[1]) << 8) | c[2]];
-    }
-    if (legend)
-    {
-      std::vector<std::pair<int, std::uint32_t>> order;
-      for (const auto& c : counts)
-      {
-        order.emplace_back(-c.second, c.first);
-      }
-      std::sort(order.begin(), order.end());
-      std::vector<std::pair<std::string, std::array<double, 3>>> entries;
-      for (const auto& o : order)
-      {
-        char label[64];
-        std::snprintf(label, sizeof(label), "#%06X  %d v", static_cast<unsigned>(o.second), -o.first);
-        entries.push_back({ label,
-          { ((o.second >> 16) & 255) / 255.0, ((o.second >> 8) & 255) / 255.0,
-            (o.second & 255) / 255.0 } });
-      }
-      AddLegendBox(renderer, entries, maximumLegendEntries, static_cast<int>(entries.size()));
-    }
-    return static_cast<int>(counts.size());
+    return coloring.ShowColors(bytes);
   }
   if (array->GetNumberOfComponents() == 1 && IsIntegerValued(array))
   {
-    std::map<long long, int> counts;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      ++counts[static_cast<long long>(array->GetComponent(i, 0))];
-    }
-    const long long maximum = counts.empty() ? 0 : std::max(0LL, counts.rbegin()->first);
-    const int size = static_cast<int>(std::min<long long>(maximum + 1, 1 << 20));
-    vtkNew<vtkLookupTable> lut;
-    lut->SetNumberOfTableValues(size);
-    lut->SetTableRange(-0.5, size - 0.5);
-    for (int i = 0; i < size; ++i)
-    {
-      unsigned char c[3];
-      animseg::PaletteColor(i, c);
-      lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
-    }
-    lut->UseBelowRangeColorOn();
-    lut->SetBelowRangeColor(0.5, 0.5, 0.5, 1.0);
-    lut->Build();
-    mapper->SetLookupTable(lut);
-    mapper->SetColorModeToMapScalars();
-    mapper->UseLookupTableScalarRangeOn();
-    if (legend)
-    {
-      std::vector<std::pair<int, long long>> order;
-      for (const auto& c : counts)
-      {
-        order.emplace_back(-c.second, c.first);
-      }
-      std::sort(order.begin(), order.end());
-      std::vector<std::pair<std::string, std::array<double, 3>>> entries;
-      for (const auto& o : order)
-      {
-        unsigned char c[3];
-        animseg::PaletteColor(o.second < 0 ? -1 : static_cast<int>(o.second), c);
-        entries.push_back({ std::string(arrayName) + " " + std::to_string(o.second) + "  " +
-            std::to_string(-o.first) + " v",
-          { c[0] / 255.0, c[1] / 255.0, c[2] / 255.0 } });
-      }
-      AddLegendBox(renderer, entries, maximumLegendEntries, static_cast<int>(entries.size()));
-    }
-    return static_cast<int>(counts.size());
+    return coloring.ShowLabels();
   }
-  // Continuous: blue to red over the range of the first component (or the magnitude).
-  double range[2];
-  array->GetRange(range, array->GetNumberOfComponents() == 1 ? 0 : -1);
-  if (!(range[1] > range[0]))
-  {
-    range[1] = range[0] + 1.0;
-  }
-  vtkNew<vtkLookupTable> lut;
-  lut->SetHueRange(0.667, 0.0);
-  lut->SetTableRange(range);
-  lut->Build();
-  mapper->SetLookupTable(lut);
-  mapper->SetColorModeToMapScalars();
-  mapper->SetScalarRange(range);
-  if (array->GetNumberOfComponents() > 1)
-  {
-    lut->SetVectorModeToMagnitude();
-  }
-  if (legend)
-  {
-    vtkNew<vtkScalarBarActor> bar;
-    bar->SetLookupTable(lut);
-    bar->SetTitle(arrayName);
-    bar->SetNumberOfLabels(5);
-    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->SetPosition(0.86, 0.1);
-    bar->SetWidth(0.12);
-    bar->SetHeight(0.8);
-    bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
-    bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
-    renderer->AddViewProp(bar);
-  }
+  coloring.ShowValues();
   return 0;
 }
 
