@@ -157,7 +157,153 @@ struct vtkAnimSegViewer::Internals
   vtkDataArray* CountedArray = nullptr;
   vtkMTimeType CountedTime = 0;
   int CountedValue = 0;
+
+  /// The window, its two layers (the mesh, the overlay with the status and help texts) and the
+  /// interactor with the viewer's style.
+  void CreateWindow(vtkAnimSegViewer* viewer);
+  /// The pose slider and, when the resolution has a range, the resolution slider.
+  void MakeSliders(vtkAnimSegViewer* viewer);
+  /// The play timer's observer.
+  void ObserveTimer(vtkAnimSegViewer* viewer);
+  /// The sliders' callback (client data: the viewer).
+  static void OnSlider(vtkObject* caller, unsigned long event, void* clientData, void*);
 };
+
+//------------------------------------------------------------------------------
+void vtkAnimSegViewer::Internals::CreateWindow(vtkAnimSegViewer* viewer)
+{
+  this->Window = vtkSmartPointer<vtkRenderWindow>::New();
+  this->Window->SetMultiSamples(0);
+  this->Window->SetNumberOfLayers(2);
+  this->Window->SetWindowName("AnimSeg viewer");
+  this->Mesh = vtkSmartPointer<vtkRenderer>::New();
+  this->Mesh->SetBackground(1, 1, 1);
+  this->Mesh->SetLayer(0);
+  this->Overlay = vtkSmartPointer<vtkRenderer>::New();
+  this->Overlay->SetLayer(1);
+  this->Overlay->InteractiveOff();
+  this->Window->AddRenderer(this->Mesh);
+  this->Window->AddRenderer(this->Overlay);
+  this->Interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+  this->Style = vtkSmartPointer<vtkAnimSegViewerStyle>::New();
+  this->Style->Viewer = viewer;
+  this->Style->SetDefaultRenderer(this->Mesh);
+  this->Interactor->SetInteractorStyle(this->Style);
+  this->Interactor->SetRenderWindow(this->Window);
+
+  this->Status = vtkSmartPointer<vtkTextActor>::New();
+  this->Status->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  this->Status->SetPosition(0.01, 0.95);
+  this->Status->GetTextProperty()->SetFontSize(16);
+  this->Status->GetTextProperty()->SetColor(0.05, 0.05, 0.05);
+  this->Overlay->AddViewProp(this->Status);
+  this->Help = vtkSmartPointer<vtkTextActor>::New();
+  this->Help->SetInput(HelpText);
+  this->Help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  this->Help->SetPosition(0.01, 0.55);
+  this->Help->GetTextProperty()->SetFontSize(14);
+  this->Help->GetTextProperty()->SetFontFamilyToCourier();
+  this->Help->GetTextProperty()->SetColor(0.05, 0.05, 0.05);
+  this->Help->GetTextProperty()->SetBackgroundColor(0.92, 0.92, 0.85);
+  this->Help->GetTextProperty()->SetBackgroundOpacity(0.9);
+  this->Help->SetVisibility(viewer->HelpVisible);
+  this->Overlay->AddViewProp(this->Help);
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegViewer::Internals::OnSlider(
+  vtkObject* caller, unsigned long event, void* clientData, void*)
+{
+  auto* viewer = static_cast<vtkAnimSegViewer*>(clientData);
+  Internals& internal = *viewer->Internal;
+  if (internal.InCallback)
+  {
+    return;
+  }
+  auto* widget = static_cast<vtkSliderWidget*>(caller);
+  const double value =
+    static_cast<vtkSliderRepresentation*>(widget->GetRepresentation())->GetValue();
+  internal.InCallback = true;
+  if (widget == internal.PoseSlider.GetPointer())
+  {
+    const int pose = static_cast<int>(std::lround(value));
+    if (pose != viewer->GetPose())
+    {
+      viewer->SetPose(pose);
+    }
+  }
+  else
+  {
+    const double v =
+      viewer->GetResolutionParameter() == NUMBER_OF_SEGMENTS ? std::round(value) : value;
+    if (event == vtkCommand::InteractionEvent)
+    {
+      if (v != viewer->GetResolution())
+      {
+        viewer->PreviewResolution(v);
+      }
+    }
+    else if (v != viewer->GetResolution() || viewer->GetShowingPreview())
+    {
+      viewer->SetResolution(v);
+    }
+  }
+  internal.InCallback = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegViewer::Internals::MakeSliders(vtkAnimSegViewer* viewer)
+{
+  if (this->PoseSlider)
+  {
+    this->PoseSlider->EnabledOff();
+  }
+  const int k = viewer->GetNumberOfPoses();
+  this->PoseSlider =
+    MakeSlider(this->Interactor, this->Overlay, "pose", 0.0, std::max(1, k - 1), 0.05, 0.5);
+  vtkNew<vtkCallbackCommand> poseCommand;
+  poseCommand->SetCallback(&Internals::OnSlider);
+  poseCommand->SetClientData(viewer);
+  this->PoseSlider->AddObserver(vtkCommand::InteractionEvent, poseCommand);
+  this->PoseSlider->EnabledOn();
+  if (this->ResolutionSlider)
+  {
+    this->ResolutionSlider->EnabledOff();
+    this->ResolutionSlider = nullptr;
+  }
+  const double* range = viewer->ResolutionRange;
+  if (range[1] > range[0])
+  {
+    this->ResolutionSlider = MakeSlider(this->Interactor, this->Overlay,
+      viewer->ResolutionParameter == H ? "h" : "segments", range[0], range[1], 0.58, 0.95);
+    vtkNew<vtkCallbackCommand> resolutionCommand;
+    resolutionCommand->SetCallback(&Internals::OnSlider);
+    resolutionCommand->SetClientData(viewer);
+    // While dragging: the preview (instant); on release: the final result.
+    this->ResolutionSlider->AddObserver(vtkCommand::InteractionEvent, resolutionCommand);
+    this->ResolutionSlider->AddObserver(vtkCommand::EndInteractionEvent, resolutionCommand);
+    this->ResolutionSlider->EnabledOn();
+    static_cast<vtkSliderRepresentation*>(this->ResolutionSlider->GetRepresentation())
+      ->SetValue(std::min(std::max(viewer->Resolution, range[0]), range[1]));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegViewer::Internals::ObserveTimer(vtkAnimSegViewer* viewer)
+{
+  auto timerCallback = [](vtkObject*, unsigned long, void* clientData, void*) {
+    auto* self = static_cast<vtkAnimSegViewer*>(clientData);
+    if (self->GetPlaying())
+    {
+      self->NextPose();
+    }
+  };
+  vtkNew<vtkCallbackCommand> timerCommand;
+  timerCommand->SetCallback(timerCallback);
+  timerCommand->SetClientData(viewer);
+  this->Interactor->RemoveObservers(vtkCommand::TimerEvent);
+  this->Interactor->AddObserver(vtkCommand::TimerEvent, timerCommand);
+}
 
 //------------------------------------------------------------------------------
 vtkAnimSegViewer::vtkAnimSegViewer()
@@ -334,134 +480,17 @@ int vtkAnimSegViewer::Initialize()
   }
   if (!in.Window)
   {
-    in.Window = vtkSmartPointer<vtkRenderWindow>::New();
-    in.Window->SetMultiSamples(0);
-    in.Window->SetNumberOfLayers(2);
-    in.Window->SetWindowName("AnimSeg viewer");
-    in.Mesh = vtkSmartPointer<vtkRenderer>::New();
-    in.Mesh->SetBackground(1, 1, 1);
-    in.Mesh->SetLayer(0);
-    in.Overlay = vtkSmartPointer<vtkRenderer>::New();
-    in.Overlay->SetLayer(1);
-    in.Overlay->InteractiveOff();
-    in.Window->AddRenderer(in.Mesh);
-    in.Window->AddRenderer(in.Overlay);
-    in.Interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
-    in.Style = vtkSmartPointer<vtkAnimSegViewerStyle>::New();
-    in.Style->Viewer = this;
-    in.Style->SetDefaultRenderer(in.Mesh);
-    in.Interactor->SetInteractorStyle(in.Style);
-    in.Interactor->SetRenderWindow(in.Window);
-
-    in.Status = vtkSmartPointer<vtkTextActor>::New();
-    in.Status->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    in.Status->SetPosition(0.01, 0.95);
-    in.Status->GetTextProperty()->SetFontSize(16);
-    in.Status->GetTextProperty()->SetColor(0.05, 0.05, 0.05);
-    in.Overlay->AddViewProp(in.Status);
-    in.Help = vtkSmartPointer<vtkTextActor>::New();
-    in.Help->SetInput(HelpText);
-    in.Help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    in.Help->SetPosition(0.01, 0.55);
-    in.Help->GetTextProperty()->SetFontSize(14);
-    in.Help->GetTextProperty()->SetFontFamilyToCourier();
-    in.Help->GetTextProperty()->SetColor(0.05, 0.05, 0.05);
-    in.Help->GetTextProperty()->SetBackgroundColor(0.92, 0.92, 0.85);
-    in.Help->GetTextProperty()->SetBackgroundOpacity(0.9);
-    in.Help->SetVisibility(this->HelpVisible);
-    in.Overlay->AddViewProp(in.Help);
+    in.CreateWindow(this);
   }
   in.Window->SetOffScreenRendering(this->OffScreen ? 1 : 0);
   in.Window->SetSize(this->WindowSize[0], this->WindowSize[1]);
   in.Interactor->Initialize();
-
-  // Sliders (re-made at each Initialize so that their ranges follow the input).
-  auto sliderCallback = [](vtkObject* caller, unsigned long event, void* clientData, void*) {
-    auto* viewer = static_cast<vtkAnimSegViewer*>(clientData);
-    Internals& internal = *viewer->Internal;
-    if (internal.InCallback)
-    {
-      return;
-    }
-    auto* widget = static_cast<vtkSliderWidget*>(caller);
-    const double value =
-      static_cast<vtkSliderRepresentation*>(widget->GetRepresentation())->GetValue();
-    internal.InCallback = true;
-    if (widget == internal.PoseSlider.GetPointer())
-    {
-      const int pose = static_cast<int>(std::lround(value));
-      if (pose != viewer->GetPose())
-      {
-        viewer->SetPose(pose);
-      }
-    }
-    else
-    {
-      const double v =
-        viewer->GetResolutionParameter() == NUMBER_OF_SEGMENTS ? std::round(value) : value;
-      if (event == vtkCommand::InteractionEvent)
-      {
-        if (v != viewer->GetResolution())
-        {
-          viewer->PreviewResolution(v);
-        }
-      }
-      else if (v != viewer->GetResolution() || viewer->GetShowingPreview())
-      {
-        viewer->SetResolution(v);
-      }
-    }
-    internal.InCallback = false;
-  };
-  if (in.PoseSlider)
-  {
-    in.PoseSlider->EnabledOff();
-  }
-  const int k = this->GetNumberOfPoses();
-  in.PoseSlider =
-    MakeSlider(in.Interactor, in.Overlay, "pose", 0.0, std::max(1, k - 1), 0.05, 0.5);
-  vtkNew<vtkCallbackCommand> poseCommand;
-  poseCommand->SetCallback(sliderCallback);
-  poseCommand->SetClientData(this);
-  in.PoseSlider->AddObserver(vtkCommand::InteractionEvent, poseCommand);
-  in.PoseSlider->EnabledOn();
-  if (in.ResolutionSlider)
-  {
-    in.ResolutionSlider->EnabledOff();
-    in.ResolutionSlider = nullptr;
-  }
-  if (this->ResolutionRange[1] > this->ResolutionRange[0])
-  {
-    in.ResolutionSlider = MakeSlider(in.Interactor, in.Overlay,
-      this->ResolutionParameter == H ? "h" : "segments", this->ResolutionRange[0],
-      this->ResolutionRange[1], 0.58, 0.95);
-    vtkNew<vtkCallbackCommand> resolutionCommand;
-    resolutionCommand->SetCallback(sliderCallback);
-    resolutionCommand->SetClientData(this);
-    // While dragging: the preview (instant); on release: the final result.
-    in.ResolutionSlider->AddObserver(vtkCommand::InteractionEvent, resolutionCommand);
-    in.ResolutionSlider->AddObserver(vtkCommand::EndInteractionEvent, resolutionCommand);
-    in.ResolutionSlider->EnabledOn();
-    static_cast<vtkSliderRepresentation*>(in.ResolutionSlider->GetRepresentation())
-      ->SetValue(std::min(std::max(this->Resolution, this->ResolutionRange[0]), this->ResolutionRange[1]));
-  }
-
-  // The play timer.
-  auto timerCallback = [](vtkObject*, unsigned long, void* clientData, void*) {
-    auto* viewer = static_cast<vtkAnimSegViewer*>(clientData);
-    if (viewer->GetPlaying())
-    {
-      viewer->NextPose();
-    }
-  };
-  vtkNew<vtkCallbackCommand> timerCommand;
-  timerCommand->SetCallback(timerCallback);
-  timerCommand->SetClientData(this);
-  in.Interactor->RemoveObservers(vtkCommand::TimerEvent);
-  in.Interactor->AddObserver(vtkCommand::TimerEvent, timerCommand);
+  // The sliders are re-made at each Initialize, so that their ranges follow the input.
+  in.MakeSliders(this);
+  in.ObserveTimer(this);
 
   in.Initialized = true;
-  this->Pose = std::min(std::max(this->Pose, 0), k - 1);
+  this->Pose = std::min(std::max(this->Pose, 0), this->GetNumberOfPoses() - 1);
   this->ShowPose();
   vtkAnimSegRenderer::SetUpCamera(in.Mesh, this->ViewDirection, this->ViewUp, 1.0);
   this->Render();
