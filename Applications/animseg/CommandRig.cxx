@@ -17,14 +17,10 @@
 
 namespace animseg_cli
 {
-int RunRig(const Arguments& arguments)
+namespace
 {
-  const auto start = std::chrono::steady_clock::now();
-  CommandLine commandLine("rig",
-    "Segments an animation into N near-rigid parts with the default pipeline, fits one rigid bone "
-    "per part with smooth weights (at most --influences per vertex) and a bone hierarchy, and "
-    "writes the rig as a glTF 2.0 binary (.glb): the rest mesh, JOINTS_0/WEIGHTS_0, the skin and "
-    "one animation of the bones.");
+void DescribeRigCommand(CommandLine& commandLine)
+{
   AddInputArguments(commandLine);
   commandLine.AddOption("bones", "N", "number of bones (= segments), at least 1");
   commandLine.AddOption("output", "FILE",
@@ -49,56 +45,122 @@ int RunRig(const Arguments& arguments)
     "also write a machine-readable report of figures and times (replacing only a report AnimSeg "
     "wrote)");
   AddCommonOptions(commandLine);
+}
+
+/// The command's settings, checked (a UsageError names the first bad one).
+struct RigSettings
+{
+  int Bones = 0;
+  int Influences = 4;
+  int Iterations = 5;
+  int Root = -1;
+  double FramesPerSecond = 0.0;
+  int Clusters = 0;
+  int RefinementIterations = 0;
+
+  explicit RigSettings(const CommandLine& commandLine)
+  {
+    if (!commandLine.Has("bones"))
+    {
+      throw UsageError("--bones N is required (see animseg rig --help)");
+    }
+    if (!commandLine.Has("output"))
+    {
+      throw UsageError("--output FILE is required (see animseg rig --help)");
+    }
+    this->Bones = AtLeast(commandLine, "bones", 1, "--bones must be at least 1, got ");
+    this->Influences = commandLine.GetInt("influences");
+    if (this->Influences < 1 || this->Influences > 4)
+    {
+      throw UsageError("--influences must be in 1..4, got " + std::to_string(this->Influences));
+    }
+    this->Iterations =
+      AtLeast(commandLine, "iterations", 0, "--iterations must be 0 or more, got ");
+    this->Root = AtLeast(commandLine, "root", -1, "--root must be -1 or a segment id, got ");
+    this->FramesPerSecond = commandLine.GetDouble("fps");
+    const double fps = this->FramesPerSecond;
+    if (!(fps == 0.0 || (fps >= 1e-3 && fps <= 1e6)))
+    {
+      throw UsageError("--fps must be 0 (the series' times) or 0.001 to 1000000, got " +
+        commandLine.Get("fps"));
+    }
+    this->Clusters =
+      AtLeast(commandLine, "clusters", 0, "--clusters must be 0 or positive, got ");
+    this->RefinementIterations =
+      AtLeast(commandLine, "refine-iters", 0, "--refine-iters must be 0 or more, got ");
+  }
+
+private:
+  static int AtLeast(
+    const CommandLine& commandLine, const char* name, int minimum, const std::string& complaint)
+  {
+    const int value = commandLine.GetInt(name);
+    if (value < minimum)
+    {
+      throw UsageError(complaint + std::to_string(value));
+    }
+    return value;
+  }
+};
+
+/// Wall times of the command's steps, in seconds.
+struct RigTimes
+{
+  double Read = 0.0, Segment = 0.0, Rig = 0.0, Write = 0.0, Total = 0.0;
+};
+
+void PrintRigFigures(vtkAnimSegRigFit* rig, const RigTimes& times, const std::string& output)
+{
+  std::ostringstream figures;
+  figures << std::fixed << std::setprecision(4);
+  figures << "bones:           " << rig->GetFittedNumberOfBones() << "\n";
+  figures << "E_RMS:           " << rig->GetERMS() << " (scale-free " << rig->GetScaleFreeERMS()
+          << "; before alternations " << rig->GetInitialERMS() << ")\n";
+  figures << std::setprecision(3);
+  figures << "seconds:         reading " << times.Read << ", segmentation " << times.Segment
+          << ", rig fit " << times.Rig << ", writing " << times.Write << ", total "
+          << times.Total << "\n";
+  figures << "written:         " << output << "\n";
+  std::cout << figures.str();
+}
+
+void WriteRigReport(const CommandLine& commandLine, const RigSettings& settings,
+  vtkAnimSegRigFit* rig, vtkAnimSegSegmentation* segmentation, const RigTimes& times)
+{
+  JsonObject report;
+  report.Set("input", commandLine.Positional("INPUT"));
+  report.Set("output", commandLine.Get("output"));
+  report.Set("bones", rig->GetFittedNumberOfBones());
+  report.Set("influences", settings.Influences);
+  report.Set("iterations", settings.Iterations);
+  report.Set("erms", rig->GetERMS());
+  report.Set("scale_free_erms", rig->GetScaleFreeERMS());
+  report.Set("initial_erms", rig->GetInitialERMS());
+  report.Set("stage_seconds", StageTimes(segmentation));
+  report.Set("read_seconds", times.Read);
+  report.Set("segmentation_seconds", times.Segment);
+  report.Set("rig_seconds", times.Rig);
+  report.Set("write_seconds", times.Write);
+  report.Set("total_seconds", times.Total);
+  report.Write(commandLine.Get("json"));
+}
+} // namespace
+
+int RunRig(const Arguments& arguments)
+{
+  const auto start = std::chrono::steady_clock::now();
+  CommandLine commandLine("rig",
+    "Segments an animation into N near-rigid parts with the default pipeline, fits one rigid bone "
+    "per part with smooth weights (at most --influences per vertex) and a bone hierarchy, and "
+    "writes the rig as a glTF 2.0 binary (.glb): the rest mesh, JOINTS_0/WEIGHTS_0, the skin and "
+    "one animation of the bones.");
+  DescribeRigCommand(commandLine);
   if (!commandLine.Parse(arguments))
   {
     return 0;
   }
   ApplyCommonOptions(commandLine);
-  if (!commandLine.Has("bones"))
-  {
-    throw UsageError("--bones N is required (see animseg rig --help)");
-  }
-  if (!commandLine.Has("output"))
-  {
-    throw UsageError("--output FILE is required (see animseg rig --help)");
-  }
-  const int bones = commandLine.GetInt("bones");
-  if (bones < 1)
-  {
-    throw UsageError("--bones must be at least 1, got " + std::to_string(bones));
-  }
-  const int influences = commandLine.GetInt("influences");
-  if (influences < 1 || influences > 4)
-  {
-    throw UsageError("--influences must be in 1..4, got " + std::to_string(influences));
-  }
-  const int iterations = commandLine.GetInt("iterations");
-  if (iterations < 0)
-  {
-    throw UsageError("--iterations must be 0 or more, got " + std::to_string(iterations));
-  }
-  const int root = commandLine.GetInt("root");
-  if (root < -1)
-  {
-    throw UsageError("--root must be -1 or a segment id, got " + std::to_string(root));
-  }
-  const double fps = commandLine.GetDouble("fps");
-  if (!(fps == 0.0 || (fps >= 1e-3 && fps <= 1e6)))
-  {
-    throw UsageError("--fps must be 0 (the series' times) or 0.001 to 1000000, got " +
-      commandLine.Get("fps"));
-  }
-
-  const int clusters = commandLine.GetInt("clusters");
-  if (clusters < 0)
-  {
-    throw UsageError("--clusters must be 0 or positive, got " + std::to_string(clusters));
-  }
-  const int refine = commandLine.GetInt("refine-iters");
-  if (refine < 0)
-  {
-    throw UsageError("--refine-iters must be 0 or more, got " + std::to_string(refine));
-  }
+  const RigSettings settings(commandLine);
 
   OutputPlan outputs(AnimationInputs(commandLine)); // every output checked before any work
   outputs.File("--output", "rig", commandLine.Get("output"));
@@ -107,17 +169,18 @@ int RunRig(const Arguments& arguments)
     outputs.File("--json", "report", commandLine.Get("json"));
   }
 
+  RigTimes times;
   auto reading = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
-  const double readSeconds = SecondsSince(reading);
+  times.Read = SecondsSince(reading);
 
   vtkNew<vtkAnimSegSegmentation> segmentation;
-  segmentation->SetNumberOfSegments(bones);
-  segmentation->SetNumberOfClusters(clusters);
-  segmentation->SetNumberOfRefinementIterations(refine);
+  segmentation->SetNumberOfSegments(settings.Bones);
+  segmentation->SetNumberOfClusters(settings.Clusters);
+  segmentation->SetNumberOfRefinementIterations(settings.RefinementIterations);
   segmentation->SetInputConnection(0, reader->GetOutputPort(0));
   segmentation->SetRestPoseConnection(reader->GetOutputPort(1));
-  const double segmentSeconds = RunStage(segmentation, "segmentation");
+  times.Segment = RunStage(segmentation, "segmentation");
   for (int i = 0; i < segmentation->GetNumberOfStages(); ++i)
   {
     Progress("  " + std::string(segmentation->GetStageName(i)) + ": " +
@@ -125,51 +188,25 @@ int RunRig(const Arguments& arguments)
   }
 
   vtkNew<vtkAnimSegRigFit> rig;
-  rig->SetNumberOfBones(bones);
-  rig->SetMaxInfluences(influences);
-  rig->SetNumberOfIterations(iterations);
-  rig->SetRootSegment(root);
+  rig->SetNumberOfBones(settings.Bones);
+  rig->SetMaxInfluences(settings.Influences);
+  rig->SetNumberOfIterations(settings.Iterations);
+  rig->SetRootSegment(settings.Root);
   rig->SetInputConnection(0, segmentation->GetOutputPort());
   rig->SetRestPoseConnection(reader->GetOutputPort(1));
-  const double rigSeconds = RunStage(rig, "rig fit");
+  times.Rig = RunStage(rig, "rig fit");
 
   vtkNew<vtkAnimSegGLTFRigWriter> writer;
   writer->SetRigConnection(rig);
   writer->SetFileName(commandLine.Get("output").c_str());
-  writer->SetFramesPerSecond(fps);
-  const double writeSeconds = RunStage(writer, "writing");
-  const double totalSeconds = SecondsSince(start);
+  writer->SetFramesPerSecond(settings.FramesPerSecond);
+  times.Write = RunStage(writer, "writing");
+  times.Total = SecondsSince(start);
 
-  std::ostringstream figures;
-  figures << std::fixed << std::setprecision(4);
-  figures << "bones:           " << rig->GetFittedNumberOfBones() << "\n";
-  figures << "E_RMS:           " << rig->GetERMS() << " (scale-free " << rig->GetScaleFreeERMS()
-          << "; before alternations " << rig->GetInitialERMS() << ")\n";
-  figures << std::setprecision(3);
-  figures << "seconds:         reading " << readSeconds << ", segmentation " << segmentSeconds
-          << ", rig fit " << rigSeconds << ", writing " << writeSeconds << ", total "
-          << totalSeconds << "\n";
-  figures << "written:         " << commandLine.Get("output") << "\n";
-  std::cout << figures.str();
-
+  PrintRigFigures(rig, times, commandLine.Get("output"));
   if (commandLine.Has("json"))
   {
-    JsonObject report;
-    report.Set("input", commandLine.Positional("INPUT"));
-    report.Set("output", commandLine.Get("output"));
-    report.Set("bones", rig->GetFittedNumberOfBones());
-    report.Set("influences", influences);
-    report.Set("iterations", iterations);
-    report.Set("erms", rig->GetERMS());
-    report.Set("scale_free_erms", rig->GetScaleFreeERMS());
-    report.Set("initial_erms", rig->GetInitialERMS());
-    report.Set("stage_seconds", StageTimes(segmentation));
-    report.Set("read_seconds", readSeconds);
-    report.Set("segmentation_seconds", segmentSeconds);
-    report.Set("rig_seconds", rigSeconds);
-    report.Set("write_seconds", writeSeconds);
-    report.Set("total_seconds", totalSeconds);
-    report.Write(commandLine.Get("json"));
+    WriteRigReport(commandLine, settings, rig, segmentation, times);
   }
   return 0;
 }
