@@ -144,6 +144,158 @@ animseg::Labels ReadLabelArray(const std::string& path, const std::string& array
   }
   return labels;
 }
+void DescribeEvaluateCommand(CommandLine& commandLine)
+{
+  AddInputArguments(commandLine);
+  commandLine.AddPositional("SEGMENTATION",
+    "the labels: a mesh file with a point array (.vtp, .vtk, .ply), a series (folder or .pvd, "
+    "e.g. the output of `animseg segment`; its first pose), or a text file of one integer per "
+    "vertex (.txt)");
+  commandLine.AddOption("array", "NAME", "point array holding the segment ids", "SegmentId");
+  commandLine.AddOption("smooth", "", "also fit smooth skinning weights and report their error");
+  commandLine.AddOption("json", "FILE",
+    "also write the figures as JSON (replacing only a report AnimSeg wrote; never an input)");
+  AddCommonOptions(commandLine);
+}
+
+void Check(const animseg::Status& status)
+{
+  if (!status.IsOk())
+  {
+    throw UsageError("evaluate: " + status.Message());
+  }
+}
+
+/// The animation and the segmentation to evaluate, read and checked against each other.
+struct Evaluation
+{
+  vtkSmartPointer<vtkAnimSegSequenceReader> Reader;
+  animseg::Points Rest;
+  animseg::PoseList Frames;
+  animseg::Triangles Triangles;
+  animseg::Labels Labels;
+  int LargestId = -1; // before compaction
+
+  explicit Evaluation(const CommandLine& commandLine)
+  {
+    this->Reader = OpenAnimation(commandLine);
+    vtkMultiBlockDataSet* series = this->Reader->GetSeriesOutput();
+    vtkPolyData* restPose = this->Reader->GetRestPoseOutput();
+    const std::string fault = vtkAnimSegPoseSeries::Validate(series, restPose, 1, true);
+    if (!fault.empty())
+    {
+      throw UsageError(commandLine.Positional("INPUT") + ": " + fault);
+    }
+    const std::string segmentationPath = commandLine.Positional("SEGMENTATION");
+    this->Labels = EndsWith(segmentationPath, ".txt")
+      ? ReadLabelFile(segmentationPath)
+      : ReadLabelArray(segmentationPath, commandLine.Get("array"));
+    this->Rest = vtkAnimSegEigen::ToPoints(restPose->GetPoints());
+    for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
+    {
+      this->Frames.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+    }
+    this->Triangles = vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(series, 0));
+    if (this->Labels.size() != this->Rest.rows())
+    {
+      throw UsageError("the segmentation has " + std::to_string(this->Labels.size()) +
+        " labels but the animation has " + std::to_string(this->Rest.rows()) + " vertices");
+    }
+    // Sparse ids (e.g. 0 and 20000000) renumbered, so that nothing is sized by an id's value.
+    this->LargestId = this->Labels.size() > 0 ? this->Labels.maxCoeff() : -1;
+    if (this->LargestId >= this->Labels.size())
+    {
+      animseg::CompactLabels(this->Labels);
+    }
+  }
+};
+
+/// The rigid-assignment figures of a segmentation.
+struct RigidAssignmentFigures
+{
+  animseg::SkinningErrorResult Affine, Rigid;
+  double Seconds = 0.0; // of the affine evaluation
+  size_t NumberOfSegments = 0;
+  int Disconnected = 0;
+
+  explicit RigidAssignmentFigures(const Evaluation& e)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    animseg::SkinningErrorOptions options;
+    Check(animseg::ComputeSkinningError(e.Rest, e.Frames, e.Labels, options, this->Affine));
+    this->Seconds = SecondsSince(start);
+    options.Fit = animseg::SkinningFit::Rigid;
+    Check(animseg::ComputeSkinningError(e.Rest, e.Frames, e.Labels, options, this->Rigid));
+    const std::set<int> distinct(e.Labels.data(), e.Labels.data() + e.Labels.size());
+    this->NumberOfSegments = distinct.size();
+    this->Disconnected = animseg::CountDisconnectedSegments(
+      static_cast<int>(e.Rest.rows()), e.Triangles, e.Labels);
+  }
+
+  void Print(const Evaluation& e) const
+  {
+    const animseg::SkinningErrorResult& affine = this->Affine;
+    const animseg::SkinningErrorResult& rigid = this->Rigid;
+    std::cout << std::fixed;
+    std::cout << "vertices:              " << e.Rest.rows() << "\n";
+    std::cout << "frames:                " << e.Frames.size() << " (rest pose: "
+              << e.Reader->GetRestPoseSource() << ")\n";
+    std::cout << "segments:              " << this->NumberOfSegments << " (ids up to "
+              << e.LargestId << ")\n";
+    std::cout << "connected:             "
+              << (this->Disconnected == 0
+                     ? std::string("yes, every segment")
+                     : "no, " + std::to_string(this->Disconnected) + " segment(s) in pieces")
+              << "\n";
+    std::cout << "diagonal d:            " << std::setprecision(4) << affine.BoundingBoxDiagonal
+              << " (rest pose bounding box)\n";
+    std::cout << std::setprecision(3);
+    std::cout << "E_RMS affine:          " << affine.ERMS << " raw, " << affine.ScaleFreeERMS
+              << " scale-free (x 2/d)\n";
+    std::cout << "E_RMS rigid (Kabsch):  " << rigid.ERMS << " raw, " << rigid.ScaleFreeERMS
+              << " scale-free\n";
+    std::cout << "max error (affine):    " << std::setprecision(5) << affine.MaxError
+              << " mesh units (vertex " << affine.MaxErrorVertex << ", frame "
+              << affine.MaxErrorFrame << ")\n";
+  }
+
+  void Report(const CommandLine& commandLine, const Evaluation& e, JsonObject& json) const
+  {
+    const animseg::SkinningErrorResult& affine = this->Affine;
+    json.Set("input", commandLine.Positional("INPUT"));
+    json.Set("segmentation", commandLine.Positional("SEGMENTATION"));
+    json.Set("vertices", static_cast<int>(e.Rest.rows()));
+    json.Set("frames", static_cast<int>(e.Frames.size()));
+    json.Set("segments", static_cast<int>(this->NumberOfSegments));
+    json.Set("disconnected_segments", this->Disconnected);
+    json.Set("bounding_box_diagonal", affine.BoundingBoxDiagonal);
+    json.Set("erms_affine", affine.ERMS);
+    json.Set("erms_affine_scale_free", affine.ScaleFreeERMS);
+    json.Set("erms_rigid", this->Rigid.ERMS);
+    json.Set("erms_rigid_scale_free", this->Rigid.ScaleFreeERMS);
+    json.Set("max_error_affine", affine.MaxError);
+    json.Set("evaluation_seconds", this->Seconds);
+    std::vector<double> perFrame(
+      affine.FrameERMS.data(), affine.FrameERMS.data() + affine.FrameERMS.size());
+    json.Set("frame_erms_affine", perFrame);
+  }
+};
+
+/// --smooth: the error of a linear-blend skin with fitted weights, printed and reported.
+void EvaluateSmoothSkinning(const Evaluation& e, JsonObject& json)
+{
+  animseg::SmoothSkinningOptions smoothOptions;
+  animseg::SkinningErrorResult smooth;
+  animseg::SkinningWeights weights;
+  const auto smoothStart = std::chrono::steady_clock::now();
+  Check(animseg::ComputeSmoothSkinningError(
+    e.Rest, e.Frames, e.Labels, e.Triangles, smoothOptions, smooth, weights));
+  std::cout << std::setprecision(3) << "E_RMS smooth (LBS):    " << smooth.ERMS << " raw, "
+            << smooth.ScaleFreeERMS << " scale-free (" << smoothOptions.MaxInfluences
+            << " influences, " << SecondsSince(smoothStart) << " s)\n";
+  json.Set("erms_smooth", smooth.ERMS);
+  json.Set("erms_smooth_scale_free", smooth.ScaleFreeERMS);
+}
 } // namespace
 
 int RunEvaluate(const Arguments& arguments)
@@ -155,16 +307,7 @@ int RunEvaluate(const Arguments& arguments)
     "variant (x 2 / d, d the rest pose's bounding-box diagonal), the rigid (Kabsch) variant, and "
     "with --smooth the error of a linear-blend skin with fitted weights (at most 4 bones per "
     "vertex, its segment's and its neighbours').");
-  AddInputArguments(commandLine);
-  commandLine.AddPositional("SEGMENTATION",
-    "the labels: a mesh file with a point array (.vtp, .vtk, .ply), a series (folder or .pvd, "
-    "e.g. the output of `animseg segment`; its first pose), or a text file of one integer per "
-    "vertex (.txt)");
-  commandLine.AddOption("array", "NAME", "point array holding the segment ids", "SegmentId");
-  commandLine.AddOption("smooth", "", "also fit smooth skinning weights and report their error");
-  commandLine.AddOption("json", "FILE",
-    "also write the figures as JSON (replacing only a report AnimSeg wrote; never an input)");
-  AddCommonOptions(commandLine);
+  DescribeEvaluateCommand(commandLine);
   if (!commandLine.Parse(arguments))
   {
     return 0;
@@ -177,107 +320,14 @@ int RunEvaluate(const Arguments& arguments)
     OutputPlan(inputs).File("--json", "report", commandLine.Get("json"));
   }
 
-  vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);
-  vtkMultiBlockDataSet* series = reader->GetSeriesOutput();
-  vtkPolyData* restPose = reader->GetRestPoseOutput();
-  const std::string fault = vtkAnimSegPoseSeries::Validate(series, restPose, 1, true);
-  if (!fault.empty())
-  {
-    throw UsageError(commandLine.Positional("INPUT") + ": " + fault);
-  }
-  const std::string segmentationPath = commandLine.Positional("SEGMENTATION");
-  animseg::Labels labels = EndsWith(segmentationPath, ".txt")
-    ? ReadLabelFile(segmentationPath)
-    : ReadLabelArray(segmentationPath, commandLine.Get("array"));
-
-  const animseg::Points rest = vtkAnimSegEigen::ToPoints(restPose->GetPoints());
-  animseg::PoseList frames;
-  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
-  {
-    frames.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
-  }
-  const animseg::Triangles triangles =
-    vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(series, 0));
-  if (labels.size() != rest.rows())
-  {
-    throw UsageError("the segmentation has " + std::to_string(labels.size()) +
-      " labels but the animation has " + std::to_string(rest.rows()) + " vertices");
-  }
-  // Sparse ids (e.g. 0 and 20000000) renumbered, so that nothing is sized by an id's value.
-  const int largestId = labels.size() > 0 ? labels.maxCoeff() : -1;
-  if (largestId >= labels.size())
-  {
-    animseg::CompactLabels(labels);
-  }
-
-  auto check = [](const animseg::Status& status) {
-    if (!status.IsOk())
-    {
-      throw UsageError("evaluate: " + status.Message());
-    }
-  };
-  const auto start = std::chrono::steady_clock::now();
-  animseg::SkinningErrorOptions options;
-  animseg::SkinningErrorResult affine, rigid;
-  check(animseg::ComputeSkinningError(rest, frames, labels, options, affine));
-  const double seconds = SecondsSince(start);
-  options.Fit = animseg::SkinningFit::Rigid;
-  check(animseg::ComputeSkinningError(rest, frames, labels, options, rigid));
-  const std::set<int> distinct(labels.data(), labels.data() + labels.size());
-  const int disconnected = animseg::CountDisconnectedSegments(
-    static_cast<int>(rest.rows()), triangles, labels);
-
-  std::cout << std::fixed;
-  std::cout << "vertices:              " << rest.rows() << "\n";
-  std::cout << "frames:                " << frames.size() << " (rest pose: "
-            << reader->GetRestPoseSource() << ")\n";
-  std::cout << "segments:              " << distinct.size() << " (ids up to " << largestId
-            << ")\n";
-  std::cout << "connected:             "
-            << (disconnected == 0 ? std::string("yes, every segment")
-                                  : "no, " + std::to_string(disconnected) + " segment(s) in pieces")
-            << "\n";
-  std::cout << "diagonal d:            " << std::setprecision(4) << affine.BoundingBoxDiagonal
-            << " (rest pose bounding box)\n";
-  std::cout << std::setprecision(3);
-  std::cout << "E_RMS affine:          " << affine.ERMS << " raw, " << affine.ScaleFreeERMS
-            << " scale-free (x 2/d)\n";
-  std::cout << "E_RMS rigid (Kabsch):  " << rigid.ERMS << " raw, " << rigid.ScaleFreeERMS
-            << " scale-free\n";
-  std::cout << "max error (affine):    " << std::setprecision(5) << affine.MaxError
-            << " mesh units (vertex " << affine.MaxErrorVertex << ", frame "
-            << affine.MaxErrorFrame << ")\n";
-
+  const Evaluation evaluation(commandLine);
+  const RigidAssignmentFigures figures(evaluation);
+  figures.Print(evaluation);
   JsonObject json;
-  json.Set("input", commandLine.Positional("INPUT"));
-  json.Set("segmentation", segmentationPath);
-  json.Set("vertices", static_cast<int>(rest.rows()));
-  json.Set("frames", static_cast<int>(frames.size()));
-  json.Set("segments", static_cast<int>(distinct.size()));
-  json.Set("disconnected_segments", disconnected);
-  json.Set("bounding_box_diagonal", affine.BoundingBoxDiagonal);
-  json.Set("erms_affine", affine.ERMS);
-  json.Set("erms_affine_scale_free", affine.ScaleFreeERMS);
-  json.Set("erms_rigid", rigid.ERMS);
-  json.Set("erms_rigid_scale_free", rigid.ScaleFreeERMS);
-  json.Set("max_error_affine", affine.MaxError);
-  json.Set("evaluation_seconds", seconds);
-  std::vector<double> perFrame(affine.FrameERMS.data(), affine.FrameERMS.data() + affine.FrameERMS.size());
-  json.Set("frame_erms_affine", perFrame);
-
+  figures.Report(commandLine, evaluation, json);
   if (commandLine.Has("smooth"))
   {
-    animseg::SmoothSkinningOptions smoothOptions;
-    animseg::SkinningErrorResult smooth;
-    animseg::SkinningWeights weights;
-    const auto smoothStart = std::chrono::steady_clock::now();
-    check(animseg::ComputeSmoothSkinningError(
-      rest, frames, labels, triangles, smoothOptions, smooth, weights));
-    std::cout << std::setprecision(3) << "E_RMS smooth (LBS):    " << smooth.ERMS << " raw, "
-              << smooth.ScaleFreeERMS << " scale-free (" << smoothOptions.MaxInfluences
-              << " influences, " << SecondsSince(smoothStart) << " s)\n";
-    json.Set("erms_smooth", smooth.ERMS);
-    json.Set("erms_smooth_scale_free", smooth.ScaleFreeERMS);
+    EvaluateSmoothSkinning(evaluation, json);
   }
   if (commandLine.Has("json"))
   {
