@@ -505,6 +505,15 @@ std::string CheckCellArray(vtkCellArray* cells, vtkIdType points, int kind)
   const vtkIdType count = cells->GetNumberOfCells();
   const vtkIdType ids = cells->GetNumberOfConnectivityIds();
   std::ostringstream msg;
+  if (cells->GetOffsetsArray()->GetNumberOfValues() == 0)
+  {
+    // No offsets at all (not even the leading 0): no cells, so there must be no ids either.
+    if (ids != 0)
+    {
+      msg << "the " << DescribeCellKind(kind) << " have " << ids << " point ids but no offsets";
+    }
+    return msg.str();
+  }
   auto check = [&](const auto* offsets, const auto* connectivity) {
     if (count < 0 || offsets[0] != 0 || offsets[count] != ids)
     {

@@ -374,18 +374,24 @@ bool SameCells(vtkCellArray* a, vtkCellArray* b)
 /// (empty ones are left alone: vtkPolyData returns a static placeholder for a missing array).
 void ShareCells(vtkPolyData* pose, vtkPolyData* reference)
 {
-  vtkCellArray* (vtkPolyData::*getters[4])() = { &vtkPolyData::GetPolys, &vtkPolyData::GetVerts,
-    &vtkPolyData::GetLines, &vtkPolyData::GetStrips };
-  void (vtkPolyData::*setters[4])(vtkCellArray*) = { &vtkPolyData::SetPolys,
-    &vtkPolyData::SetVerts, &vtkPolyData::SetLines, &vtkPolyData::SetStrips };
-  for (int k = 0; k < 4; ++k)
+  auto shareable = [](vtkCellArray* mine, vtkCellArray* theirs) {
+    return mine != theirs && theirs->GetNumberOfCells() > 0 && SameCells(mine, theirs);
+  };
+  if (shareable(pose->GetPolys(), reference->GetPolys()))
   {
-    vtkCellArray* mine = (pose->*getters[k])();
-    vtkCellArray* theirs = (reference->*getters[k])();
-    if (mine != theirs && theirs->GetNumberOfCells() > 0 && SameCells(mine, theirs))
-    {
-      (pose->*setters[k])(theirs);
-    }
+    pose->SetPolys(reference->GetPolys());
+  }
+  if (shareable(pose->GetVerts(), reference->GetVerts()))
+  {
+    pose->SetVerts(reference->GetVerts());
+  }
+  if (shareable(pose->GetLines(), reference->GetLines()))
+  {
+    pose->SetLines(reference->GetLines());
+  }
+  if (shareable(pose->GetStrips(), reference->GetStrips()))
+  {
+    pose->SetStrips(reference->GetStrips());
   }
 }
 

@@ -195,7 +195,7 @@ TEST(GlobalSegmentation, RejectsBadInput)
   o.Method = GlobalSegmentationMethod::BottomUp;
   EXPECT_FALSE(ComputeGlobalSegmentation(a.Rest, a.Poses, Triangles(), o, labels).IsOk());
   PoseList bad = a.Poses;
-  bad[1] = bad[1].topRows(5);
+  bad[1] = Points(bad[1].topRows(5)); // a copy: assigning a block of itself aliases
   const Status s = ComputeGlobalSegmentation(a.Rest, bad, a.Faces, o, labels);
   ASSERT_FALSE(s.IsOk());
   EXPECT_NE(s.Message().find("frame 1"), std::string::npos) << s.Message();

@@ -126,7 +126,7 @@ TEST(SkinningError, RejectsBadInput)
   ASSERT_FALSE(s.IsOk());
   EXPECT_NE(s.Message().find("vertex 7"), std::string::npos) << s.Message();
   PoseList bad = a.Poses;
-  bad[2] = bad[2].topRows(10);
+  bad[2] = Points(bad[2].topRows(10)); // a copy: assigning a block of itself aliases
   s = ComputeSkinningError(a.Rest, bad, a.TruePartId, {}, r);
   ASSERT_FALSE(s.IsOk());
   EXPECT_NE(s.Message().find("frame 2"), std::string::npos) << s.Message();
