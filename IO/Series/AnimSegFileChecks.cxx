@@ -36,17 +36,14 @@ std::string ToUpper(std::string s)
   return s;
 }
 
-} // namespace
-
 //------------------------------------------------------------------------------
 // Legacy VTK
 
-namespace
-{
 /// The bytes of one binary value of legacy type `type`, 0 when unknown or not fixed.
 int LegacyBinarySize(const std::string& type)
 {
-  static const std::pair<const char*, int> sizes[] = { { "char", 1 }, { "unsigned_char", 1 },
+  static const std::pair<const char*, int> sizes[] = { { "char", 1 }, { "signed_char", 1 },
+    { "unsigned_char", 1 },
     { "short", 2 }, { "unsigned_short", 2 }, { "int", 4 }, { "unsigned_int", 4 }, { "float", 4 },
     { "double", 8 }, { "vtktypeint32", 4 }, { "vtktypeuint32", 4 }, { "vtktypeint64", 8 },
     { "vtktypeuint64", 8 } };
@@ -60,9 +57,24 @@ int LegacyBinarySize(const std::string& type)
   return 0;
 }
 
-/// Walks the geometry sections of a legacy VTK file (the header, POINTS, VERTICES, LINES,
-/// POLYGONS, TRIANGLE_STRIPS, METADATA) as vtkPolyDataReader reads them, and stops at the first
-/// other section (attributes, fields), which VTK's reader checks against the geometry counts.
+/// True for the types vtkDataReader reads whose binary size this walk does not know; any other
+/// type unknown to LegacyBinarySize is one VTK 9.1's reader fails on by reading through null.
+bool IsUnsizedLegacyType(const std::string& type)
+{
+  for (const char* unsized : { "bit", "vtkidtype", "long", "unsigned_long", "variant" })
+  {
+    if (type == unsized)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Walks the geometry sections of a legacy VTK file (the header, FIELD of numeric arrays,
+/// POINTS, VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS, METADATA) as vtkPolyDataReader reads them,
+/// and stops at the first other section: the attributes, which VTK's reader checks against the
+/// geometry's counts, or an array this walk cannot size (strings).
 class LegacyVTKWalk
 {
 public:
@@ -85,6 +97,7 @@ private:
   std::string SkipOffsetsAndConnectivity(const std::string& section, uint64_t offsets,
     uint64_t connectivity);
   void SkipMetadata();
+  std::string SkipStrings(const std::string& section, uint64_t count);
   std::string SkipField(bool& done);
   std::string ReadSection(const std::string& keyword, AnimSegFileChecks::DeclaredCounts& declared,
     bool& done);
@@ -104,7 +117,7 @@ bool LegacyVTKWalk::NextLine(std::string& line)
   size_t end = this->Text.find('\n', this->Position);
   end = end == std::string::npos ? this->Text.size() : end;
   line = this->Text.substr(this->Position, end - this->Position);
-  this->Position = end + 1;
+  this->Position = std::min(end + 1, this->Text.size());
   return true;
 }
 
@@ -302,7 +315,7 @@ std::string LegacyVTKWalk::SkipOffsetsAndConnectivity(
         : section + ": no " + ToUpper(part.first) + " array";
     }
     const int size = LegacyBinarySize(ToLower(type));
-    if (this->Binary && size == 0)
+    if (size == 0)
     {
       return section + ": unknown " + ToUpper(part.first) + " type '" + type.substr(0, 20) + "'";
     }
@@ -347,37 +360,87 @@ void LegacyVTKWalk::SkipMetadata()
   }
 }
 
-/// Moves past a FIELD section (after its keyword) of numeric arrays; `done` when it holds an
-/// array this walk cannot size (strings, bits), which VTK's reader is then left to read.
+/// Moves past a FIELD section (after its keyword) of numeric and string arrays; `done` when it
+/// holds an array this walk cannot size (bits, ids), which VTK's reader is then left to read.
+/// Moves past `count` strings of a string array (after its line): ascii, one line each; binary,
+/// each after its length, in 1, 2, 4 or 8 big-endian bytes whose top two bits tell which.
+std::string LegacyVTKWalk::SkipStrings(const std::string& section, uint64_t count)
+{
+  std::string line;
+  this->NextLine(line);
+  for (uint64_t i = 0; i < count; ++i)
+  {
+    const uint64_t remaining = this->Remaining();
+    bool complete = remaining > 0;
+    if (complete && !this->Binary)
+    {
+      this->NextLine(line);
+      continue;
+    }
+    const auto* bytes = reinterpret_cast<const unsigned char*>(this->Text.data() + this->Position);
+    const int header = complete ? 1 << (3 - (bytes[0] >> 6)) : 0;
+    uint64_t length = 0;
+    complete = complete && static_cast<uint64_t>(header) <= remaining;
+    for (int b = 0; complete && b < header; ++b)
+    {
+      length = (length << 8) | (b == 0 ? bytes[0] & 0x3f : bytes[b]);
+    }
+    complete = complete && length <= remaining - header;
+    if (!complete)
+    {
+      return Truncated(section, count, "string " + std::to_string(i) + " is cut short");
+    }
+    this->Position += static_cast<size_t>(header + length);
+  }
+  return std::string();
+}
+
 std::string LegacyVTKWalk::SkipField(bool& done)
 {
   std::string name, word;
   uint64_t arrays = 0;
-  this->NextWord(name);
-  done = !this->NextWord(word) || !ParseCount(word, arrays);
-  for (uint64_t a = 0; a < arrays && !done; ++a)
+  if (!this->NextWord(name) || !this->NextWord(word))
+  {
+    return "truncated: the file ends in a FIELD header";
+  }
+  if (!ParseCount(word, arrays))
+  {
+    return "FIELD " + name + ": '" + word.substr(0, 20) + "' is not a count";
+  }
+  for (uint64_t a = 0; a < arrays; ++a)
   {
     std::string array, components, tuples, type;
     if (this->NextWord(array) && ToLower(array) == "null_array")
     {
       continue;
     }
-    this->NextWord(components);
-    this->NextWord(tuples);
-    this->NextWord(type);
+    const std::string section = "FIELD " + name + " array " + array;
+    if (!this->NextWord(components) || !this->NextWord(tuples) || !this->NextWord(type))
+    {
+      return "truncated: the file ends in the header of " + section;
+    }
     uint64_t c = 0, t = 0;
+    if (!ParseCount(components, c) || !ParseCount(tuples, t))
+    {
+      return section + ": no valid component and tuple counts";
+    }
     const int size = LegacyBinarySize(ToLower(type));
-    done = !ParseCount(components, c) || !ParseCount(tuples, t) || size == 0;
+    const bool strings = ToLower(type) == "string" || ToLower(type) == "utf8_string";
+    if (size == 0 && !strings && !IsUnsizedLegacyType(ToLower(type)))
+    {
+      return section + ": unknown type '" + type.substr(0, 20) + "'";
+    }
+    done = size == 0 && !strings; // a type this walk cannot size: VTK's reader is left to it
     if (done)
     {
       break;
     }
-    const std::string section = "FIELD " + name + " array " + array;
     if (c > this->Text.size() || t > this->Text.size())
     {
       return Truncated(section, std::max(c, t), "more than the file's size");
     }
-    const std::string fault = this->SkipValues(section, c * t, size, IsIntegerType(type));
+    const std::string fault = strings ? this->SkipStrings(section, c * t)
+                                      : this->SkipValues(section, c * t, size, IsIntegerType(type));
     if (!fault.empty())
     {
       return fault;
@@ -417,7 +480,8 @@ std::string LegacyVTKWalk::Run(AnimSegFileChecks::DeclaredCounts& declared)
   }
   // vtkDataReader compares keywords by their first letters.
   this->Binary = ToLower(word).compare(0, 6, "binary") == 0;
-  for (bool done = false; !done && this->NextWord(word);)
+  bool done = false;
+  while (!done && this->NextWord(word))
   {
     const std::string fault = this->ReadSection(KeywordOf(word), declared, done);
     if (!fault.empty())
@@ -425,7 +489,8 @@ std::string LegacyVTKWalk::Run(AnimSegFileChecks::DeclaredCounts& declared)
       return fault;
     }
   }
-  return std::string();
+  // A file that ends before its points (VTK 9.1's reader dereferences what it did not read).
+  return done || declared.Points >= 0 ? std::string() : "truncated: the file ends before POINTS";
 }
 
 /// One section of the walk, starting at its keyword; `done` when the walk stops here.
@@ -460,7 +525,11 @@ std::string LegacyVTKWalk::ReadSection(
   {
     this->NextWord(second);
     const int size = LegacyBinarySize(ToLower(second));
-    done = this->Binary && size == 0; // a type this walk does not know: VTK's reader checks it
+    if (size == 0 && !IsUnsizedLegacyType(ToLower(second)))
+    {
+      return "POINTS: unknown type '" + second.substr(0, 20) + "'";
+    }
+    done = this->Binary && size == 0; // a type this walk cannot size: VTK's reader is left to it
     declared.Points = static_cast<vtkIdType>(std::min<uint64_t>(a, this->Text.size()));
     const std::string section = "POINTS " + first;
     return done ? std::string()

@@ -2,9 +2,17 @@
 
 #include "AnimSegIOUtilities.h"
 
+#include "vtkDataCompressor.h"
+#include "vtkLZ4DataCompressor.h"
+#include "vtkLZMADataCompressor.h"
+#include "vtkSmartPointer.h"
+#include "vtkZLibDataCompressor.h"
+
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -151,11 +159,13 @@ struct VTPScan
   double Expansion = 1;      ///< the compressor's highest ratio (1: no compressor)
   double Points = 0;         ///< of the current piece
   double Cells = 0;          ///< of the current piece, all kinds
+  double CellsOfKind[4] = {}; ///< of the current piece: Verts, Lines, Strips, Polys
   std::string Section;       ///< Points, PointData, CellData, Polys...
   std::string SizeNote;      ///< how MaximumValues was found, for messages
   int WordSize = 4;          ///< of the binary data headers (header_type UInt32 or UInt64)
   bool BigEndian = false;
   bool Compressed = false;
+  std::string Compressor;    ///< its class name
   size_t AppendedData = std::string::npos; ///< the first byte after the '_' of <AppendedData>
   bool AppendedBase64 = false;
 };
@@ -187,16 +197,20 @@ std::string CheckCountAttribute(const Tag& tag, const char* name, double factor,
   return std::string();
 }
 
+const char* const kCellSections[4] = { "Verts", "Lines", "Strips", "Polys" };
+
 std::string CheckPiece(const Tag& tag, VTPScan& scan)
 {
   std::string fault = CheckCountAttribute(tag, "NumberOfPoints", 1.0, scan, 0.0, scan.Points);
   scan.Cells = 0;
-  for (const char* cells : { "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+  for (int k = 0; k < 4; ++k)
   {
-    double count = 0;
+    const std::string attribute = std::string("NumberOf") + kCellSections[k];
+    double& count = scan.CellsOfKind[k];
+    count = 0;
     if (fault.empty())
     {
-      fault = CheckCountAttribute(tag, cells, 1.0, scan, 0.0, count);
+      fault = CheckCountAttribute(tag, attribute.c_str(), 1.0, scan, 0.0, count);
     }
     scan.Cells += count;
   }
@@ -211,7 +225,7 @@ const char* const kVTPTypes[] = { "Int8", "UInt8", "Int16", "UInt16", "Int32", "
 std::string CheckDataArrayAttributes(const Tag& tag, const VTPScan& scan)
 {
   const std::string* name = tag.Find("Name");
-  const std::string label = "DataArray '" + (name ? *name : std::string()) + "' of " + scan.Section;
+  const std::string label = tag.Name + " '" + (name ? *name : std::string()) + "' of " + scan.Section;
   const std::string* type = tag.Find("type");
   if (!type || std::find(std::begin(kVTPTypes), std::end(kVTPTypes), *type) == std::end(kVTPTypes))
   {
@@ -257,17 +271,24 @@ public:
   bool Read(uint64_t count, std::string& bytes) const
   {
     const uint64_t available = this->Text.size() - std::min(this->Position, this->Text.size());
+    if (count > available)
+    {
+      return false;
+    }
     if (!this->Base64)
     {
-      if (count > available)
-      {
-        return false;
-      }
       bytes = this->Text.substr(this->Position, static_cast<size_t>(count));
       return true;
     }
     const uint64_t characters = (count + 2) / 3 * 4;
     if (characters > available)
+    {
+      return false;
+    }
+    // '=' ends a unit: none may come before the last group read, nor among the characters the
+    // bytes read need (VTK's decoder runs past it otherwise).
+    const uint64_t needed = characters - (count % 3 == 0 ? 0 : 3 - count % 3);
+    if (std::memchr(this->Text.data() + this->Position, '=', static_cast<size_t>(needed)))
     {
       return false;
     }
@@ -286,6 +307,15 @@ public:
     }
     bytes.resize(static_cast<size_t>(count));
     return true;
+  }
+
+  /// The data after the first `headerBytes` bytes, for a header VTK encodes apart from the data
+  /// (that of compressed data).
+  BinaryData After(uint64_t headerBytes) const
+  {
+    const uint64_t skip = this->Base64 ? (headerBytes + 2) / 3 * 4 : headerBytes;
+    return BinaryData(this->Text,
+      static_cast<size_t>(std::min<uint64_t>(this->Position + skip, this->Text.size())), this->Base64);
   }
 
   /// The bytes left after the position (decoded size for base64).
@@ -347,7 +377,8 @@ std::string CheckCompressionHeader(const BinaryData& data, const VTPScan& scan)
     return "its compression header declares " + std::to_string(blocks) +
       " blocks, more than the file holds";
   }
-  if (blocks > 0 && (blockSize == 0 || lastBlockSize > blockSize))
+  // VTK's parser reads a partial last block of 0 blocks, and divides by the block size.
+  if ((blocks == 0 && lastBlockSize != 0) || (blocks > 0 && (blockSize == 0 || lastBlockSize > blockSize)))
   {
     return "its compression header declares blocks of " + std::to_string(blockSize) +
       " bytes, the last of " + std::to_string(lastBlockSize);
@@ -372,14 +403,49 @@ std::string CheckCompressionHeader(const BinaryData& data, const VTPScan& scan)
   return std::string();
 }
 
-/// The binary data of a DataArray (format "appended" or "binary"; ascii has none), whose
-/// markup ends at `tagEnd`.
-std::string CheckBinaryData(const Tag& tag, size_t tagEnd, const std::string& contents,
-  const VTPScan& scan)
+bool IsBase64Character(char c)
+{
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/';
+}
+
+/// "" when [begin, end) of `text` (trailing white space aside; `end` npos: the file's end) is
+/// well-formed base64: groups of four characters of its alphabet, '=' only as the padding at the
+/// end of a group. VTK 9.1's decoder writes out of bounds on anything else.
+std::string CheckBase64(const std::string& text, size_t begin, size_t end)
+{
+  end = std::min(end, text.size()); // npos: to the end of the file
+  begin = std::min(begin, end);
+  while (end > begin && std::isspace(static_cast<unsigned char>(text[end - 1])))
+  {
+    --end;
+  }
+  if ((end - begin) % 4 != 0)
+  {
+    return "its base64 data is not made of groups of 4 characters (truncated?)";
+  }
+  for (size_t group = begin; group < end; group += 4)
+  {
+    for (size_t k = 0; k < 4; ++k)
+    {
+      const char c = text[group + k];
+      const bool padding = c == '=' && (k == 3 || (k == 2 && text[group + 3] == '='));
+      if (!padding && !IsBase64Character(c))
+      {
+        return "its base64 data has an invalid character at byte " + std::to_string(group + k);
+      }
+    }
+  }
+  return std::string();
+}
+
+/// Where the binary data of a DataArray starts (format "appended" or "binary"; `binary` false
+/// for ascii), and whether it is base64; "" or the fault.
+std::string LocateBinaryData(const Tag& tag, size_t tagEnd, const std::string& contents,
+  const VTPScan& scan, size_t& position, bool& base64, bool& binary)
 {
   const std::string* format = tag.Find("format");
-  size_t position = 0;
-  bool base64 = true;
+  binary = format && (*format == "appended" || *format == "binary");
+  base64 = true;
   if (format && *format == "appended")
   {
     uint64_t offset = 0;
@@ -390,28 +456,159 @@ std::string CheckBinaryData(const Tag& tag, size_t tagEnd, const std::string& co
     }
     position = static_cast<size_t>(std::min<uint64_t>(scan.AppendedData + offset, contents.size()));
     base64 = scan.AppendedBase64;
+    // Every base64 unit is whole groups of 4 characters.
+    return base64 && offset % 4 != 0 ? "its offset " + std::to_string(offset) +
+        " is not at the start of base64 data" : std::string();
   }
-  else if (format && *format == "binary")
+  position = tagEnd;
+  while (position < contents.size() && std::isspace(static_cast<unsigned char>(contents[position])))
   {
-    position = tagEnd;
-    while (position < contents.size() && std::isspace(static_cast<unsigned char>(contents[position])))
-    {
-      ++position;
-    }
+    ++position;
   }
-  else
+  return binary ? CheckBase64(contents, position, contents.find('<', position)) : std::string();
+}
+
+/// The headers of the binary data of a DataArray, whose markup ends at `tagEnd`.
+std::string CheckBinaryData(const Tag& tag, size_t tagEnd, const std::string& contents,
+  const VTPScan& scan)
+{
+  size_t position = 0;
+  bool base64 = true, binary = false;
+  const std::string fault =
+    LocateBinaryData(tag, tagEnd, contents, scan, position, base64, binary);
+  if (!fault.empty() || !binary)
   {
-    return std::string();
+    return fault;
   }
   const BinaryData data(contents, position, base64);
   if (scan.Compressed)
   {
     return CheckCompressionHeader(data, scan);
   }
+  // The size, then that many bytes.
   std::string bytes;
-  return data.Read(static_cast<uint64_t>(scan.WordSize), bytes)
+  if (!data.Read(static_cast<uint64_t>(scan.WordSize), bytes))
+  {
+    return "its data header is cut short (truncated)";
+  }
+  const uint64_t size = HeaderWord(bytes, 0, scan);
+  return data.Read(scan.WordSize + size, bytes)
     ? std::string()
-    : "its data header is cut short (truncated)";
+    : "its data header declares " + std::to_string(size) + " bytes, which its data does not hold";
+}
+
+/// VTK's decompressor `name`, or null.
+vtkSmartPointer<vtkDataCompressor> MakeCompressor(const std::string& name)
+{
+  if (name == "vtkZLibDataCompressor")
+  {
+    return vtkSmartPointer<vtkZLibDataCompressor>::New();
+  }
+  if (name == "vtkLZ4DataCompressor")
+  {
+    return vtkSmartPointer<vtkLZ4DataCompressor>::New();
+  }
+  if (name == "vtkLZMADataCompressor")
+  {
+    return vtkSmartPointer<vtkLZMADataCompressor>::New();
+  }
+  return nullptr;
+}
+
+/// The uncompressed bytes of binary data whose header passed CheckCompressionHeader (or the
+/// uncompressed one's); false when they cannot be had (VTK's reader then fails on them too).
+bool UncompressedBytes(const BinaryData& data, const VTPScan& scan, std::string& bytes)
+{
+  std::string header;
+  const uint64_t word = static_cast<uint64_t>(scan.WordSize);
+  if (!scan.Compressed)
+  {
+    // One unit: the size, then the data.
+    if (!data.Read(word, header) || !data.Read(word + HeaderWord(header, 0, scan), bytes))
+    {
+      return false;
+    }
+    bytes.erase(0, static_cast<size_t>(word));
+    return true;
+  }
+  vtkSmartPointer<vtkDataCompressor> compressor = MakeCompressor(scan.Compressor);
+  if (!compressor || !data.Read(3 * word, header))
+  {
+    return false;
+  }
+  const uint64_t blocks = HeaderWord(header, 0, scan);
+  std::string compressed;
+  uint64_t total = 0;
+  if (!data.Read((3 + blocks) * word, header))
+  {
+    return false;
+  }
+  for (uint64_t b = 0; b < blocks; ++b)
+  {
+    total += HeaderWord(header, static_cast<size_t>(3 + b), scan);
+  }
+  if (!data.After((3 + blocks) * word).Read(total, compressed))
+  {
+    return false;
+  }
+  bytes.clear();
+  for (uint64_t b = 0, start = 0; b < blocks; ++b)
+  {
+    const uint64_t size = HeaderWord(header, static_cast<size_t>(3 + b), scan);
+    const uint64_t last = HeaderWord(header, 2, scan);
+    std::string block(static_cast<size_t>(b + 1 == blocks && last > 0 ? last : HeaderWord(header, 1, scan)), '\0');
+    const auto* source = reinterpret_cast<const unsigned char*>(compressed.data() + start);
+    if (compressor->Uncompress(source, static_cast<size_t>(size),
+          reinterpret_cast<unsigned char*>(&block[0]), block.size()) != block.size())
+    {
+      return false;
+    }
+    bytes += block;
+    start += size;
+  }
+  return true;
+}
+
+/// A string array's data holds its strings, each ended by a 0; VTK 9.1's reader stores every
+/// string it finds, past the end of the array when the data holds more than it declares.
+std::string CheckStringCount(const Tag& tag, size_t tagEnd, const std::string& contents,
+  const VTPScan& scan)
+{
+  double components = 1, tuples = 0;
+  CheckCountAttribute(tag, "NumberOfComponents", 1.0, scan, 1.0, components);
+  const bool perPoint = scan.Section == "Points" || scan.Section == "PointData";
+  CheckCountAttribute(tag, "NumberOfTuples", 1.0, scan,
+    perPoint ? scan.Points : (scan.Section == "CellData" ? scan.Cells : 0.0), tuples);
+  size_t position = 0;
+  bool base64 = true, binary = false;
+  std::string bytes;
+  if (components * tuples == 0 ||
+    !LocateBinaryData(tag, tagEnd, contents, scan, position, base64, binary).empty())
+  {
+    return std::string(); // nothing is read, or CheckBinaryData reported the fault
+  }
+  double strings = 0;
+  if (!binary)
+  {
+    // ascii: the characters' codes, 0 ending each string
+    std::istringstream values(contents.substr(position, contents.find('<', position) - position));
+    for (std::string value; values >> value;)
+    {
+      strings += value == "0" ? 1 : 0;
+    }
+  }
+  else if (UncompressedBytes(BinaryData(contents, position, base64), scan, bytes))
+  {
+    strings = static_cast<double>(std::count(bytes.begin(), bytes.end(), '\0'));
+  }
+  if (strings > components * tuples)
+  {
+    std::ostringstream msg;
+    msg << "its data holds " << strings << " strings, more than the " << components * tuples
+        << " it declares";
+    return msg.str();
+  }
+  return std::string();
 }
 
 /// What the VTKFile and AppendedData tags tell: the compressor, the header words, the byte order,
@@ -422,6 +619,7 @@ void ReadFileAttributes(const Tag& file, const std::string& contents, VTPScan& s
   const std::string* headerType = file.Find("header_type");
   const std::string* byteOrder = file.Find("byte_order");
   scan.Compressed = compressor && !compressor->empty();
+  scan.Compressor = scan.Compressed ? *compressor : std::string();
   scan.Expansion = MaximumExpansion(scan.Compressed ? *compressor : std::string());
   scan.MaximumValues = static_cast<double>(contents.size()) * scan.Expansion;
   scan.WordSize = headerType && *headerType == "UInt64" ? 8 : 4;
@@ -445,6 +643,78 @@ void ReadFileAttributes(const Tag& file, const std::string& contents, VTPScan& s
   }
 }
 
+/// The values of the integer DataArray `tag` (binary by its type and the file's byte order, or
+/// ascii); false when they cannot be had or it is not of an integer type.
+bool IntegerValues(const Tag& tag, size_t tagEnd, const std::string& contents,
+  const VTPScan& scan, std::vector<int64_t>& values)
+{
+  const std::string& type = *tag.Find("type");
+  const bool isSigned = type[0] == 'I';
+  int size = 0;
+  std::from_chars(type.data() + (isSigned ? 3 : 4), type.data() + type.size(), size);
+  size /= 8;
+  size_t position = 0;
+  bool base64 = true, binary = false;
+  std::string bytes;
+  if ((type.compare(0, 3, "Int") != 0 && type.compare(0, 4, "UInt") != 0) ||
+    !LocateBinaryData(tag, tagEnd, contents, scan, position, base64, binary).empty())
+  {
+    return false;
+  }
+  values.clear();
+  if (!binary)
+  {
+    std::istringstream text(contents.substr(position, contents.find('<', position) - position));
+    for (long long value = 0; text >> value;)
+    {
+      values.push_back(value);
+    }
+    return true;
+  }
+  if (!UncompressedBytes(BinaryData(contents, position, base64), scan, bytes))
+  {
+    return false;
+  }
+  for (size_t v = 0; v + static_cast<size_t>(size) <= bytes.size(); v += static_cast<size_t>(size))
+  {
+    uint64_t raw = 0;
+    for (int b = 0; b < size; ++b)
+    {
+      const int k = scan.BigEndian ? b : size - 1 - b;
+      raw = (raw << 8) | static_cast<unsigned char>(bytes[v + static_cast<size_t>(k)]);
+    }
+    // Sign-extend the signed types.
+    const int shift = 64 - 8 * size;
+    values.push_back(isSigned && shift > 0 ? static_cast<int64_t>(raw << shift) >> shift
+                                           : static_cast<int64_t>(raw));
+  }
+  return true;
+}
+
+/// The offsets of `cells` cells (each the end of its cell's point ids): VTK 9.1's reader walks
+/// the connectivity by them without checking them, so they must never decrease, start at 0 or
+/// more, and stay within what the file can hold.
+std::string CheckOffsets(const Tag& tag, size_t tagEnd, const std::string& contents,
+  const VTPScan& scan, double cells)
+{
+  std::vector<int64_t> offsets;
+  if (cells == 0 || !IntegerValues(tag, tagEnd, contents, scan, offsets))
+  {
+    return std::string(); // none are read, or VTK's reader cannot read them either
+  }
+  const size_t used = static_cast<size_t>(std::min<double>(cells, static_cast<double>(offsets.size())));
+  for (size_t c = 0; c < used; ++c)
+  {
+    const int64_t previous = c == 0 ? 0 : offsets[c - 1];
+    if (offsets[c] < previous || static_cast<double>(offsets[c]) > scan.MaximumValues)
+    {
+      return "offset " + std::to_string(c) + " (" + std::to_string(offsets[c]) +
+        ") is below the one before it or beyond the file's size";
+    }
+  }
+  return std::string();
+}
+
 /// The check of one tag (and, for a DataArray, of its binary data); updates `scan`.
 std::string CheckTag(const Tag& tag, size_t tagEnd, const std::string& contents, VTPScan& scan)
 {
@@ -462,22 +732,34 @@ std::string CheckTag(const Tag& tag, size_t tagEnd, const std::string& contents,
   {
     return CheckPiece(tag, scan);
   }
-  if (tag.Name != "DataArray")
+  // String arrays are <Array> elements.
+  if (tag.Name != "DataArray" && tag.Name != "Array")
   {
     scan.Section = tag.Name;
     return std::string();
   }
-  std::string fault = CheckDataArrayAttributes(tag, scan);
-  if (fault.empty())
+  const std::string fault = CheckDataArrayAttributes(tag, scan);
+  if (!fault.empty())
   {
-    fault = CheckBinaryData(tag, tagEnd, contents, scan);
-    if (!fault.empty())
+    return fault;
+  }
+  std::string dataFault = CheckBinaryData(tag, tagEnd, contents, scan);
+  const std::string* type = tag.Find("type");
+  const std::string* name = tag.Find("Name");
+  if (dataFault.empty() && *type == "String")
+  {
+    dataFault = CheckStringCount(tag, tagEnd, contents, scan);
+  }
+  for (int k = 0; k < 4 && dataFault.empty(); ++k)
+  {
+    if (scan.Section == kCellSections[k] && name && *name == "offsets")
     {
-      const std::string* name = tag.Find("Name");
-      fault = "DataArray '" + (name ? *name : std::string()) + "' of " + scan.Section + ": " + fault;
+      dataFault = CheckOffsets(tag, tagEnd, contents, scan, scan.CellsOfKind[k]);
     }
   }
-  return fault;
+  return dataFault.empty() ? dataFault
+                           : tag.Name + " '" + (name ? *name : std::string()) + "' of " +
+      scan.Section + ": " + dataFault;
 }
 } // namespace
 
@@ -493,13 +775,15 @@ std::string AnimSegFileChecks::CheckVTPBeforeReading(
   scan.SizeNote = std::to_string(contents.size()) + " bytes";
   size_t position = 0;
   Tag tag;
-  while (NextTag(contents, position, end, tag))
+  std::string fault;
+  while (fault.empty() && NextTag(contents, position, end, tag))
   {
-    const std::string fault = CheckTag(tag, position, contents, scan);
-    if (!fault.empty())
-    {
-      return "malformed VTP file " + Quote(fileName) + ": " + fault;
-    }
+    fault = CheckTag(tag, position, contents, scan);
   }
-  return std::string();
+  if (fault.empty() && scan.AppendedData != std::string::npos && scan.AppendedBase64)
+  {
+    fault = CheckBase64(contents, scan.AppendedData, contents.rfind("</AppendedData>"));
+    fault = fault.empty() ? fault : "AppendedData: " + fault;
+  }
+  return fault.empty() ? fault : "malformed VTP file " + Quote(fileName) + ": " + fault;
 }

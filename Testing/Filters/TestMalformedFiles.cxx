@@ -60,8 +60,8 @@ std::array<double, 3> OctahedronPoint(int k, int v)
   return p;
 }
 
-/// The octahedron of frame k as a vtkPolyData with a point array "Weight"; `badId`, when not 0,
-/// replaces the last corner of triangle 2.
+/// The octahedron of frame k as a vtkPolyData with a point array "Weight" and the field data of
+/// a pose; `badId`, when not 0, replaces the last corner of triangle 2.
 vtkSmartPointer<vtkPolyData> Octahedron(int k, vtkIdType badId = 0)
 {
   vtkNew<vtkPoints> points;
@@ -87,6 +87,9 @@ vtkSmartPointer<vtkPolyData> Octahedron(int k, vtkIdType badId = 0)
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
   mesh->GetPointData()->AddArray(weight);
+  // Field data as a pose carries it (a string array too: legacy files write it before POINTS).
+  vtkAnimSegPoseSeries::SetPoseFileName(mesh, "frame " + std::to_string(k) + ".obj");
+  vtkAnimSegPoseSeries::SetPoseTime(mesh, 0.5 * k);
   return mesh;
 }
 
