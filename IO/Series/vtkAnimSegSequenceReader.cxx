@@ -417,6 +417,64 @@ void SetPoseBlock(vtkMultiBlockDataSet* output, unsigned int block, vtkPolyData*
     vtkCompositeDataSet::NAME(), fs::path(file).filename().string().c_str());
 }
 
+/// A DataSet of a .pvd: its time, its place in the file and its path.
+struct PVDEntry
+{
+  double Time;
+  size_t Order;
+  std::string File;
+};
+
+/// Reads the DataSet element `ds` (number `entry.Order`) of `pvdFile`: its file (relative to
+/// `folder`), its timestep (a finite number; `hasTime` when given) and its part (0: multi-part
+/// collections are not supported, and dropping the other parts would change the animation).
+std::string ReadPVDEntry(vtkXMLDataElement* ds, const std::string& pvdFile,
+  const fs::path& folder, PVDEntry& entry, bool& hasTime)
+{
+  const char* file = ds->GetAttribute("file");
+  if (!file || !*file)
+  {
+    return "malformed .pvd file " + Quote(pvdFile) + ": DataSet " +
+      std::to_string(entry.Order) + " has no 'file' attribute";
+  }
+  const fs::path filePath(file);
+  entry.File =
+    (filePath.is_absolute() ? filePath : (folder / filePath)).lexically_normal().string();
+  const char* t = ds->GetAttribute("timestep");
+  hasTime = t != nullptr;
+  if (t)
+  {
+    const char* end = t + std::strlen(t);
+    const char* b = t;
+    while (b < end && IsBlank(*b))
+    {
+      ++b;
+    }
+    if (!ParseDouble(b, end, entry.Time) || !std::isfinite(entry.Time))
+    {
+      return "malformed .pvd file " + Quote(pvdFile) + ": timestep '" + t + "' of " +
+        Quote(file) + " is not a finite number";
+    }
+  }
+  if (const char* part = ds->GetAttribute("part"))
+  {
+    const char* end = part + std::strlen(part);
+    long long partNumber = 0;
+    if (std::from_chars(part, end, partNumber).ec != std::errc())
+    {
+      return "malformed .pvd file " + Quote(pvdFile) + ": part '" + part + "' of " +
+        Quote(file) + " is not an integer";
+    }
+    if (partNumber != 0)
+    {
+      return ".pvd file " + Quote(pvdFile) + ": " + Quote(file) + " is part " + part +
+        " of its timestep, and multi-part .pvd files are not supported (one pose per "
+        "timestep, part 0)";
+    }
+  }
+  return std::string();
+}
+
 /// Reads a .pvd: the pose files (one per timestep, part 0) ordered by timestep, and their times.
 std::string ReadPVD(
   const std::string& pvdFile, std::vector<std::string>& files, std::vector<double>& times)
@@ -450,13 +508,7 @@ std::string ReadPVD(
   {
     return "malformed .pvd file " + Quote(pvdFile) + ": no <Collection> element";
   }
-  struct Entry
-  {
-    double Time;
-    size_t Order;
-    std::string File;
-  };
-  std::vector<Entry> entries;
+  std::vector<PVDEntry> entries;
   int withTime = 0;
   const fs::path folder = fs::path(pvdFile).parent_path();
   for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i)
@@ -466,47 +518,14 @@ std::string ReadPVD(
     {
       continue;
     }
-    Entry entry{ 0.0, entries.size(), std::string() };
-    const char* file = ds->GetAttribute("file");
-    if (!file || !*file)
+    PVDEntry entry{ 0.0, entries.size(), std::string() };
+    bool hasTime = false;
+    const std::string fault = ReadPVDEntry(ds, pvdFile, folder, entry, hasTime);
+    if (!fault.empty())
     {
-      return "malformed .pvd file " + Quote(pvdFile) + ": DataSet " +
-        std::to_string(entries.size()) + " has no 'file' attribute";
+      return fault;
     }
-    const fs::path filePath(file);
-    entry.File =
-      (filePath.is_absolute() ? filePath : (folder / filePath)).lexically_normal().string();
-    if (const char* t = ds->GetAttribute("timestep"))
-    {
-      const char* end = t + std::strlen(t);
-      const char* b = t;
-      while (b < end && IsBlank(*b))
-      {
-        ++b;
-      }
-      if (!ParseDouble(b, end, entry.Time) || !std::isfinite(entry.Time))
-      {
-        return "malformed .pvd file " + Quote(pvdFile) + ": timestep '" + t + "' of " +
-          Quote(file) + " is not a finite number";
-      }
-      ++withTime;
-    }
-    if (const char* part = ds->GetAttribute("part"))
-    {
-      const char* end = part + std::strlen(part);
-      long long partNumber = 0;
-      if (std::from_chars(part, end, partNumber).ec != std::errc())
-      {
-        return "malformed .pvd file " + Quote(pvdFile) + ": part '" + part + "' of " +
-          Quote(file) + " is not an integer";
-      }
-      if (partNumber != 0)
-      {
-        return ".pvd file " + Quote(pvdFile) + ": " + Quote(file) + " is part " + part +
-          " of its timestep, and multi-part .pvd files are not supported (one pose per "
-          "timestep, part 0)";
-      }
-    }
+    withTime += hasTime ? 1 : 0;
     entries.push_back(entry);
   }
   if (entries.empty())
@@ -520,14 +539,14 @@ std::string ReadPVD(
   }
   if (withTime == 0)
   {
-    for (Entry& e : entries)
+    for (PVDEntry& e : entries)
     {
       e.Time = static_cast<double>(e.Order);
     }
   }
   // Order by time (stable: file order for equal times); one pose per time.
   std::stable_sort(entries.begin(), entries.end(),
-    [](const Entry& a, const Entry& b) { return a.Time < b.Time; });
+    [](const PVDEntry& a, const PVDEntry& b) { return a.Time < b.Time; });
   files.clear();
   times.clear();
   for (size_t i = 0; i < entries.size(); ++i)
@@ -1039,21 +1058,30 @@ std::string ReadMesh(const std::string& fileName, vtkPolyData* output, bool tria
     return Quote(fileName) + " is not a regular file";
   }
   std::string error;
-  if (ext == ".obj")
+  // Frames are read on worker threads, where an exception (a failed allocation) would end the
+  // process: it is this file's error instead.
+  try
   {
-    error = ReadOBJ(fileName, output, reuse, capture);
+    if (ext == ".obj")
+    {
+      error = ReadOBJ(fileName, output, reuse, capture);
+    }
+    else if (ext == ".ply")
+    {
+      // Our own parser: VTK 9.1's vtkPLYReader crashes on truncated or corrupted files.
+      error = AnimSegPLYReader::ReadPLYFile(fileName, output);
+      error = error.empty() ? AnimSegFileChecks::CheckReadMesh(
+                                fileName, "PLY", output, AnimSegFileChecks::DeclaredCounts())
+                            : error;
+    }
+    else
+    {
+      error = ReadWithVTK(fileName, ext, output);
+    }
   }
-  else if (ext == ".ply")
+  catch (const std::exception& exception)
   {
-    // Our own parser: VTK 9.1's vtkPLYReader crashes on truncated or corrupted files.
-    error = AnimSegPLYReader::ReadPLYFile(fileName, output);
-    error = error.empty()
-      ? AnimSegFileChecks::CheckReadMesh(fileName, "PLY", output, AnimSegFileChecks::DeclaredCounts())
-      : error;
-  }
-  else
-  {
-    error = ReadWithVTK(fileName, ext, output);
+    error = "cannot read " + Quote(fileName) + ": " + exception.what();
   }
   if (error.empty() && output->GetNumberOfPoints() == 0)
   {
