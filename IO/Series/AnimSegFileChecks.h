@@ -31,13 +31,16 @@ struct DeclaredCounts
   vtkIdType Cells[4] = { -1, -1, -1, -1 }; ///< vertices, lines, polygons, triangle strips
 };
 
-/// VTK XML PolyData (.vtp): every count of a <Piece> and every <DataArray>'s values (components
-/// times tuples) must fit in the file, uncompressed or at the compressor's highest ratio.
+/// VTK XML PolyData (.vtp): every count of a <Piece> and every array's values (components times
+/// tuples) must fit in the file, uncompressed or at the compressor's highest ratio; every array's
+/// binary data header must be sane, its base64 well formed; string arrays must not hold more
+/// strings than they declare, cell offsets must not decrease (see AnimSegVTPChecks.cxx).
 std::string CheckVTPBeforeReading(const std::string& fileName, const std::string& contents);
 
-/// Legacy VTK (.vtk): the POINTS and cell sections (VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS)
-/// must be complete, and the cell lists of version < 5 files consistent with their sizes;
-/// `declared` receives their counts.
+/// Legacy VTK (.vtk): the sections before the attributes (FIELD, POINTS, VERTICES, LINES,
+/// POLYGONS, TRIANGLE_STRIPS) must be complete, of known types, their ascii values whole numbers,
+/// and the cell lists of version < 5 files consistent with their sizes (VTK 9.1's reader walks
+/// them by their counts); `declared` receives the counts of points and cells.
 std::string CheckLegacyVTKBeforeReading(
   const std::string& fileName, const std::string& contents, DeclaredCounts& declared);
 

@@ -2,9 +2,11 @@
 
 #include "AnimSegIOUtilities.h"
 
+#include "vtkCommand.h"
 #include "vtkDataCompressor.h"
 #include "vtkLZ4DataCompressor.h"
 #include "vtkLZMADataCompressor.h"
+#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkZLibDataCompressor.h"
 
@@ -17,9 +19,14 @@
 #include <utility>
 #include <vector>
 
-// The checks of VTK XML PolyData files (AnimSegFileChecks::CheckVTPBeforeReading): the counts of
-// the markup against the file's size, and the headers of the binary data, whose corrupted
-// values make VTK 9.1's vtkXMLDataParser divide by zero or read through a null pointer.
+// The checks of VTK XML PolyData files (AnimSegFileChecks::CheckVTPBeforeReading). VTK 9.1's XML
+// reader trusts what it reads: a corrupted data header makes its parser divide by zero or read
+// through a null pointer, a corrupted base64 character or padding makes its decoder write out of
+// bounds, a string array holding more strings than it declares is written past its end, and
+// decreasing cell offsets make it walk the connectivity out of bounds. So, before it reads:
+// the counts of the markup fit the file's size, every array's binary data header is sane and its
+// base64 well formed, string arrays hold no more strings than they declare, and cell offsets
+// never decrease.
 
 namespace
 {
@@ -168,6 +175,7 @@ struct VTPScan
   std::string Compressor;    ///< its class name
   size_t AppendedData = std::string::npos; ///< the first byte after the '_' of <AppendedData>
   bool AppendedBase64 = false;
+  std::string AppendedFault; ///< what is wrong with the start of the appended data
 };
 
 /// "" when the attribute `name` of `tag` is absent or a count of at most `maximum` values (in
@@ -536,6 +544,9 @@ bool UncompressedBytes(const BinaryData& data, const VTPScan& scan, std::string&
   {
     return false;
   }
+  // Its complaints about corrupted data would be shown, without the file's name.
+  vtkNew<AnimSegIOUtilities::ErrorCollector> silence;
+  compressor->AddObserver(vtkCommand::ErrorEvent, silence);
   const uint64_t blocks = HeaderWord(header, 0, scan);
   std::string compressed;
   uint64_t total = 0;
@@ -638,8 +649,16 @@ void ReadFileAttributes(const Tag& file, const std::string& contents, VTPScan& s
   {
     const std::string* encoding = tag.Find("encoding");
     scan.AppendedBase64 = !encoding || *encoding == "base64";
-    const size_t underscore = contents.find('_', position);
-    scan.AppendedData = underscore == std::string::npos ? underscore : underscore + 1;
+    // VTK's parser takes the first character after white space for the '_' that starts the data.
+    while (position < contents.size() && std::isspace(static_cast<unsigned char>(contents[position])))
+    {
+      ++position;
+    }
+    scan.AppendedData = position + 1;
+    if (position >= contents.size() || contents[position] != '_')
+    {
+      scan.AppendedFault = "its <AppendedData> does not start with '_'";
+    }
   }
 }
 
@@ -750,6 +769,17 @@ std::string CheckTag(const Tag& tag, size_t tagEnd, const std::string& contents,
   {
     dataFault = CheckStringCount(tag, tagEnd, contents, scan);
   }
+  // VTK's reader decompresses the field data while it reads the file's information, before its
+  // decompressor can be observed (RunVTKReader): corrupted field data is reported here instead.
+  size_t position = 0;
+  bool base64 = true, binary = false;
+  std::string bytes;
+  if (dataFault.empty() && scan.Section == "FieldData" && scan.Compressed &&
+    LocateBinaryData(tag, tagEnd, contents, scan, position, base64, binary).empty() && binary &&
+    !UncompressedBytes(BinaryData(contents, position, base64), scan, bytes))
+  {
+    dataFault = "its compressed data is corrupted";
+  }
   for (int k = 0; k < 4 && dataFault.empty(); ++k)
   {
     if (scan.Section == kCellSections[k] && name && *name == "offsets")
@@ -779,6 +809,7 @@ std::string AnimSegFileChecks::CheckVTPBeforeReading(
   while (fault.empty() && NextTag(contents, position, end, tag))
   {
     fault = CheckTag(tag, position, contents, scan);
+    fault = fault.empty() ? scan.AppendedFault : fault;
   }
   if (fault.empty() && scan.AppendedData != std::string::npos && scan.AppendedBase64)
   {
