@@ -227,11 +227,13 @@ std::vector<FileKind> FileKinds()
       [format](const TempDir&, int k, vtkIdType bad) { return PLYText(k, bad, format); } });
   }
   using XML = vtkXMLPolyDataWriter;
+  // "raw" appended data is AnimSeg's own writer's (with UInt64 headers), base64 VTK's default.
   const std::pair<const char*, std::function<void(XML*)>> vtpModes[] = {
-    { "appended zlib", [](XML*) {} },
-    { "appended raw", [](XML* w) { w->SetCompressorTypeToNone(); } },
-    { "appended base64", [](XML* w) { w->EncodeAppendedDataOn(); } },
-    { "appended lz4 UInt32 headers", [](XML* w) { w->SetCompressorTypeToLZ4(); w->SetHeaderTypeToUInt32(); } },
+    { "appended zlib raw", [](XML* w) { w->EncodeAppendedDataOff(); w->SetHeaderTypeToUInt64(); } },
+    { "appended uncompressed raw", [](XML* w) { w->EncodeAppendedDataOff(); w->SetCompressorTypeToNone(); } },
+    { "appended zlib base64", [](XML* w) { w->EncodeAppendedDataOn(); } },
+    { "appended uncompressed base64", [](XML* w) { w->EncodeAppendedDataOn(); w->SetCompressorTypeToNone(); } },
+    { "appended lz4 raw", [](XML* w) { w->EncodeAppendedDataOff(); w->SetCompressorTypeToLZ4(); } },
     { "inline binary", [](XML* w) { w->SetDataModeToBinary(); } },
     { "ascii", [](XML* w) { w->SetDataModeToAscii(); } } };
   for (const auto& mode : vtpModes)
@@ -522,7 +524,7 @@ TEST(MalformedFiles, OutOfRangeAndNegativePointIdsInEveryFormat)
 TEST(MalformedFiles, PVDEntryWithOutOfRangeIds)
 {
   TempDir dir("animseg-malformed-");
-  const FileKind kind = Kind("vtp appended zlib");
+  const FileKind kind = Kind("vtp appended zlib raw");
   WriteBytes(dir / "data/a.vtp", kind.Make(dir, 1, 0));
   WriteBytes(dir / "data/b.vtp", kind.Make(dir, 2, 100000));
   WriteBytes(dir / "anim.pvd",
@@ -548,7 +550,8 @@ TEST(MalformedFiles, HugeHeaderCountsFailFast)
   ExpectRejected(plyBinary,
     Replaced(plyBinary.Make(dir, 2, 0), "element vertex 6", "element vertex 2000000000"),
     "declares 2000000000 'vertex' elements");
-  for (const std::string mode : { "ascii", "appended zlib", "appended raw", "inline binary" })
+  for (const std::string mode :
+    { "ascii", "appended zlib raw", "appended uncompressed raw", "appended zlib base64", "inline binary" })
   {
     const FileKind vtp = Kind("vtp " + mode);
     const std::string bytes = vtp.Make(dir, 2, 0);
@@ -628,10 +631,11 @@ ANIMSEG_MALFORMED_TESTS(OBJ, "obj")
 ANIMSEG_MALFORMED_TESTS(PLYAscii, "ply ascii")
 ANIMSEG_MALFORMED_TESTS(PLYBinaryLittleEndian, "ply binary_little_endian")
 ANIMSEG_MALFORMED_TESTS(PLYBinaryBigEndian, "ply binary_big_endian")
-ANIMSEG_MALFORMED_TESTS(VTPAppendedZlib, "vtp appended zlib")
-ANIMSEG_MALFORMED_TESTS(VTPAppendedRaw, "vtp appended raw")
-ANIMSEG_MALFORMED_TESTS(VTPAppendedBase64, "vtp appended base64")
-ANIMSEG_MALFORMED_TESTS(VTPAppendedLZ4, "vtp appended lz4 UInt32 headers")
+ANIMSEG_MALFORMED_TESTS(VTPAppendedZlibRaw, "vtp appended zlib raw")
+ANIMSEG_MALFORMED_TESTS(VTPAppendedUncompressedRaw, "vtp appended uncompressed raw")
+ANIMSEG_MALFORMED_TESTS(VTPAppendedZlibBase64, "vtp appended zlib base64")
+ANIMSEG_MALFORMED_TESTS(VTPAppendedUncompressedBase64, "vtp appended uncompressed base64")
+ANIMSEG_MALFORMED_TESTS(VTPAppendedLZ4Raw, "vtp appended lz4 raw")
 ANIMSEG_MALFORMED_TESTS(VTPInlineBinary, "vtp inline binary")
 ANIMSEG_MALFORMED_TESTS(VTPAscii, "vtp ascii")
 ANIMSEG_MALFORMED_TESTS(LegacyVTKBinary51, "vtk binary 5.1")
