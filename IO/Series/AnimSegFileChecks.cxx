@@ -583,9 +583,10 @@ std::string CheckCellArray(vtkCellArray* cells, vtkIdType points, int kind)
     }
     for (vtkIdType c = 0; c < count; ++c)
     {
-      if (offsets[c + 1] < offsets[c])
+      if (offsets[c + 1] < offsets[c] || offsets[c + 1] > ids)
       {
-        msg << DescribeCellKind(kind) << " " << c << " has a negative number of points";
+        msg << "the " << DescribeCellKind(kind) << " offsets decrease or pass the " << ids
+            << " point ids at " << DescribeCellKind(kind) << " " << c;
         return;
       }
       for (auto k = offsets[c]; k < offsets[c + 1]; ++k)
