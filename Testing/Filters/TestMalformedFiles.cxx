@@ -591,6 +591,19 @@ TEST(MalformedFiles, TruncatedLegacyVTKSaysTruncated)
   }
 }
 
+TEST(MalformedFiles, LegacyVTKOffsetsThatDecreaseOrPassTheIds)
+{
+  // Version 5 cells: VTK's reader takes the offsets as they are.
+  const FileKind legacy = Kind("vtk ascii 5.1");
+  TempDir dir("animseg-malformed-");
+  const std::string bytes = legacy.Make(dir, 2, 0);
+  for (const std::string offsets : { "0 3 6 99 12 15 18 21 24", "0 3 6 5 12 15 18 21 24" })
+  {
+    ExpectRejected(legacy, Replaced(bytes, "0 3 6 9 12 15 18 21 24", offsets),
+      "the polygon offsets decrease or pass the 24 point ids at polygon 2");
+  }
+}
+
 TEST(MalformedFiles, PVDWithNonFiniteTimestepsOrParts)
 {
   TempDir dir("animseg-malformed-");
