@@ -185,7 +185,7 @@ TEST(DeformationGradient, ZeroAreaRestTriangleIsAnError)
 TEST(DeformationGradient, ZeroAreaIsRelativeToTheTriangle)
 {
   // A vertex 1e7 away, reached by one triangle: the unit triangles of the grid keep their area
-  // (a tolerance relative to the mesh's extent, 1e-14 * 2e14, called them zero area).
+  // (a tolerance relative to the mesh's extent, 1e-14 * 2e14, would call them zero area).
   Points grid;
   Triangles gridFaces;
   animseg_test::MakeGrid(4, 3, grid, gridFaces);
