@@ -579,7 +579,8 @@ std::string CheckCellArray(vtkCellArray* cells, vtkIdType points, int kind)
     // No offsets at all (not even the leading 0): no cells, so there must be no ids either.
     if (ids != 0)
     {
-      msg << "the " << DescribeCellKind(kind) << " cells have " << ids << " point ids but no offsets";
+      msg << "the " << DescribeCellKind(kind) << " cells have " << ids
+          << " point ids but no offsets";
     }
     return msg.str();
   }
