@@ -8,7 +8,8 @@ file(RELATIVE_PATH animseg_cli_module_relative_dir
 
 add_executable(animseg main.cxx CommandLine.cxx CommandDemo.cxx CommandEvaluate.cxx
   CommandInfo.cxx CommandRig.cxx CommandSegment.cxx CommandSynth.cxx CliInput.cxx
-  CliInterrupts.cxx CliModules.cxx CliOutputs.cxx CliParallel.cxx CliProcess.cxx CliSupport.cxx)
+  CliInterrupts.cxx CliMethodSettings.cxx CliModules.cxx CliOutputs.cxx CliParallel.cxx
+  CliProcess.cxx CliSupport.cxx)
 # The modules take the CLI's helpers (CommandLine, CliSupport, ...) from the executable, resolved
 # when it loads them (they do not link it: building the tool builds them).
 set_target_properties(animseg PROPERTIES ENABLE_EXPORTS ON)

@@ -1,5 +1,6 @@
 // animseg segment: the whole pipeline on an animation, written as a .pvd series.
 #include "CliInput.h"
+#include "CliMethodSettings.h"
 #include "CliOutputs.h"
 #include "CliParallel.h"
 #include "CliProcess.h"
@@ -15,8 +16,6 @@
 #include "vtkNew.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include "animseg/MotionMerge.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,111 +28,6 @@ namespace fs = std::filesystem;
 
 namespace animseg_cli
 {
-void AddSegmentationOptions(CommandLine& commandLine)
-{
-  commandLine.AddOption("method", "default|faithful",
-    "default: per-pose clusters -> over-segmentation -> motion merge -> boundary refinement (best "
-    "skinning error); faithful: the paper's method (angle feature, top-down clusters, "
-    "p2p-cleaning with h)",
-    "default");
-  commandLine.AddOption("clusters", "K", "clusters per pose (0: 20 for the default method, 10 for faithful)", "0");
-  commandLine.AddOption("segments", "N",
-    "number of segments (exact for the default method; the nearest reachable count for faithful)",
-    "18");
-  commandLine.AddOption("h", "H", "faithful method: p2p-cleaning parameter h in [0, 1] instead of --segments");
-  commandLine.AddOption("mode", "offline|realtime|variable",
-    "over-segmentation mode (variable: one segmentation per pair of consecutive poses, faithful "
-    "method only)",
-    "offline");
-  commandLine.AddOption("feature", "auto|angle|vector|stretch|displacement",
-    "per-pose feature (auto: vector for default, angle for faithful)", "auto");
-  commandLine.AddOption("clustering", "topdown|region", "per-pose clustering method", "topdown");
-  commandLine.AddOption("no-pose-stage", "",
-    "default method: merge from single vertices only, without the per-pose stages (small "
-    "meshes only)");
-  commandLine.AddOption("refine-iters", "N", "default method: boundary refinement rounds", "10");
-  std::ostringstream vertexTreeLimit;
-  vertexTreeLimit << animseg::DefaultPresetVertexTreeMiB;
-  commandLine.AddOption("vertex-tree-limit", "MIB",
-    "default method: also merge from single vertices when one such merge tree's statistics "
-    "take at most MIB MiB (" + vertexTreeLimit.str() +
-      ": meshes up to about 13k vertices at 48 poses; 0: never, about 3 times faster on the "
-      "horse)",
-    vertexTreeLimit.str());
-  commandLine.AddOption("no-alternative-groupings", "",
-    "default method: do not also try the regrouped last merge and the spectral grouping of the "
-    "one-stage cut, and run the multi-level cuts for every merge tree (the release before them; "
-    "never better, and on the elephant the motion merge takes about as long at 18 segments and "
-    "a tenth less at 40)");
-}
-
-void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation)
-{
-  const bool faithful = commandLine.GetChoice("method", { { "default", 0 }, { "faithful", 1 } });
-  segmentation->SetMethod(faithful ? vtkAnimSegSegmentation::FAITHFUL : vtkAnimSegSegmentation::DEFAULT);
-  const int clusters = commandLine.GetInt("clusters");
-  if (clusters < 0)
-  {
-    throw UsageError("--clusters must be 0 (by method) or positive, got " + std::to_string(clusters));
-  }
-  segmentation->SetNumberOfClusters(clusters);
-  const int segments = commandLine.GetInt("segments");
-  if (segments < 1)
-  {
-    throw UsageError("--segments must be at least 1, got " + std::to_string(segments));
-  }
-  segmentation->SetNumberOfSegments(segments);
-  if (commandLine.Has("h"))
-  {
-    if (!faithful)
-    {
-      throw UsageError("--h is a parameter of the faithful method (add --method faithful)");
-    }
-    if (commandLine.Has("segments"))
-    {
-      throw UsageError("give either --h or --segments, not both");
-    }
-    const double h = commandLine.GetDouble("h");
-    if (!(h >= 0.0 && h <= 1.0))
-    {
-      throw UsageError("--h must be in [0, 1], got " + commandLine.Get("h"));
-    }
-    segmentation->SetH(h);
-    segmentation->SetNumberOfSegments(0);
-  }
-  const int mode =
-    commandLine.GetChoice("mode", { { "offline", 0 }, { "realtime", 1 }, { "variable", 2 } });
-  if (mode == 2 && !faithful)
-  {
-    throw UsageError("--mode variable needs --method faithful (the default method makes one "
-                     "segmentation for all poses)");
-  }
-  segmentation->SetOverSegmentationMode(mode);
-  segmentation->SetFeature(commandLine.GetChoice("feature",
-    { { "auto", vtkAnimSegSegmentation::FEATURE_BY_METHOD },
-      { "angle", vtkAnimSegSegmentation::ROTATION_ANGLE },
-      { "vector", vtkAnimSegSegmentation::ROTATION_VECTOR },
-      { "stretch", vtkAnimSegSegmentation::STRETCH },
-      { "displacement", vtkAnimSegSegmentation::DISPLACEMENT } }));
-  segmentation->SetClusteringMethod(
-    commandLine.GetChoice("clustering", { { "topdown", 0 }, { "region", 1 } }));
-  segmentation->SetUsePoseStage(!commandLine.Has("no-pose-stage"));
-  const int refine = commandLine.GetInt("refine-iters");
-  if (refine < 0)
-  {
-    throw UsageError("--refine-iters must be 0 or more, got " + std::to_string(refine));
-  }
-  segmentation->SetNumberOfRefinementIterations(refine);
-  const double limit = commandLine.GetDouble("vertex-tree-limit");
-  if (!(limit >= 0.0))
-  {
-    throw UsageError("--vertex-tree-limit must be 0 or more MiB, got " +
-      commandLine.Get("vertex-tree-limit"));
-  }
-  segmentation->SetVertexTreeMemoryLimit(limit);
-  segmentation->SetAlternativeGroupings(!commandLine.Has("no-alternative-groupings"));
-}
-
 JsonObject StageTimes(vtkAnimSegSegmentation* segmentation)
 {
   JsonObject times;
@@ -252,31 +146,16 @@ double WriteSegmentationFolder(vtkAlgorithm* segmentation, const std::string& fo
 /// the result is the rest pose with its SegmentId, written as DIR/segmentation.vtp.
 int RunStreamedSegment(const CommandLine& commandLine)
 {
-  if (commandLine.Has("mode") && commandLine.Get("mode") != "offline")
+  const animseg::MethodSettings settings = SegmentationSettings(commandLine);
+  const animseg::Status streamable =
+    animseg::CheckStreamedMethodSettings(settings, SegmentationOptionNames());
+  if (!streamable)
   {
-    throw UsageError("--stream makes the offline over-segmentation; leave out --mode");
+    throw UsageError("--stream: " + streamable.Message());
   }
-  if (commandLine.Has("feature") && commandLine.Get("feature") != "auto")
-  {
-    throw UsageError("--stream uses the method's own feature; leave out --feature");
-  }
-  if (commandLine.Has("no-pose-stage"))
-  {
-    throw UsageError("--stream needs the pose stage; leave out --no-pose-stage");
-  }
-  // The settings are validated and resolved as for the in-memory run.
-  vtkNew<vtkAnimSegSegmentation> settings;
-  ConfigureSegmentation(commandLine, settings);
   const AnimSegOutput::InputPaths inputs = CheckSegmentOutputs(commandLine, "segmentation");
   vtkNew<vtkAnimSegStreamedSegmentation> segmentation;
-  segmentation->SetMethod(settings->GetMethod());
-  segmentation->SetNumberOfClusters(settings->GetNumberOfClusters());
-  segmentation->SetClusteringMethod(settings->GetClusteringMethod());
-  segmentation->SetNumberOfSegments(settings->GetNumberOfSegments());
-  segmentation->SetH(settings->GetH());
-  segmentation->SetNumberOfRefinementIterations(settings->GetNumberOfRefinementIterations());
-  segmentation->SetVertexTreeMemoryLimit(settings->GetVertexTreeMemoryLimit());
-  segmentation->SetAlternativeGroupings(settings->GetAlternativeGroupings());
+  segmentation->SetSettings(settings);
 
   // Under mpirun every process reads its share of the poses; process 0 reports and writes.
   const int processes = NumberOfProcesses();
@@ -295,7 +174,7 @@ int RunStreamedSegment(const CommandLine& commandLine)
     (processes > 1 ? " over " + std::to_string(processes) + " processes" : std::string()));
   const double segmentSeconds = RunStage(segmentation, "streamed segmentation");
   Progress("  per-pose stages: " + std::to_string(segmentation->GetPoseStageSeconds()) + " s");
-  const bool faithful = settings->GetMethod() == vtkAnimSegSegmentation::FAITHFUL;
+  const bool faithful = settings.Method == animseg::SegmentationMethod::Faithful;
   if (!faithful)
   {
     Progress("  statistics and trajectories passes: " +
@@ -379,7 +258,7 @@ int RunSegment(const Arguments& arguments)
     return RunStreamedSegment(commandLine);
   }
   vtkNew<vtkAnimSegSegmentation> segmentation;
-  ConfigureSegmentation(commandLine, segmentation);
+  segmentation->SetSettings(SegmentationSettings(commandLine));
   CheckSegmentOutputs(commandLine, "series");
 
   vtkSmartPointer<vtkAnimSegSequenceReader> reader = OpenAnimation(commandLine);

@@ -1,5 +1,6 @@
 // animseg view: the interactive viewer of a segmentation.
 #include "CliInput.h"
+#include "CliMethodSettings.h"
 #include "CliOutputs.h"
 #include "CliSupport.h"
 #include "Commands.h"
@@ -32,7 +33,7 @@ int RunView(const Arguments& arguments)
   }
   ApplyCommonOptions(commandLine);
   vtkNew<vtkAnimSegSegmentation> segmentation;
-  ConfigureSegmentation(commandLine, segmentation);
+  segmentation->SetSettings(SegmentationSettings(commandLine));
   if (commandLine.Has("screenshot"))
   {
     OutputPlan(AnimationInputs(commandLine))

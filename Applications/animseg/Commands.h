@@ -25,10 +25,6 @@ int RunView(const Arguments& arguments);
 int RunRig(const Arguments& arguments);
 int RunSynth(const Arguments& arguments);
 
-class CommandLine;
-/// The segmentation options shared by segment and demo, and their application to the filter.
-void AddSegmentationOptions(CommandLine& commandLine);
-void ConfigureSegmentation(const CommandLine& commandLine, vtkAnimSegSegmentation* segmentation);
 class JsonObject;
 /// The per-stage seconds of a run of the composite segmentation, for JSON reports.
 JsonObject StageTimes(vtkAnimSegSegmentation* segmentation);

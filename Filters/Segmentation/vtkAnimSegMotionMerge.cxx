@@ -7,63 +7,107 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include "animseg/MethodSettings.h"
 #include "animseg/MotionMerge.h"
-#include "animseg/Threads.h"
+#include "animseg/Trajectories.h"
 
-#include <algorithm>
 #include <iterator>
 #include <map>
+#include <string>
 #include <tuple>
 #include <utility>
 
 vtkStandardNewMacro(vtkAnimSegMotionMerge);
 
+namespace
+{
+/// The series' trajectories, stored once per execution (in the points' own precision) when
+/// first needed.
+class SeriesTrajectories
+{
+public:
+  SeriesTrajectories(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, int threads)
+    : Poses(poses)
+    , Rest(rest)
+    , Threads(threads)
+  {
+  }
+  /// The trajectories, stored on the first call.
+  animseg::Status Get(const animseg::Trajectories*& trajectories)
+  {
+    if (!this->Stored)
+    {
+      const animseg::Status status =
+        vtkAnimSegEigen::ToTrajectories(this->Rest, this->Poses, this->Motion, this->Threads);
+      if (!status)
+      {
+        return status;
+      }
+      this->Stored = true;
+    }
+    trajectories = &this->Motion;
+    return animseg::Status::Ok();
+  }
+
+private:
+  const std::vector<vtkPolyData*>& Poses;
+  vtkPolyData* Rest;
+  int Threads;
+  animseg::Trajectories Motion;
+  bool Stored = false;
+};
+
+/// What one execution asks for.
+struct MergeRequest
+{
+  animseg::MethodStages Stages;
+  animseg::Labels Initial; ///< the initial segmentation (single vertices: SingleVertexLabels)
+  bool Refine = false;     ///< refinement on and not a preview
+  int Threads = 1;
+};
+
+/// What the merge trees are built from: they are reused while it does not change.
+struct TreeSource
+{
+  vtkMTimeType InputTime = 0;
+  const vtkPolyData* Rest = nullptr;
+  int NumberOfPoses = 0;
+  bool FromVertices = false;
+  animseg::Labels Initial;
+  std::vector<animseg::MotionMergeCost> Costs;
+  bool WithVertexTrees = false;
+
+  bool operator==(const TreeSource& other) const
+  {
+    return std::tie(this->InputTime, this->Rest, this->NumberOfPoses, this->FromVertices,
+             this->Costs, this->WithVertexTrees) == std::tie(other.InputTime, other.Rest,
+                                                      other.NumberOfPoses, other.FromVertices,
+                                                      other.Costs, other.WithVertexTrees) &&
+      this->Initial.size() == other.Initial.size() && this->Initial == other.Initial;
+  }
+};
+} // namespace
+
 struct vtkAnimSegMotionMerge::vtkInternals
 {
   bool Valid = false;
-  vtkMTimeType InputTime = 0;
-  bool FromVertices = false;
-  int NumberOfPoses = 0;
-  const vtkPolyData* Rest = nullptr;
-  animseg::Labels Initial;
-  int MergeCost = 0;
-  bool WithVertexTrees = false;
-  /// The trees, initial-major (animseg::BuildTreesAndCutAndRefine): per initial segmentation
-  /// (the input's, then single vertices WithVertexTrees), the affine-cost tree then the
-  /// rigid-cost one, as MergeCost selects. Trees.front() is the one a plain cut uses.
+  TreeSource Source;
+  /// The trees, initial-major (animseg::MethodStages::InitialSegmentations, each with every merge
+  /// cost in order). Trees.front() is the one a plain cut uses.
   std::vector<animseg::MotionMergeTree> Trees;
 
-  /// A refined result of the cached trees (RefineResult), remembered so that returning to a
-  /// count already visited (a viewer's slider going back and forth) costs a copy, not a
-  /// refinement. Cleared with the trees; the parameters that change the result are the key.
-  struct RefinedKey
-  {
-    int NumberOfSegments;
-    int Iterations;
-    double TwoStageFactor;
-    double MultiLevelFactor;
-    bool MultiLevelRigidTreesOnly;
-    bool RegroupLastMerge;
-    double SpectralGroupingFactor;
-    bool operator<(const RefinedKey& other) const
-    {
-      return std::tie(this->NumberOfSegments, this->Iterations, this->TwoStageFactor,
-               this->MultiLevelFactor, this->MultiLevelRigidTreesOnly, this->RegroupLastMerge,
-               this->SpectralGroupingFactor) <
-        std::tie(other.NumberOfSegments, other.Iterations, other.TwoStageFactor,
-          other.MultiLevelFactor, other.MultiLevelRigidTreesOnly, other.RegroupLastMerge,
-          other.SpectralGroupingFactor);
-    }
-  };
+  /// A refined result of the cached trees, remembered so that returning to a count already
+  /// visited (a viewer's slider going back and forth) costs a copy, not a refinement. Cleared
+  /// with the trees; the count and the refinement's parameters are the key.
+  using RefinedKey = std::tuple<int, int, double, double, bool, bool, double>;
   struct RefinedResult
   {
     animseg::Labels Labels;
@@ -72,33 +116,235 @@ struct vtkAnimSegMotionMerge::vtkInternals
   std::map<RefinedKey, RefinedResult> Refined;
   /// Bound on the remembered results (each holds #V labels).
   static constexpr size_t MaximumRefinedResults = 64;
+
+  /// Builds the trees of `source` (and, with refinement, the refined result of `request` with
+  /// them, overlapped: `refined` tells).
+  animseg::Status BuildTrees(const TreeSource& source, const MergeRequest& request,
+    SeriesTrajectories& motion, const animseg::Triangles& triangles, animseg::Labels& labels,
+    animseg::MotionMergeRefineResult& result, bool& refined);
+  /// The result of `request` from the cached trees: remembered (`remembered` tells), refined, or
+  /// their cut.
+  animseg::Status CutTrees(const MergeRequest& request, SeriesTrajectories& motion,
+    const animseg::Triangles& triangles, animseg::Labels& labels,
+    animseg::MotionMergeRefineResult& result, bool& remembered);
+  /// Remembers a refined result of `request`.
+  void Remember(const MergeRequest& request, const animseg::Labels& labels,
+    const animseg::MotionMergeRefineResult& result);
+
+  static RefinedKey KeyOf(const MergeRequest& request)
+  {
+    const animseg::MotionMergeRefineParameters& p = request.Stages.Refinement;
+    return RefinedKey{ request.Stages.NumberOfSegments, p.RefinementIterations, p.TwoStageFactor,
+      p.MultiLevelFactor, p.MultiLevelRigidTreesOnly, p.RegroupLastMerge,
+      p.SpectralGroupingFactor };
+  }
 };
 
+//------------------------------------------------------------------------------
+animseg::Status vtkAnimSegMotionMerge::vtkInternals::BuildTrees(const TreeSource& source,
+  const MergeRequest& request, SeriesTrajectories& motion, const animseg::Triangles& triangles,
+  animseg::Labels& labels, animseg::MotionMergeRefineResult& result, bool& refined)
+{
+  this->Valid = false;
+  this->Refined.clear();
+  this->Trees.clear();
+  const animseg::MethodStages& stages = request.Stages;
+  const std::vector<animseg::Labels> initials =
+    stages.InitialSegmentations(request.Initial, source.NumberOfPoses);
+  const animseg::Trajectories* trajectories = nullptr;
+  animseg::Status status = motion.Get(trajectories);
+  refined = false;
+  if (status && request.Refine)
+  {
+    // Trees and refinement overlapped: a tree's refinements start as soon as it is built.
+    status = animseg::BuildTreesAndCutAndRefine(*trajectories, triangles, initials,
+      stages.MergeCosts, stages.NumberOfSegments, stages.Refinement, this->Trees, labels, result,
+      request.Threads);
+    refined = static_cast<bool>(status);
+  }
+  for (size_t i = 0; i < initials.size() && status && !request.Refine; ++i)
+  {
+    std::vector<animseg::MotionMergeTree> trees;
+    status = animseg::BuildMotionMergeTrees(
+      *trajectories, triangles, initials[i], stages.MergeCosts, trees, request.Threads);
+    std::move(trees.begin(), trees.end(), std::back_inserter(this->Trees));
+  }
+  if (status)
+  {
+    this->Valid = true;
+    this->Source = source;
+  }
+  return status;
+}
 
+//------------------------------------------------------------------------------
+animseg::Status vtkAnimSegMotionMerge::vtkInternals::CutTrees(const MergeRequest& request,
+  SeriesTrajectories& motion, const animseg::Triangles& triangles, animseg::Labels& labels,
+  animseg::MotionMergeRefineResult& result, bool& remembered)
+{
+  const int count = request.Stages.NumberOfSegments;
+  remembered = false;
+  if (!request.Refine)
+  {
+    // The first tree's cut, which reads no trajectories.
+    animseg::MotionMergeRefineParameters cut = request.Stages.Refinement;
+    cut.RefinementIterations = 0;
+    return animseg::CutMergeTrees(this->Trees, animseg::Trajectories(), triangles, count, cut,
+      labels, result, request.Threads);
+  }
+  const auto found = this->Refined.find(KeyOf(request));
+  if (found != this->Refined.end())
+  {
+    remembered = true;
+    labels = found->second.Labels;
+    result = found->second.Result;
+    return animseg::Status::Ok();
+  }
+  const animseg::Trajectories* trajectories = nullptr;
+  animseg::Status status = motion.Get(trajectories);
+  if (status)
+  {
+    status = animseg::CutMergeTrees(this->Trees, *trajectories, triangles, count,
+      request.Stages.Refinement, labels, result, request.Threads);
+  }
+  if (status)
+  {
+    this->Remember(request, labels, result);
+  }
+  return status;
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegMotionMerge::vtkInternals::Remember(const MergeRequest& request,
+  const animseg::Labels& labels, const animseg::MotionMergeRefineResult& result)
+{
+  if (this->Refined.size() >= MaximumRefinedResults)
+  {
+    this->Refined.clear();
+  }
+  this->Refined[KeyOf(request)] = { labels, result };
+}
+
+//------------------------------------------------------------------------------
 vtkAnimSegMotionMerge::vtkAnimSegMotionMerge()
   : Internals(new vtkInternals)
 {
   this->UseRestPosePort();
   this->SetInputArrayName("SegmentId");
   this->SetSegmentArrayName("SegmentId");
+  const animseg::MethodSettings defaults;
+  this->NumberOfSegments =
+    defaults.NumberOfSegments.value_or(animseg::MethodSettings::DefaultNumberOfSegments);
+  this->StartFromVertices = !defaults.UsePoseStage;
+  this->NumberOfRefinementIterations = defaults.NumberOfRefinementIterations;
+  this->VertexTreeMemoryLimit = defaults.VertexTreeMemoryLimit;
+  this->AlternativeGroupings = defaults.AlternativeGroupings;
 }
 
+//------------------------------------------------------------------------------
 vtkAnimSegMotionMerge::~vtkAnimSegMotionMerge()
 {
   this->SetInputArrayName(nullptr);
   this->SetSegmentArrayName(nullptr);
 }
 
+//------------------------------------------------------------------------------
 int vtkAnimSegMotionMerge::GetNumberOfInitialSegments() const
 {
   return this->Internals->Valid ? this->Internals->Trees.front().MaximumNumberOfSegments() : 0;
 }
 
+//------------------------------------------------------------------------------
 int vtkAnimSegMotionMerge::GetMinimumNumberOfSegments() const
 {
   return this->Internals->Valid ? this->Internals->Trees.front().MinimumNumberOfSegments() : 0;
 }
 
+//------------------------------------------------------------------------------
+namespace
+{
+/// The initial segmentation: single vertices, or the array `name` of the first pose.
+animseg::Status ReadInitialSegmentation(
+  vtkPolyData* first, bool fromVertices, const char* name, animseg::Labels& initial)
+{
+  const vtkIdType n = first->GetNumberOfPoints();
+  if (fromVertices)
+  {
+    initial = animseg::SingleVertexLabels(static_cast<int>(n));
+    return animseg::Status::Ok();
+  }
+  vtkDataArray* array = name ? first->GetPointData()->GetArray(name) : nullptr;
+  if (!array)
+  {
+    return animseg::Status::Error(std::string("the first pose has no point array '") +
+      (name ? name : "") +
+      "' with the initial segmentation (run the over-segmentation first, or turn "
+      "StartFromVertices on)");
+  }
+  if (array->GetNumberOfTuples() != n)
+  {
+    return animseg::Status::Error("the initial segmentation '" + std::string(name) + "' has " +
+      std::to_string(array->GetNumberOfTuples()) + " values but the poses have " +
+      std::to_string(n) + " points");
+  }
+  std::string error;
+  if (!AnimSegLabelArrays::ToLabels(array, first, 0, name, initial, error))
+  {
+    return animseg::Status::Error(error);
+  }
+  return animseg::Status::Ok();
+}
+
+/// The Default method's settings that this filter holds.
+animseg::MethodSettings MergeSettings(
+  int segments, bool fromVertices, int iterations, double limit, bool alternatives)
+{
+  animseg::MethodSettings settings;
+  settings.Method = animseg::SegmentationMethod::Default;
+  settings.NumberOfSegments = segments;
+  settings.UsePoseStage = !fromVertices;
+  settings.NumberOfRefinementIterations = iterations;
+  settings.VertexTreeMemoryLimit = limit;
+  settings.AlternativeGroupings = alternatives;
+  return settings;
+}
+
+/// Adds a one-tuple field-data array.
+template <typename Array, typename Value>
+void AddFieldValue(vtkFieldData* fields, const char* name, Value value)
+{
+  vtkNew<Array> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fields->AddArray(array);
+}
+
+/// The segment array on every pose (one array object) and the field data of the result.
+void WriteResult(vtkMultiBlockDataSet* output, const char* arrayName,
+  const animseg::Labels& labels, int count, const animseg::MotionMergeRefineResult& result,
+  bool refined)
+{
+  vtkSmartPointer<vtkIntArray> segments = vtkAnimSegEigen::ToIntArray(labels, arrayName);
+  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(output))
+  {
+    pose->GetPointData()->AddArray(segments);
+  }
+  vtkFieldData* fields = output->GetFieldData();
+  AddFieldValue<vtkIntArray>(fields, "NumberOfSegments", count);
+  AddFieldValue<vtkDoubleArray>(fields, "MotionMergeResidual", result.Error);
+  if (refined)
+  {
+    // Which variant the refined result came from.
+    AddFieldValue<vtkIntArray>(fields, "MotionMergeUsedTwoStage", result.UsedTwoStage ? 1 : 0);
+    AddFieldValue<vtkIntArray>(
+      fields, "MotionMergeUsedRegrouping", result.UsedRegrouping ? 1 : 0);
+    AddFieldValue<vtkIntArray>(
+      fields, "MotionMergeUsedSpectralGrouping", result.UsedSpectralGrouping ? 1 : 0);
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 int vtkAnimSegMotionMerge::ExecuteSeries(
   const std::vector<vtkPolyData*>& poses, vtkPolyData* rest, vtkMultiBlockDataSet* output)
 {
@@ -107,235 +353,75 @@ int vtkAnimSegMotionMerge::ExecuteSeries(
     vtkErrorMacro(<< "SegmentArrayName is empty");
     return 0;
   }
-  const vtkIdType n = poses[0]->GetNumberOfPoints();
-  animseg::Labels initial;
-  if (this->StartFromVertices)
+  MergeRequest request;
+  animseg::Status status = animseg::ResolveMethodSettings(
+    MergeSettings(this->NumberOfSegments, this->StartFromVertices,
+      this->NumberOfRefinementIterations, this->VertexTreeMemoryLimit,
+      this->AlternativeGroupings),
+    request.Stages);
+  if (status)
   {
-    initial = animseg::SingleVertexLabels(static_cast<int>(n));
+    status = ReadInitialSegmentation(
+      poses[0], this->StartFromVertices, this->InputArrayName, request.Initial);
   }
-  else
+  if (!status)
   {
-    vtkDataArray* array = this->InputArrayName
-      ? poses[0]->GetPointData()->GetArray(this->InputArrayName)
-      : nullptr;
-    if (!array)
-    {
-      vtkErrorMacro(<< "the first pose has no point array '"
-                    << (this->InputArrayName ? this->InputArrayName : "")
-                    << "' with the initial segmentation (run the over-segmentation first, or "
-                       "turn StartFromVertices on)");
-      return 0;
-    }
-    if (array->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro(<< "the initial segmentation '" << this->InputArrayName << "' has "
-                    << array->GetNumberOfTuples() << " values but the poses have " << n
-                    << " points");
-      return 0;
-    }
-    std::string error;
-    if (!AnimSegLabelArrays::ToLabels(array, poses[0], 0, this->InputArrayName, initial, error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
+    vtkErrorMacro(<< status.Message());
+    return 0;
   }
-
-  vtkInternals& cache = *this->Internals;
-  const vtkMTimeType inputTime = vtkAnimSegPoseSeries::GetModificationTime(poses, rest);
-  // The trajectories, stored once per execution (in the points' own precision) when needed.
-  animseg::Trajectories trajectories;
-  bool stored = false;
-  auto storeTrajectories = [&]() {
-    if (stored)
-    {
-      return animseg::Status::Ok();
-    }
-    const animseg::Status status = vtkAnimSegEigen::ToTrajectories(
-      rest, poses, trajectories, this->GetResolvedNumberOfThreads());
-    stored = static_cast<bool>(status);
-    return status;
-  };
-  animseg::MotionMergeRefineParameters parameters;
-  parameters.RefinementIterations = this->MaximumNumberOfRefinementIterations;
-  parameters.TwoStageFactor = this->TwoStageFactor;
-  parameters.MultiLevelFactor = this->MultiLevelFactor;
-  parameters.MultiLevelRigidTreesOnly = this->MultiLevelRigidTreesOnly;
-  parameters.RegroupLastMerge = this->RegroupLastMerge;
-  parameters.SpectralGroupingFactor = this->SpectralGroupingFactor;
+  request.Refine = request.Stages.Refinement.RefinementIterations > 0 && !this->Preview;
+  request.Threads = this->GetResolvedNumberOfThreads();
+  const int n = static_cast<int>(request.Initial.size());
+  const int k = static_cast<int>(poses.size());
+  const TreeSource source{ vtkAnimSegPoseSeries::GetModificationTime(poses, rest), rest, k,
+    this->StartFromVertices, request.Initial, request.Stages.MergeCosts,
+    request.Stages.UsesVertexTrees(n, k) };
+  SeriesTrajectories motion(poses, rest, request.Threads);
+  const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
   animseg::Labels labels;
   animseg::MotionMergeRefineResult result;
-  bool refined = false; // by the tree build itself (BuildTreesAndCutAndRefine)
-  const bool withVertexTrees = !this->StartFromVertices &&
-    animseg::VertexTreesFit(
-      static_cast<int>(n), static_cast<int>(poses.size()), this->VertexTreeMemoryLimit);
-  const bool reuse = cache.Valid && cache.InputTime == inputTime &&
-    cache.FromVertices == this->StartFromVertices &&
-    cache.NumberOfPoses == static_cast<int>(poses.size()) && cache.Rest == rest &&
-    cache.Initial.size() == initial.size() && cache.Initial == initial &&
-    cache.MergeCost == this->MergeCost && cache.WithVertexTrees == withVertexTrees;
-  if (!reuse)
+  vtkInternals& cache = *this->Internals;
+  bool refined = false; // by the tree build itself
+  if (!cache.Valid || !(cache.Source == source))
   {
-    cache.Valid = false;
-    cache.Refined.clear();
-    const int count = static_cast<int>(poses.size());
-    const int threads = this->GetResolvedNumberOfThreads();
-    const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(poses[0]);
-    std::vector<animseg::MotionMergeCost> costs;
-    if (this->MergeCost != RIGID)
+    status = cache.BuildTrees(source, request, motion, triangles, labels, result, refined);
+    this->TreeBuildCount += status ? 1 : 0;
+    if (refined)
     {
-      costs.push_back(animseg::MotionMergeCost::Affine);
+      cache.Remember(request, labels, result);
     }
-    if (this->MergeCost != AFFINE)
-    {
-      costs.push_back(animseg::MotionMergeCost::Rigid);
-    }
-    std::vector<animseg::Labels> initials{ initial };
-    if (withVertexTrees)
-    {
-      initials.push_back(animseg::SingleVertexLabels(static_cast<int>(n)));
-    }
-    animseg::Status status = storeTrajectories();
-    this->UpdateProgress(0.2);
-    cache.Trees.clear();
-    if (status && this->RefineResult)
-    {
-      // Trees and refinement overlapped: a tree's refinements start as soon as it is built.
-      status = animseg::BuildTreesAndCutAndRefine(trajectories, triangles, initials, costs,
-        this->NumberOfSegments, parameters, cache.Trees, labels, result, threads);
-      refined = static_cast<bool>(status);
-    }
-    else
-    {
-      for (size_t i = 0; i < initials.size() && status; ++i)
-      {
-        std::vector<animseg::MotionMergeTree> trees;
-        status = animseg::BuildMotionMergeTrees(
-          trajectories, triangles, initials[i], costs, trees, threads);
-        std::move(trees.begin(), trees.end(), std::back_inserter(cache.Trees));
-      }
-    }
-    if (!status)
-    {
-      vtkErrorMacro(<< status.Message());
-      return 0;
-    }
-    cache.Valid = true;
-    cache.InputTime = inputTime;
-    cache.FromVertices = this->StartFromVertices;
-    cache.NumberOfPoses = count;
-    cache.Rest = rest;
-    cache.Initial = initial;
-    cache.MergeCost = this->MergeCost;
-    cache.WithVertexTrees = withVertexTrees;
-    ++this->TreeBuildCount;
   }
   this->UpdateProgress(0.9);
-
-  double residual = 0.0;
-  const vtkInternals::RefinedKey key{ this->NumberOfSegments,
-    this->MaximumNumberOfRefinementIterations, this->TwoStageFactor, this->MultiLevelFactor,
-    this->MultiLevelRigidTreesOnly, this->RegroupLastMerge, this->SpectralGroupingFactor };
-  const auto remembered = this->RefineResult ? cache.Refined.find(key) : cache.Refined.end();
-  if (remembered != cache.Refined.end())
+  bool remembered = false;
+  if (status && !refined)
   {
-    labels = remembered->second.Labels;
-    result = remembered->second.Result;
-    residual = result.Error;
-    ++this->RememberedResultCount;
+    status = cache.CutTrees(request, motion, triangles, labels, result, remembered);
   }
-  else if (this->RefineResult)
+  if (!status)
   {
-    animseg::Status status = refined ? animseg::Status::Ok() : storeTrajectories();
-    if (status && !refined)
-    {
-      std::vector<const animseg::MotionMergeTree*> trees;
-      for (const animseg::MotionMergeTree& tree : cache.Trees)
-      {
-        trees.push_back(&tree);
-      }
-      status = animseg::CutAndRefine(trees, trajectories, vtkAnimSegEigen::ToTriangles(poses[0]),
-        this->NumberOfSegments, parameters, labels, result, this->GetResolvedNumberOfThreads());
-    }
-    if (!status)
-    {
-      vtkErrorMacro(<< status.Message());
-      return 0;
-    }
-    residual = result.Error;
-    if (cache.Refined.size() >= vtkInternals::MaximumRefinedResults)
-    {
-      cache.Refined.clear();
-    }
-    cache.Refined[key] = { labels, result };
+    vtkErrorMacro(<< status.Message());
+    return 0;
   }
-  else
-  {
-    const animseg::MotionMergeTree& tree = cache.Trees.front();
-    const animseg::Status status = tree.Cut(this->NumberOfSegments, labels);
-    if (!status)
-    {
-      vtkErrorMacro(<< status.Message());
-      return 0;
-    }
-    residual = tree.TotalResidual(this->NumberOfSegments);
-  }
-  vtkSmartPointer<vtkIntArray> segments =
-    vtkAnimSegEigen::ToIntArray(labels, this->SegmentArrayName);
-  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(output))
-  {
-    pose->GetPointData()->AddArray(segments);
-  }
-  vtkNew<vtkIntArray> count;
-  count->SetName("NumberOfSegments");
-  count->InsertNextValue(this->NumberOfSegments);
-  output->GetFieldData()->AddArray(count);
-  vtkNew<vtkDoubleArray> residualArray;
-  residualArray->SetName("MotionMergeResidual");
-  residualArray->InsertNextValue(residual);
-  output->GetFieldData()->AddArray(residualArray);
-  if (this->RefineResult)
-  {
-    // Which variant the refined result came from.
-    const std::pair<const char*, bool> flags[] = {
-      { "MotionMergeUsedTwoStage", result.UsedTwoStage },
-      { "MotionMergeUsedRegrouping", result.UsedRegrouping },
-      { "MotionMergeUsedSpectralGrouping", result.UsedSpectralGrouping },
-    };
-    for (const auto& [name, used] : flags)
-    {
-      vtkNew<vtkIntArray> flag;
-      flag->SetName(name);
-      flag->InsertNextValue(used ? 1 : 0);
-      output->GetFieldData()->AddArray(flag);
-    }
-  }
+  this->RememberedResultCount += remembered ? 1 : 0;
+  WriteResult(output, this->SegmentArrayName, labels, request.Stages.NumberOfSegments, result,
+    request.Refine);
   return 1;
 }
 
+//------------------------------------------------------------------------------
 void vtkAnimSegMotionMerge::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "StartFromVertices: " << (this->StartFromVertices ? "On" : "Off") << "\n";
+  os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
+  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
+  os << indent << "AlternativeGroupings: " << (this->AlternativeGroupings ? "On" : "Off") << "\n";
+  os << indent << "Preview: " << (this->Preview ? "On" : "Off") << "\n";
   os << indent << "InputArrayName: " << (this->InputArrayName ? this->InputArrayName : "(none)")
      << "\n";
   os << indent
      << "SegmentArrayName: " << (this->SegmentArrayName ? this->SegmentArrayName : "(none)")
-     << "\n";
-  os << indent << "RefineResult: " << (this->RefineResult ? "On" : "Off") << "\n";
-  os << indent << "MaximumNumberOfRefinementIterations: "
-     << this->MaximumNumberOfRefinementIterations << "\n";
-  os << indent << "TwoStageFactor: " << this->TwoStageFactor << "\n";
-  os << indent << "MultiLevelFactor: " << this->MultiLevelFactor << "\n";
-  os << indent << "MultiLevelRigidTreesOnly: " << this->MultiLevelRigidTreesOnly << "\n";
-  os << indent << "RegroupLastMerge: " << this->RegroupLastMerge << "\n";
-  os << indent << "SpectralGroupingFactor: " << this->SpectralGroupingFactor << "\n";
-  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
-  os << indent << "MergeCost: "
-     << (this->MergeCost == RIGID ? "Rigid"
-           : this->MergeCost == AFFINE_AND_RIGID ? "AffineAndRigid"
-                                                 : "Affine")
      << "\n";
   os << indent << "TreeBuildCount: " << this->TreeBuildCount << "\n";
   os << indent << "RememberedResultCount: " << this->RememberedResultCount << "\n";

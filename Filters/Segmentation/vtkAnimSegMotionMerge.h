@@ -1,7 +1,8 @@
 /**
  * @class   vtkAnimSegMotionMerge
- * @brief   Greedy bottom-up merging of adjacent segments by the least-squares affine-fit error of
- *          their vertex trajectories, to exactly NumberOfSegments segments.
+ * @brief   The Default method's last stage: greedy bottom-up merging of adjacent segments by the
+ *          least-squares fit error of their vertex trajectories, cut at exactly NumberOfSegments
+ *          segments and boundary-refined.
  *
  * Input: a pose series whose first pose carries an integer point array with the initial
  * segmentation (InputArrayName, default "SegmentId", e.g. from vtkAnimSegOverSegmentation), and a
@@ -9,24 +10,35 @@
  * needed: every vertex starts as its own segment (for small meshes: about 5 kB of statistics per
  * vertex for 48 poses, ~210 MB for 42k vertices).
  *
- * Each step merges the adjacent pair of segments whose union increases the total residual of
- * the per-segment, per-pose affine fits (rest pose → every pose of the series) the least; see
- * animseg/MotionMerge.h. The whole merge tree is kept: when only NumberOfSegments changes, the
- * filter re-targets by cutting the cached tree (O(#V)) without re-running the merges. The cache is
- * keyed on the modification times of the input series, its poses and the rest pose, the
- * StartFromVertices flag, the values of the initial segmentation, the MergeCost and whether the
- * trees from single vertices are built (VertexTreeMemoryLimit). With RefineResult, the
- * refined results of the cached trees are remembered too (the last 64 counts and refinement
- * settings), so that going back to a count already visited costs a copy, not a refinement.
+ * Each merge joins the adjacent pair of segments whose union increases the total residual of the
+ * per-segment, per-pose fits (rest pose -> every pose of the series) the least; see
+ * animseg/MotionMerge.h. The settings are the Default method's (animseg::MethodSettings, with the
+ * same defaults), resolved by animseg::ResolveMethodSettings: with refinement the trees of the
+ * affine and the rigid cost, from the input segmentation and, within VertexTreeMemoryLimit, from
+ * single vertices too, each cut and refined in several variants (animseg::CutMergeTrees), the
+ * lowest exact affine error kept; without refinement the affine tree's cut. So
+ * vtkAnimSegPoseFeature (RotationVector) -> vtkAnimSegPoseClustering (20 clusters on
+ * RotationVector) -> vtkAnimSegOverSegmentation -> this filter gives vtkAnimSegSegmentation's
+ * Default result.
+ *
+ * The merge trees are kept: when only NumberOfSegments (or AlternativeGroupings, Preview)
+ * changes, the filter cuts and refines the cached trees without re-running the merges. The cache
+ * is keyed on the modification times of the input series, its poses and the rest pose,
+ * StartFromVertices, the values of the initial segmentation, the merge costs and whether trees
+ * from single vertices are built. The refined results of the cached trees are remembered too
+ * (the last 64 counts and settings), so that going back to a count already visited costs a copy.
+ *
+ * The settings are set as given and checked together when the filter executes
+ * (animseg::CheckMethodSettings: one message naming every setting out of range).
  *
  * Output: the copied series with ONE integer array (SegmentArrayName, default "SegmentId"),
- * values 0..N−1 numbered in the order of first appearance by vertex index, shared by all poses;
+ * values 0..N-1 numbered in the order of first appearance by vertex index, shared by all poses;
  * field data "NumberOfSegments" (1 tuple) and "MotionMergeResidual" (the total squared residual
- * of the affine fits of the result; with RefineResult, of the refined result, and also
- * "MotionMergeUsedTwoStage", "MotionMergeUsedRegrouping" and "MotionMergeUsedSpectralGrouping"
- * 0/1). Segments of different mesh components are never merged, so
- * NumberOfSegments below the number of components of the segment adjacency graph is an error, as
- * is a count above the number of initial segments.
+ * of the affine fits of the result) and, when refined, "MotionMergeUsedTwoStage",
+ * "MotionMergeUsedRegrouping" and "MotionMergeUsedSpectralGrouping" (0/1: where the result came
+ * from). Segments of different mesh components are never merged, so NumberOfSegments below the
+ * number of components of the segment adjacency graph is an error, as is a count above the
+ * number of initial segments.
  */
 #ifndef vtkAnimSegMotionMerge_h
 #define vtkAnimSegMotionMerge_h
@@ -44,15 +56,16 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The number of segments of the output, >= 1. Default 10. */
-  vtkSetClampMacro(NumberOfSegments, int, 1, VTK_INT_MAX);
+  /** The number of segments of the output, >= 1. Default 18. */
+  vtkSetMacro(NumberOfSegments, int);
   vtkGetMacro(NumberOfSegments, int);
   ///@}
 
   ///@{
   /**
-   * Start from one segment per vertex instead of the input segmentation (no per-pose stage).
-   * Default off. Memory grows with the vertex count (see the class description).
+   * Start from one segment per vertex instead of the input segmentation (the Default method
+   * without its pose stage). Default off. Memory grows with the vertex count (see the class
+   * description).
    */
   vtkSetMacro(StartFromVertices, bool);
   vtkGetMacro(StartFromVertices, bool);
@@ -61,116 +74,46 @@ public:
 
   ///@{
   /**
-   * Refine the result too (animseg::CutAndRefine): boundary refinement of the cut, and, with
-   * TwoStageFactor > 1, also cut at TwoStageFactor x NumberOfSegments, refine, merge again to
-   * NumberOfSegments and refine, keeping whichever has the lower error. Default off (a pure
-   * merge; chain vtkAnimSegBoundaryRefinement for the one-stage result). On is the default
-   * pipeline's choice: on horse- and elephant-gallop it is the variant that reaches the
-   * reference figures at every count (e.g. elephant, 10 segments: 7.94 one-stage, 7.44 two-stage).
-   * Changing NumberOfSegments still reuses the merge tree; only the refinements re-run.
+   * Rounds of each boundary refinement, in [0, 100000]; 0: the affine-cost tree's cut, unrefined
+   * (a pure merge). Default 10.
    */
-  vtkSetMacro(RefineResult, bool);
-  vtkGetMacro(RefineResult, bool);
-  vtkBooleanMacro(RefineResult, bool);
-  ///@}
-
-  ///@{
-  /** RefineResult: cap on the rounds of each refinement. Default 10. */
-  vtkSetClampMacro(MaximumNumberOfRefinementIterations, int, 0, 100000);
-  vtkGetMacro(MaximumNumberOfRefinementIterations, int);
-  ///@}
-
-  ///@{
-  /** RefineResult: the two-stage factor (<= 1 disables the two-stage variant). Default 2. */
-  vtkSetClampMacro(TwoStageFactor, double, 0.0, 1000.0);
-  vtkGetMacro(TwoStageFactor, double);
+  vtkSetMacro(NumberOfRefinementIterations, int);
+  vtkGetMacro(NumberOfRefinementIterations, int);
   ///@}
 
   ///@{
   /**
-   * RefineResult: the multi-level factor (animseg::MotionMergeRefineParameters::MultiLevelFactor:
-   * cut at MultiLevelFactor x NumberOfSegments, then refine and merge by halves down to
-   * NumberOfSegments; <= 1 disables it). Default 1 (off); the Default preset of
-   * vtkAnimSegSegmentation sets 4.
+   * With refinement: also build the merge trees from single vertices, besides those of the input
+   * segmentation, when their statistics take at most this many MiB per tree
+   * (animseg::VertexTreeStatisticsMiB: 13 (poses + 1) doubles per vertex, about 5 kB at 48 poses,
+   * so 64 admits about 13k vertices). The lowest affine error over all trees is kept (ties: the input
+   * segmentation's), so the result is never worse than without them. 0: never. Ignored with
+   * StartFromVertices. Default 64.
    */
-  vtkSetClampMacro(MultiLevelFactor, double, 0.0, 1000.0);
-  vtkGetMacro(MultiLevelFactor, double);
-  ///@}
-
-  ///@{
-  /**
-   * RefineResult: run the multi-level variant only for the rigid-cost tree(s)
-   * (animseg::MotionMergeRefineParameters::MultiLevelRigidTreesOnly). Default off; the Default
-   * preset of vtkAnimSegSegmentation turns it on with its alternative groupings.
-   */
-  vtkSetMacro(MultiLevelRigidTreesOnly, bool);
-  vtkGetMacro(MultiLevelRigidTreesOnly, bool);
-  vtkBooleanMacro(MultiLevelRigidTreesOnly, bool);
-  ///@}
-
-  ///@{
-  /**
-   * RefineResult: also regroup the last merge of the two-stage and multi-level variants
-   * (animseg::MotionMergeRefineParameters::RegroupLastMerge: whole refined segments exchanged
-   * between the groups while that lowers the affine error, then refined too; the lower error is
-   * kept). Default off; the Default preset of vtkAnimSegSegmentation turns it on.
-   */
-  vtkSetMacro(RegroupLastMerge, bool);
-  vtkGetMacro(RegroupLastMerge, bool);
-  vtkBooleanMacro(RegroupLastMerge, bool);
-  ///@}
-
-  ///@{
-  /**
-   * RefineResult: the spectral grouping factor of the one-stage variant
-   * (animseg::MotionMergeRefineParameters::SpectralGroupingFactor: the tree's cut at
-   * Factor x NumberOfSegments grouped spectrally into NumberOfSegments connected groups, then
-   * refined too; the lower error is kept; <= 1 disables it). Default 1 (off); the Default preset
-   * of vtkAnimSegSegmentation sets 8.
-   */
-  vtkSetClampMacro(SpectralGroupingFactor, double, 0.0, 1000.0);
-  vtkGetMacro(SpectralGroupingFactor, double);
-  ///@}
-
-  ///@{
-  /**
-   * Also build the merge trees (of the same MergeCost) from single vertices, besides those of
-   * the input segmentation, when their statistics take at most this many MiB per tree
-   * (animseg::VertexTreeStatisticsMiB: about 0.85 kB per vertex per pose, e.g. 41 MiB for
-   * 8.4k vertices and 48 poses). With RefineResult every tree is cut and refined and the labels
-   * of lowest affine error are kept (ties: the input segmentation's trees), so the result is
-   * never worse than without them; without RefineResult they are built (for a refined run that
-   * follows) but the cut is the input segmentation's. Default 0: never. The Default preset of
-   * vtkAnimSegSegmentation sets animseg::DefaultPresetVertexTreeMiB (64). Ignored with
-   * StartFromVertices. The merges from single vertices cost time too: on horse-gallop at 18
-   * segments the Default preset's motion merge takes 1.03-1.08 s instead of 0.18-0.21 s.
-   */
-  vtkSetClampMacro(VertexTreeMemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(VertexTreeMemoryLimit, double);
   vtkGetMacro(VertexTreeMemoryLimit, double);
   ///@}
 
-  enum MergeCostType
-  {
-    AFFINE = 0,          ///< merges by the affine-fit residual (animseg::MotionMergeCost::Affine)
-    RIGID = 1,           ///< merges by the rigid-fit residual (animseg::MotionMergeCost::Rigid)
-    AFFINE_AND_RIGID = 2 ///< both trees; RefineResult keeps the lower affine error
-  };
+  ///@{
+  /**
+   * With refinement: also try the regrouped last merge and the spectral grouping of the one-stage
+   * cut, keeping the lowest error, and run the multi-level cuts for the rigid-cost trees only
+   * (animseg::MethodSettings::AlternativeGroupings). Default on.
+   */
+  vtkSetMacro(AlternativeGroupings, bool);
+  vtkGetMacro(AlternativeGroupings, bool);
+  vtkBooleanMacro(AlternativeGroupings, bool);
+  ///@}
 
   ///@{
   /**
-   * The cost the merge tree is built with. AFFINE (default): the increase of the affine-fit
-   * residual, the error the result is judged by. RIGID: the increase of the rigid (rotation +
-   * translation) residual, as the bottom-up baseline; its trees are often better at fine levels.
-   * AFFINE_AND_RIGID: both trees are built and cached (about 3x the build time of one); with
-   * RefineResult on, each is cut and refined and the labels of lower affine error are kept
-   * (ties: the affine tree), which is never worse than either alone. Without RefineResult the
-   * affine tree is cut. The Default preset of vtkAnimSegSegmentation uses AFFINE_AND_RIGID.
+   * Return the cut of the trees without the refinement (the trees are those of the refined
+   * settings, so a refined execution that follows reuses them): a re-cut of milliseconds, for
+   * interactive changes of NumberOfSegments. Default off.
    */
-  vtkSetClampMacro(MergeCost, int, AFFINE, AFFINE_AND_RIGID);
-  vtkGetMacro(MergeCost, int);
-  void SetMergeCostToAffine() { this->SetMergeCost(AFFINE); }
-  void SetMergeCostToRigid() { this->SetMergeCost(RIGID); }
-  void SetMergeCostToAffineAndRigid() { this->SetMergeCost(AFFINE_AND_RIGID); }
+  vtkSetMacro(Preview, bool);
+  vtkGetMacro(Preview, bool);
+  vtkBooleanMacro(Preview, bool);
   ///@}
 
   ///@{
@@ -191,9 +134,9 @@ public:
   int GetMinimumNumberOfSegments() const;
   /// How many times the merge tree was built (re-targeting does not build it).
   vtkGetMacro(TreeBuildCount, int);
-  /// How many executions returned a remembered refined result (RefineResult: the refined
-  /// labels of the last 64 parameter sets of the cached trees are kept, so going back to a
-  /// count already visited does not refine again).
+  /// How many executions returned a remembered refined result (the refined labels of the last
+  /// 64 settings of the cached trees are kept, so going back to a count already visited does not
+  /// refine again).
   vtkGetMacro(RememberedResultCount, int);
 
 protected:
@@ -203,18 +146,14 @@ protected:
   int ExecuteSeries(const std::vector<vtkPolyData*>& poses, vtkPolyData* rest,
     vtkMultiBlockDataSet* output) override;
 
-
-  int NumberOfSegments = 10;
+  // The settings: zero here, the constructor sets them from animseg::MethodSettings (the
+  // Default method's defaults).
+  int NumberOfSegments = 0;
   bool StartFromVertices = false;
-  bool RefineResult = false;
-  int MaximumNumberOfRefinementIterations = 10;
-  double TwoStageFactor = 2.0;
-  double MultiLevelFactor = 1.0;
-  bool MultiLevelRigidTreesOnly = false;
-  bool RegroupLastMerge = false;
-  double SpectralGroupingFactor = 1.0;
+  int NumberOfRefinementIterations = 0;
   double VertexTreeMemoryLimit = 0.0;
-  int MergeCost = AFFINE;
+  bool AlternativeGroupings = false;
+  bool Preview = false;
   char* InputArrayName = nullptr;
   char* SegmentArrayName = nullptr;
   int TreeBuildCount = 0;

@@ -13,9 +13,10 @@
 #include "vtkPolyData.h"
 #include "vtkTrivialProducer.h"
 
-#include "animseg/MotionMerge.h"
+#include "animseg/MethodSettings.h"
 
 #include <chrono>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,15 @@ void OnStageEvent(vtkObject*, unsigned long event, void* clientData, void* callD
 
 struct vtkAnimSegSegmentation::Internals
 {
+  enum Stage : size_t
+  {
+    FeatureStage,
+    ClusteringStage,
+    OverSegmentationStage,
+    CleaningStage,
+    MotionMergeStage
+  };
+
   vtkNew<vtkTrivialProducer> Input;
   vtkNew<vtkTrivialProducer> Rest;
   vtkNew<vtkAnimSegPoseFeature> Feature;
@@ -73,11 +83,11 @@ struct vtkAnimSegSegmentation::Internals
   Internals()
   {
     this->Records.resize(5);
-    this->Watch(0, "feature", this->Feature);
-    this->Watch(1, "clustering", this->Clustering);
-    this->Watch(2, "over-segmentation", this->OverSegmentation);
-    this->Watch(3, "cleaning", this->Cleaning);
-    this->Watch(4, "motion merge", this->MotionMerge); // includes the refinement
+    this->Watch(FeatureStage, "feature", this->Feature);
+    this->Watch(ClusteringStage, "clustering", this->Clustering);
+    this->Watch(OverSegmentationStage, "over-segmentation", this->OverSegmentation);
+    this->Watch(CleaningStage, "cleaning", this->Cleaning);
+    this->Watch(MotionMergeStage, "motion merge", this->MotionMerge); // with the refinement
 
     this->Feature->SetInputConnection(0, this->Input->GetOutputPort());
     this->Clustering->SetInputConnection(0, this->Feature->GetOutputPort());
@@ -104,14 +114,124 @@ struct vtkAnimSegSegmentation::Internals
     algorithm->AddObserver(vtkCommand::EndEvent, command);
     algorithm->AddObserver(vtkCommand::ErrorEvent, command);
   }
+
+  /// The feature, clustering and over-segmentation stages of `stages`.
+  void ConfigurePoseStages(const animseg::MethodStages& stages, int threads);
+  /// The stages after them (cleaning or motion merge), the stages to run selected; returns the
+  /// last one.
+  vtkAlgorithm* ConfigureLastStages(
+    const animseg::MethodStages& stages, vtkAnimSegSegmentation* self);
+  /// Adds stages to those of this execution, their records cleared.
+  void Select(std::initializer_list<size_t> stages);
+  /// The first error of this execution's stages, with the stage's name ("" when none failed).
+  std::string FirstError() const;
+  /// The results of the method after a successful execution.
+  void RecordResults(const animseg::MethodStages& stages, vtkAnimSegSegmentation* self) const;
 };
+
+namespace
+{
+/// The point array of vtkAnimSegPoseFeature that holds a (resolved) feature.
+const char* FeatureArrayName(vtkAnimSegPoseFeature* feature, animseg::ClusteringFeature chosen)
+{
+  switch (chosen)
+  {
+    case animseg::ClusteringFeature::RotationAngle:
+      return feature->GetRotationAngleArrayName();
+    case animseg::ClusteringFeature::Stretch:
+      return feature->GetStretchArrayName();
+    case animseg::ClusteringFeature::Displacement:
+      return feature->GetDisplacementArrayName();
+    default:
+      return feature->GetRotationVectorArrayName();
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkAnimSegSegmentation::Internals::ConfigurePoseStages(
+  const animseg::MethodStages& stages, int threads)
+{
+  const animseg::ClusteringFeature chosen = stages.Feature;
+  this->Feature->SetNumberOfThreads(threads);
+  this->Feature->SetComputeRotationAngle(chosen == animseg::ClusteringFeature::RotationAngle);
+  this->Feature->SetComputeRotationVector(chosen == animseg::ClusteringFeature::RotationVector);
+  this->Feature->SetComputeStretch(chosen == animseg::ClusteringFeature::Stretch);
+  this->Feature->SetComputeDisplacement(chosen == animseg::ClusteringFeature::Displacement);
+  this->Clustering->SetNumberOfThreads(threads);
+  this->Clustering->SetFeatureArrayName(FeatureArrayName(this->Feature, chosen));
+  this->Clustering->SetNumberOfClusters(stages.Clustering.NumberOfClusters);
+  this->Clustering->SetMethod(static_cast<int>(stages.Clustering.Method));
+  this->OverSegmentation->SetNumberOfThreads(threads);
+  this->OverSegmentation->SetMode(static_cast<int>(stages.Mode));
+}
+
+//------------------------------------------------------------------------------
+vtkAlgorithm* vtkAnimSegSegmentation::Internals::ConfigureLastStages(
+  const animseg::MethodStages& stages, vtkAnimSegSegmentation* self)
+{
+  const int threads = self->NumberOfThreads;
+  if (stages.Method == animseg::SegmentationMethod::Faithful)
+  {
+    this->Select({ FeatureStage, ClusteringStage, OverSegmentationStage });
+    if (!stages.Clean)
+    {
+      return this->OverSegmentation;
+    }
+    this->Cleaning->SetNumberOfThreads(threads);
+    this->Cleaning->SetH(stages.H);
+    this->Cleaning->SetTargetNumberOfSegments(stages.NumberOfSegments);
+    this->Select({ CleaningStage });
+    return this->Cleaning;
+  }
+  // The motion merge filter resolves the same settings into its trees, cuts and refinement.
+  if (stages.UsePoseStage)
+  {
+    this->Select({ FeatureStage, ClusteringStage, OverSegmentationStage });
+  }
+  vtkAnimSegMotionMerge* merge = this->MotionMerge;
+  merge->SetInputConnection(0,
+    stages.UsePoseStage ? this->OverSegmentation->GetOutputPort() : this->Input->GetOutputPort());
+  merge->SetNumberOfThreads(threads);
+  merge->SetStartFromVertices(!stages.UsePoseStage);
+  merge->SetNumberOfSegments(stages.NumberOfSegments);
+  merge->SetNumberOfRefinementIterations(self->NumberOfRefinementIterations);
+  merge->SetVertexTreeMemoryLimit(self->VertexTreeMemoryLimit);
+  merge->SetAlternativeGroupings(self->AlternativeGroupings);
+  merge->SetPreview(self->Preview);
+  this->Select({ MotionMergeStage });
+  return merge;
+}
+
+//------------------------------------------------------------------------------
+void vtkAnimSegSegmentation::Internals::Select(std::initializer_list<size_t> stages)
+{
+  for (const size_t index : stages)
+  {
+    this->Records[index].Seconds = 0.0;
+    this->Records[index].Error.clear();
+    this->LastStages.push_back(&this->Records[index]);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegSegmentation::Internals::FirstError() const
+{
+  for (const StageRecord* record : this->LastStages)
+  {
+    if (!record->Error.empty())
+    {
+      return record->Name + ": " + record->Error;
+    }
+  }
+  return std::string();
+}
 
 //------------------------------------------------------------------------------
 vtkAnimSegSegmentation::vtkAnimSegSegmentation()
   : Stages(new Internals)
 {
   this->UseRestPosePort();
-  this->VertexTreeMemoryLimit = animseg::DefaultPresetVertexTreeMiB;
 }
 
 //------------------------------------------------------------------------------
@@ -121,93 +241,27 @@ vtkAnimSegSegmentation::~vtkAnimSegSegmentation() = default;
 int vtkAnimSegSegmentation::ExecuteSeries(
   const std::vector<vtkPolyData*>&, vtkPolyData* rest, vtkMultiBlockDataSet* output)
 {
+  animseg::MethodStages stages;
+  const animseg::Status resolved = animseg::ResolveMethodSettings(this->GetSettings(), stages);
+  if (!resolved)
+  {
+    vtkErrorMacro(<< resolved.Message());
+    return 0;
+  }
   Internals& s = *this->Stages;
   // Hand the caller's objects themselves to the internal pipeline: unchanged input means no
   // re-execution of the per-pose stages.
   s.Input->SetOutput(this->GetInputDataObject(0, 0));
   s.Rest->SetOutput(rest);
-
-  const int threads = this->NumberOfThreads;
-  const bool faithful = this->Method == FAITHFUL;
-  int feature = this->Feature;
-  if (feature == FEATURE_BY_METHOD)
-  {
-    feature = faithful ? ROTATION_ANGLE : ROTATION_VECTOR;
-  }
-  s.Feature->SetNumberOfThreads(threads);
-  s.Feature->SetComputeRotationAngle(feature == ROTATION_ANGLE);
-  s.Feature->SetComputeRotationVector(feature == ROTATION_VECTOR);
-  s.Feature->SetComputeStretch(feature == STRETCH);
-  s.Feature->SetComputeDisplacement(feature == DISPLACEMENT);
-  const char* featureArray = feature == ROTATION_ANGLE ? s.Feature->GetRotationAngleArrayName()
-    : feature == ROTATION_VECTOR                         ? s.Feature->GetRotationVectorArrayName()
-    : feature == STRETCH                                 ? s.Feature->GetStretchArrayName()
-                                                         : s.Feature->GetDisplacementArrayName();
-  s.Clustering->SetNumberOfThreads(threads);
-  s.Clustering->SetFeatureArrayName(featureArray);
-  this->UsedNumberOfClusters = this->NumberOfClusters > 0
-    ? this->NumberOfClusters
-    : DefaultNumberOfClusters(faithful ? FAITHFUL : DEFAULT);
-  s.Clustering->SetNumberOfClusters(this->UsedNumberOfClusters);
-  s.Clustering->SetMethod(this->ClusteringMethod);
-  s.OverSegmentation->SetNumberOfThreads(threads);
-  s.OverSegmentation->SetMode(faithful ? this->OverSegmentationMode
-                                       : (this->OverSegmentationMode == 1 ? 1 : 0));
-
-  vtkAlgorithm* last = nullptr;
-  std::vector<size_t> stages;
-  if (faithful)
-  {
-    stages = { 0, 1, 2 };
-    last = s.OverSegmentation;
-    if (this->OverSegmentationMode != 2)
-    {
-      s.Cleaning->SetNumberOfThreads(threads);
-      s.Cleaning->SetH(this->H);
-      s.Cleaning->SetTargetNumberOfSegments(this->NumberOfSegments);
-      stages.push_back(3);
-      last = s.Cleaning;
-    }
-  }
-  else
-  {
-    if (this->NumberOfSegments < 1)
-    {
-      vtkErrorMacro(<< "the Default method needs NumberOfSegments >= 1");
-      return 0;
-    }
-    if (this->UsePoseStage)
-    {
-      stages = { 0, 1, 2 };
-      s.MotionMerge->SetInputConnection(0, s.OverSegmentation->GetOutputPort());
-    }
-    else
-    {
-      s.MotionMerge->SetInputConnection(0, s.Input->GetOutputPort());
-    }
-    s.MotionMerge->SetStartFromVertices(!this->UsePoseStage);
-    ConfigureDefaultMotionMerge(s.MotionMerge, this->NumberOfSegments,
-      this->NumberOfRefinementIterations, !this->Preview, this->VertexTreeMemoryLimit,
-      this->AlternativeGroupings, threads);
-    stages.push_back(4);
-    last = s.MotionMerge;
-  }
-
   s.LastStages.clear();
-  for (size_t index : stages)
-  {
-    s.Records[index].Seconds = 0.0;
-    s.Records[index].Error.clear();
-    s.LastStages.push_back(&s.Records[index]);
-  }
+  s.ConfigurePoseStages(stages, this->NumberOfThreads);
+  vtkAlgorithm* last = s.ConfigureLastStages(stages, this);
   last->Update();
-  for (StageRecord* record : s.LastStages)
+  const std::string error = s.FirstError();
+  if (!error.empty())
   {
-    if (!record->Error.empty())
-    {
-      vtkErrorMacro(<< record->Name << ": " << record->Error);
-      return 0;
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
   auto* result = vtkMultiBlockDataSet::SafeDownCast(last->GetOutputDataObject(0));
   if (!result || result->GetNumberOfBlocks() == 0)
@@ -216,58 +270,28 @@ int vtkAnimSegSegmentation::ExecuteSeries(
     return 0;
   }
   output->ShallowCopy(result);
-
-  this->NumberOfOverSegments =
-    (faithful || this->UsePoseStage) ? s.OverSegmentation->GetNumberOfSegments() : -1;
-  if (faithful)
-  {
-    const bool cleaned = this->OverSegmentationMode != 2;
-    this->ReachedSegments =
-      cleaned ? s.Cleaning->GetReachedSegments() : s.OverSegmentation->GetNumberOfSegments();
-    this->UsedH = cleaned ? s.Cleaning->GetUsedH() : -1.0;
-  }
-  else
-  {
-    this->ReachedSegments = this->NumberOfSegments;
-    this->UsedH = -1.0;
-  }
+  s.RecordResults(stages, this);
   return 1;
 }
 
 //------------------------------------------------------------------------------
-int vtkAnimSegSegmentation::DefaultNumberOfClusters(int method)
+void vtkAnimSegSegmentation::Internals::RecordResults(
+  const animseg::MethodStages& stages, vtkAnimSegSegmentation* self) const
 {
-  // The paper's setting for its method; the Default preset's measured best (PAPER-NOTES.md).
-  return method == FAITHFUL ? 10 : 20;
-}
-
-//------------------------------------------------------------------------------
-void vtkAnimSegSegmentation::ConfigureDefaultMotionMerge(vtkAnimSegMotionMerge* merge,
-  int numberOfSegments, int refinementIterations, bool refine, double vertexTreeMemoryLimit,
-  bool alternativeGroupings, int numberOfThreads)
-{
-  merge->SetNumberOfThreads(numberOfThreads);
-  merge->SetNumberOfSegments(numberOfSegments);
-  // The merge filter refines its cut itself (animseg::CutAndRefine: the better of "cut N,
-  // refine" and "cut 2N, refine, merge to N, refine"), which beats refining after the merge.
-  merge->SetRefineResult(refine && refinementIterations > 0);
-  // The preset's trees and variants (animseg::DefaultPresetMotionMerge, which the streamed
-  // segmentation runs: the two must agree).
-  const animseg::MotionMergeRefineParameters preset =
-    animseg::DefaultPresetRefineParameters(refinementIterations, alternativeGroupings);
-  merge->SetMaximumNumberOfRefinementIterations(preset.RefinementIterations);
-  merge->SetTwoStageFactor(preset.TwoStageFactor);
-  merge->SetMultiLevelFactor(preset.MultiLevelFactor);
-  merge->SetMultiLevelRigidTreesOnly(preset.MultiLevelRigidTreesOnly);
-  merge->SetRegroupLastMerge(preset.RegroupLastMerge);
-  merge->SetSpectralGroupingFactor(preset.SpectralGroupingFactor);
-  // Both trees also in preview (refine off): the refined result that follows reuses them.
-  const bool bothCosts = animseg::DefaultPresetMergeCosts(refinementIterations).size() == 2;
-  merge->SetMergeCost(bothCosts ? vtkAnimSegMotionMerge::AFFINE_AND_RIGID
-                                : vtkAnimSegMotionMerge::AFFINE);
-  // Trees from single vertices too on small meshes (animseg::DefaultPresetUsesVertexTrees);
-  // also in preview, so that the refined result that follows reuses them.
-  merge->SetVertexTreeMemoryLimit(refinementIterations > 0 ? vertexTreeMemoryLimit : 0.0);
+  self->UsedNumberOfClusters = stages.Clustering.NumberOfClusters;
+  self->NumberOfOverSegments =
+    stages.UsePoseStage ? this->OverSegmentation->GetNumberOfSegments() : -1;
+  if (stages.Method == animseg::SegmentationMethod::Default)
+  {
+    self->ReachedSegments = stages.NumberOfSegments;
+    self->UsedH = -1.0;
+  }
+  else
+  {
+    self->ReachedSegments = stages.Clean ? this->Cleaning->GetReachedSegments()
+                                         : this->OverSegmentation->GetNumberOfSegments();
+    self->UsedH = stages.Clean ? this->Cleaning->GetUsedH() : -1.0;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -300,15 +324,5 @@ double vtkAnimSegSegmentation::GetStageSeconds(int stage)
 void vtkAnimSegSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == FAITHFUL ? "Faithful" : "Default") << "\n";
-  os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
-  os << indent << "ClusteringMethod: " << this->ClusteringMethod << "\n";
-  os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
-  os << indent << "H: " << this->H << "\n";
-  os << indent << "OverSegmentationMode: " << this->OverSegmentationMode << "\n";
-  os << indent << "UsePoseStage: " << this->UsePoseStage << "\n";
-  os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
-  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
-  os << indent << "AlternativeGroupings: " << this->AlternativeGroupings << "\n";
   os << indent << "Preview: " << this->Preview << "\n";
 }

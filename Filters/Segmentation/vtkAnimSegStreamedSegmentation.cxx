@@ -4,7 +4,6 @@
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegPoseStreaming.h"
 #include "vtkAnimSegPoseStreamingExecutive.h"
-#include "vtkAnimSegSegmentation.h"
 
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -13,7 +12,6 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkCommunicator.h"
-#include "vtkDoubleArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
@@ -25,12 +23,12 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "animseg/MeshTopology.h"
+#include "animseg/MethodSettings.h"
 #include "animseg/MotionMerge.h"
 #include "animseg/OverSegmentation.h"
 #include "animseg/P2PCleaning.h"
 #include "animseg/RealTimeSegmentation.h"
 #include "animseg/SegmentGraph.h"
-#include "animseg/Threads.h"
 
 #include <algorithm>
 #include <chrono>
@@ -55,6 +53,15 @@ double SecondsSince(std::chrono::steady_clock::time_point start)
 constexpr int OverSegmentationTag = 7301;
 constexpr int PoseTag = 7302;
 
+/// Passes over the poses: the per-pose stages; for Default also one statistics pass per merge
+/// cost and the trajectories.
+int PassesOf(const animseg::MethodStages& stages)
+{
+  return stages.Method == animseg::SegmentationMethod::Faithful
+    ? 1
+    : 2 + static_cast<int>(stages.MergeCosts.size());
+}
+
 void AddFieldValue(vtkFieldData* fd, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> array;
@@ -67,6 +74,7 @@ void AddFieldValue(vtkFieldData* fd, const char* name, double value)
 
 struct vtkAnimSegStreamedSegmentation::vtkInternals
 {
+  animseg::MethodStages Stages; ///< of this execution (resolved by Begin)
   vtkSmartPointer<vtkMultiProcessController> Controller;
   int Ranks = 1;              ///< processes sharing the poses
   int Rank = 0;               ///< this process
@@ -124,7 +132,6 @@ vtkAnimSegStreamedSegmentation::vtkAnimSegStreamedSegmentation()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
   this->Internals->Controller = vtkMultiProcessController::GetGlobalController();
-  this->VertexTreeMemoryLimit = animseg::DefaultPresetVertexTreeMiB;
 }
 
 //------------------------------------------------------------------------------
@@ -159,6 +166,33 @@ int vtkAnimSegStreamedSegmentation::FillInputPortInformation(int port, vtkInform
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(),
     port == 0 ? "vtkMultiBlockDataSet" : "vtkPolyData");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegStreamedSegmentation::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkAnimSegStreamedSegmentation::GetOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+//------------------------------------------------------------------------------
+int vtkAnimSegStreamedSegmentation::ExecuteSeries(
+  const std::vector<vtkPolyData*>&, vtkPolyData*, vtkMultiBlockDataSet*)
+{
+  vtkErrorMacro(<< "the streamed segmentation runs its passes in RequestData");
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkAnimSegStreamedSegmentation::CheckSettings()
+{
+  return animseg::CheckStreamedMethodSettings(this->GetSettings()).Message();
 }
 
 //------------------------------------------------------------------------------
@@ -212,18 +246,18 @@ int vtkAnimSegStreamedSegmentation::RequestUpdateExtent(
 bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
 {
   vtkInternals& in = *this->Internals;
-  const bool faithful = this->Method == vtkAnimSegSegmentation::FAITHFUL;
-  animseg::PoseClusteringParameters parameters;
-  parameters.Method = this->ClusteringMethod == 1 ? animseg::PoseClusteringMethod::RegionGrowing
-                                                  : animseg::PoseClusteringMethod::TopDown;
-  parameters.NumberOfClusters = this->NumberOfClusters > 0
-    ? this->NumberOfClusters
-    : vtkAnimSegSegmentation::DefaultNumberOfClusters(this->Method);
-  if (!faithful && this->NumberOfSegments < 1)
+  const animseg::MethodSettings settings = this->GetSettings();
+  animseg::Status status = animseg::CheckStreamedMethodSettings(settings);
+  if (status)
   {
-    vtkErrorMacro(<< "the Default method needs NumberOfSegments >= 1");
+    status = animseg::ResolveMethodSettings(settings, in.Stages);
+  }
+  if (!status)
+  {
+    vtkErrorMacro(<< status.Message());
     return false;
   }
+  const bool faithful = in.Stages.Method == animseg::SegmentationMethod::Faithful;
   if (!rest || rest->GetNumberOfPoints() == 0 || rest->GetNumberOfPolys() == 0)
   {
     vtkErrorMacro(<< "the rest pose (input port 1) is missing or has no triangles");
@@ -231,9 +265,8 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
   }
   in.RestPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
   in.Faces = vtkAnimSegEigen::ToTriangles(rest);
-  animseg::Status status = in.Stream.Initialize(in.RestPoints, in.Faces,
-    faithful ? animseg::RealTimeFeature::RotationAngle : animseg::RealTimeFeature::RotationVector,
-    parameters);
+  status = in.Stream.Initialize(in.RestPoints, in.Faces,
+    animseg::StreamedFeature(in.Stages.Feature), in.Stages.Clustering);
   if (!status)
   {
     vtkErrorMacro(<< "rest pose: " << status.Message());
@@ -241,12 +274,13 @@ bool vtkAnimSegStreamedSegmentation::Begin(vtkPolyData* rest)
   }
   // Only the p2p-cleaning reads each pose's clusters; the motion merge reads the trajectories.
   in.Stream.SetKeepPoseClusters(faithful);
-  in.Threads = animseg::ResolveThreadCount(this->NumberOfThreads);
+  in.Threads = this->GetResolvedNumberOfThreads();
   in.ResetLoop();
   this->NumberOfPosesDone = 0;
   this->PoseStageSeconds = 0.0;
   this->LaterPassesSeconds = 0.0;
   this->FinalStageSeconds = 0.0;
+  this->UsedNumberOfClusters = in.Stages.Clustering.NumberOfClusters;
   return true;
 }
 
@@ -320,7 +354,7 @@ void vtkAnimSegStreamedSegmentation::GatherPoses(vtkPolyData* rest)
 {
   vtkInternals& in = *this->Internals;
   vtkMultiProcessController* controller = in.Controller;
-  const bool faithful = this->Method == vtkAnimSegSegmentation::FAITHFUL;
+  const bool faithful = in.Stages.Method == animseg::SegmentationMethod::Faithful;
   const vtkIdType n = rest->GetNumberOfPoints();
   const int count = static_cast<int>(in.Times.size());
   in.GatheredClusters.clear();
@@ -427,8 +461,7 @@ bool vtkAnimSegStreamedSegmentation::EndPass(vtkPolyData* rest)
 {
   vtkInternals& in = *this->Internals;
   const bool parallel = in.Ranks > 1;
-  const std::vector<animseg::MotionMergeCost> costs =
-    animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations);
+  const std::vector<animseg::MotionMergeCost>& costs = in.Stages.MergeCosts;
   animseg::Status status = animseg::Status::Ok();
   if (in.Pass == 0)
   {
@@ -502,7 +535,7 @@ void vtkAnimSegStreamedSegmentation::BroadcastResult()
 bool vtkAnimSegStreamedSegmentation::Finish(vtkPolyData* rest, vtkPolyData* output)
 {
   vtkInternals& in = *this->Internals;
-  const bool faithful = this->Method == vtkAnimSegSegmentation::FAITHFUL;
+  const bool faithful = in.Stages.Method == animseg::SegmentationMethod::Faithful;
   if (!faithful)
   {
     this->LaterPassesSeconds += SecondsSince(in.PassStart);
@@ -567,56 +600,69 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
   vtkInternals& in = *this->Internals;
   const animseg::Labels& segments = in.OverSegments;
   this->NumberOfOverSegments = segments.size() == 0 ? 0 : segments.maxCoeff() + 1;
-  if (this->Method == vtkAnimSegSegmentation::FAITHFUL)
+  return in.Stages.Method == animseg::SegmentationMethod::Faithful ? this->CleanOnThisProcess()
+                                                                   : this->MergeOnThisProcess();
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegStreamedSegmentation::CleanOnThisProcess()
+{
+  vtkInternals& in = *this->Internals;
+  const animseg::MethodStages& stages = in.Stages;
+  animseg::SegmentGraph graph;
+  animseg::Status status = animseg::BuildSegmentGraph(in.Stream.Adjacency(),
+    in.Ranks > 1 ? in.GatheredClusters : in.Stream.AllPoseClusters(), in.OverSegments,
+    animseg::VertexAreas(in.RestPoints, in.Faces), graph, in.Threads);
+  in.GatheredClusters.clear();
+  animseg::CleaningResult result;
+  animseg::TargetSolution solution;
+  if (status)
   {
-    animseg::SegmentGraph graph;
-    animseg::Status status = animseg::BuildSegmentGraph(in.Stream.Adjacency(),
-      in.Ranks > 1 ? in.GatheredClusters : in.Stream.AllPoseClusters(), segments,
-      animseg::VertexAreas(in.RestPoints, in.Faces), graph, in.Threads);
-    in.GatheredClusters.clear();
-    animseg::CleaningResult result;
-    animseg::TargetSolution solution;
-    if (status)
-    {
-      status = animseg::CleanToTarget(
-        graph, this->NumberOfSegments, this->H, result, solution, nullptr, in.Threads);
-    }
-    if (!status)
-    {
-      vtkErrorMacro(<< "cleaning: " << status.Message());
-      return false;
-    }
-    if (!solution.Exact)
-    {
-      vtkWarningMacro(<< "no value of h gives exactly " << this->NumberOfSegments
-                      << " segments (the over-segmentation has " << graph.NumberOfSegments
-                      << "); using the nearest reachable count, " << solution.Reached
-                      << " segments at h = " << solution.H);
-    }
-    this->UsedH = solution.H;
-    this->ReachedSegments = result.NumberOfSegments;
-    in.Result = result.VertexLabels;
-    return true;
+    status = animseg::CleanToTarget(
+      graph, stages.NumberOfSegments, stages.H, result, solution, nullptr, in.Threads);
   }
-  // The Default method's merge stage (the one vtkAnimSegSegmentation's pipeline runs). On
-  // small meshes the preset's trees from single vertices too, from the stored trajectories (no
-  // further pass over the poses: VertexTreeMemoryLimit bounds their statistics).
+  if (!status)
+  {
+    vtkErrorMacro(<< "cleaning: " << status.Message());
+    return false;
+  }
+  if (!solution.Exact)
+  {
+    vtkWarningMacro(<< "no value of h gives exactly " << stages.NumberOfSegments
+                    << " segments (the over-segmentation has " << graph.NumberOfSegments
+                    << "); using the nearest reachable count, " << solution.Reached
+                    << " segments at h = " << solution.H);
+  }
+  this->UsedH = solution.H;
+  this->ReachedSegments = result.NumberOfSegments;
+  in.Result = result.VertexLabels;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkAnimSegStreamedSegmentation::MergeOnThisProcess()
+{
+  // The over-segmentation's trees come from the statistics passes; the trees of the further
+  // initial segmentations (single vertices on small meshes) from the stored trajectories, with
+  // no further pass over the poses (VertexTreeMemoryLimit bounds their statistics).
+  vtkInternals& in = *this->Internals;
+  const animseg::MethodStages& stages = in.Stages;
+  const std::vector<animseg::Labels> initials =
+    stages.InitialSegmentations(in.OverSegments, in.Motion.NumberOfFrames());
   animseg::Status status = animseg::Status::Ok();
-  const int n = static_cast<int>(segments.size());
-  if (animseg::DefaultPresetUsesVertexTrees(n, in.Motion.NumberOfFrames(),
-        this->NumberOfRefinementIterations, this->VertexTreeMemoryLimit))
+  for (size_t i = 1; i < initials.size() && status; ++i)
   {
     std::vector<animseg::MotionMergeTree> trees;
-    status = animseg::BuildMotionMergeTrees(in.Motion, in.Faces, animseg::SingleVertexLabels(n),
-      animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations), trees, in.Threads);
+    status = animseg::BuildMotionMergeTrees(
+      in.Motion, in.Faces, initials[i], stages.MergeCosts, trees, in.Threads);
     std::move(trees.begin(), trees.end(), std::back_inserter(in.Trees));
   }
   animseg::Labels labels;
+  animseg::MotionMergeRefineResult result;
   if (status)
   {
-    status = animseg::DefaultPresetCutAndRefine(in.Trees, in.Motion, in.Faces,
-      this->NumberOfSegments, this->NumberOfRefinementIterations, labels, in.Threads,
-      this->AlternativeGroupings);
+    status = animseg::CutMergeTrees(in.Trees, in.Motion, in.Faces, stages.NumberOfSegments,
+      stages.Refinement, labels, result, in.Threads);
   }
   in.Motion = animseg::Trajectories();
   in.Trees.clear();
@@ -627,7 +673,7 @@ bool vtkAnimSegStreamedSegmentation::SegmentOnThisProcess()
   }
   in.Result = labels;
   this->UsedH = -1.0;
-  this->ReachedSegments = this->NumberOfSegments;
+  this->ReachedSegments = stages.NumberOfSegments;
   return true;
 }
 
@@ -652,7 +698,7 @@ bool vtkAnimSegStreamedSegmentation::TakePose(vtkDataObject* input, int index)
     in.Waiting.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
     in.WaitingNames.push_back(vtkAnimSegPoseSeries::DescribePose(pose, index));
   }
-  else if (in.Pass < this->GetNumberOfPasses() - 1)
+  else if (in.Pass < PassesOf(in.Stages) - 1)
   {
     status = in.Leaves.AddFrame(index, vtkAnimSegEigen::ToPoints(pose->GetPoints()), in.LeafBuffer);
   }
@@ -731,7 +777,7 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
     {
       return fail();
     }
-    const int passes = this->GetNumberOfPasses();
+    const int passes = PassesOf(in.Stages);
     this->UpdateProgress(static_cast<double>(in.Pass * own + in.NextOwn + 1) /
       static_cast<double>(passes * own + 1));
   }
@@ -747,7 +793,7 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
     this->EndLoop(request);
     return 0;
   }
-  if (in.Pass + 1 < this->GetNumberOfPasses())
+  if (in.Pass + 1 < PassesOf(in.Stages))
   {
     // The next pass over the poses (collective with several processes).
     if (!this->AgreeOnSuccess(this->EndPass(rest)))
@@ -769,11 +815,12 @@ int vtkAnimSegStreamedSegmentation::RequestData(vtkInformation* request,
 //------------------------------------------------------------------------------
 int vtkAnimSegStreamedSegmentation::GetNumberOfPasses()
 {
-  // Default: the per-pose stages, one statistics pass per merge cost, the trajectories.
-  return this->Method == vtkAnimSegSegmentation::FAITHFUL
-    ? 1
-    : 2 + static_cast<int>(
-            animseg::DefaultPresetMergeCosts(this->NumberOfRefinementIterations).size());
+  animseg::MethodStages stages;
+  if (!animseg::ResolveMethodSettings(this->GetSettings(), stages))
+  {
+    return 1;
+  }
+  return PassesOf(stages);
 }
 
 //------------------------------------------------------------------------------
@@ -786,13 +833,5 @@ int vtkAnimSegStreamedSegmentation::GetCurrentPass()
 void vtkAnimSegStreamedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == 1 ? "Faithful" : "Default") << "\n";
-  os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
-  os << indent << "ClusteringMethod: " << this->ClusteringMethod << "\n";
-  os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
-  os << indent << "H: " << this->H << "\n";
-  os << indent << "NumberOfRefinementIterations: " << this->NumberOfRefinementIterations << "\n";
-  os << indent << "VertexTreeMemoryLimit: " << this->VertexTreeMemoryLimit << " MiB\n";
-  os << indent << "AlternativeGroupings: " << this->AlternativeGroupings << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "NumberOfPosesDone: " << this->NumberOfPosesDone << "\n";
 }

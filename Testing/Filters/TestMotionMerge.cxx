@@ -25,6 +25,7 @@
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
+#include "animseg/MethodSettings.h"
 #include "animseg/MotionMerge.h"
 #include "animseg/OverSegmentation.h"
 #include "animseg/PoseClustering.h"
@@ -138,6 +139,7 @@ TEST(MotionMergeFilter, FromVerticesRecoversSyntheticPartsAndSharesOneArray)
   merge->SetInputConnection(source->GetOutputPort(0));
   merge->SetRestPoseConnection(source->GetOutputPort(1));
   merge->StartFromVerticesOn();
+  merge->SetNumberOfRefinementIterations(0); // the merge tree's cut, refined by the next filter
   merge->SetNumberOfSegments(4);
   vtkNew<vtkAnimSegBoundaryRefinement> refine;
   refine->SetInputConnection(merge->GetOutputPort());
@@ -181,6 +183,7 @@ TEST(MotionMergeFilter, QuadrupedAtItsTruePartCount)
   merge->SetInputConnection(source->GetOutputPort(0));
   merge->SetRestPoseConnection(source->GetOutputPort(1));
   merge->StartFromVerticesOn();
+  merge->SetNumberOfRefinementIterations(0);
   merge->SetNumberOfSegments(parts);
   vtkNew<vtkAnimSegBoundaryRefinement> refine;
   refine->SetInputConnection(merge->GetOutputPort());
@@ -201,6 +204,7 @@ TEST(MotionMergeFilter, RetargetingReusesTheTreeAndEqualsRerunning)
   merge->SetInputConnection(source->GetOutputPort(0));
   merge->SetRestPoseConnection(source->GetOutputPort(1));
   merge->StartFromVerticesOn();
+  merge->SetNumberOfRefinementIterations(0);
   for (int count : { 5, 2, 9, 1, 30 })
   {
     merge->SetNumberOfSegments(count);
@@ -212,6 +216,7 @@ TEST(MotionMergeFilter, RetargetingReusesTheTreeAndEqualsRerunning)
     fresh->SetInputConnection(source->GetOutputPort(0));
     fresh->SetRestPoseConnection(source->GetOutputPort(1));
     fresh->StartFromVerticesOn();
+    fresh->SetNumberOfRefinementIterations(0);
     fresh->SetNumberOfSegments(count);
     fresh->SetNumberOfThreads(1);
     fresh->Update();
@@ -224,21 +229,21 @@ TEST(MotionMergeFilter, RetargetingReusesTheTreeAndEqualsRerunning)
   EXPECT_EQ(merge->GetExecutionCount(), 6);
 }
 
-TEST(MotionMergeFilter, RefineResultIsAtLeastAsGoodAsMergeThenRefinement)
+TEST(MotionMergeFilter, RefinedResultIsAtLeastAsGoodAsMergeThenRefinement)
 {
   auto source = MakeSource(5, 0.2);
   vtkNew<vtkAnimSegMotionMerge> merge;
   merge->SetInputConnection(source->GetOutputPort(0));
   merge->SetRestPoseConnection(source->GetOutputPort(1));
   merge->StartFromVerticesOn();
+  merge->SetNumberOfRefinementIterations(0);
   vtkNew<vtkAnimSegBoundaryRefinement> refine;
   refine->SetInputConnection(merge->GetOutputPort());
   refine->SetRestPoseConnection(source->GetOutputPort(1));
   vtkNew<vtkAnimSegMotionMerge> refined;
   refined->SetInputConnection(source->GetOutputPort(0));
   refined->SetRestPoseConnection(source->GetOutputPort(1));
-  refined->StartFromVerticesOn();
-  refined->RefineResultOn();
+  refined->StartFromVerticesOn(); // refined by default
   const animseg::Triangles faces =
     vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(source->GetOutput(), 0));
   for (int count : { 3, 5, 8, 13 })
@@ -268,7 +273,6 @@ TEST(MotionMergeFilter, RefinedResultsOfVisitedCountsAreRemembered)
   merge->SetInputConnection(source->GetOutputPort(0));
   merge->SetRestPoseConnection(source->GetOutputPort(1));
   merge->StartFromVerticesOn();
-  merge->RefineResultOn();
   merge->SetNumberOfSegments(6);
   merge->Update();
   const animseg::Labels first = PointLabels(merge->GetOutput(), 0, "SegmentId");
@@ -282,41 +286,48 @@ TEST(MotionMergeFilter, RefinedResultsOfVisitedCountsAreRemembered)
   EXPECT_EQ(PointLabels(merge->GetOutput(), 0, "SegmentId"), first);
   EXPECT_EQ(FieldDouble(merge->GetOutput(), "MotionMergeResidual"), firstResidual);
   // Another refinement setting is another result; a new input forgets them all.
-  merge->SetMaximumNumberOfRefinementIterations(1);
+  merge->SetNumberOfRefinementIterations(1);
   merge->Update();
   EXPECT_EQ(merge->GetRememberedResultCount(), 1);
+  EXPECT_EQ(merge->GetTreeBuildCount(), 1) << "the same trees for any rounds of refinement";
   source->SetSeed(11);
-  merge->SetMaximumNumberOfRefinementIterations(10);
+  merge->SetNumberOfRefinementIterations(10);
   merge->Update();
   EXPECT_EQ(merge->GetRememberedResultCount(), 1) << "the input changed: refined again";
   EXPECT_EQ(merge->GetTreeBuildCount(), 2);
 }
 
-// MergeCost AFFINE_AND_RIGID with the multi-level variant: never a higher error than the
-// affine tree alone, exact count and connected segments, both trees cached across re-targeting,
-// a change of MergeCost rebuilds them, and the same labels for 1 and 2 threads.
-TEST(MotionMergeFilter, AffineAndRigidTreesKeepTheLowerError)
+// The refined result (the trees of both costs, several variants) is never above the affine tree's
+// refined alone, reaches the count exactly with connected segments, is the same for 1 and 2
+// threads, and re-targeting reuses the trees; without refinement only the affine tree is built.
+TEST(MotionMergeFilter, BothTreesKeepTheLowerError)
 {
   auto source = MakeSource(5, 0.2);
-  auto makeMerge = [&](int cost, int threads) {
+  auto makeMerge = [&](int threads) {
     auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
     merge->SetInputConnection(source->GetOutputPort(0));
     merge->SetRestPoseConnection(source->GetOutputPort(1));
     merge->StartFromVerticesOn();
-    merge->RefineResultOn();
-    merge->SetMultiLevelFactor(8.0);
-    merge->SetMergeCost(cost);
     merge->SetNumberOfThreads(threads);
     return merge;
   };
-  auto affine = makeMerge(vtkAnimSegMotionMerge::AFFINE, 1);
-  auto both = makeMerge(vtkAnimSegMotionMerge::AFFINE_AND_RIGID, 1);
-  auto both2 = makeMerge(vtkAnimSegMotionMerge::AFFINE_AND_RIGID, 2);
-  const animseg::Triangles faces =
-    vtkAnimSegEigen::ToTriangles(vtkAnimSegPoseSeries::GetPose(source->GetOutput(), 0));
+  auto both = makeMerge(1);
+  auto both2 = makeMerge(2);
+  vtkPolyData* rest = source->GetRestPoseOutput();
+  const std::vector<vtkPolyData*> poses = vtkAnimSegPoseSeries::CollectPoses(source->GetOutput());
+  const animseg::Triangles faces = vtkAnimSegEigen::ToTriangles(poses[0]);
+  animseg::PoseList frames;
+  for (vtkPolyData* pose : poses)
+  {
+    frames.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+  }
+  const animseg::Points restPoints = vtkAnimSegEigen::ToPoints(rest->GetPoints());
+  animseg::MotionMergeTree affine;
+  ASSERT_TRUE(animseg::BuildMotionMergeTree(restPoints, frames, faces,
+    animseg::SingleVertexLabels(static_cast<int>(restPoints.rows())), affine));
   for (int count : { 3, 5, 8 })
   {
-    for (vtkAnimSegMotionMerge* m : { affine.Get(), both.Get(), both2.Get() })
+    for (vtkAnimSegMotionMerge* m : { both.Get(), both2.Get() })
     {
       m->SetNumberOfSegments(count);
       m->Update();
@@ -327,14 +338,55 @@ TEST(MotionMergeFilter, AffineAndRigidTreesKeepTheLowerError)
     EXPECT_EQ(static_cast<int>(std::set<int>(labels.data(), labels.data() + labels.size()).size()),
       count);
     EXPECT_EQ(CountDisconnected(labels, faces), 0);
-    EXPECT_LE(FieldDouble(both->GetOutput(), "MotionMergeResidual"),
-      FieldDouble(affine->GetOutput(), "MotionMergeResidual"))
+    animseg::MethodSettings settings;
+    settings.NumberOfSegments = count;
+    animseg::MethodStages stages;
+    ASSERT_TRUE(animseg::ResolveMethodSettings(settings, stages));
+    animseg::Labels affineLabels;
+    animseg::MotionMergeRefineResult affineResult;
+    ASSERT_TRUE(animseg::CutAndRefine(
+      affine, restPoints, frames, faces, count, stages.Refinement, affineLabels, affineResult));
+    EXPECT_LE(FieldDouble(both->GetOutput(), "MotionMergeResidual"), affineResult.Error)
       << count;
   }
   EXPECT_EQ(both->GetTreeBuildCount(), 1) << "re-targeting must not rebuild the trees";
-  both->SetMergeCostToRigid();
+  both->SetNumberOfRefinementIterations(0);
   both->Update();
-  EXPECT_EQ(both->GetTreeBuildCount(), 2) << "a new cost rebuilds the tree";
+  EXPECT_EQ(both->GetTreeBuildCount(), 2) << "without refinement: the affine tree alone";
+  animseg::Labels cut;
+  ASSERT_TRUE(affine.Cut(8, cut));
+  EXPECT_EQ(PointLabels(both->GetOutput(), 0, "SegmentId"), cut);
+  EXPECT_EQ(FieldDouble(both->GetOutput(), "MotionMergeResidual"), affine.TotalResidual(8));
+  EXPECT_EQ(both->GetOutput()->GetFieldData()->GetArray("MotionMergeUsedTwoStage"), nullptr);
+}
+
+// Preview: the cut of the refined settings' trees without refinement; the refined execution
+// that follows reuses the trees.
+TEST(MotionMergeFilter, PreviewCutsTheTreesOfTheRefinedSettings)
+{
+  auto source = MakeSource(5, 0.2);
+  vtkNew<vtkAnimSegMotionMerge> merge;
+  merge->SetInputConnection(source->GetOutputPort(0));
+  merge->SetRestPoseConnection(source->GetOutputPort(1));
+  merge->StartFromVerticesOn();
+  merge->SetNumberOfSegments(6);
+  merge->PreviewOn();
+  merge->Update();
+  const animseg::Labels preview = PointLabels(merge->GetOutput(), 0, "SegmentId");
+  vtkNew<vtkAnimSegMotionMerge> cut;
+  cut->SetInputConnection(source->GetOutputPort(0));
+  cut->SetRestPoseConnection(source->GetOutputPort(1));
+  cut->StartFromVerticesOn();
+  cut->SetNumberOfSegments(6);
+  cut->SetNumberOfRefinementIterations(0);
+  cut->Update();
+  EXPECT_EQ(preview, PointLabels(cut->GetOutput(), 0, "SegmentId")) << "the affine tree's cut";
+  merge->PreviewOff();
+  merge->Update();
+  EXPECT_EQ(merge->GetTreeBuildCount(), 1) << "the refined result reuses the preview's trees";
+  EXPECT_GE(FieldInt(merge->GetOutput(), "MotionMergeUsedTwoStage"), 0);
+  EXPECT_LE(FieldDouble(merge->GetOutput(), "MotionMergeResidual"),
+    FieldDouble(cut->GetOutput(), "MotionMergeResidual"));
 }
 
 // With VertexTreeMemoryLimit the trees from single vertices join those of the input
@@ -363,9 +415,7 @@ TEST(MotionMergeFilter, TreesFromSingleVerticesTooWithinTheMemoryLimit)
     merge->SetRestPoseData(source->GetRestPoseOutput());
     merge->SetInputArrayName("Atoms");
     merge->SetStartFromVertices(fromVertices);
-    merge->RefineResultOn();
-    merge->SetMultiLevelFactor(4.0);
-    merge->SetMergeCostToAffineAndRigid();
+    merge->SetAlternativeGroupings(false);
     merge->SetVertexTreeMemoryLimit(limit);
     return merge;
   };
@@ -405,147 +455,60 @@ TEST(MotionMergeFilter, TreesFromSingleVerticesTooWithinTheMemoryLimit)
     PointLabels(atomsOnly->GetOutput(), 0, "SegmentId"));
 }
 
-// RegroupLastMerge never raises the refined result's error, is part of the remembered results'
-// key (switching it re-refines, or recalls, without rebuilding the trees), and is off by default.
-TEST(MotionMergeFilter, RegroupingTheLastMergeWithoutRebuildingTheTrees)
-{
-  auto source = MakeSource(4, 0.2);
-  auto makeMerge = [&](bool regroup) {
-    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
-    merge->SetInputConnection(source->GetOutputPort(0));
-    merge->SetRestPoseConnection(source->GetOutputPort(1));
-    merge->StartFromVerticesOn();
-    merge->RefineResultOn();
-    merge->SetMultiLevelFactor(4.0);
-    merge->SetMergeCostToAffineAndRigid();
-    merge->SetRegroupLastMerge(regroup);
-    return merge;
-  };
-  EXPECT_FALSE(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetRegroupLastMerge());
-  auto plain = makeMerge(false);
-  auto regrouped = makeMerge(true);
-  auto switched = makeMerge(false);
-  int lower = 0;
-  for (int count : { 3, 4, 5, 6, 8 })
-  {
-    for (vtkAnimSegMotionMerge* m : { plain.Get(), regrouped.Get(), switched.Get() })
-    {
-      m->SetNumberOfSegments(count);
-      m->Update();
-    }
-    const double without = FieldDouble(plain->GetOutput(), "MotionMergeResidual");
-    const double with = FieldDouble(regrouped->GetOutput(), "MotionMergeResidual");
-    EXPECT_LE(with, without) << count;
-    lower += with < without ? 1 : 0;
-    EXPECT_EQ(FieldInt(plain->GetOutput(), "MotionMergeUsedRegrouping"), 0);
-    EXPECT_EQ(FieldInt(regrouped->GetOutput(), "MotionMergeUsedRegrouping"), with < without)
-      << count;
-    switched->RegroupLastMergeOn();
-    switched->Update();
-    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
-      PointLabels(regrouped->GetOutput(), 0, "SegmentId"))
-      << count;
-    EXPECT_EQ(FieldInt(switched->GetOutput(), "MotionMergeUsedRegrouping"),
-      FieldInt(regrouped->GetOutput(), "MotionMergeUsedRegrouping"));
-    switched->RegroupLastMergeOff();
-    switched->Update();
-    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
-      PointLabels(plain->GetOutput(), 0, "SegmentId"))
-      << count;
-  }
-  EXPECT_GT(lower, 0) << "the regrouped last merge must win somewhere, or the test tests nothing";
-  EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the regrouping must not rebuild";
-}
-
-// MultiLevelRigidTreesOnly: on an affine-cost merge it is the same as no multi-level variant;
-// it is part of the remembered results' key (switching it recalls or re-refines without
-// rebuilding the trees) and off by default.
-TEST(MotionMergeFilter, MultiLevelForRigidTreesOnly)
-{
-  auto source = MakeSource(4, 0.2);
-  auto makeMerge = [&](double multiLevel, bool rigidOnly) {
-    auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
-    merge->SetInputConnection(source->GetOutputPort(0));
-    merge->SetRestPoseConnection(source->GetOutputPort(1));
-    merge->StartFromVerticesOn();
-    merge->RefineResultOn();
-    merge->SetMultiLevelFactor(multiLevel);
-    merge->SetMultiLevelRigidTreesOnly(rigidOnly);
-    return merge;
-  };
-  EXPECT_FALSE(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetMultiLevelRigidTreesOnly());
-  auto withoutMultiLevel = makeMerge(1.0, false);
-  auto withMultiLevel = makeMerge(4.0, false);
-  auto switched = makeMerge(4.0, true);
-  int differ = 0;
-  for (int count : { 3, 4, 6 })
-  {
-    for (vtkAnimSegMotionMerge* m :
-      { withoutMultiLevel.Get(), withMultiLevel.Get(), switched.Get() })
-    {
-      m->SetNumberOfSegments(count);
-      m->Update();
-    }
-    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
-      PointLabels(withoutMultiLevel->GetOutput(), 0, "SegmentId"))
-      << count;
-    switched->MultiLevelRigidTreesOnlyOff();
-    switched->Update();
-    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
-      PointLabels(withMultiLevel->GetOutput(), 0, "SegmentId"))
-      << count;
-    differ += PointLabels(withMultiLevel->GetOutput(), 0, "SegmentId") !=
-        PointLabels(withoutMultiLevel->GetOutput(), 0, "SegmentId")
-      ? 1
-      : 0;
-    switched->MultiLevelRigidTreesOnlyOn();
-  }
-  EXPECT_GT(differ, 0) << "the multi-level variant must change a result, or the test tests nothing";
-  EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the option must not rebuild";
-}
-
-// SpectralGroupingFactor never raises the refined result's error, is reported in the field
-// data, is part of the remembered results' key, and is off (1) by default.
-TEST(MotionMergeFilter, SpectralGroupingOfTheOneStageCut)
+// AlternativeGroupings (on by default) never raises the refined result's error, says in the field
+// data where the result came from, and switching it re-refines (or recalls) without rebuilding
+// the trees.
+TEST(MotionMergeFilter, AlternativeGroupingsWithoutRebuildingTheTrees)
 {
   auto source = MakeSource(8, 0.3);
-  auto makeMerge = [&](double factor) {
+  auto makeMerge = [&](bool alternatives) {
     auto merge = vtkSmartPointer<vtkAnimSegMotionMerge>::New();
     merge->SetInputConnection(source->GetOutputPort(0));
     merge->SetRestPoseConnection(source->GetOutputPort(1));
     merge->StartFromVerticesOn();
-    merge->RefineResultOn();
-    merge->SetMergeCostToAffineAndRigid();
-    merge->SetTwoStageFactor(1.0); // the one-stage cut alone, which the grouping joins
-    merge->SetSpectralGroupingFactor(factor);
+    merge->SetAlternativeGroupings(alternatives);
     return merge;
   };
-  EXPECT_EQ(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetSpectralGroupingFactor(), 1.0);
-  auto plain = makeMerge(1.0);
-  auto spectral = makeMerge(8.0);
+  EXPECT_TRUE(vtkSmartPointer<vtkAnimSegMotionMerge>::New()->GetAlternativeGroupings());
+  auto plain = makeMerge(false);
+  auto alternative = makeMerge(true);
+  auto switched = makeMerge(false);
   int lower = 0;
   for (int count : { 2, 3, 4, 5, 6, 8 })
   {
-    plain->SetNumberOfSegments(count);
-    spectral->SetNumberOfSegments(count);
-    plain->Update();
-    spectral->Update();
+    for (vtkAnimSegMotionMerge* m : { plain.Get(), alternative.Get(), switched.Get() })
+    {
+      m->SetNumberOfSegments(count);
+      m->Update();
+    }
     const double without = FieldDouble(plain->GetOutput(), "MotionMergeResidual");
-    const double with = FieldDouble(spectral->GetOutput(), "MotionMergeResidual");
-    EXPECT_LE(with, without) << count;
-    lower += with < without ? 1 : 0;
+    const double with = FieldDouble(alternative->GetOutput(), "MotionMergeResidual");
+    // Both may reach one partition along chains of different rounding (1e-15 relative).
+    EXPECT_LE(with, without * (1.0 + 1e-12)) << count;
+    const bool lowered = with < without * (1.0 - 1e-9);
+    lower += lowered ? 1 : 0;
+    EXPECT_EQ(FieldInt(plain->GetOutput(), "MotionMergeUsedRegrouping"), 0);
     EXPECT_EQ(FieldInt(plain->GetOutput(), "MotionMergeUsedSpectralGrouping"), 0);
-    EXPECT_EQ(FieldInt(spectral->GetOutput(), "MotionMergeUsedSpectralGrouping"), with < without)
+    const int used = FieldInt(alternative->GetOutput(), "MotionMergeUsedRegrouping") +
+      FieldInt(alternative->GetOutput(), "MotionMergeUsedSpectralGrouping");
+    if (lowered)
+    {
+      EXPECT_GT(used, 0) << count << ": without the alternatives the chains are a superset";
+    }
+    switched->AlternativeGroupingsOn();
+    switched->Update();
+    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
+      PointLabels(alternative->GetOutput(), 0, "SegmentId"))
       << count;
-    spectral->SetSpectralGroupingFactor(1.0);
-    spectral->Update();
-    EXPECT_EQ(PointLabels(spectral->GetOutput(), 0, "SegmentId"),
+    switched->AlternativeGroupingsOff();
+    switched->Update();
+    EXPECT_EQ(PointLabels(switched->GetOutput(), 0, "SegmentId"),
       PointLabels(plain->GetOutput(), 0, "SegmentId"))
       << count;
-    spectral->SetSpectralGroupingFactor(8.0);
   }
-  EXPECT_GT(lower, 0) << "the spectral grouping must win somewhere, or the test tests nothing";
-  EXPECT_EQ(spectral->GetTreeBuildCount(), 1) << "the factor must not rebuild the trees";
+  EXPECT_GT(lower, 0) << "an alternative grouping must win somewhere, or the test tests nothing";
+  EXPECT_EQ(switched->GetTreeBuildCount(), 1) << "switching the alternatives must not rebuild";
+  EXPECT_GT(switched->GetRememberedResultCount(), 0);
 }
 
 TEST(MotionMergeFilter, FromAnInputSegmentationAndErrors)
@@ -623,6 +586,7 @@ TEST(MotionMergeFilter, RefinementKeepsSegmentsAndIsThreadIndependent)
   merge->SetInputConnection(source->GetOutputPort(0));
   merge->SetRestPoseConnection(source->GetOutputPort(1));
   merge->StartFromVerticesOn();
+  merge->SetNumberOfRefinementIterations(0);
   merge->SetNumberOfSegments(12);
   merge->Update();
   const animseg::Labels before = PointLabels(merge->GetOutput(), 0, "SegmentId");
@@ -648,6 +612,7 @@ TEST(MotionMergeFilter, RefinementKeepsSegmentsAndIsThreadIndependent)
   merge2->SetInputConnection(source->GetOutputPort(0));
   merge2->SetRestPoseConnection(source->GetOutputPort(1));
   merge2->StartFromVerticesOn();
+  merge2->SetNumberOfRefinementIterations(0);
   merge2->SetNumberOfSegments(12);
   merge2->SetNumberOfThreads(2);
   merge2->Update();

@@ -57,6 +57,15 @@ double SumOfResiduals(const ArticulatedTube& tube, const Labels& labels)
   }
   return total;
 }
+
+/// A fresh merge tree of `initial`, cut at `count`.
+Status CutOfNewTree(const Points& rest, const PoseList& frames, const Triangles& faces,
+  const Labels& initial, int count, Labels& labels, int threads = 0)
+{
+  MotionMergeTree tree;
+  const Status status = BuildMotionMergeTree(rest, frames, faces, initial, tree, threads);
+  return status ? tree.Cut(count, labels) : status;
+}
 } // namespace
 
 TEST(MotionMerge, RecoversRigidPartsFromAnOverSegmentation)
@@ -64,7 +73,7 @@ TEST(MotionMerge, RecoversRigidPartsFromAnOverSegmentation)
   const ArticulatedTube tube = MakeArticulatedTube(3, 6, 16, 12);
   const Labels initial = Patches(tube, 16);
   Labels labels;
-  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 3, labels));
+  ASSERT_TRUE(CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, initial, 3, labels));
   EXPECT_TRUE(animseg_test::SamePartition(labels, tube.Parts));
   EXPECT_LT(SumOfResiduals(tube, labels), 1e-12);
 }
@@ -74,7 +83,8 @@ TEST(MotionMerge, FromSingleVerticesRecoversPartsAfterRefinement)
   const ArticulatedTube tube = MakeArticulatedTube(3, 6, 12, 12);
   const int n = static_cast<int>(tube.Rest.rows());
   Labels merged;
-  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, SingleVertexLabels(n), 3, merged));
+  ASSERT_TRUE(
+    CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, SingleVertexLabels(n), 3, merged));
   EXPECT_EQ(animseg_test::CountLabels(merged), 3);
   EXPECT_EQ(animseg_test::CountDisconnected(merged, tube.Faces), 0);
   const double agreement = animseg_test::MajorityAgreement(merged, tube.Parts);
@@ -128,7 +138,7 @@ TEST(MotionMerge, CuttingTheTreeEqualsRerunning)
   {
     Labels cut, rerun;
     ASSERT_TRUE(tree.Cut(count, cut));
-    ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, count, rerun));
+    ASSERT_TRUE(CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, initial, count, rerun, 2));
     EXPECT_EQ(cut, rerun) << count;
   }
 }
@@ -224,27 +234,27 @@ TEST(MotionMerge, RejectsBadInput)
   const Labels initial = Patches(tube, 8);
   const int segments = animseg_test::CountLabels(initial);
   Labels labels;
-  Status s = MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, segments + 1, labels);
+  Status s = CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, initial, segments + 1, labels);
   EXPECT_FALSE(s);
   EXPECT_NE(s.Message().find("initial segmentation of"), std::string::npos) << s.Message();
-  EXPECT_FALSE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 0, labels));
-  s = MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial.head(10), 2, labels);
+  EXPECT_FALSE(CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, initial, 0, labels));
+  s = CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, initial.head(10), 2, labels);
   EXPECT_FALSE(s);
   EXPECT_NE(s.Message().find("labels"), std::string::npos) << s.Message();
   Labels negative = initial;
   negative[5] = -2;
-  s = MotionMerge(tube.Rest, tube.Frames, tube.Faces, negative, 2, labels);
+  s = CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, negative, 2, labels);
   EXPECT_FALSE(s);
   EXPECT_NE(s.Message().find("negative"), std::string::npos) << s.Message();
   Triangles bad = tube.Faces;
   bad(3, 1) = static_cast<int>(tube.Rest.rows());
-  EXPECT_FALSE(MotionMerge(tube.Rest, tube.Frames, bad, initial, 2, labels));
-  EXPECT_FALSE(MotionMerge(tube.Rest, PoseList(), tube.Faces, initial, 2, labels));
+  EXPECT_FALSE(CutOfNewTree(tube.Rest, tube.Frames, bad, initial, 2, labels));
+  EXPECT_FALSE(CutOfNewTree(tube.Rest, PoseList(), tube.Faces, initial, 2, labels));
   // Arbitrary (non-compact) ids are accepted.
   Labels sparse = initial * 10 + Labels::Constant(initial.size(), 3);
-  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, sparse, 2, labels));
+  ASSERT_TRUE(CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, sparse, 2, labels));
   Labels reference;
-  ASSERT_TRUE(MotionMerge(tube.Rest, tube.Frames, tube.Faces, initial, 2, reference));
+  ASSERT_TRUE(CutOfNewTree(tube.Rest, tube.Frames, tube.Faces, initial, 2, reference));
   EXPECT_EQ(labels, reference);
 }
 
@@ -487,9 +497,6 @@ TEST(MotionMerge, MultiLevelForRigidTreesOnly)
     EXPECT_EQ(both, affineResult.Error <= ra.Error ? affineOnly : a);
   }
   EXPECT_FALSE(MotionMergeRefineParameters().MultiLevelRigidTreesOnly) << "off by default";
-  EXPECT_TRUE(DefaultPresetRefineParameters(10).MultiLevelRigidTreesOnly);
-  EXPECT_FALSE(DefaultPresetRefineParameters(10, false).MultiLevelRigidTreesOnly)
-    << "without the alternative groupings, the results of the release before them";
 }
 
 namespace
@@ -609,35 +616,17 @@ TEST(MotionMerge, SpectralGroupingNeverRaisesTheOneStageError)
   EXPECT_EQ(r1.OneStageError, r0.OneStageError);
 }
 
-// The Default preset merges from single vertices too exactly when refinement is on and one
-// such tree's leaf statistics fit DefaultPresetVertexTreeMiB.
-TEST(MotionMerge, DefaultPresetAddsTreesFromSingleVerticesOnSmallMeshesOnly)
+// The statistics of a tree from single vertices: 13 (frames + 1) doubles per vertex.
+TEST(MotionMerge, VertexTreeStatisticsAndTheirBound)
 {
   const double perVertex48 = 13.0 * 49.0 * sizeof(double) / (1024.0 * 1024.0);
   EXPECT_DOUBLE_EQ(VertexTreeStatisticsMiB(1, 48), perVertex48);
   EXPECT_DOUBLE_EQ(VertexTreeStatisticsMiB(1000, 48), 1000 * perVertex48);
   EXPECT_EQ(VertexTreeStatisticsMiB(0, 48), 0.0);
-  const int largest48 = static_cast<int>(DefaultPresetVertexTreeMiB / perVertex48);
-  EXPECT_TRUE(DefaultPresetUsesVertexTrees(8431, 48, 10));     // horse-gallop
-  EXPECT_FALSE(DefaultPresetUsesVertexTrees(42321, 48, 10));   // elephant-gallop
-  EXPECT_TRUE(DefaultPresetUsesVertexTrees(largest48, 48, 1));
-  EXPECT_FALSE(DefaultPresetUsesVertexTrees(largest48 + 1, 48, 1));
-  EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 48, 0));     // no refinement: no comparison
-  EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 480, 10));   // more poses, more memory
-  // Another bound: 0 turns them off, a larger one admits the elephant.
-  EXPECT_FALSE(DefaultPresetUsesVertexTrees(8431, 48, 10, 0.0));
-  EXPECT_TRUE(DefaultPresetUsesVertexTrees(42321, 48, 10, 256.0));
   EXPECT_TRUE(VertexTreesFit(42321, 48, 256.0));
+  EXPECT_FALSE(VertexTreesFit(42321, 48, 64.0));
   EXPECT_FALSE(VertexTreesFit(1, 48, 0.0));
   EXPECT_FALSE(VertexTreesFit(1, 48, -1.0));
-
-  const Labels initial = Labels::Constant(5, 3);
-  const std::vector<Labels> initials = DefaultPresetInitialSegmentations(initial, 48, 10);
-  ASSERT_EQ(initials.size(), 2u);
-  EXPECT_EQ(initials[0], initial);
-  EXPECT_EQ(initials[1], SingleVertexLabels(5));
-  EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 0).size(), 1u);
-  EXPECT_EQ(DefaultPresetInitialSegmentations(initial, 48, 10, 0.0).size(), 1u);
 }
 
 // Leaves filled frame by frame (in any order, as the streamed segmentation does) give the trees

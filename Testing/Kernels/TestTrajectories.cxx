@@ -3,6 +3,7 @@
 #include "animseg/AffineFit.h"
 #include "animseg/BoundaryRefinement.h"
 #include "animseg/MeshTopology.h"
+#include "animseg/MethodSettings.h"
 #include "animseg/MotionMerge.h"
 #include "animseg/OverSegmentation.h"
 #include "animseg/Trajectories.h"
@@ -190,10 +191,17 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
       EXPECT_EQ(a.Steps[i].TotalResidual, b.Steps[i].TotalResidual);
     }
   }
+  // The Default method's stages at 4 segments: both costs, the tube small enough for the trees
+  // from single vertices too.
+  MethodSettings settings;
+  settings.NumberOfSegments = 4;
+  MethodStages stages;
+  ASSERT_TRUE(ResolveMethodSettings(settings, stages));
+  const std::vector<MotionMergeCost>& costs = stages.MergeCosts;
+  const MotionMergeRefineParameters& refinement = stages.Refinement;
   // Both trees at once equal each built alone.
   std::vector<MotionMergeTree> trees;
-  ASSERT_TRUE(
-    BuildMotionMergeTrees(single, tube.Faces, initial, DefaultPresetMergeCosts(10), trees, 2));
+  ASSERT_TRUE(BuildMotionMergeTrees(single, tube.Faces, initial, costs, trees, 2));
   ASSERT_EQ(trees.size(), 2u);
   MotionMergeTree rigid;
   ASSERT_TRUE(BuildMotionMergeTree(single, tube.Faces, initial, MotionMergeCost::Rigid, rigid, 1));
@@ -210,22 +218,27 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
   EXPECT_EQ(refinedPoses, refinedSingle);
   EXPECT_EQ(r1.Errors, r2.Errors);
 
-  // The preset's merge stage is CutAndRefine with the preset's parameters over both trees of
-  // the initial segmentation and, the tube being small, both trees from single vertices.
+  // The Default method's merge stage is CutAndRefine with its parameters over both trees of the
+  // initial segmentation and, the tube being small, both trees from single vertices.
   const int n = static_cast<int>(tube.Rest.rows());
-  ASSERT_TRUE(DefaultPresetUsesVertexTrees(n, single.NumberOfFrames(), 10));
+  const std::vector<Labels> starts = stages.InitialSegmentations(initial, single.NumberOfFrames());
+  ASSERT_EQ(starts.size(), 2u);
+  EXPECT_EQ(starts[1], SingleVertexLabels(n));
   std::vector<MotionMergeTree> vertexTrees;
-  ASSERT_TRUE(BuildMotionMergeTrees(
-    single, tube.Faces, SingleVertexLabels(n), DefaultPresetMergeCosts(10), vertexTrees, 2));
+  ASSERT_TRUE(BuildMotionMergeTrees(single, tube.Faces, starts[1], costs, vertexTrees, 2));
+  std::vector<MotionMergeTree> allTreesAlone = trees;
+  allTreesAlone.insert(allTreesAlone.end(), vertexTrees.begin(), vertexTrees.end());
   Labels preset, byHand, overSegmentsOnly;
-  ASSERT_TRUE(DefaultPresetMotionMerge(single, tube.Faces, initial, 4, 10, preset, 2));
-  MotionMergeRefineResult result, allTrees;
+  MotionMergeRefineResult presetResult, result, allTrees;
+  ASSERT_TRUE(
+    CutMergeTrees(allTreesAlone, single, tube.Faces, 4, refinement, preset, presetResult, 2));
   ASSERT_TRUE(CutAndRefine({ &trees[0], &trees[1], &vertexTrees[0], &vertexTrees[1] }, tube.Rest,
-    tube.Frames, tube.Faces, 4, DefaultPresetRefineParameters(10), byHand, allTrees, 1));
+    tube.Frames, tube.Faces, 4, refinement, byHand, allTrees, 1));
   EXPECT_EQ(preset, byHand);
+  EXPECT_EQ(presetResult.Error, allTrees.Error);
   EXPECT_EQ(animseg_test::CountLabels(preset), 4);
   ASSERT_TRUE(CutAndRefine({ &trees[0], &trees[1] }, tube.Rest, tube.Frames, tube.Faces, 4,
-    DefaultPresetRefineParameters(10), overSegmentsOnly, result, 1));
+    refinement, overSegmentsOnly, result, 1));
   EXPECT_LE(allTrees.Error, result.Error);
   // Trees and refinement overlapped give the same trees and labels, for any thread count, from
   // one initial segmentation or several.
@@ -234,15 +247,12 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
   {
     for (const size_t initials : { 1, 2 })
     {
-      const std::vector<Labels> starts =
-        initials == 1 ? std::vector<Labels>{ initial }
-                      : std::vector<Labels>{ initial, SingleVertexLabels(n) };
+      const std::vector<Labels> first(starts.begin(), starts.begin() + initials);
       std::vector<MotionMergeTree> overlapped;
       Labels combined;
       MotionMergeRefineResult combinedResult;
-      ASSERT_TRUE(BuildTreesAndCutAndRefine(single, tube.Faces, starts,
-        DefaultPresetMergeCosts(10), 4, DefaultPresetRefineParameters(10), overlapped, combined,
-        combinedResult, threads));
+      ASSERT_TRUE(BuildTreesAndCutAndRefine(single, tube.Faces, first, costs, 4, refinement,
+        overlapped, combined, combinedResult, threads));
       ASSERT_EQ(overlapped.size(), 2 * initials);
       for (size_t t = 0; t < overlapped.size(); ++t)
       {
@@ -262,17 +272,21 @@ TEST(Trajectories, KernelsGiveTheSameResultsAsFromPoseLists)
   }
   Labels unreachable;
   std::vector<MotionMergeTree> unused;
-  EXPECT_FALSE(BuildTreesAndCutAndRefine(single, tube.Faces, initial, DefaultPresetMergeCosts(10),
-    static_cast<int>(tube.Rest.rows()) + 1, DefaultPresetRefineParameters(10), unused,
-    unreachable, result, 2));
+  EXPECT_FALSE(BuildTreesAndCutAndRefine(single, tube.Faces, initial, costs,
+    static_cast<int>(tube.Rest.rows()) + 1, refinement, unused, unreachable, result, 2));
   EXPECT_TRUE(animseg_test::SamePartition(preset, tube.Parts));
 
-  // Without refinement the preset's result is the affine tree's cut, and only that tree is built.
-  EXPECT_EQ(DefaultPresetMergeCosts(0), std::vector<MotionMergeCost>{ MotionMergeCost::Affine });
+  // Without refinement the result is the affine tree's cut, and only that tree is built.
+  settings.NumberOfRefinementIterations = 0;
+  ASSERT_TRUE(ResolveMethodSettings(settings, stages));
+  EXPECT_EQ(stages.MergeCosts, std::vector<MotionMergeCost>{ MotionMergeCost::Affine });
   Labels unrefined, cutOfAffine;
-  ASSERT_TRUE(DefaultPresetMotionMerge(single, tube.Faces, initial, 4, 0, unrefined, 2));
+  MotionMergeRefineResult unrefinedResult;
+  ASSERT_TRUE(CutMergeTrees(
+    { trees[0] }, single, tube.Faces, 4, stages.Refinement, unrefined, unrefinedResult, 2));
   ASSERT_TRUE(trees[0].Cut(4, cutOfAffine));
   EXPECT_EQ(unrefined, cutOfAffine);
+  EXPECT_EQ(unrefinedResult.Error, trees[0].TotalResidual(4));
 }
 
 TEST(OverSegmentationBuilder, WithoutThePoseLabelsGivesTheSameSegments)

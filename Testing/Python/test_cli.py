@@ -173,7 +173,8 @@ def _segment_ids(vtp):
 
 @pytest.mark.parametrize("method, options", [
     ("default", []), ("default", ["--vertex-tree-limit", "0"]),
-    ("default", ["--no-alternative-groupings"]), ("faithful", [])])
+    ("default", ["--no-alternative-groupings"]), ("default", ["--feature", "angle"]),
+    ("faithful", ["--mode", "realtime"]), ("faithful", [])])
 def test_streamed_segment_equals_the_in_memory_run(animseg_executable, demo_output, tmp_path,
                                                    method, options):
     out, _ = demo_output

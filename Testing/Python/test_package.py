@@ -129,7 +129,7 @@ def _failing_segmentations(frames, rest):
         nan_series.SetBlock(i, copy)
     animseg.poses(nan_series)[3].GetPoints().SetPoint(9, float("nan"), 0.0, 0.0)
     return [
-        (dict(series=frames, rest=rest, segments=0), animseg.AnimSegError, "NumberOfSegments"),
+        (dict(series=frames, rest=rest, segments=0), ValueError, "NumberOfSegments >= 1"),
         (dict(series=frames, rest=rest, segments=10**6), animseg.AnimSegError, "1000000"),
         (dict(series=frames, rest=small_rest), animseg.AnimSegError, "points"),
         (dict(series=nan_series, rest=rest), animseg.AnimSegError, "non-finite"),

@@ -54,7 +54,7 @@ def test_vertex_tree_limit(synthetic):
         assert len(set(_labels(without))) == count
         assert _skinning_error(with_trees, rest) <= _skinning_error(without, rest) * (1 + 1e-12)
     assert animseg.vtkAnimSegSegmentation().GetVertexTreeMemoryLimit() == 64.0
-    with pytest.raises(ValueError, match="vertex_tree_limit"):
+    with pytest.raises(ValueError, match="VertexTreeMemoryLimit must be 0 or more MiB"):
         animseg.segment(frames, rest, vertex_tree_limit=-1)
 
 
@@ -79,10 +79,43 @@ def test_faithful_method_with_h(synthetic):
 
 
 def test_bad_arguments_raise():
-    with pytest.raises(ValueError, match="method"):
+    with pytest.raises(ValueError, match="method must be one of default, faithful, got 'magic'"):
         animseg.segment(None, method="magic")
+    with pytest.raises(ValueError, match="mode must be one of offline, realtime, variable"):
+        animseg.segment(None, mode="sideways")
     with pytest.raises(ValueError, match="faithful"):
         animseg.segment(None, h=0.5)
+    with pytest.raises(ValueError, match="either h or segments"):
+        animseg.segment(None, method="faithful", h=0.5, segments=10)
+    with pytest.raises(ValueError, match="variable needs the faithful method"):
+        animseg.segment(None, mode="variable")
+    # Every fault at once, in one line.
+    with pytest.raises(ValueError) as raised:
+        animseg.segment(None, clusters=-1, refine_iterations=-1, vertex_tree_limit=-1)
+    assert str(raised.value).count(";") == 2 and "\n" not in str(raised.value)
+    with pytest.raises(ValueError, match="rotation angle or vector"):
+        animseg.pipeline.configure(animseg.vtkAnimSegStreamedSegmentation(), feature="stretch")
+
+
+def test_settings_have_one_set_of_defaults():
+    """Both whole-method filters start from the kernel's defaults, which the stage filters of
+    the default method share."""
+    memory = animseg.vtkAnimSegSegmentation()
+    streamed = animseg.vtkAnimSegStreamedSegmentation()
+    merge = animseg.vtkAnimSegMotionMerge()
+    for getter in ["GetMethod", "GetFeature", "GetNumberOfClusters", "GetClusteringMethod",
+                   "GetNumberOfSegments", "GetH", "GetOverSegmentationMode", "GetUsePoseStage",
+                   "GetNumberOfRefinementIterations", "GetVertexTreeMemoryLimit",
+                   "GetAlternativeGroupings"]:
+        assert getattr(memory, getter)() == getattr(streamed, getter)(), getter
+    for getter in ["GetNumberOfSegments", "GetNumberOfRefinementIterations",
+                   "GetVertexTreeMemoryLimit", "GetAlternativeGroupings"]:
+        assert getattr(merge, getter)() == getattr(memory, getter)(), getter
+    assert memory.GetNumberOfSegments() == 18 and memory.GetH() == 0.5
+    assert memory.GetMethod() == animseg.vtkAnimSegSegmentation.DEFAULT
+    assert memory.CheckSettings() == ""
+    assert animseg.vtkAnimSegMethodAlgorithm.GetChoiceValue("feature", "auto") == \
+        animseg.vtkAnimSegMethodAlgorithm.FEATURE_BY_METHOD
 
 
 def test_view_renders_off_screen(tmp_path, synthetic):

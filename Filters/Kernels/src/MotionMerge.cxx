@@ -613,7 +613,7 @@ void GroupSegments(const Labels& segments, const std::vector<int>& groupOf, int 
   }
 }
 
-/// The variants of CutAndRefine, in the order in which KeepBetter prefers them on ties.
+/// The variants of CutAndRefine, in their order of preference on ties.
 enum class RefineVariant
 {
   OneStage,   ///< cut N, refine
@@ -664,10 +664,7 @@ std::vector<RefineChain> PlanChains(const MotionMergeTree& tree, int treeIndex,
     chain.StartCount = startCount;
     chains.push_back(std::move(chain));
   };
-  if ((!twoStage && !multiLevel) || parameters.KeepBetter)
-  {
-    add(RefineVariant::OneStage, numberOfSegments);
-  }
+  add(RefineVariant::OneStage, numberOfSegments);
   if (twoStage)
   {
     add(RefineVariant::TwoStage, finer);
@@ -827,11 +824,11 @@ Status PlanTreeChains(const MotionMergeTree& tree, int treeIndex,
   return Status::Ok();
 }
 
-/// The result of run chains (in tree order, each tree's in preference order): per tree,
-/// KeepBetter's choice among its variants (ties: the earlier variant; without KeepBetter the
-/// last one), then the tree of lowest error (ties: the earlier tree).
-Status ChooseRefined(std::vector<RefineChain>& chains, int numberOfTrees,
-  const MotionMergeRefineParameters& parameters, Labels& labels, MotionMergeRefineResult& result)
+/// The result of run chains (in tree order, each tree's in preference order): per tree, the
+/// variant of lowest error (ties: the earlier variant), then the tree of lowest error (ties: the
+/// earlier tree).
+Status ChooseRefined(std::vector<RefineChain>& chains, int numberOfTrees, Labels& labels,
+  MotionMergeRefineResult& result)
 {
   std::vector<MotionMergeRefineResult> results(static_cast<size_t>(numberOfTrees));
   std::vector<int> chosen(static_cast<size_t>(numberOfTrees), -1);
@@ -856,7 +853,7 @@ Status ChooseRefined(std::vector<RefineChain>& chains, int numberOfTrees,
         break;
     }
     int& best = chosen[chain.Tree];
-    if (best < 0 || !parameters.KeepBetter || chain.Error < chains[best].Error)
+    if (best < 0 || chain.Error < chains[best].Error)
     {
       best = i;
       r.Error = chain.Error;
@@ -949,7 +946,7 @@ Status CutAndRefine(const std::vector<const MotionMergeTree*>& trees,
       parameters.RefinementIterations, parameters.RegroupLastMerge,
       parameters.SpectralGroupingFactor, chain, inner);
   }
-  return ChooseRefined(chains, static_cast<int>(trees.size()), parameters, labels, result);
+  return ChooseRefined(chains, static_cast<int>(trees.size()), labels, result);
 }
 
 Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangles& triangles,
@@ -1072,30 +1069,7 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
       all.push_back(std::move(chain));
     }
   }
-  return ChooseRefined(all, count, parameters, labels, result);
-}
-
-std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations)
-{
-  if (refinementIterations <= 0)
-  {
-    return { MotionMergeCost::Affine };
-  }
-  return { MotionMergeCost::Affine, MotionMergeCost::Rigid };
-}
-
-MotionMergeRefineParameters DefaultPresetRefineParameters(
-  int refinementIterations, bool alternativeGroupings)
-{
-  MotionMergeRefineParameters parameters;
-  parameters.RefinementIterations = refinementIterations;
-  parameters.TwoStageFactor = 2.0;
-  parameters.MultiLevelFactor = 4.0;
-  parameters.MultiLevelRigidTreesOnly = alternativeGroupings;
-  parameters.KeepBetter = true;
-  parameters.RegroupLastMerge = alternativeGroupings;
-  parameters.SpectralGroupingFactor = alternativeGroupings ? 8.0 : 1.0;
-  return parameters;
+  return ChooseRefined(all, count, labels, result);
 }
 
 double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames)
@@ -1109,105 +1083,29 @@ bool VertexTreesFit(int numberOfVertices, int numberOfFrames, double limitMiB)
   return limitMiB > 0.0 && VertexTreeStatisticsMiB(numberOfVertices, numberOfFrames) <= limitMiB;
 }
 
-bool DefaultPresetUsesVertexTrees(
-  int numberOfVertices, int numberOfFrames, int refinementIterations, double limitMiB)
+Status CutMergeTrees(const std::vector<MotionMergeTree>& trees, const Trajectories& trajectories,
+  const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads)
 {
-  return refinementIterations > 0 && VertexTreesFit(numberOfVertices, numberOfFrames, limitMiB);
-}
-
-std::vector<Labels> DefaultPresetInitialSegmentations(
-  const Labels& initial, int numberOfFrames, int refinementIterations, double limitMiB)
-{
-  const int n = static_cast<int>(initial.size());
-  std::vector<Labels> initials{ initial };
-  if (DefaultPresetUsesVertexTrees(n, numberOfFrames, refinementIterations, limitMiB))
-  {
-    initials.push_back(SingleVertexLabels(n));
-  }
-  return initials;
-}
-
-Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
-  const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
-  int refinementIterations, Labels& labels, int numberOfThreads, bool alternativeGroupings)
-{
+  result = MotionMergeRefineResult();
   if (trees.empty())
   {
-    return Status::Error("DefaultPresetCutAndRefine needs the merge trees");
+    return Status::Error("CutMergeTrees needs at least one merge tree");
   }
-  if (refinementIterations <= 0)
+  if (parameters.RefinementIterations <= 0)
   {
-    return trees.front().Cut(numberOfSegments, labels);
+    const MotionMergeTree& first = trees.front();
+    const Status status = first.Cut(numberOfSegments, labels);
+    result.Error = first.TotalResidual(numberOfSegments);
+    result.OneStageError = result.Error;
+    return status;
   }
   std::vector<const MotionMergeTree*> candidates;
   for (const MotionMergeTree& tree : trees)
   {
     candidates.push_back(&tree);
   }
-  MotionMergeRefineResult result;
-  return CutAndRefine(candidates, trajectories, triangles, numberOfSegments,
-    DefaultPresetRefineParameters(refinementIterations, alternativeGroupings), labels, result,
-    numberOfThreads);
-}
-
-Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
-  int numberOfThreads, bool alternativeGroupings)
-{
-  std::vector<MotionMergeTree> trees;
-  const std::vector<MotionMergeCost> costs = DefaultPresetMergeCosts(refinementIterations);
-  if (refinementIterations <= 0)
-  {
-    const Status status =
-      BuildMotionMergeTrees(trajectories, triangles, initial, costs, trees, numberOfThreads);
-    return status ? trees.front().Cut(numberOfSegments, labels) : status;
-  }
-  MotionMergeRefineResult result;
-  return BuildTreesAndCutAndRefine(trajectories, triangles,
-    DefaultPresetInitialSegmentations(
-      initial, trajectories.NumberOfFrames(), refinementIterations),
-    costs, numberOfSegments,
-    DefaultPresetRefineParameters(refinementIterations, alternativeGroupings), trees, labels,
+  return CutAndRefine(candidates, trajectories, triangles, numberOfSegments, parameters, labels,
     result, numberOfThreads);
-}
-
-Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, Labels& labels, int numberOfThreads)
-{
-  return MotionMerge(rest, frames, triangles, initial, numberOfSegments, MotionMergeCost::Affine,
-    labels, numberOfThreads);
-}
-
-Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
-  int numberOfThreads)
-{
-  Trajectories trajectories;
-  Status status = trajectories.Assign(rest, frames, numberOfThreads);
-  if (!status)
-  {
-    return status;
-  }
-  return MotionMerge(
-    trajectories, triangles, initial, numberOfSegments, cost, labels, numberOfThreads);
-}
-
-Status MotionMerge(const Trajectories& trajectories, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
-  int numberOfThreads)
-{
-  if (numberOfSegments < 1)
-  {
-    return Status::Error("the number of segments must be at least 1, got " +
-      std::to_string(numberOfSegments));
-  }
-  MotionMergeTree tree;
-  Status status =
-    BuildMotionMergeTree(trajectories, triangles, initial, cost, tree, numberOfThreads);
-  if (!status)
-  {
-    return status;
-  }
-  return tree.Cut(numberOfSegments, labels);
 }
 } // namespace animseg

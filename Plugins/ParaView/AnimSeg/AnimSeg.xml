@@ -96,14 +96,11 @@
           <Entry value="1" text="RealTime"/>
           <Entry value="2" text="Variable"/>
         </EnumerationDomain>
-        <Documentation>Over-segmentation mode of the Faithful method (default Offline). Variable gives one segmentation per pose, not cleaned.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="1"/>
-        </Hints>
+        <Documentation>Over-segmentation mode (default Offline). RealTime gives the same result pose by pose; Variable (Faithful only) gives one segmentation per pose, not cleaned.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UsePoseStage" command="SetUsePoseStage" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Default method: run the per-pose stages (on, default) or merge from single vertices (off; small meshes only).</Documentation>
+        <Documentation>Default method: run the per-pose stages (on, default) or merge from single vertices (off; small meshes only). The Faithful method always runs them.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfRefinementIterations" command="SetNumberOfRefinementIterations" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="50"/>
@@ -115,7 +112,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="AlternativeGroupings" command="SetAlternativeGroupings" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Default method: also try the regrouped last merge and the spectral grouping of the one-stage cut, keeping the lowest error, and run the multi-level cuts for the rigid-cost trees only (default on; off gives the results of the release before them, never better, a little faster at fine counts).</Documentation>
+        <Documentation>Default method: also try the regrouped last merge and the spectral grouping of the one-stage cut, keeping the lowest error, and run the multi-level cuts for the rigid-cost trees only (default on; off runs the multi-level cuts for every tree, without the alternatives, a little faster at fine counts).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RestPoseIndex" command="SetRestPoseIndex" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
@@ -552,12 +549,13 @@
 
     <SourceProxy name="AnimSegMotionMerge" class="vtkAnimSegMotionMerge" label="AnimSeg Motion Merge">
       <Documentation
-        short_help="Bottom-up merging of adjacent segments by affine-fit error, to exactly NumberOfSegments."
-        long_help="Stage 4 (Default): greedy merging of adjacent segments whose union fits one affine motion best.">
-        Merges adjacent segments greedily by the increase of the least-squares affine-fit residual
-        of their vertex trajectories (rest pose to every pose) until NumberOfSegments remain. The
-        merge tree is cached: changing NumberOfSegments only cuts it again. RefineResult moves
-        boundary vertices to the segment that fits them best.
+        short_help="The Default method's last stage: motion merge to exactly NumberOfSegments, boundary-refined."
+        long_help="Stage 4 (Default): greedy merging of adjacent segments whose union fits one motion best, then boundary refinement.">
+        Merges adjacent segments greedily by the increase of the least-squares fit residual of
+        their vertex trajectories (rest pose to every pose) until NumberOfSegments remain, with the
+        Default method's trees, cuts and boundary refinement (the same settings and defaults as
+        AnimSeg Segmentation). The merge trees are cached: changing NumberOfSegments only cuts
+        and refines them again.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -583,42 +581,26 @@
           <Optional/>
         </Hints>
       </InputProperty>
-      <IntVectorProperty name="NumberOfSegments" command="SetNumberOfSegments" number_of_elements="1" default_values="10">
+      <IntVectorProperty name="NumberOfSegments" command="SetNumberOfSegments" number_of_elements="1" default_values="18">
         <IntRangeDomain name="range" min="1" max="100"/>
-        <Documentation>The number of segments of the output (default 10).</Documentation>
+        <Documentation>The number of segments of the output (default 18).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="StartFromVertices" command="SetStartFromVertices" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Start from single vertices instead of the input segmentation (default off; small meshes only).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="RefineResult" command="SetRefineResult" number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>Refine the boundaries of the cut by moving vertices to the segment that fits them best (default off).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="MaximumNumberOfRefinementIterations" command="SetMaximumNumberOfRefinementIterations" number_of_elements="1" default_values="10" panel_visibility="advanced">
+      <IntVectorProperty name="NumberOfRefinementIterations" command="SetNumberOfRefinementIterations" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="50"/>
-        <Documentation>RefineResult: cap on the rounds of each refinement (default 10).</Documentation>
+        <Documentation>Rounds of each boundary refinement (default 10; 0: the merge tree's cut, unrefined).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="RegroupLastMerge" command="SetRegroupLastMerge" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-        <Documentation>RefineResult: also regroup the last merge of the two-stage and multi-level variants (whole refined segments exchanged between the groups while the affine error drops), refine that too and keep the lower error (default off; the AnimSegSegmentation default method turns it on).</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="SpectralGroupingFactor" command="SetSpectralGroupingFactor" number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>RefineResult: also group the cut at this factor times the count spectrally into the count's connected groups, refine that too and keep the lower error (default 1: off; the AnimSegSegmentation default method uses 8).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="MergeCost" command="SetMergeCost" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Affine"/>
-          <Entry value="1" text="Rigid"/>
-          <Entry value="2" text="Affine and rigid"/>
-        </EnumerationDomain>
-        <Documentation>Merge by the affine-fit residual (default), the rigid-fit residual, or both trees (RefineResult keeps the lower affine error).</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="VertexTreeMemoryLimit" command="SetVertexTreeMemoryLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <DoubleVectorProperty name="VertexTreeMemoryLimit" command="SetVertexTreeMemoryLimit" number_of_elements="1" default_values="64" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Also build the merge trees from single vertices when their statistics take at most this many MiB per tree; with RefineResult the lowest error over all trees is kept (default 0: never).</Documentation>
+        <Documentation>With refinement: also merge from single vertices when one such merge tree's statistics take at most this many MiB (default 64: meshes up to about 13k vertices at 48 poses; 0: never, faster on small meshes). Ignored with StartFromVertices.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="AlternativeGroupings" command="SetAlternativeGroupings" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With refinement: also try the regrouped last merge and the spectral grouping of the one-stage cut, keeping the lowest error, and run the multi-level cuts for the rigid-cost trees only (default on; off runs the multi-level cuts for every tree, without the alternatives, a little faster at fine counts).</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="InputArrayName" command="SetInputArrayName" number_of_elements="1" default_values="SegmentId" panel_visibility="advanced">
         <Documentation>Name of the initial segmentation array (default SegmentId).</Documentation>
       </StringVectorProperty>

@@ -1,82 +1,82 @@
-"""The whole pipeline in one call, with the product's two presets."""
+"""The whole method in one call, in memory or reading one pose at a time.
+
+The keyword arguments are the settings of ``vtkAnimSegMethodAlgorithm`` (the kernel's
+``animseg::MethodSettings``): ``None`` leaves a setting at its default, words are those of the
+command line (``method="faithful"``, ``mode="variable"``, ...). The filter checks them all at
+once; a fault raises ``ValueError`` with its message.
+"""
 
 from animseg.AnimSegIO import vtkAnimSegSequenceReader
 from animseg.AnimSegSegmentation import (
     vtkAnimSegColorPropagation,
+    vtkAnimSegMethodAlgorithm,
     vtkAnimSegSegmentation,
     vtkAnimSegStreamedSegmentation,
 )
 from animseg.errors import require_pose, require_series, run_stage
 
-_MODES = {"offline": 0, "realtime": 1, "variable": 2}
-_CLUSTERINGS = {"topdown": 0, "region": 1}
-_FEATURES = {
-    "auto": vtkAnimSegSegmentation.FEATURE_BY_METHOD,
-    "angle": vtkAnimSegSegmentation.ROTATION_ANGLE,
-    "vector": vtkAnimSegSegmentation.ROTATION_VECTOR,
-    "stretch": vtkAnimSegSegmentation.STRETCH,
-    "displacement": vtkAnimSegSegmentation.DISPLACEMENT,
-}
+
+def _choice(key, word):
+    """The enum value of ``word`` in the kernel's word table of ``key``."""
+    error = vtkAnimSegMethodAlgorithm.GetChoiceError(key, str(word))
+    if error:
+        raise ValueError(error)
+    return vtkAnimSegMethodAlgorithm.GetChoiceValue(key, str(word))
 
 
-def _choice(name, value, table):
-    if value not in table:
-        raise ValueError(f"{name} must be one of {', '.join(table)}, got {value!r}")
-    return table[value]
-
-
-def _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
-               vertex_tree_limit, alternative_groupings):
-    """The settings both segmentation filters share, checked."""
-    if method not in ("default", "faithful"):
-        raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
-    if method == "faithful":
-        seg.SetMethodToFaithful()
-    else:
-        seg.SetMethodToDefault()
-        if h is not None:
-            raise ValueError("h is a parameter of the faithful method")
-    seg.SetNumberOfClusters(int(clusters))
+def configure(seg, method=None, segments=None, clusters=None, h=None, mode=None, feature=None,
+              clustering=None, pose_stage=None, refine_iterations=None, vertex_tree_limit=None,
+              alternative_groupings=None):
+    """Sets the given settings of a ``vtkAnimSegMethodAlgorithm`` (``None``: left as it is) and
+    raises ``ValueError`` with the filter's check (``CheckSettings``) when they are out of range
+    or contradict each other. ``h`` cleans with h instead of a count (``NumberOfSegments`` 0)."""
+    if h is not None and segments is not None:
+        raise ValueError("give either h or segments, not both")
+    words = {"method": (method, seg.SetMethod), "mode": (mode, seg.SetOverSegmentationMode),
+             "feature": (feature, seg.SetFeature),
+             "clustering": (clustering, seg.SetClusteringMethod)}
+    for key, (word, setter) in words.items():
+        if word is not None:
+            setter(_choice(key, word))
+    numbers = [(segments, seg.SetNumberOfSegments, int), (clusters, seg.SetNumberOfClusters, int),
+               (h, seg.SetH, float), (pose_stage, seg.SetUsePoseStage, bool),
+               (refine_iterations, seg.SetNumberOfRefinementIterations, int),
+               (vertex_tree_limit, seg.SetVertexTreeMemoryLimit, float),
+               (alternative_groupings, seg.SetAlternativeGroupings, bool)]
+    for value, setter, kind in numbers:
+        if value is not None:
+            setter(kind(value))
     if h is not None:
-        if not 0.0 <= h <= 1.0:
-            raise ValueError(f"h must be in [0, 1], got {h}")
-        seg.SetH(float(h))
         seg.SetNumberOfSegments(0)
-    else:
-        seg.SetNumberOfSegments(int(segments))
-    seg.SetClusteringMethod(_choice("clustering", clustering, _CLUSTERINGS))
-    seg.SetNumberOfRefinementIterations(int(refine_iterations))
-    if vertex_tree_limit is not None:
-        if not vertex_tree_limit >= 0:
-            raise ValueError(f"vertex_tree_limit must be 0 or more MiB, got {vertex_tree_limit}")
-        seg.SetVertexTreeMemoryLimit(float(vertex_tree_limit))
-    seg.SetAlternativeGroupings(bool(alternative_groupings))
+    error = seg.CheckSettings()
+    if error:
+        raise ValueError(error)
+    return seg
 
 
-def segment(series, rest=None, method="default", segments=18, clusters=0, h=None,
-            mode="offline", feature="auto", clustering="topdown", pose_stage=True,
-            refine_iterations=10, colors=True, vertex_tree_limit=None,
-            alternative_groupings=True):
+def segment(series, rest=None, method=None, segments=None, clusters=None, h=None, mode=None,
+            feature=None, clustering=None, pose_stage=None, refine_iterations=None, colors=True,
+            vertex_tree_limit=None, alternative_groupings=None):
     """Segments an animation and returns a new series with ``SegmentId`` (and ``SegmentColor``).
 
-    ``method="default"`` (per-pose clusters -> over-segmentation -> motion merge -> boundary
-    refinement) always reaches ``segments`` exactly; ``method="faithful"`` is the paper's method
-    (angle feature, top-down clusters, p2p-cleaning) with ``h`` or the ``segments`` count nearest
-    reachable. ``rest`` is the rest pose (default: the first pose). The input is not modified.
-    ``vertex_tree_limit`` (MiB) bounds the default method's merge trees from single vertices
-    (``VertexTreeMemoryLimit``; None: the preset's 64, about 13k vertices at 48 poses; 0: never,
-    faster on small meshes). ``alternative_groupings=False`` skips the default method's
-    regrouped last merge and spectral grouping and runs its multi-level cuts for every merge
-    tree (``AlternativeGroupings``): never better, a little faster at fine counts.
+    ``method="default"`` (the default: per-pose clusters -> over-segmentation -> motion merge ->
+    boundary refinement) always reaches ``segments`` (default 18) exactly; ``method="faithful"``
+    is the paper's method (angle feature, top-down clusters, p2p-cleaning) with ``h`` or the
+    ``segments`` count nearest reachable. ``rest`` is the rest pose (default: the first pose). The
+    input is not modified. The settings (see ``configure``) are the properties of
+    ``vtkAnimSegSegmentation``: ``clusters`` NumberOfClusters, ``mode`` OverSegmentationMode,
+    ``pose_stage`` UsePoseStage, ``refine_iterations`` NumberOfRefinementIterations,
+    ``vertex_tree_limit`` VertexTreeMemoryLimit (MiB; 0: no merge trees from single vertices,
+    faster on small meshes), ``alternative_groupings`` AlternativeGroupings (False: without the
+    regrouped last merge and the spectral grouping, a little faster at fine counts).
     """
-    seg = vtkAnimSegSegmentation()
-    _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
-               vertex_tree_limit, alternative_groupings)
+    seg = configure(vtkAnimSegSegmentation(), method=method, segments=segments,
+                    clusters=clusters, h=h, mode=mode, feature=feature, clustering=clustering,
+                    pose_stage=pose_stage, refine_iterations=refine_iterations,
+                    vertex_tree_limit=vertex_tree_limit,
+                    alternative_groupings=alternative_groupings)
     require_series(series)
     require_pose(rest)
-    seg.SetOverSegmentationMode(_choice("mode", mode, _MODES))
-    seg.SetFeature(_choice("feature", feature, _FEATURES))
-    seg.SetUsePoseStage(bool(pose_stage))
     seg.SetInputDataObject(0, series)
     if rest is not None:
         seg.SetRestPoseData(rest)
@@ -89,9 +89,9 @@ def segment(series, rest=None, method="default", segments=18, clusters=0, h=None
     return last.GetOutputDataObject(0)
 
 
-def segment_streamed(path, rest=None, method="default", segments=18, clusters=0, h=None,
-                     clustering="topdown", refine_iterations=10, controller=None,
-                     vertex_tree_limit=None, alternative_groupings=True):
+def segment_streamed(path, rest=None, method=None, segments=None, clusters=None, h=None,
+                     clustering=None, refine_iterations=None, controller=None,
+                     vertex_tree_limit=None, alternative_groupings=None):
     """Segments the animation at ``path`` (a folder of frames or a .pvd) reading one pose at a
     time, and returns the rest pose (``vtkPolyData``) with ``SegmentId``.
 
@@ -100,14 +100,14 @@ def segment_streamed(path, rest=None, method="default", segments=18, clusters=0,
     four times (per-pose stages, two passes of fit statistics, trajectories) and keeps each
     pose's points for its refinement (12 bytes per vertex per pose for float32 files). ``rest``
     names a rest-pose file (default: the ``rest.<ext>`` file beside the frames, else the first
-    frame). Under mpirun the poses are
-    shared among the processes of ``controller`` (default: VTK's global controller, see
-    ``animseg.mpi_controller``); every process returns the same result. ``vertex_tree_limit``
-    and ``alternative_groupings`` are as in ``segment``.
+    frame). Under mpirun the poses are shared among the processes of ``controller`` (default:
+    VTK's global controller, see ``animseg.mpi_controller``); every process returns the same
+    result. The settings are as in ``segment``.
     """
-    seg = vtkAnimSegStreamedSegmentation()
-    _configure(seg, method, segments, clusters, h, clustering, refine_iterations,
-               vertex_tree_limit, alternative_groupings)
+    seg = configure(vtkAnimSegStreamedSegmentation(), method=method, segments=segments,
+                    clusters=clusters, h=h, clustering=clustering,
+                    refine_iterations=refine_iterations, vertex_tree_limit=vertex_tree_limit,
+                    alternative_groupings=alternative_groupings)
     if controller is not None:
         seg.SetController(controller)
     reader = vtkAnimSegSequenceReader()

@@ -3,28 +3,25 @@
 from animseg.AnimSegRendering import vtkAnimSegViewer
 from animseg.AnimSegSegmentation import vtkAnimSegSegmentation
 from animseg.errors import require_pose, require_series, run_stage
+from animseg.pipeline import configure
 
 
-def view(series, rest=None, segments=18, method="default", clusters=0, max_segments=60,
+def view(series, rest=None, segments=None, method=None, clusters=None, max_segments=60,
          screenshot=None):
     """Opens a render window on `series` segmented with `method`: a pose slider, a segment-count
     slider (only the last stages re-run), the count on screen, keys listed on 'h' or '?'.
 
-    With ``screenshot="file.png"`` it renders once off-screen, saves the file and returns the
-    viewer instead of entering the event loop (for scripts and tests).
+    The settings are as in ``animseg.segment`` (``None``: the default). With
+    ``screenshot="file.png"`` it renders once off-screen, saves the file and returns the viewer
+    instead of entering the event loop (for scripts and tests).
     """
     require_series(series)
     require_pose(rest)
-    segmentation = vtkAnimSegSegmentation()
+    segmentation = configure(vtkAnimSegSegmentation(), method=method, segments=segments,
+                             clusters=clusters)
     segmentation.SetInputDataObject(0, series)
     if rest is not None:
         segmentation.SetRestPoseData(rest)
-    if method == "faithful":
-        segmentation.SetMethodToFaithful()
-    elif method != "default":
-        raise ValueError(f"method must be 'default' or 'faithful', got {method!r}")
-    segmentation.SetNumberOfClusters(int(clusters))
-    segmentation.SetNumberOfSegments(int(segments))
     run_stage(segmentation, "segmentation")
 
     viewer = vtkAnimSegViewer()
@@ -36,7 +33,7 @@ def view(series, rest=None, segments=18, method="default", clusters=0, max_segme
     viewer.SetOffScreen(screenshot is not None)
     if not viewer.Initialize():
         raise RuntimeError("the viewer could not start (is an X display available?)")
-    viewer.SetResolution(int(segments))
+    viewer.SetResolution(segmentation.GetNumberOfSegments())
     if screenshot is not None:
         if not viewer.SaveScreenshot(str(screenshot)):
             raise RuntimeError(f"cannot write {screenshot}")

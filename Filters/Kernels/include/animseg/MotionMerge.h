@@ -20,28 +20,15 @@
  * mesh, C for C mesh components when no initial segment spans two components). Any count in that
  * range is read off the tree by MotionMergeTree::Cut in O(#V + S) without re-running the merges.
  *
- * CutAndRefine turns a cut into the default pipeline's final segmentation: boundary refinement
- * of the cut (one-stage) and the two-stage variant (cut at 2N, refine, merge again to N, refine),
- * keeping the lower error. Measured (scale-free E_RMS, 20 clusters per pose): horse-gallop
- * 11.63 / 5.95 / 3.50 and elephant-gallop 7.44 / 3.80 / 2.52 at 10 / 18 / 30 segments, where the
- * one-stage result is 11.63 / 6.01 / 3.70 and 7.94 / 3.81 / 2.62.
+ * CutAndRefine turns cuts into a final segmentation: boundary refinement (BoundaryRefinement.h)
+ * of the cut at N (one-stage), of a finer cut merged again to N (two-stage, multi-level), and of
+ * alternative groupings of the finer segments, over one or several trees, keeping the lowest
+ * exact affine error (MotionMergeRefineParameters). CutMergeTrees is the Default method's last
+ * stage over its trees (MethodSettings.h resolves which trees and variants).
  *
  * Merge cost (MotionMergeCost): the affine residual (default) or the rigid (Kabsch) residual, as
  * the bottom-up baseline of GlobalSegmentation.h; either way the recorded TotalResidual is the
- * affine one. The two costs give different trees and neither's refined cuts win at every count,
- * so the Default preset builds both, refines one-stage, two-stage and multi-level cuts of each
- * (MotionMergeRefineParameters) and keeps the lowest exact affine error (CutAndRefine over
- * several trees); on small meshes it builds both from single vertices too
- * (DefaultPresetVertexTreeMiB), it regroups the last merge of the two-stage and multi-level
- * cuts (RegroupLastMerge) and groups the one-stage cut spectrally too (SpectralGroupingFactor).
- * Measured with `animseg segment --clusters 20` (multi-level factor 4; scale-free E_RMS at 10 /
- * 14 / 18 / 24 / 30 / 40 segments): horse-gallop 11.625 / 7.747 / 5.954 / 4.241 / 3.371 / 2.620
- * (4.290 at 24 without the regrouping, 4.313 without the trees from single vertices too),
- * elephant-gallop 7.438 / 4.996 / 3.784 / 3.103 / 2.515 / 1.987,
- * below the bottom-up baseline made connected and refined (11.625 / 7.775 / 5.955 / 4.446 /
- * 3.515 / 2.675 and 7.440 / 5.105 / 3.814 / 3.179 / 2.628 / 2.047) at every count; at 10 on the
- * horse by 5e-6 relative only (every candidate and the baseline reach nearly the same refined
- * partition).
+ * affine one. The two costs give different trees, and neither's refined cuts win at every count.
  *
  * Memory: 13·(#frames + 1) doubles per live segment (AffineFit.h), i.e. ~5 kB per segment for
  * 48 frames: negligible from an over-segmentation of a few thousand segments, ~210 MB when
@@ -179,56 +166,34 @@ Status BuildMotionMergeTrees(MotionMergeLeaves&& leaves, const Triangles& triang
   const std::vector<MotionMergeCost>& costs, std::vector<MotionMergeTree>& trees,
   int numberOfThreads = 0);
 
-/// Parameters of CutAndRefine.
+/// Parameters of CutAndRefine: its variants (each an independent chain of cuts, refinements and
+/// merges) and their alternatives. The lowest exact affine error of them all is kept (ties: the
+/// earlier variant, in the order one-stage, two-stage, multi-level). The defaults run the
+/// one-stage and two-stage variants alone; ResolveMethodSettings (MethodSettings.h) sets the
+/// Default method's.
 struct MotionMergeRefineParameters
 {
-  /// Rounds cap of each boundary refinement (BoundaryRefinement.h). Default 10.
+  /// Rounds cap of each boundary refinement (BoundaryRefinement.h).
   int RefinementIterations = 10;
   /// Two-stage variant: cut at round(Factor·N) segments (at most the number of leaves), refine,
-  /// merge the refined segmentation again down to N (a new, small merge), refine. ≤ 1 disables it.
-  /// Default 2: measured on horse- and elephant-gallop, it repairs boundaries of the fine atoms
-  /// before the last merges are decided (e.g. elephant at 10 segments 7.94 → 7.44).
+  /// merge the refined segmentation again down to N (a new, small merge with the tree's cost),
+  /// refine: the boundaries of the finer segments are repaired before the last merges are
+  /// decided. ≤ 1 disables it.
   double TwoStageFactor = 2.0;
   /// Multi-level variant, the two-stage one repeated: cut at L = min(#leaves, round(Factor·N))
-  /// segments, then refine, merge the refined segmentation (a new, small merge with the tree's
-  /// cost) to max(N, ⌊L/2⌋), refine, ... until N segments are refined. Run only when L exceeds
-  /// the two-stage count (otherwise it would repeat it); ≤ 1 disables it. Default 1 (off, the
-  /// behaviour before the option existed); the Default preset of vtkAnimSegSegmentation uses 4
-  /// (cut 4N, then 2N, N): the boundaries of every level are repaired before its merges are
-  /// decided. Measured on horse-gallop (20 clusters per pose, affine and rigid trees) at 40
-  /// segments, scale-free E_RMS: 2.683 without it, 2.620 with 4, 2.683 with 8, 2.663 with 16,
-  /// where the refined bottom-up baseline gets 2.675. With 4 the chain costs less than half of
-  /// 16's (the finest levels have the most boundary vertices), and the Default preset was below
-  /// that baseline at all 12 counts of the benchmark. So it was with 16, but not with 8, nor 16
-  /// with 2 or 3 rounds at each intermediate level: the fine counts are sensitive to every such
-  /// choice, so the margin at 40 on the horse (2 %) is the figure to watch.
+  /// segments, then refine, merge the refined segmentation to max(N, ⌊L/2⌋), refine, ... until N
+  /// segments are refined. Run only when L exceeds the two-stage count (otherwise it would repeat
+  /// it); ≤ 1 disables it.
   double MultiLevelFactor = 1.0;
   /// Run the multi-level variant only for the trees of the rigid merge cost
-  /// (MotionMergeCost::Rigid). Default off (every tree, the behaviour before the option
-  /// existed); the Default preset turns it on together with its alternative groupings. Measured
-  /// over the benchmark's 36 cases (horse- and elephant-gallop and the 4 synthetic animations,
-  /// at 10 to 40 segments each), Default preset: the multi-level chain of an affine-cost tree
-  /// never gave the lowest error once the regrouped last merges were there (without them it did,
-  /// e.g. elephant-gallop at 30 segments: 2.553 against 2.595), so every result is the same
-  /// without it, and it is a seventh of the motion merge's work on the elephant (the cuts at 4N,
-  /// 2N and N refined: 0.26 s of 1.9 s single-threaded at 18 segments). The rigid trees'
-  /// multi-level chain did give the lowest error in 7 of the cases (horse-gallop at 24 segments:
-  /// 4.241 against 4.288 without it).
+  /// (MotionMergeCost::Rigid).
   bool MultiLevelRigidTreesOnly = false;
-  /// Keep whichever of the variants (one-stage = cut N, refine; two-stage; multi-level) has the
-  /// lowest error (ties: the earlier in that order). Default on: no variant wins at every count.
-  /// Off: the last variant that ran is returned.
-  bool KeepBetter = true;
   /// Two-stage and multi-level variants: also regroup the refined segments of the last merge
   /// (RegroupSegments, Regrouping.h: whole refined segments exchanged between the N groups, a
   /// pair of groups re-partitioned or merged while another is split, whenever that lowers the
   /// total affine-fit error) and, when that moved anything, refine that grouping too; the
   /// variant keeps the lower error of the two (ties: the greedy merge's). The greedy merge never
-  /// undoes a merge, and its last ones decide the coarse grouping. Default off (the behaviour
-  /// before the option existed); the Default preset turns it on. Measured with it, scale-free
-  /// E_RMS: elephant-gallop at 30 / 40 segments 2.553 → 2.515 / 2.031 → 1.987, horse-gallop at
-  /// 24 4.290 → 4.241; never higher (the variant keeps the lower error), at the cost of at most
-  /// one more refinement at N per variant.
+  /// undoes a merge, and its last ones decide the coarse grouping.
   bool RegroupLastMerge = false;
   /// One-stage variant: also group the tree's cut at M = min(#leaves, round(Factor·N)) segments
   /// spectrally into N connected groups (GroupSegmentsSpectrally, SpectralGrouping.h: a
@@ -236,9 +201,7 @@ struct MotionMergeRefineParameters
   /// then regrouped), refine that too and keep the lower error (ties: the cut's). The greedy
   /// merges decide the coarse grouping one pair at a time; the spectral clustering from every
   /// pair's cost at once. Skipped when M ≤ N or M > MaximumSpectralGroupingUnits (512: its
-  /// eigen-decomposition is dense). ≤ 1 disables it. Default 1 (off); the Default preset uses 8,
-  /// measured on the synthetic animations of the benchmark: with 4 the chain at 14 segments
-  /// stays above the spectral baseline (2.3506 against 2.3426), with 8 it is below (2.3380).
+  /// eigen-decomposition is dense). ≤ 1 disables it.
   double SpectralGroupingFactor = 1.0;
 };
 
@@ -258,7 +221,7 @@ struct MotionMergeRefineResult
 };
 
 /// Segmentation with exactly `numberOfSegments` segments from the tree, boundary-refined: the
-/// one-stage and/or two-stage variant (see MotionMergeRefineParameters). Labels 0..N−1 in order
+/// lowest error of the variants of MotionMergeRefineParameters. Labels 0..N−1 in order
 /// of first appearance. Every segment stays connected when the tree's leaves are connected.
 Status CutAndRefine(const MotionMergeTree& tree, const Points& rest, const PoseList& frames,
   const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
@@ -303,87 +266,20 @@ Status BuildTreesAndCutAndRefine(const Trajectories& trajectories, const Triangl
   std::vector<MotionMergeTree>& trees, Labels& labels, MotionMergeRefineResult& result,
   int numberOfThreads = 0);
 
+/// The segmentation with exactly `numberOfSegments` segments from merge trees (at least one, of
+/// the same mesh), the last stage of the Default method: CutAndRefine over all of them when
+/// parameters.RefinementIterations > 0, else the cut of the first tree (result.Error: its total
+/// residual).
+Status CutMergeTrees(const std::vector<MotionMergeTree>& trees, const Trajectories& trajectories,
+  const Triangles& triangles, int numberOfSegments, const MotionMergeRefineParameters& parameters,
+  Labels& labels, MotionMergeRefineResult& result, int numberOfThreads = 0);
+
 /// The memory of the leaves' statistics of one tree from single vertices, in MiB
 /// (AffineFitStatistics::SizeInBytes per vertex; each such tree holds a copy while it merges).
 double VertexTreeStatisticsMiB(int numberOfVertices, int numberOfFrames);
 
 /// True when `limitMiB` > 0 and VertexTreeStatisticsMiB is at most `limitMiB`.
 bool VertexTreesFit(int numberOfVertices, int numberOfFrames, double limitMiB);
-
-/// The Default preset also merges from single vertices, besides the over-segmentation, when
-/// refinement is on and VertexTreeStatisticsMiB is at most this: horse-gallop (8,431 vertices,
-/// 48 poses) needs 41 MiB, elephant-gallop (42,321) 206 MiB, so the bound admits about 13k
-/// vertices at 48 poses. Why: the over-segmentation fixes the atoms the merges start from, and
-/// on some animations the trees from single vertices reach lower refined errors. Measured
-/// (scale-free E_RMS, `animseg benchmark` on four `animseg synth` animations of 8.3-9.0k
-/// vertices and 48 poses, 6 counts each, against the connected and refined baselines): the
-/// preset without them was above the best baseline at 7 of the 24 counts, with them at 2 (the
-/// spectral baseline at the coarsest counts of two of them). On horse-gallop at 24 segments
-/// 4.2895 instead of 4.3131; the other 5 counts are unchanged. Every tree's refined result is
-/// compared by its exact error, so the result is never worse than without them; the price is
-/// time (horse-gallop at 18 segments, paired runs: 1.17-1.24 s instead of 0.31-0.38 s after
-/// reading, the motion merge 1.03-1.08 s instead of 0.18-0.21 s) and memory, hence the bound.
-constexpr double DefaultPresetVertexTreeMiB = 64.0;
-
-/// The Default preset's rule for the trees from single vertices: refinement on and
-/// VertexTreesFit within `limitMiB` (DefaultPresetVertexTreeMiB unless the caller chose another
-/// bound; 0 turns them off).
-bool DefaultPresetUsesVertexTrees(int numberOfVertices, int numberOfFrames,
-  int refinementIterations, double limitMiB = DefaultPresetVertexTreeMiB);
-
-/// The Default preset's initial segmentations: `initial` (the over-segmentation), and
-/// SingleVertexLabels when DefaultPresetUsesVertexTrees.
-std::vector<Labels> DefaultPresetInitialSegmentations(const Labels& initial, int numberOfFrames,
-  int refinementIterations, double limitMiB = DefaultPresetVertexTreeMiB);
-
-/// The Default preset's merge stage (vtkAnimSegSegmentation, vtkAnimSegStreamedSegmentation):
-/// the trees of both costs (neither cost's refined cuts win at every count); without refinement
-/// (refinementIterations ≤ 0) only the affine tree, whose cut is then the result ...
-std::vector<MotionMergeCost> DefaultPresetMergeCosts(int refinementIterations);
-/// ... cut and refined one-stage, two-stage (factor 2) and multi-level (factor 4: cut 4N,
-/// bounded by the leaves, then refine and merge by halves), keeping the lowest exact affine
-/// error. Measured: the multi-level variant is what beats the refined bottom-up baseline at the
-/// fine counts (horse-gallop, 20 clusters per pose, 40 segments: 2.620 vs 2.675; 2.683 with 8,
-/// 2.663 with 16 at more than twice the time). With `alternativeGroupings` (the default) also
-/// the regrouped last merge (RegroupLastMerge) and the spectral grouping of the one-stage cut
-/// (SpectralGroupingFactor 8), and the multi-level variant for the rigid trees only
-/// (MultiLevelRigidTreesOnly: the affine trees' never won beside the regrouped merges); without
-/// them the results are those of the release before the alternatives, never better, and the
-/// motion merge takes about as long (elephant-gallop, one thread, paired runs: 1.09-1.18 s
-/// without and 1.11-1.14 s with them at 18 segments, 1.44-1.56 s against 1.61-1.72 s at 40).
-MotionMergeRefineParameters DefaultPresetRefineParameters(
-  int refinementIterations, bool alternativeGroupings = true);
-
-/// The Default preset's cut of given trees (those of DefaultPresetMergeCosts, in order, for
-/// each of DefaultPresetInitialSegmentations):
-/// CutAndRefine with DefaultPresetRefineParameters, or with refinementIterations = 0 the cut of
-/// the first tree, exactly `numberOfSegments` segments.
-Status DefaultPresetCutAndRefine(const std::vector<MotionMergeTree>& trees,
-  const Trajectories& trajectories, const Triangles& triangles, int numberOfSegments,
-  int refinementIterations, Labels& labels, int numberOfThreads = 0,
-  bool alternativeGroupings = true);
-
-/// The Default preset's merge stage on stored trajectories: the trees of
-/// DefaultPresetMergeCosts for each of DefaultPresetInitialSegmentations, then
-/// DefaultPresetCutAndRefine.
-Status DefaultPresetMotionMerge(const Trajectories& trajectories, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, int refinementIterations, Labels& labels,
-  int numberOfThreads = 0, bool alternativeGroupings = true);
-
-/// Convenience: BuildMotionMergeTree then Cut(numberOfSegments). Fails when the count exceeds the
-/// number of initial segments or is below the number of components of the segment graph.
-Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, Labels& labels, int numberOfThreads = 0);
-
-/// The same with the merge cost chosen.
-Status MotionMerge(const Points& rest, const PoseList& frames, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
-  int numberOfThreads = 0);
-
-/// The same from stored trajectories.
-Status MotionMerge(const Trajectories& trajectories, const Triangles& triangles,
-  const Labels& initial, int numberOfSegments, MotionMergeCost cost, Labels& labels,
-  int numberOfThreads = 0);
 } // namespace animseg
 
 #endif
