@@ -8,6 +8,7 @@
 #include "vtkPointData.h"
 
 #include "animseg/MeshTopology.h"
+#include "animseg/MethodSettings.h"
 #include "animseg/PartitionComparison.h"
 #include "vtkAnimSegEigen.h"
 
@@ -119,7 +120,7 @@ TEST(Segmentation, VariableModeGivesOneSegmentationPerPose)
 {
   Fixture f;
   f.Segmentation->SetMethodToFaithful();
-  f.Segmentation->SetOverSegmentationMode(2);
+  f.Segmentation->SetOverSegmentationModeToVariable();
   f.Segmentation->Update();
   vtkPolyData* first = vtkAnimSegPoseSeries::GetPose(f.Output(), 0);
   vtkPolyData* second = vtkAnimSegPoseSeries::GetPose(f.Output(), 1);
@@ -161,4 +162,48 @@ TEST(Segmentation, ReportsAStageErrorOnce)
   animseg_test::ErrorCatcher errors(f.Segmentation);
   f.Segmentation->Update();
   EXPECT_NE(errors.Message().find("clustering"), std::string::npos) << errors.Message();
+}
+
+TEST(Segmentation, ContradictorySettingsFailWithOneMessage)
+{
+  Fixture f;
+  f.Segmentation->SetOverSegmentationModeToVariable(); // with the Default method
+  f.Segmentation->SetNumberOfRefinementIterations(-1);
+  animseg_test::ErrorCatcher errors(f.Segmentation);
+  f.Segmentation->Update();
+  const std::string message = errors.Message();
+  EXPECT_NE(message.find("OverSegmentationMode variable needs the faithful method"),
+    std::string::npos)
+    << message;
+  EXPECT_NE(message.find("NumberOfRefinementIterations must be in [0, 100000], got -1"),
+    std::string::npos)
+    << message;
+  EXPECT_NE(message.find(f.Segmentation->CheckSettings()), std::string::npos) << "one message";
+  f.Segmentation->SetMethodToFaithful();
+  f.Segmentation->SetNumberOfRefinementIterations(10);
+  EXPECT_EQ(f.Segmentation->CheckSettings(), "");
+}
+
+TEST(Segmentation, SettingsAsTheKernelStruct)
+{
+  vtkNew<vtkAnimSegSegmentation> segmentation;
+  const animseg::MethodSettings defaults = segmentation->GetSettings();
+  EXPECT_EQ(defaults.Method, animseg::SegmentationMethod::Default);
+  EXPECT_EQ(defaults.NumberOfSegments.value_or(0), animseg::MethodSettings::DefaultNumberOfSegments);
+  EXPECT_FALSE(defaults.H.has_value());
+  animseg::MethodSettings faithful;
+  faithful.Method = animseg::SegmentationMethod::Faithful;
+  faithful.H = 0.25;
+  faithful.Mode = animseg::OverSegmentationMode::RealTime;
+  faithful.ClusteringMethod = animseg::PoseClusteringMethod::RegionGrowing;
+  segmentation->SetSettings(faithful);
+  EXPECT_EQ(segmentation->GetMethod(), vtkAnimSegSegmentation::FAITHFUL);
+  EXPECT_EQ(segmentation->GetNumberOfSegments(), 0) << "h chosen: the cleaning uses H";
+  EXPECT_EQ(segmentation->GetH(), 0.25);
+  EXPECT_EQ(segmentation->GetOverSegmentationMode(), vtkAnimSegSegmentation::REAL_TIME);
+  EXPECT_EQ(segmentation->GetClusteringMethod(), vtkAnimSegSegmentation::REGION_GROWING);
+  const animseg::MethodSettings back = segmentation->GetSettings();
+  EXPECT_EQ(back.H.value_or(-1.0), 0.25);
+  EXPECT_FALSE(back.NumberOfSegments.has_value());
+  EXPECT_EQ(back.Mode, faithful.Mode);
 }

@@ -15,6 +15,8 @@
 #include "vtkPointData.h"
 #include "vtkTrivialProducer.h"
 
+#include "animseg/MethodSettings.h"
+
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -355,4 +357,55 @@ TEST(StreamedSegmentation, AcceptsAFarVertexLikeTheInMemoryRun)
   std::string streamed;
   EXPECT_GT(Streamed(dir / "far", settings, &streamed).size(), 0);
   EXPECT_EQ(streamed, "");
+}
+
+TEST(StreamedSegmentation, HoldsTheSettingsOfTheInMemoryFilter)
+{
+  vtkNew<vtkAnimSegSegmentation> inMemory;
+  vtkNew<vtkAnimSegStreamedSegmentation> streamed;
+  const animseg::MethodSettings a = inMemory->GetSettings(), b = streamed->GetSettings();
+  EXPECT_EQ(a.Method, b.Method);
+  EXPECT_EQ(a.NumberOfSegments, b.NumberOfSegments);
+  EXPECT_EQ(a.H, b.H);
+  EXPECT_EQ(streamed->GetH(), inMemory->GetH());
+  EXPECT_EQ(a.NumberOfClusters, b.NumberOfClusters);
+  EXPECT_EQ(a.NumberOfRefinementIterations, b.NumberOfRefinementIterations);
+  EXPECT_EQ(a.VertexTreeMemoryLimit, b.VertexTreeMemoryLimit);
+  EXPECT_EQ(a.AlternativeGroupings, b.AlternativeGroupings);
+  EXPECT_EQ(streamed->CheckSettings(), "");
+  streamed->SetFeatureToStretch();
+  streamed->SetMethodToFaithful();
+  streamed->SetOverSegmentationModeToVariable();
+  const std::string message = streamed->CheckSettings();
+  EXPECT_NE(message.find("rotation angle or vector"), std::string::npos) << message;
+  EXPECT_NE(message.find("one over-segmentation for all poses"), std::string::npos) << message;
+}
+
+TEST(StreamedSegmentation, TheRotationAngleForTheDefaultMethodToo)
+{
+  TempDir dir("animseg-streamed-");
+  WriteSynthetic(dir / "series", 8);
+  vtkNew<vtkAnimSegSequenceReader> reader;
+  reader->SetFileName((dir / "series").c_str());
+  vtkNew<vtkAnimSegSegmentation> inMemory;
+  inMemory->SetInputConnection(0, reader->GetOutputPort(0));
+  inMemory->SetRestPoseConnection(reader->GetOutputPort(1));
+  inMemory->SetFeatureToRotationAngle();
+  inMemory->SetNumberOfSegments(7);
+  inMemory->Update();
+  vtkPolyData* pose = vtkAnimSegPoseSeries::GetPose(inMemory->GetOutputDataObject(0), 0);
+  const animseg::Labels expected =
+    vtkAnimSegEigen::ToLabels(pose->GetPointData()->GetArray("SegmentId"));
+  vtkNew<vtkAnimSegSequenceReader> streamingReader;
+  streamingReader->SetFileName((dir / "series").c_str());
+  streamingReader->StreamPosesOn();
+  vtkNew<vtkAnimSegStreamedSegmentation> streamed;
+  streamed->SetInputConnection(0, streamingReader->GetOutputPort(0));
+  streamed->SetRestPoseConnection(streamingReader->GetOutputPort(1));
+  streamed->SetSettings(inMemory->GetSettings());
+  streamed->Update();
+  vtkDataArray* array = streamed->GetOutput()->GetPointData()->GetArray("SegmentId");
+  ASSERT_NE(array, nullptr);
+  EXPECT_TRUE(vtkAnimSegEigen::ToLabels(array) == expected);
+  EXPECT_EQ(streamed->GetUsedNumberOfClusters(), inMemory->GetUsedNumberOfClusters());
 }
