@@ -86,9 +86,9 @@ public:
    * With refinement: also build the merge trees from single vertices, besides those of the input
    * segmentation, when their statistics take at most this many MiB per tree
    * (animseg::VertexTreeStatisticsMiB: 13 (poses + 1) doubles per vertex, about 5 kB at 48 poses,
-   * so 64 admits about 13k vertices). The lowest affine error over all trees is kept (ties: the input
-   * segmentation's), so the result is never worse than without them. 0: never. Ignored with
-   * StartFromVertices. Default 64.
+   * so 64 admits about 13k vertices). The lowest affine error over all trees is kept (ties: the
+   * input segmentation's), so the result is never worse than without them. 0: never. Ignored
+   * with StartFromVertices. Default 64.
    */
   vtkSetMacro(VertexTreeMemoryLimit, double);
   vtkGetMacro(VertexTreeMemoryLimit, double);

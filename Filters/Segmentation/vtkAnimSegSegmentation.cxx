@@ -22,6 +22,16 @@
 
 vtkStandardNewMacro(vtkAnimSegSegmentation);
 
+// The stages take the resolved kernel enums as their own constants.
+static_assert(vtkAnimSegPoseClustering::REGION_GROWING ==
+    static_cast<int>(animseg::PoseClusteringMethod::RegionGrowing),
+  "vtkAnimSegPoseClustering::MethodType");
+static_assert(vtkAnimSegOverSegmentation::REAL_TIME ==
+      static_cast<int>(animseg::OverSegmentationMode::RealTime) &&
+    vtkAnimSegOverSegmentation::VARIABLE ==
+      static_cast<int>(animseg::OverSegmentationMode::Variable),
+  "vtkAnimSegOverSegmentation::ModeType");
+
 namespace
 {
 /// Wall time and error message of one internal stage, filled by observers.

@@ -87,10 +87,9 @@ public:
   };
 
   ///@{
-  /// Compression of the .vtp files' appended data. Default: LZ4. Measured on the 48 segmented
-  /// poses of the elephant animation (with PoseClusterId and SegmentId, 2 threads): zlib level 1
-  /// 1.93 s for 91 MB (about half of a faithful `animseg segment` run), LZ4 0.29 s for 124 MB,
-  /// NONE 0.21 s for 213 MB. VTK (since 8.0) and ParaView read all three.
+  /// Compression of the .vtp files' appended data. Default: LZ4 (nearly as fast as NONE, about
+  /// 40 % smaller files; ZLIB is smaller again but several times slower). VTK (since 8.0) and
+  /// ParaView read all three.
   vtkSetClampMacro(Compressor, int, NONE, ZLIB);
   vtkGetMacro(Compressor, int);
   void SetCompressorToNone() { this->SetCompressor(NONE); }

@@ -189,7 +189,8 @@ TEST(Segmentation, SettingsAsTheKernelStruct)
   vtkNew<vtkAnimSegSegmentation> segmentation;
   const animseg::MethodSettings defaults = segmentation->GetSettings();
   EXPECT_EQ(defaults.Method, animseg::SegmentationMethod::Default);
-  EXPECT_EQ(defaults.NumberOfSegments.value_or(0), animseg::MethodSettings::DefaultNumberOfSegments);
+  EXPECT_EQ(
+    defaults.NumberOfSegments.value_or(0), animseg::MethodSettings::DefaultNumberOfSegments);
   EXPECT_FALSE(defaults.H.has_value());
   animseg::MethodSettings faithful;
   faithful.Method = animseg::SegmentationMethod::Faithful;

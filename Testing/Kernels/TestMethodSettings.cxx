@@ -156,7 +156,8 @@ TEST(MethodSettings, ContradictionsAndRangesInOneMessage)
   // Values cast from out-of-range ints name the setting and its words.
   MethodSettings cast;
   cast.Method = static_cast<SegmentationMethod>(7);
-  EXPECT_TRUE(Contains(CheckMethodSettings(cast), "Method must be one of default, faithful, got 7"));
+  EXPECT_TRUE(
+    Contains(CheckMethodSettings(cast), "Method must be one of default, faithful, got 7"));
 }
 
 TEST(MethodSettings, MessagesUseTheFrontDoorsNames)

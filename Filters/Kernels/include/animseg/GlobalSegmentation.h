@@ -9,10 +9,9 @@
  *   given seed (default), or k-means++. Iterations until no label changes or MaxIterations (the
  *   paper used 5 for every method; the default 100 lets the runs converge). An empty cluster is
  *   re-seeded with the vertex farthest from its centre. Restarts > 1 keeps the run of lowest
- *   inertia (run r > 0 uses a seed derived from Seed). Single runs depend strongly on the seed
- *   (horse-gallop, 10 segments: scale-free E_RMS 18.5-21.9 over seeds 1-6); the independently
- *   measured reference figures (horse 21.4 / 11.5 / 7.3 at 10 / 18 / 30) are reproduced by
- *   KMeansPlusPlus with Restarts = 10 (21.43 / 11.39 / 7.8-8.5), i.e. the usual library default.
+ *   inertia (run r > 0 uses a seed derived from Seed). Single runs depend strongly on the seed;
+ *   the reference figures of k-means are those of KMeansPlusPlus with Restarts = 10, the usual
+ *   library default.
  * - Spectral ([DATTS08]-style): SampleFraction (1%) of the vertices, at least 2 NumberOfSegments,
  *   drawn uniformly with the seed. Normalised spectral embedding of the samples (Ng-Jordan-Weiss:
  *   D^-1/2 W D^-1/2, the NumberOfSegments leading eigenvectors, rows normalised), k-means of the
@@ -23,9 +22,8 @@
  *   in trajectory space. DistanceVariation: affinity from the standard deviation over the frames
  *   of the samples' distance (rigidity, as [DATTS08] motivate it; local scales too), every vertex
  *   takes the cluster whose samples' distances to it vary least on average. DistanceVariation
- *   recovers exactly rigid parts (synthetic tests) but scores much worse on horse-gallop
- *   (scale-free E_RMS 39.8 / 19.4 / 12.0 at 10 / 18 / 30 against 20.1 / 11.4 / 9.0), hence the
- *   default.
+ *   recovers exactly rigid parts (synthetic tests) but scores much worse on the shared
+ *   animations, hence the default.
  * - BottomUp ([SY07]-style): every vertex starts as its own cluster; the pair of adjacent clusters
  *   (sharing a mesh edge) whose union increases the total rigid fit error least is merged, until
  *   NumberOfSegments remain. The rigid fit error of a cluster is sum_f min_{R,t} sum_v
@@ -34,8 +32,7 @@
  *   since it was scored is re-scored when it reaches the top of the queue (exact greedy when merge
  *   costs only grow, which is the usual case; it keeps the cost near O(#E log #E) evaluations).
  *   Segments are connected by construction; a mesh with more separate pieces than the target is
- *   an error. Memory: 6 + 12k doubles per vertex (elephant-gallop, 42k vertices x 48 frames:
- *   about 200 MB); time on elephant-gallop about 4.4 s of CPU.
+ *   an error. Memory: 6 + 12k doubles per vertex (42k vertices x 48 frames: about 200 MB).
  *
  * Connected option (MakeSegmentsConnected): the segments are split into their connected mesh
  * components; while there are more components than the target, the component with the fewest

@@ -245,7 +245,8 @@ struct MethodStages
   /// The Default method's initial segmentations, whose trees are built (MergeCosts each, in
   /// order): the over-segmentation and, when UsesVertexTrees, single vertices; without the pose
   /// stage single vertices only (`overSegmentation` then gives the vertex count).
-  std::vector<Labels> InitialSegmentations(const Labels& overSegmentation, int numberOfFrames) const;
+  std::vector<Labels> InitialSegmentations(
+    const Labels& overSegmentation, int numberOfFrames) const;
 };
 
 /// Checks `settings` (CheckMethodSettings, whose message it returns) and resolves them into each
