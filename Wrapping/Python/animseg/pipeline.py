@@ -97,7 +97,8 @@ def segment_streamed(path, rest=None, method=None, segments=None, clusters=None,
 
     The result equals ``segment`` on the whole series with the same settings. The faithful
     method keeps 4 bytes per vertex per pose (cluster labels); the default method reads the poses
-    four times (per-pose stages, two passes of fit statistics, trajectories) and keeps each
+    four times (per-pose stages, a pass of fit statistics per merge cost, trajectories; three
+    without refinement) and keeps each
     pose's points for its refinement (12 bytes per vertex per pose for float32 files). ``rest``
     names a rest-pose file (default: the ``rest.<ext>`` file beside the frames, else the first
     frame). Under mpirun the poses are shared among the processes of ``controller`` (default:
