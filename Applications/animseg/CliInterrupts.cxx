@@ -13,14 +13,23 @@ namespace animseg_cli
 {
 namespace
 {
-[[noreturn]] void WaitForInterrupt(sigset_t signals)
+sigset_t InterruptSignals()
+{
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  return signals;
+}
+
+[[noreturn]] void WaitForInterrupt(sigset_t signals, std::string program)
 {
   int signal = 0;
   while (::sigwait(&signals, &signal) != 0)
   {
   }
   const int removed = AnimSegOutput::RemoveRegisteredTemporaries();
-  const std::string message = std::string("animseg: interrupted by ") +
+  const std::string message = program + ": interrupted by " +
     (signal == SIGINT ? "SIGINT" : "SIGTERM") +
     (removed > 0 ? "; the unfinished output was removed\n" : "\n");
   const ssize_t ignored = ::write(STDERR_FILENO, message.data(), message.size());
@@ -29,13 +38,16 @@ namespace
 }
 } // namespace
 
-void HandleInterrupts()
+void HandleInterrupts(const std::string& program)
 {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
+  const sigset_t signals = InterruptSignals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  std::thread(WaitForInterrupt, signals).detach();
+  std::thread(WaitForInterrupt, signals, program).detach();
+}
+
+void UnblockInterrupts()
+{
+  const sigset_t signals = InterruptSignals();
+  pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
 }
 } // namespace animseg_cli

@@ -8,11 +8,18 @@
 #ifndef animseg_CliInterrupts_h
 #define animseg_CliInterrupts_h
 
+#include <string>
+
 namespace animseg_cli
 {
-/// Blocks SIGINT and SIGTERM and starts the thread that waits for them. Call first in main,
-/// before any other thread starts: threads inherit the blocked signals.
-void HandleInterrupts();
+/// Blocks SIGINT and SIGTERM and starts the thread that waits for them; its message starts with
+/// `program` ("animseg: interrupted by SIGINT"). Call first in main, before any other thread
+/// starts: threads inherit the blocked signals.
+void HandleInterrupts(const std::string& program = "animseg");
+
+/// Unblocks SIGINT and SIGTERM in the calling thread: before it replaces this process with
+/// another program (exec), which inherits the signal mask.
+void UnblockInterrupts();
 } // namespace animseg_cli
 
 #endif

@@ -1,4 +1,5 @@
 #include "CliModules.h"
+#include "CliProcess.h"
 
 #include <dlfcn.h>
 
@@ -6,7 +7,6 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
-#include <system_error>
 
 namespace animseg_cli
 {
@@ -15,14 +15,7 @@ namespace
 /// The module folder: ANIMSEG_CLI_MODULE_DIR relative to the running executable's folder.
 std::filesystem::path ModuleFolder()
 {
-  std::error_code ec;
-  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec)
-  {
-    throw std::runtime_error(
-      "cannot find the animseg executable's folder (/proc/self/exe): " + ec.message());
-  }
-  return executable.parent_path() / ANIMSEG_CLI_MODULE_DIR;
+  return std::filesystem::path(ExecutableFolder()) / ANIMSEG_CLI_MODULE_DIR;
 }
 } // namespace
 

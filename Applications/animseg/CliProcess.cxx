@@ -1,7 +1,10 @@
 #include "CliProcess.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 
 namespace animseg_cli
 {
@@ -14,6 +17,18 @@ std::string LoadAverage()
     return "";
   }
   return a + " " + b + " " + c;
+}
+
+std::string ExecutableFolder()
+{
+  std::error_code ec;
+  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec)
+  {
+    throw std::runtime_error(
+      "cannot find the folder of this program (/proc/self/exe): " + ec.message());
+  }
+  return executable.parent_path().string();
 }
 
 double PeakMemoryMiB()

@@ -31,9 +31,16 @@ bool ParseInt(const std::string& text, int& value)
 } // namespace
 
 CommandLine::CommandLine(std::string command, std::string summary)
-  : Command(std::move(command))
+  : Name("animseg " + command)
   , Summary(std::move(summary))
 {
+}
+
+CommandLine CommandLine::ForProgram(std::string program, std::string summary)
+{
+  CommandLine commandLine("", std::move(summary));
+  commandLine.Name = std::move(program);
+  return commandLine;
 }
 
 void CommandLine::AddOption(const std::string& name, const std::string& valueName,
@@ -63,8 +70,8 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
     {
       if (nextPositional >= this->Positionals.size())
       {
-        throw UsageError("animseg " + this->Command + ": unexpected argument '" + word +
-          "' (see animseg " + this->Command + " --help)");
+        throw UsageError(this->Name + ": unexpected argument '" + word +
+          "' (see " + this->Name + " --help)");
       }
       this->PositionalValues[this->Positionals[nextPositional++].Name] = word;
       continue;
@@ -82,20 +89,20 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
     auto found = this->Options.find(name);
     if (found == this->Options.end())
     {
-      throw UsageError("animseg " + this->Command + ": unknown option --" + name +
-        " (see animseg " + this->Command + " --help)");
+      throw UsageError(this->Name + ": unknown option --" + name +
+        " (see " + this->Name + " --help)");
     }
     const Option& option = found->second;
     std::vector<std::string>& values = this->Values[name];
     if (!values.empty() && !option.Repeatable)
     {
-      throw UsageError("animseg " + this->Command + ": --" + name + " given twice");
+      throw UsageError(this->Name + ": --" + name + " given twice");
     }
     if (option.ValueName.empty())
     {
       if (hasInlineValue)
       {
-        throw UsageError("animseg " + this->Command + ": --" + name + " takes no value");
+        throw UsageError(this->Name + ": --" + name + " takes no value");
       }
       values.push_back("1");
       continue;
@@ -111,7 +118,7 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
     else
     {
       throw UsageError(
-        "animseg " + this->Command + ": --" + name + " needs a value " + option.ValueName);
+        this->Name + ": --" + name + " needs a value " + option.ValueName);
     }
     while (option.Repeatable && i + 1 < arguments.size() && !IsOptionWord(arguments[i + 1]) &&
       nextPositional >= this->Positionals.size())
@@ -123,8 +130,8 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
   {
     if (!this->Positionals[p].Optional)
     {
-      throw UsageError("animseg " + this->Command + ": missing " + this->Positionals[p].Name +
-        " (see animseg " + this->Command + " --help)");
+      throw UsageError(this->Name + ": missing " + this->Positionals[p].Name +
+        " (see " + this->Name + " --help)");
     }
   }
   return true;
@@ -170,7 +177,7 @@ int CommandLine::GetInt(const std::string& name) const
   if (!ParseInt(text, value))
   {
     throw UsageError(
-      "animseg " + this->Command + ": --" + name + " needs an integer, got '" + text + "'");
+      this->Name + ": --" + name + " needs an integer, got '" + text + "'");
   }
   return value;
 }
@@ -183,7 +190,7 @@ double CommandLine::GetDouble(const std::string& name) const
   if (text.empty() || *end != '\0')
   {
     throw UsageError(
-      "animseg " + this->Command + ": --" + name + " needs a number, got '" + text + "'");
+      this->Name + ": --" + name + " needs a number, got '" + text + "'");
   }
   return value;
 }
@@ -197,7 +204,7 @@ std::vector<int> CommandLine::GetInts(const std::string& name) const
     if (!ParseInt(text, value))
     {
       throw UsageError(
-        "animseg " + this->Command + ": --" + name + " needs integers, got '" + text + "'");
+        this->Name + ": --" + name + " needs integers, got '" + text + "'");
     }
     values.push_back(value);
   }
@@ -229,7 +236,7 @@ std::string CommandLine::Positional(const std::string& name) const
 std::string CommandLine::Help() const
 {
   std::ostringstream help;
-  help << "usage: animseg " << this->Command;
+  help << "usage: " << this->Name;
   for (const PositionalArgument& p : this->Positionals)
   {
     help << (p.Optional ? " [" : " ") << p.Name << (p.Optional ? "]" : "");

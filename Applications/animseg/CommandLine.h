@@ -22,7 +22,11 @@ public:
 class CommandLine
 {
 public:
+  /// The options of `animseg <command>`: help and messages name it so.
   CommandLine(std::string command, std::string summary);
+  /// The options of the program `program` itself (another executable than animseg): help and
+  /// messages name it alone.
+  static CommandLine ForProgram(std::string program, std::string summary);
 
   /// Declares `--name VALUE` (or a flag without value when `valueName` is empty).
   /// Options may be given several times only when `repeatable` (values accumulate, and a repeatable
@@ -64,7 +68,7 @@ private:
     std::string HelpText;
     bool Optional = false;
   };
-  std::string Command;
+  std::string Name; ///< "animseg <command>" or the program's name
   std::string Summary;
   std::vector<std::string> OptionOrder;
   std::map<std::string, Option> Options;
