@@ -32,6 +32,7 @@ bool ParseInt(const std::string& text, int& value)
 
 CommandLine::CommandLine(std::string command, std::string summary)
   : Name("animseg " + command)
+  , Prefix(Name + ": ")
   , Summary(std::move(summary))
 {
 }
@@ -40,6 +41,7 @@ CommandLine CommandLine::ForProgram(std::string program, std::string summary)
 {
   CommandLine commandLine("", std::move(summary));
   commandLine.Name = std::move(program);
+  commandLine.Prefix.clear();
   return commandLine;
 }
 
@@ -70,7 +72,7 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
     {
       if (nextPositional >= this->Positionals.size())
       {
-        throw UsageError(this->Name + ": unexpected argument '" + word +
+        throw UsageError(this->Prefix + "unexpected argument '" + word +
           "' (see " + this->Name + " --help)");
       }
       this->PositionalValues[this->Positionals[nextPositional++].Name] = word;
@@ -89,20 +91,20 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
     auto found = this->Options.find(name);
     if (found == this->Options.end())
     {
-      throw UsageError(this->Name + ": unknown option --" + name +
+      throw UsageError(this->Prefix + "unknown option --" + name +
         " (see " + this->Name + " --help)");
     }
     const Option& option = found->second;
     std::vector<std::string>& values = this->Values[name];
     if (!values.empty() && !option.Repeatable)
     {
-      throw UsageError(this->Name + ": --" + name + " given twice");
+      throw UsageError(this->Prefix + "--" + name + " given twice");
     }
     if (option.ValueName.empty())
     {
       if (hasInlineValue)
       {
-        throw UsageError(this->Name + ": --" + name + " takes no value");
+        throw UsageError(this->Prefix + "--" + name + " takes no value");
       }
       values.push_back("1");
       continue;
@@ -118,7 +120,7 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
     else
     {
       throw UsageError(
-        this->Name + ": --" + name + " needs a value " + option.ValueName);
+        this->Prefix + "--" + name + " needs a value " + option.ValueName);
     }
     while (option.Repeatable && i + 1 < arguments.size() && !IsOptionWord(arguments[i + 1]) &&
       nextPositional >= this->Positionals.size())
@@ -130,7 +132,7 @@ bool CommandLine::Parse(const std::vector<std::string>& arguments)
   {
     if (!this->Positionals[p].Optional)
     {
-      throw UsageError(this->Name + ": missing " + this->Positionals[p].Name +
+      throw UsageError(this->Prefix + "missing " + this->Positionals[p].Name +
         " (see " + this->Name + " --help)");
     }
   }
@@ -177,7 +179,7 @@ int CommandLine::GetInt(const std::string& name) const
   if (!ParseInt(text, value))
   {
     throw UsageError(
-      this->Name + ": --" + name + " needs an integer, got '" + text + "'");
+      this->Prefix + "--" + name + " needs an integer, got '" + text + "'");
   }
   return value;
 }
@@ -190,7 +192,7 @@ double CommandLine::GetDouble(const std::string& name) const
   if (text.empty() || *end != '\0')
   {
     throw UsageError(
-      this->Name + ": --" + name + " needs a number, got '" + text + "'");
+      this->Prefix + "--" + name + " needs a number, got '" + text + "'");
   }
   return value;
 }
@@ -204,7 +206,7 @@ std::vector<int> CommandLine::GetInts(const std::string& name) const
     if (!ParseInt(text, value))
     {
       throw UsageError(
-        this->Name + ": --" + name + " needs integers, got '" + text + "'");
+        this->Prefix + "--" + name + " needs integers, got '" + text + "'");
     }
     values.push_back(value);
   }

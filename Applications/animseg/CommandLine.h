@@ -24,8 +24,8 @@ class CommandLine
 public:
   /// The options of `animseg <command>`: help and messages name it so.
   CommandLine(std::string command, std::string summary);
-  /// The options of the program `program` itself (another executable than animseg): help and
-  /// messages name it alone.
+  /// The options of the program `program` itself (another executable than animseg): the help
+  /// names it; usage errors do not start with a name (the program's main prints its own).
   static CommandLine ForProgram(std::string program, std::string summary);
 
   /// Declares `--name VALUE` (or a flag without value when `valueName` is empty).
@@ -68,7 +68,8 @@ private:
     std::string HelpText;
     bool Optional = false;
   };
-  std::string Name; ///< "animseg <command>" or the program's name
+  std::string Name;   ///< "animseg <command>" or the program's name
+  std::string Prefix; ///< of messages: "animseg <command>: ", or "" for a program (whose main names it)
   std::string Summary;
   std::vector<std::string> OptionOrder;
   std::map<std::string, Option> Options;
