@@ -1,15 +1,10 @@
 // The command-line module AnimSegCliRendering (CliModules.h): the commands that draw. Its C
 // entry points run a command on its arguments; the CLI's own helpers (CommandLine, CliSupport,
-// CliInput, CliProcess) are the executable's, exported to its modules.
+// CliInput, CliOutputs) are the executable's, exported to its modules.
 #include "Commands.h"
 
 extern "C"
 {
-  int AnimSegCliRunBenchmark(const animseg_cli::Arguments* arguments)
-  {
-    return animseg_cli::RunBenchmark(*arguments);
-  }
-
   int AnimSegCliRunRender(const animseg_cli::Arguments* arguments)
   {
     return animseg_cli::RunRender(*arguments);

@@ -1,80 +1,53 @@
-// animseg benchmark: the benchmark report of the shared animations (CliBenchmarkReport.h).
-#include "CliBenchmarkReport.h"
-#include "CliSupport.h"
+// animseg benchmark: the benchmark report, written by the benchmark program AnimSegBenchmark
+// (Testing/Benchmarks), which lies beside animseg in the build tree and when installed. This
+// process becomes that program (exec) in its report mode, with the arguments as given: the
+// program checks them, prints the help and writes the report.
+#include "CliInterrupts.h"
+#include "CliProcess.h"
 #include "Commands.h"
 
-#include <iostream>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 namespace animseg_cli
 {
-// Declared here too until Commands.h lists it.
-int RunBenchmark(const Arguments& arguments);
+namespace
+{
+const char* const BenchmarkProgramName = "AnimSegBenchmark";
+
+/// Replaces this process with `program`, run on `words` (words[0] is its name); returns only
+/// when it cannot be started.
+void ReplaceProcessWith(const std::string& program, const std::vector<std::string>& words)
+{
+  std::vector<char*> argv;
+  for (const std::string& word : words)
+  {
+    argv.push_back(const_cast<char*>(word.c_str()));
+  }
+  argv.push_back(nullptr);
+  UnblockInterrupts(); // the program handles them itself
+  ::execv(program.c_str(), argv.data());
+}
+} // namespace
 
 int RunBenchmark(const Arguments& arguments)
 {
-  CommandLine commandLine("benchmark",
-    "Runs the benchmark report on the shared animations (horse-gallop, elephant-gallop; a "
-    "missing one is skipped), or on any others given by --animations: per-stage times of the "
-    "paper's Table 1 configurations beside the paper's figures, and the quality table "
-    "(scale-free and raw E_RMS, connectivity, exact count, time) of ours (Default and Faithful) "
-    "against k-means, spectral and bottom-up, each made connected, and the fair baselines "
-    "(connected + the same boundary refinement) at every count. Writes REPORT_DIR/report.md, "
-    "report.json and PNG plots (the plots need an X display: run under `xvfb-run -a`; without "
-    "one they are skipped with a message).");
-  commandLine.AddOption("data", "DIR",
-    "folder holding horse-gallop/ and elephant-gallop/ (default: $ANIMSEG_SHARED_DATA, else "
-    "../shared/data)");
-  commandLine.AddOption("animations", "NAME",
-    "animation folders (or .pvd files) under DIR to report instead of the shared ones, e.g. "
-    "ones written by `animseg synth` to score the methods on animations with known parts "
-    "(the paper's and the prototype's reference figures exist only for the shared ones)",
-    "", true);
-  commandLine.AddOption("counts", "N", "segment counts of the quality table", "10 14 18 24 30 40",
-    true);
-  commandLine.AddOption("output", "REPORT_DIR",
-    "folder of the report (checked before any work; replaced atomically, and only when absent, "
-    "empty or written by AnimSeg: its .animseg-manifest lists everything in it; never an "
-    "input)");
-  commandLine.AddOption("no-plots", "", "write no PNG plots");
-  AddCommonOptions(commandLine);
-  if (!commandLine.Parse(arguments))
+  const std::string program = ExecutableFolder() + "/" + BenchmarkProgramName;
+  if (::access(program.c_str(), X_OK) != 0)
   {
-    return 0;
+    throw std::runtime_error("the benchmark program " + program +
+      " is missing: `animseg benchmark` runs it from animseg's folder (build the target " +
+      BenchmarkProgramName + ", or install AnimSeg, which installs it beside animseg)");
   }
-  ApplyCommonOptions(commandLine);
-  if (!commandLine.Has("output"))
-  {
-    throw UsageError("benchmark: --output REPORT_DIR is required");
-  }
-  BenchmarkReportOptions options;
-  options.DataDirectory = commandLine.Has("data") ? commandLine.Get("data") : std::string();
-  options.OutputDirectory = commandLine.Get("output");
-  if (commandLine.Has("animations"))
-  {
-    options.Animations = commandLine.GetAll("animations");
-  }
-  options.Counts = commandLine.GetInts("counts");
-  for (int count : options.Counts)
-  {
-    if (count < 1)
-    {
-      throw UsageError("benchmark: --counts must be positive, got " + std::to_string(count));
-    }
-  }
-  options.NumberOfThreads = commandLine.GetInt("threads");
-  options.Plots = !commandLine.Has("no-plots");
-  options.Log = [](const std::string& text) { Progress(text); };
-  try
-  {
-    const int animations = WriteBenchmarkReport(options);
-    std::cout << "report of " << animations << " animation(s): " << options.OutputDirectory
-              << "/report.md\n";
-  }
-  catch (const std::runtime_error& error)
-  {
-    throw UsageError(std::string("benchmark: ") + error.what());
-  }
-  return 0;
+  std::vector<std::string> words = { program, "report" };
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  ReplaceProcessWith(program, words);
+  throw std::runtime_error("cannot run the benchmark program " + program + ": " +
+    std::strerror(errno));
 }
 } // namespace animseg_cli

@@ -18,8 +18,9 @@ int RunInfo(const Arguments& arguments);
 int RunSegment(const Arguments& arguments);
 int RunDemo(const Arguments& arguments);
 int RunEvaluate(const Arguments& arguments);
-// These three are in the module AnimSegCliRendering (CliRenderingModule.cxx, CliModules.h).
+/// Runs the benchmark program AnimSegBenchmark in its report mode (CommandBenchmark.cxx).
 int RunBenchmark(const Arguments& arguments);
+// These two are in the module AnimSegCliRendering (CliRenderingModule.cxx, CliModules.h).
 int RunRender(const Arguments& arguments);
 int RunView(const Arguments& arguments);
 int RunRig(const Arguments& arguments);

@@ -31,7 +31,7 @@ std::function<int(const animseg_cli::Arguments&)> RenderingCommand(const char* e
 const std::map<std::string, Subcommand>& Subcommands()
 {
   static const std::map<std::string, Subcommand> commands = {
-    { "benchmark", { RenderingCommand("AnimSegCliRunBenchmark"), "per-stage times and quality against the baselines" } },
+    { "benchmark", { animseg_cli::RunBenchmark, "per-stage times and quality against the baselines" } },
     { "demo", { animseg_cli::RunDemo, "segment the built-in synthetic animation end to end" } },
     { "evaluate", { animseg_cli::RunEvaluate, "skinning error (E_RMS) of a segmentation" } },
     { "info", { animseg_cli::RunInfo, "describe and validate an animation" } },
