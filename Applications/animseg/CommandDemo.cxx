@@ -4,17 +4,18 @@
 #include "Commands.h"
 
 #include "vtkAnimSegColorPropagation.h"
-#include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSegmentation.h"
 #include "vtkAnimSegSeriesWriter.h"
+#include "vtkAnimSegSkinningError.h"
 #include "vtkAnimSegSyntheticAnimationSource.h"
+#include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 
 #include "animseg/PartitionComparison.h"
-#include "animseg/SkinningError.h"
 
 #include <iomanip>
 #include <iostream>
@@ -23,14 +24,15 @@ namespace animseg_cli
 {
 namespace
 {
-animseg::PoseList FramesOf(vtkMultiBlockDataSet* series)
+/// The integer point array `name` of `pose` (one the pipeline wrote) as labels.
+animseg::Labels LabelsOf(vtkPolyData* pose, const char* name)
 {
-  animseg::PoseList frames;
-  for (vtkPolyData* pose : vtkAnimSegPoseSeries::CollectPoses(series))
+  auto* array = vtkIntArray::SafeDownCast(pose->GetPointData()->GetArray(name));
+  if (!array || array->GetNumberOfComponents() != 1)
   {
-    frames.push_back(vtkAnimSegEigen::ToPoints(pose->GetPoints()));
+    throw UsageError(std::string("demo: the result has no integer point array ") + name);
   }
-  return frames;
+  return Eigen::Map<const animseg::Labels>(array->GetPointer(0), array->GetNumberOfValues());
 }
 } // namespace
 
@@ -82,20 +84,14 @@ int RunDemo(const Arguments& arguments)
   RunStage(writer, "writing");
 
   // How well the known parts were recovered, and the skinning error of the result.
+  vtkNew<vtkAnimSegSkinningError> error;
+  error->SetInputConnection(0, colors->GetOutputPort());
+  error->SetInputConnection(1, source->GetOutputPort(1));
+  RunStage(error, "skinning error");
   auto* result = vtkMultiBlockDataSet::SafeDownCast(colors->GetOutputDataObject(0));
   vtkPolyData* first = vtkAnimSegPoseSeries::GetPose(result, 0);
-  const animseg::Labels segments =
-    vtkAnimSegEigen::ToLabels(first->GetPointData()->GetArray("SegmentId"));
-  const animseg::Labels truth =
-    vtkAnimSegEigen::ToLabels(first->GetPointData()->GetArray("TruePartId"));
-  animseg::SkinningErrorResult error;
-  const animseg::Status status = animseg::ComputeSkinningError(
-    vtkAnimSegEigen::ToPoints(source->GetRestPoseOutput()->GetPoints()), FramesOf(result),
-    segments, animseg::SkinningErrorOptions(), error);
-  if (!status)
-  {
-    throw UsageError("skinning error: " + status.Message());
-  }
+  const double rand =
+    animseg::AdjustedRandIndex(LabelsOf(first, "SegmentId"), LabelsOf(first, "TruePartId"));
 
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "synthetic animation: " << first->GetNumberOfPoints() << " vertices, "
@@ -104,10 +100,9 @@ int RunDemo(const Arguments& arguments)
             << source->GetNumberOfParts() << " rigid parts\n";
   std::cout << "over-segmentation:   " << segmentation->GetNumberOfOverSegments() << " segments\n";
   std::cout << "segmentation:        " << segmentation->GetReachedSegments() << " segments\n";
-  std::cout << "adjusted Rand index: " << animseg::AdjustedRandIndex(segments, truth)
-            << " against the true parts (1 = recovered exactly)\n";
-  std::cout << "skinning error:      E_RMS " << error.ERMS << ", scale-free " << error.ScaleFreeERMS
-            << "\n";
+  std::cout << "adjusted Rand index: " << rand << " against the true parts (1 = recovered exactly)\n";
+  std::cout << "skinning error:      E_RMS " << error->GetERMS() << ", scale-free "
+            << error->GetScaleFreeERMS() << "\n";
   std::cout << "written:             " << commandLine.Get("output")
             << "/series.pvd (SegmentId, SegmentColor, PoseClusterId, TruePartId)\n";
   std::cout << "total time:          " << SecondsSince(start) << " s\n";

@@ -3,19 +3,57 @@
 #include "CliSupport.h"
 #include "Commands.h"
 
-#include "vtkAnimSegEigen.h"
 #include "vtkAnimSegPoseSeries.h"
 #include "vtkAnimSegSequenceReader.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkEdgeTable.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
-
-#include "animseg/MeshTopology.h"
+#include "vtkPolyDataConnectivityFilter.h"
 
 #include <cmath>
 #include <iostream>
 
 namespace animseg_cli
 {
+namespace
+{
+/// The number of distinct edges of the polygons of `mesh`.
+vtkIdType CountEdges(vtkPolyData* mesh)
+{
+  vtkNew<vtkEdgeTable> edges;
+  edges->InitEdgeInsertion(mesh->GetNumberOfPoints());
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCurrentCell(size, ids);
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      if (edges->IsEdge(ids[i], ids[(i + 1) % size]) < 0)
+      {
+        edges->InsertEdge(ids[i], ids[(i + 1) % size]);
+      }
+    }
+  }
+  return edges->GetNumberOfEdges();
+}
+
+/// The number of connected pieces of `mesh` (polygons sharing a vertex are connected; a valid
+/// animation has no vertex outside the polygons).
+int CountPieces(vtkPolyData* mesh)
+{
+  vtkNew<vtkPolyDataConnectivityFilter> connectivity;
+  connectivity->SetInputData(mesh);
+  connectivity->SetExtractionModeToAllRegions();
+  connectivity->Update();
+  return connectivity->GetNumberOfExtractedRegions();
+}
+} // namespace
+
 int RunInfo(const Arguments& arguments)
 {
   CommandLine commandLine("info",
@@ -47,18 +85,13 @@ int RunInfo(const Arguments& arguments)
   const std::string fault = vtkAnimSegPoseSeries::Validate(frames, rest, 1, true);
   if (fault.empty())
   {
-    const animseg::Triangles triangles = vtkAnimSegEigen::ToTriangles(first);
-    const animseg::VertexAdjacency adjacency =
-      animseg::BuildVertexAdjacency(static_cast<int>(first->GetNumberOfPoints()), triangles);
-    animseg::Labels components;
-    const int componentCount = animseg::ConnectedComponents(adjacency, components);
     double bounds[6];
     rest->GetBounds(bounds);
     const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-    std::cout << "edges:       " << adjacency.NumberOfEdges() << "\n";
-    std::cout << "components:  " << componentCount << "\n";
+    std::cout << "edges:       " << CountEdges(first) << "\n";
+    std::cout << "components:  " << CountPieces(first) << "\n";
     std::cout << "diagonal:    " << diagonal << " (rest pose bounding box)\n";
     std::cout << "valid:       yes\n";
     return 0;
