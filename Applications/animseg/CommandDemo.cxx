@@ -100,7 +100,8 @@ int RunDemo(const Arguments& arguments)
             << source->GetNumberOfParts() << " rigid parts\n";
   std::cout << "over-segmentation:   " << segmentation->GetNumberOfOverSegments() << " segments\n";
   std::cout << "segmentation:        " << segmentation->GetReachedSegments() << " segments\n";
-  std::cout << "adjusted Rand index: " << rand << " against the true parts (1 = recovered exactly)\n";
+  std::cout << "adjusted Rand index: " << rand
+            << " against the true parts (1 = recovered exactly)\n";
   std::cout << "skinning error:      E_RMS " << error->GetERMS() << ", scale-free "
             << error->GetScaleFreeERMS() << "\n";
   std::cout << "written:             " << commandLine.Get("output")

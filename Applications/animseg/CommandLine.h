@@ -69,7 +69,7 @@ private:
     bool Optional = false;
   };
   std::string Name;   ///< "animseg <command>" or the program's name
-  std::string Prefix; ///< of messages: "animseg <command>: ", or "" for a program (whose main names it)
+  std::string Prefix; ///< of usage errors: "animseg <command>: ", or "" for a program
   std::string Summary;
   std::vector<std::string> OptionOrder;
   std::map<std::string, Option> Options;

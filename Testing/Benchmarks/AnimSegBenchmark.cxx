@@ -2,10 +2,12 @@
 // never fails because a machine is slow).
 //
 //   AnimSegBenchmark --data DIR [--json FILE] [--report DIR] ...   the speed table
-//   AnimSegBenchmark report --data DIR --output REPORT_DIR ...      the report (`animseg benchmark`)
+//   AnimSegBenchmark report --data DIR --output REPORT_DIR ...      the report
 //
-// `--help` after either describes its options. Exit codes: 0 done, 2 bad usage, input or output,
-// 1 a failing stage; Ctrl-C (130) or SIGTERM (143) removes an unfinished report.
+// The report mode is what `animseg benchmark` runs, with its options, messages and exit codes
+// (0 done, 2 bad usage, input or output, or a failing stage). `--help` after either describes
+// its options. The speed table exits with 1 when a stage fails. Ctrl-C (130) or SIGTERM (143)
+// removes an unfinished report.
 #include "BenchmarkCommands.h"
 
 #include "CliInterrupts.h"

@@ -32,7 +32,7 @@ void MeasureStageTimes(const BenchmarkAnimation& animation, int threads,
 {
   for (const auto& configuration : PaperConfigurations(report.Frames))
   {
-    progress.Step(animation.Name, StageTimesStep,
+    progress.Step(animation.Name, StageTimesStep, 0,
       std::string(StageTimesStep) + ", " + std::to_string(configuration.first) + " poses, " +
         std::to_string(configuration.second) + " clusters");
     report.Stages.push_back(
@@ -47,7 +47,7 @@ void RunQualityTable(const BenchmarkAnimation& animation, const std::vector<int>
   {
     for (QualityStep step : QualitySteps())
     {
-      progress.Step(animation.Name, QualityStepName(step),
+      progress.Step(animation.Name, QualityStepName(step), count,
         QualityStepName(step) + " at " + std::to_string(count) + " segments");
       PipelineRun run = RunQualityStep(animation, step, count, threads, report.Quality);
       if (step == QualityStep::Default && count == 18)
@@ -75,18 +75,16 @@ std::vector<int> QualityCounts(const std::vector<int>& counts, int vertices)
 void PlanAnimation(const std::string& name, int frames, int vertices,
   const std::vector<int>& counts, ReportProgress& progress)
 {
-  // The work grows with the mesh and the frames, and the baselines' (k-means most) with the
-  // segment count.
   const double weight = static_cast<double>(vertices) * frames;
   for (size_t c = 0; c < PaperConfigurations(frames).size(); ++c)
   {
-    progress.Plan(name, StageTimesStep, weight);
+    progress.Plan(name, StageTimesStep, 0, weight);
   }
   for (int count : QualityCounts(counts, vertices))
   {
     for (QualityStep step : QualitySteps())
     {
-      progress.Plan(name, QualityStepName(step), weight * count);
+      progress.Plan(name, QualityStepName(step), count, weight);
     }
   }
 }

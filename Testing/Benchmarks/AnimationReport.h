@@ -33,8 +33,7 @@ struct AnimationReport
 std::vector<int> QualityCounts(const std::vector<int>& counts, int vertices);
 
 /// Plans the progress steps of RunAnimation for the animation `name` of `frames` frames and
-/// `vertices` vertices, weighted by vertices times frames (and by the segment count in the
-/// quality table).
+/// `vertices` vertices, each of weight vertices times frames.
 void PlanAnimation(const std::string& name, int frames, int vertices,
   const std::vector<int>& counts, ReportProgress& progress);
 

@@ -115,9 +115,9 @@ ReportContents MeasureReport(const BenchmarkReportOptions& options,
   {
     PlanAnimationAt(name, options.DataDirectory + "/" + name, options.Counts, progress);
   }
-  progress.Plan(SyntheticName, SyntheticStep, 0.0);
+  progress.Plan(SyntheticName, SyntheticStep, 0, 0.0);
   contents.Animations = MeasureAnimations(options, names, progress);
-  progress.Step(SyntheticName, SyntheticStep, SyntheticStep);
+  progress.Step(SyntheticName, SyntheticStep, 0, SyntheticStep);
   contents.Synthetic = RunSyntheticRecovery(options.NumberOfThreads);
   return contents;
 }
@@ -154,7 +154,8 @@ int WriteBenchmarkReport(const BenchmarkReportOptions& options)
   const std::vector<std::string>& names =
     options.Animations.empty() ? SharedAnimationNames() : options.Animations;
   AnimSegStagedFolder folder("report");
-  ThrowIfError(folder.CheckTarget(options.OutputDirectory, ReportInputs(options.DataDirectory, names)));
+  ThrowIfError(
+    folder.CheckTarget(options.OutputDirectory, ReportInputs(options.DataDirectory, names)));
   ReportProgress progress(options.Log);
   ReportContents contents = MeasureReport(options, names, progress);
   ThrowIfError(folder.Create());

@@ -27,7 +27,10 @@ public:
   Json& Set(const std::string& key, double value) { return this->Set(key, Number(value)); }
   Json& Set(const std::string& key, int value) { return this->Set(key, Number(value)); }
   Json& Set(const std::string& key, bool value) { return this->Set(key, Bool(value)); }
-  Json& Set(const std::string& key, const std::string& value) { return this->Set(key, String(value)); }
+  Json& Set(const std::string& key, const std::string& value)
+  {
+    return this->Set(key, String(value));
+  }
   Json& Set(const std::string& key, const char* value) { return this->Set(key, String(value)); }
   /// Appends `value` to an array.
   Json& Push(const Json& value);

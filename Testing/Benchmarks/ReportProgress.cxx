@@ -11,10 +11,11 @@ ReportProgress::ReportProgress(std::function<void(const std::string&)> log)
 {
 }
 
-void ReportProgress::Plan(const std::string& animation, const std::string& kind, double weight)
+void ReportProgress::Plan(
+  const std::string& animation, const std::string& kind, int count, double weight)
 {
   this->FinishStep();
-  this->Steps.push_back(PlannedStep{ animation, kind, weight, false, -1.0 });
+  this->Steps.push_back(PlannedStep{ animation, kind, count, weight, false, -1.0 });
 }
 
 void ReportProgress::Drop(const std::string& animation)
@@ -27,16 +28,17 @@ void ReportProgress::Drop(const std::string& animation)
     this->Steps.end());
 }
 
-void ReportProgress::Step(const std::string& animation, const std::string& kind,
+void ReportProgress::Step(const std::string& animation, const std::string& kind, int count,
   const std::string& what)
 {
   this->FinishStep();
   auto next = std::find_if(this->Steps.begin(), this->Steps.end(), [&](const PlannedStep& step) {
-    return !step.Started && step.Animation == animation && step.Kind == kind;
+    return !step.Started && step.Animation == animation && step.Kind == kind &&
+      step.Count == count;
   });
   if (next == this->Steps.end()) // not planned: counted from now on
   {
-    this->Steps.push_back(PlannedStep{ animation, kind, 0.0, false, -1.0 });
+    this->Steps.push_back(PlannedStep{ animation, kind, count, 0.0, false, -1.0 });
     next = this->Steps.end() - 1;
   }
   const int index = static_cast<int>(std::count_if(this->Steps.begin(), this->Steps.end(),
@@ -83,27 +85,35 @@ void ReportProgress::FinishStep()
   }
 }
 
-double ReportProgress::SecondsPerWeight(const std::string& kind) const
+double ReportProgress::SecondsPerWeight(const std::string& kind, int count) const
 {
-  double seconds = 0.0, weight = 0.0, allSeconds = 0.0, allWeight = 0.0;
+  // Least squares of seconds per weight against the count over the finished steps of `kind`.
+  double n = 0.0, x = 0.0, y = 0.0, xx = 0.0, xy = 0.0, allSeconds = 0.0, allWeight = 0.0;
   for (const PlannedStep& step : this->Steps)
   {
-    if (step.Seconds >= 0.0)
+    if (step.Seconds < 0.0 || step.Weight <= 0.0)
     {
-      allSeconds += step.Seconds;
-      allWeight += step.Weight;
-      if (step.Kind == kind)
-      {
-        seconds += step.Seconds;
-        weight += step.Weight;
-      }
+      continue;
+    }
+    allSeconds += step.Seconds;
+    allWeight += step.Weight;
+    if (step.Kind == kind)
+    {
+      const double rate = step.Seconds / step.Weight;
+      n += 1.0;
+      x += step.Count;
+      y += rate;
+      xx += double(step.Count) * step.Count;
+      xy += step.Count * rate;
     }
   }
-  if (weight > 0.0)
+  if (n == 0.0)
   {
-    return seconds / weight;
+    return allWeight > 0.0 ? allSeconds / allWeight : 0.0;
   }
-  return allWeight > 0.0 ? allSeconds / allWeight : -1.0;
+  const double spread = n * xx - x * x; // 0 while every finished step has the same count
+  const double slope = spread > 0.0 ? std::max(0.0, (n * xy - x * y) / spread) : 0.0;
+  return std::max(0.0, (y - slope * x) / n + slope * count);
 }
 
 double ReportProgress::SecondsLeft() const
@@ -113,7 +123,7 @@ double ReportProgress::SecondsLeft() const
   {
     if (step.Seconds < 0.0)
     {
-      left += std::max(0.0, this->SecondsPerWeight(step.Kind)) * step.Weight;
+      left += this->SecondsPerWeight(step.Kind, step.Count) * step.Weight;
     }
   }
   return left;

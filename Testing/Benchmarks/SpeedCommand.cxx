@@ -40,9 +40,9 @@ void PrintIntroduction(const std::string& data)
   std::cout << "AnimSeg benchmark: data " << data << ", " << animseg::ResolveThreadCount(0)
             << " threads by default; load average at start " << animseg_cli::LoadAverage()
             << " (other jobs on the machine inflate every time)\n"
-            << "value = wall-clock time; cpu = the process CPU time of the same figure (all threads;"
-               " for a rate, poses per CPU second): on a busy machine the better estimate of the"
-               " work, and for 1 thread of the unloaded time\n";
+            << "value = wall-clock time; cpu = the process CPU time of the same figure (all "
+               "threads; for a rate, poses per CPU second): on a busy machine the better estimate "
+               "of the work, and for 1 thread of the unloaded time\n";
 }
 
 /// The speed table of every shared animation found in `data` (a missing or unreadable one is

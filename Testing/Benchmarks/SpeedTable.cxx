@@ -82,8 +82,9 @@ void SpeedTable::WriteJson(const std::string& path) const
   {
     throw std::runtime_error("cannot write '" + path + "'");
   }
-  out << "{\n  \"threads\": " << animseg::ResolveThreadCount(0) << ",\n  \"load_average_at_end\": \""
-      << animseg_cli::LoadAverage() << "\",\n  \"records\": [";
+  out << "{\n  \"threads\": " << animseg::ResolveThreadCount(0)
+      << ",\n  \"load_average_at_end\": \"" << animseg_cli::LoadAverage()
+      << "\",\n  \"records\": [";
   for (size_t i = 0; i < this->Records.size(); ++i)
   {
     const Record& r = this->Records[i];

@@ -69,7 +69,10 @@ private:
     bool AtLeast = false;     ///< the target is a minimum (poses/s) instead of a maximum
     std::string Issue;        ///< where the target comes from
     double Cpu = NoTarget;    ///< process CPU time of the figure, same unit (NaN: not measured)
-    bool Met() const { return this->AtLeast ? this->Value >= this->Target : this->Value <= this->Target; }
+    bool Met() const
+    {
+      return this->AtLeast ? this->Value >= this->Target : this->Value <= this->Target;
+    }
   };
   static void Print(const Record& r);
 

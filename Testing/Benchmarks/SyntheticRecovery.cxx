@@ -17,18 +17,23 @@ namespace animseg_benchmark
 {
 namespace
 {
-/// Scores `method` at the true part count into `ari`, `reached` and `scaleFree`.
-void RecoverParts(const BenchmarkAnimation& animation, const animseg::Labels& parts, int count,
-  int method, int threads, double& ari, int& reached, double& scaleFree)
+struct Recovery
+{
+  double ARI = 0.0;
+  int Reached = 0;
+  double ScaleFree = 0.0;
+};
+
+/// Our `method` at the true part count `count`, against the true parts.
+Recovery RecoverParts(const BenchmarkAnimation& animation, const animseg::Labels& parts,
+  int count, int method, int threads)
 {
   PipelineRun run = RunPipeline(animation, method, count, threads);
   QualityRow row;
   row.Method = "synthetic";
   row.Target = count;
   Score(animation, run.Labels, threads, row);
-  ari = animseg::AdjustedRandIndex(run.Labels, parts);
-  reached = row.Reached;
-  scaleFree = row.ScaleFree;
+  return { animseg::AdjustedRandIndex(run.Labels, parts), row.Reached, row.ScaleFree };
 }
 } // namespace
 
@@ -56,10 +61,16 @@ SyntheticResult RunSyntheticRecovery(int threads)
   result.Parts = CountLabels(parts);
   result.Vertices = animation.NumberOfVertices();
   result.Poses = static_cast<int>(animation.Frames.size());
-  RecoverParts(animation, parts, result.Parts, vtkAnimSegSegmentation::DEFAULT, threads,
-    result.DefaultARI, result.DefaultReached, result.DefaultScaleFree);
-  RecoverParts(animation, parts, result.Parts, vtkAnimSegSegmentation::FAITHFUL, threads,
-    result.FaithfulARI, result.FaithfulReached, result.FaithfulScaleFree);
+  const Recovery ours =
+    RecoverParts(animation, parts, result.Parts, vtkAnimSegSegmentation::DEFAULT, threads);
+  result.DefaultARI = ours.ARI;
+  result.DefaultReached = ours.Reached;
+  result.DefaultScaleFree = ours.ScaleFree;
+  const Recovery faithful =
+    RecoverParts(animation, parts, result.Parts, vtkAnimSegSegmentation::FAITHFUL, threads);
+  result.FaithfulARI = faithful.ARI;
+  result.FaithfulReached = faithful.Reached;
+  result.FaithfulScaleFree = faithful.ScaleFree;
   result.Ran = true;
   return result;
 }
