@@ -1,6 +1,7 @@
 """The animseg command line: exit codes, help, and each subcommand end to end."""
 
 import json
+import re
 import subprocess
 
 import pytest
@@ -235,6 +236,7 @@ def test_benchmark_reports_any_named_animation(animseg_executable, tmp_path):
     result = run(animseg_executable, "benchmark", "--data", data, "--animations", "quadruped",
                  "--counts", "4", "8", "--no-plots", "--output", report, "--quiet")
     assert result.returncode == 0, result.stderr
+    assert "animseg: benchmark:" not in result.stderr
     figures = json.loads((report / "report.json").read_text())
     [animation] = figures["animations"]
     assert animation["name"] == "quadruped" and animation["frames"] == 8
@@ -247,6 +249,27 @@ def test_benchmark_reports_any_named_animation(animseg_executable, tmp_path):
     missing = run(animseg_executable, "benchmark", "--data", data, "--animations", "elsewhere",
                   "--no-plots", "--output", tmp_path / "none", "--quiet")
     assert missing.returncode == 2 and "expected elsewhere/" in missing.stderr
+
+
+def test_benchmark_needs_data_and_tells_the_time_left(animseg_executable, tmp_path):
+    missing = run(animseg_executable, "benchmark", "--output", tmp_path / "report")
+    assert missing.returncode == 2 and "--data DIR is required" in missing.stderr
+    assert not (tmp_path / "report").exists()
+    data = tmp_path / "data"
+    data.mkdir()
+    made = run(animseg_executable, "synth", "--vertices", "800", "--poses", "8", "--parts", "6",
+               "--output", data / "quadruped", "--quiet")
+    assert made.returncode == 0, made.stderr
+    result = run(animseg_executable, "benchmark", "--data", data, "--animations", "quadruped",
+                 "--counts", "4", "--no-plots", "--output", tmp_path / "report")
+    assert result.returncode == 0, result.stderr
+    # 8 poses have no Table 1 configuration (24 and 48 poses): 5 quality steps, the synthetic one.
+    steps = [line for line in result.stderr.splitlines() if line.endswith(" left)")
+             or line.endswith("(1/6)")]
+    assert steps[0] == "animseg: benchmark: quadruped, ours (Default) at 4 segments (1/6)"
+    assert re.fullmatch(r"animseg: benchmark: quadruped, k-means at 4 segments "
+                        r"\(3/6, (about \d+ (s|min)|a few seconds) left\)", steps[2])
+    assert len(steps) == 6 and steps[-1].startswith("animseg: benchmark: synthetic animation")
 
 
 def _vertex_count(executable, animation):

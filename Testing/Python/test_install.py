@@ -49,6 +49,9 @@ def test_cmake_install_and_find_package(tmp_path):
     build = pathlib.Path(os.environ["ANIMSEG_BINARY_DIR"])
     prefix = tmp_path / "prefix"
     _run(["cmake", "--install", build, "--prefix", prefix])
+    # `animseg benchmark` runs the benchmark program installed beside it.
+    benchmark = _run([prefix / "bin" / "animseg", "benchmark", "--help"])
+    assert benchmark.stdout.startswith("usage: animseg benchmark")
     consumer = tmp_path / "consumer"
     consumer.mkdir()
     (consumer / "CMakeLists.txt").write_text(CONSUMER_CMAKE)
