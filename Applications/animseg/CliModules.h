@@ -1,8 +1,7 @@
 /**
- * Loadable parts of the command line. The commands that draw (render, view, benchmark) need
- * VTK's OpenGL, charts and X libraries, and a run under mpirun needs MPI: about 40 more shared
- * libraries, whose dynamic linking doubled the start of every command (60 ms against 30 ms
- * measured for `animseg --help`, a tenth of a horse rig). They are modules in the folder
+ * Loadable parts of the command line. The commands that draw (render, view) need VTK's OpenGL
+ * and X libraries, and a run under mpirun needs MPI: many more shared libraries, whose dynamic
+ * linking would double the start of every command. They are modules in the folder
  * ANIMSEG_CLI_MODULE_DIR relative to the executable (lib/animseg beside bin/, in the build tree
  * and installed), opened by the commands that use them.
  */
