@@ -22,7 +22,11 @@ public:
 class CommandLine
 {
 public:
+  /// The options of `animseg <command>`: help and messages name it so.
   CommandLine(std::string command, std::string summary);
+  /// The options of the program `program` itself (another executable than animseg): the help
+  /// names it; usage errors do not start with a name (the program's main prints its own).
+  static CommandLine ForProgram(std::string program, std::string summary);
 
   /// Declares `--name VALUE` (or a flag without value when `valueName` is empty).
   /// Options may be given several times only when `repeatable` (values accumulate, and a repeatable
@@ -64,7 +68,8 @@ private:
     std::string HelpText;
     bool Optional = false;
   };
-  std::string Command;
+  std::string Name;   ///< "animseg <command>" or the program's name
+  std::string Prefix; ///< of usage errors: "animseg <command>: ", or "" for a program
   std::string Summary;
   std::vector<std::string> OptionOrder;
   std::map<std::string, Option> Options;
