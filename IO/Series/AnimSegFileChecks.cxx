@@ -71,10 +71,10 @@ bool IsUnsizedLegacyType(const std::string& type)
   return false;
 }
 
-/// Walks the geometry sections of a legacy VTK file (the header, FIELD of numeric arrays,
-/// POINTS, VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS, METADATA) as vtkPolyDataReader reads them,
-/// and stops at the first other section: the attributes, which VTK's reader checks against the
-/// geometry's counts, or an array this walk cannot size (strings).
+/// Walks the sections of a legacy VTK file as vtkPolyDataReader reads them: the header, FIELD
+/// arrays, POINTS, VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS, METADATA, POINT_DATA and
+/// CELL_DATA; it stops at the first other attribute (SCALARS, VECTORS...) or at an array whose
+/// size it cannot tell (bits, ids), which VTK's reader is left to read.
 class LegacyVTKWalk
 {
 public:
@@ -556,8 +556,10 @@ std::string LegacyVTKWalk::ReadSection(
       return this->SkipOffsetsAndConnectivity(section, a, b);
     }
   }
-  // Attributes (VTK's reader checks their count against the geometry's) or anything else.
-  done = true;
+  // The attributes: their FIELD arrays are walked on (VTK 9.1's reader reads a corrupted one
+  // from uninitialised memory); SCALARS, VECTORS and the other kinds stop the walk. VTK's
+  // reader checks the attributes' counts against the geometry's.
+  done = keyword != "point_data" && keyword != "cell_data";
   return std::string();
 }
 
