@@ -54,6 +54,30 @@ animseg::Labels PointLabels(vtkDataObject* series, int pose, const char* name)
   return a ? vtkAnimSegEigen::ToLabels(a) : animseg::Labels();
 }
 
+/// The filter's E_RMS of `source`'s series whose first pose (a copy: the source's poses stay
+/// untouched) carries `labels` (none when null); the filter's error text goes to `errorText`.
+double ScoreWithLabels(
+  vtkAnimSegSyntheticAnimationSource* source, vtkDataArray* labels, std::string& errorText)
+{
+  vtkMultiBlockDataSet* input = source->GetOutput();
+  vtkNew<vtkMultiBlockDataSet> series;
+  series->ShallowCopy(input);
+  vtkNew<vtkPolyData> first;
+  first->DeepCopy(vtkAnimSegPoseSeries::GetPose(input, 0));
+  if (labels)
+  {
+    first->GetPointData()->AddArray(labels);
+  }
+  series->SetBlock(0, first);
+  vtkNew<vtkAnimSegSkinningError> filter;
+  ErrorCatcher errors(filter);
+  filter->SetInputData(series);
+  filter->SetRestPoseConnection(source->GetRestPoseOutputPort());
+  filter->Update();
+  errorText = errors.Text;
+  return filter->GetERMS();
+}
+
 /// The kernels' view of a source's output.
 void Extract(vtkAnimSegSyntheticAnimationSource* source, animseg::Points& rest,
   animseg::PoseList& frames, animseg::Triangles& faces)
@@ -171,23 +195,9 @@ TEST(SkinningErrorFilter, RejectsBadLabels)
   vtkMultiBlockDataSet* input = source->GetOutput();
   const vtkIdType n = vtkAnimSegPoseSeries::GetPose(input, 0)->GetNumberOfPoints();
   auto run = [&](vtkIntArray* labels, const char* expected) {
-    vtkNew<vtkMultiBlockDataSet> series;
-    series->ShallowCopy(input);
-    // A new first pose carrying the array under test (the source's poses stay untouched).
-    vtkNew<vtkPolyData> first;
-    first->DeepCopy(vtkAnimSegPoseSeries::GetPose(input, 0));
-    if (labels)
-    {
-      first->GetPointData()->AddArray(labels);
-    }
-    series->SetBlock(0, first);
-    vtkNew<vtkAnimSegSkinningError> filter;
-    ErrorCatcher errors(filter);
-    filter->SetInputData(series);
-    filter->SetRestPoseConnection(source->GetRestPoseOutputPort());
-    filter->Update();
-    EXPECT_NE(errors.Text.find(expected), std::string::npos) << errors.Text;
-    EXPECT_EQ(filter->GetERMS(), 0.0);
+    std::string text;
+    EXPECT_EQ(ScoreWithLabels(source, labels, text), 0.0);
+    EXPECT_NE(text.find(expected), std::string::npos) << text;
   };
   run(nullptr, "no point array 'SegmentId'");
   vtkNew<vtkIntArray> shortArray;
@@ -209,23 +219,9 @@ TEST(SkinningErrorFilter, SparseIdsAreCompactedAndFractionsRefused)
   vtkMultiBlockDataSet* input = source->GetOutput();
   const vtkIdType n = vtkAnimSegPoseSeries::GetPose(input, 0)->GetNumberOfPoints();
   const animseg::Labels truth = PointLabels(input, 0, "TruePartId");
+  std::string ignored;
   auto score = [&](vtkDataArray* labels, std::string* errorText) {
-    vtkNew<vtkMultiBlockDataSet> series;
-    series->ShallowCopy(input);
-    vtkNew<vtkPolyData> first;
-    first->DeepCopy(vtkAnimSegPoseSeries::GetPose(input, 0));
-    first->GetPointData()->AddArray(labels);
-    series->SetBlock(0, first);
-    vtkNew<vtkAnimSegSkinningError> filter;
-    ErrorCatcher errors(filter);
-    filter->SetInputData(series);
-    filter->SetRestPoseConnection(source->GetRestPoseOutputPort());
-    filter->Update();
-    if (errorText)
-    {
-      *errorText = errors.Text;
-    }
-    return filter->GetERMS();
+    return ScoreWithLabels(source, labels, errorText ? *errorText : ignored);
   };
   // The true parts, once as 0..5 and once spread up to 2e9: the same score, no huge allocation.
   vtkNew<vtkIntArray> dense, sparse;
